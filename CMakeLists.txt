@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.20)
+project(sinew VERSION 0.1.0 LANGUAGES C CXX)
+
+# Sinew: spec (YAML) -> GiNaC -> optimised C++ kernels -> runtime solvers.
+# Layout: compiler/ (spec, mechanism, model, codegen, cli), runtime/ (kernel model,
+# solvers, analyses), generated/ (committed kernels of specs/), examples/ (paper
+# reproductions), tests/, bench/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SINEW_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SINEW_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SINEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(SINEW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(NLopt REQUIRED)
+
+set(SINEW_WARNINGS -Wall -Wextra -Wpedantic)
+
+# The source tree is the include root: #include "compiler/spec/spec_doc.h".
+# Generated kernels are compiled with -Werror in tests/ (gcc and clang), see tests/CMakeLists.txt.
+
+# ---- runtime: kernel model interface + solvers + analyses (no GiNaC) -----------------
+file(GLOB_RECURSE SINEW_RUNTIME_SRC CONFIGURE_DEPENDS runtime/*.cpp)
+add_library(sinew_runtime STATIC ${SINEW_RUNTIME_SRC})
+target_include_directories(sinew_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sinew_runtime PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                      NLopt::nlopt ${CMAKE_DL_LIBS})
+
+# ---- compiler: spec -> Mechanism -> SymbolicModel -> KernelSet -> C++ ---------------
+file(GLOB_RECURSE SINEW_COMPILER_SRC CONFIGURE_DEPENDS compiler/*.cpp)
+list(FILTER SINEW_COMPILER_SRC EXCLUDE REGEX "compiler/cli/")
+add_library(sinew_compiler STATIC ${SINEW_COMPILER_SRC})
+target_include_directories(sinew_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sinew_compiler PRIVATE ${SINEW_WARNINGS})
+target_compile_definitions(sinew_compiler PUBLIC
+  SINEW_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+target_link_libraries(sinew_compiler PUBLIC sinew_runtime PkgConfig::GINAC yaml-cpp
+                      nlohmann_json::nlohmann_json fmt::fmt)
+
+# ---- generated kernels of the specs in specs/ (committed; tests regenerate and diff) -
+file(GLOB SINEW_GENERATED_SRC CONFIGURE_DEPENDS generated/*/*.cpp)
+add_library(sinew_generated STATIC ${SINEW_GENERATED_SRC} generated/registry.cpp)
+target_include_directories(sinew_generated PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+target_compile_options(sinew_generated PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(sinew_generated PUBLIC sinew_runtime)
+
+# ---- paper reproductions (examples/) --------------------------------------------------
+file(GLOB_RECURSE SINEW_EXAMPLES_SRC CONFIGURE_DEPENDS examples/*.cpp)
+add_library(sinew_examples STATIC ${SINEW_EXAMPLES_SRC})
+target_compile_options(sinew_examples PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated)
+
+# ---- the command-line program ---------------------------------------------------------
+file(GLOB SINEW_CLI_SRC CONFIGURE_DEPENDS compiler/cli/*.cpp)
+add_executable(sinew ${SINEW_CLI_SRC})
+target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler CLI11::CLI11)
+
+if(SINEW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SINEW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

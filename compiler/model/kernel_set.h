@@ -1,0 +1,53 @@
+// KernelSet: the named outputs the analyses need, as GiNaC expressions of the kernel inputs.
+// Produced by derive (compiler/model/derive.*), consumed by code generation
+// (compiler/codegen/*) and by the interpreted evaluator. Nothing here knows about cables
+// or joints any more: it is a flat list of matrices of expressions.
+//
+// Every kernel has the same calling convention (CasADi-style fixed signature):
+//   void kernel(const double* q, const double* qd, const double* p, double* out);
+// q:  nq generalized coordinates (rad or m), qd: nq velocities (may be null when unused),
+// p:  np kernel parameters (the spec's symbolic parameters, then derived inputs such as the
+//     tensions of inextensible cables), out: rows*cols doubles, row-major.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace sinew {
+
+struct KernelInputs {
+  std::vector<GiNaC::symbol> q, qd, p;
+  std::vector<std::string> q_names, p_names;
+  std::vector<std::string> q_units, p_units;
+  std::vector<double> p_defaults;     // numeric default of each p
+};
+
+struct Kernel {
+  std::string name;                   // C identifier, e.g. "potential_hessian"
+  std::string doc;                    // one line: what it is, with units
+  GiNaC::matrix value;                // rows x cols
+  std::vector<std::string> row_names; // optional, size rows (e.g. cable names)
+  std::vector<std::string> col_names; // optional, size cols (e.g. coordinate names)
+  bool uses_qd = false;
+  int rows() const { return static_cast<int>(value.rows()); }
+  int cols() const { return static_cast<int>(value.cols()); }
+};
+
+struct KernelSet {
+  std::string model;                  // C identifier of the model (spec `model:`)
+  std::string source;                 // spec file name (as given, for the header comment)
+  KernelInputs in;
+  std::vector<Kernel> kernels;        // emitted in this order
+  // free-form metadata copied into the JSON sidecar (cable names, kinds, ...): key -> list
+  std::vector<std::pair<std::string, std::vector<std::string>>> meta;
+
+  const Kernel* find(const std::string& name) const {
+    for (const auto& k : kernels)
+      if (k.name == name) return &k;
+    return nullptr;
+  }
+};
+
+}  // namespace sinew

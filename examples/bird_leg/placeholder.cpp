@@ -1,0 +1,1 @@
+namespace sinew { int bird_leg_placeholder() { return 0; } }
