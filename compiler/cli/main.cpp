@@ -1,3 +1,33 @@
-// sinew: the command-line program. Subcommands are wired in compiler/cli/commands.cpp.
-#include <cstdio>
-int main() { std::puts("sinew: not wired yet"); return 1; }
+// sinew: the command-line program.
+//   sinew check SPEC                      validate, print a summary
+//   sinew compile SPEC -o DIR             write DIR/<model>/<model>.{h,cpp,json}
+//   sinew eval SPEC KERNEL --q ... [--qd ...] [--set n=v]... [--json] [--interpreted]
+//   sinew reproduce bird-leg [--json FILE] [--out DIR]
+// User errors print "file:line:col: error: element: message" and a hint, exit status 1.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "compiler/cli/commands.h"
+#include "compiler/diagnostics.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sinew: a model compiler for mechanisms with cables, pulleys and closed loops"};
+  app.require_subcommand(1);
+  const std::vector<sinew::cli::Command> commands = sinew::cli::register_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto& c : commands)
+      if (c.sub->parsed()) return c.run();
+    return 2;
+  } catch (const sinew::UserError& e) {
+    std::cerr << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sinew: error: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,21 @@
+// Small parsing helpers shared by the sinew subcommands. Errors are UserErrors without a
+// file location ("<command line>"), naming the option.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sinew::cli {
+
+// "0.1,-0.2,3" -> {0.1, -0.2, 3}; option names the flag for messages (e.g. "--q").
+std::vector<double> parse_vector(const std::string& text, const std::string& option);
+
+// {"K=20000", "r_d=0.003"} -> map; option names the flag.
+std::map<std::string, double> parse_assignments(const std::vector<std::string>& items,
+                                                const std::string& option);
+
+// A strict double: the whole string, finite.
+double parse_number(const std::string& text, const std::string& what);
+
+}  // namespace sinew::cli

@@ -1,0 +1,26 @@
+// Subcommand registration for the sinew program (one file per command: cmd_*.cpp).
+// Each add_* declares its options on a new subcommand and returns the runner that main
+// calls after parsing, so user errors are reported in one place (main.cpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace sinew::cli {
+
+struct Command {
+  CLI::App* sub;
+  std::function<int()> run;  // returns the exit status
+};
+
+Command add_check(CLI::App& app);
+Command add_compile(CLI::App& app);
+Command add_eval(CLI::App& app);
+Command add_reproduce(CLI::App& app);
+
+inline std::vector<Command> register_commands(CLI::App& app) {
+  return {add_check(app), add_compile(app), add_eval(app), add_reproduce(app)};
+}
+
+}  // namespace sinew::cli

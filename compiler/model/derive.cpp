@@ -1,0 +1,203 @@
+// derive: SymbolicModel -> KernelSet. Every derivative is GiNaC's diff of the built
+// geometry; nothing is typed in. Hessians are built on the upper triangle and mirrored so
+// they are exactly symmetric and share their entries.
+#include "compiler/model/derive.h"
+
+#include "compiler/model/kinematics.h"
+
+namespace sinew {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+matrix column(const std::vector<ex>& v) {
+  matrix m(v.size(), 1);
+  for (size_t i = 0; i < v.size(); ++i) m(i, 0) = v[i];
+  return m;
+}
+
+std::vector<ex> gradient(const ex& f, const std::vector<GiNaC::symbol>& q) {
+  std::vector<ex> g;
+  for (const auto& s : q) g.push_back(f.diff(s));
+  return g;
+}
+
+// d2 f / dq2 from its gradient, upper triangle mirrored
+matrix hessian(const std::vector<ex>& grad, const std::vector<GiNaC::symbol>& q) {
+  const size_t n = q.size();
+  matrix h(n, n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) h(i, j) = h(j, i) = grad[i].diff(q[j]);
+  return h;
+}
+
+std::vector<std::string> names_of_points(const Mechanism& mech) {
+  std::vector<std::string> v;
+  for (const Point& p : mech.points) v.push_back(p.name);
+  return v;
+}
+
+}  // namespace
+
+KernelSet derive_kernels(const SymbolicModel& m) {
+  const Mechanism& mech = *m.mech;
+  const size_t n = m.q.size(), nc = mech.cables.size(), np = m.p.size();
+  KernelSet ks;
+  ks.model = mech.name;
+  // the file name only: the generated text must not depend on where the spec was read from
+  ks.source = mech.file.substr(mech.file.find_last_of('/') + 1);
+  ks.in.q = m.q;
+  ks.in.qd = m.qd;
+  ks.in.p = m.p;
+  for (const Coordinate& c : mech.coords) {
+    ks.in.q_names.push_back(c.name);
+    ks.in.q_units.push_back(c.unit.empty() ? "rad" : c.unit);
+  }
+  ks.in.p_names = m.p_names;
+  ks.in.p_units = m.p_units;
+  ks.in.p_defaults = m.p_defaults;
+
+  const std::vector<std::string>& qn = ks.in.q_names;
+  std::vector<std::string> cable_names, cable_kinds, tension_only;
+  for (const Cable& c : mech.cables) {
+    cable_names.push_back(c.name);
+    cable_kinds.push_back(c.model == CableModel::Inextensible ? "inextensible" : "elastic");
+    tension_only.push_back(c.model == CableModel::Elastic && c.tension_only ? "true" : "false");
+  }
+  auto add = [&](std::string name, std::string doc, matrix value,
+                 std::vector<std::string> rows = {}, std::vector<std::string> cols = {}) {
+    Kernel k;
+    k.name = std::move(name);
+    k.doc = std::move(doc);
+    k.value = std::move(value);
+    k.row_names = std::move(rows);
+    k.col_names = std::move(cols);
+    ks.kernels.push_back(std::move(k));
+  };
+
+  // potential energy and its derivatives
+  const std::vector<ex> grad_u = gradient(m.potential, m.q);
+  add("potential", "potential energy U(q): gravity + elastic cables + springs, J",
+      column({m.potential}));
+  add("potential_gradient", "dU/dq, N*m (or N for prismatic coordinates)", column(grad_u), qn);
+  const matrix hess_u = hessian(grad_u, m.q);
+  add("potential_hessian", "d2U/dq2 (stiffness matrix), N*m/rad^2", hess_u, qn, qn);
+
+  // cable lengths, moment arms, curvature
+  std::vector<ex> lengths;
+  for (const CableGeometry& c : m.cables) lengths.push_back(c.length);
+  add("cable_lengths", "cable lengths l(q), m", column(lengths), cable_names);
+  matrix jac(nc, n), hess_l(nc * n, n);
+  std::vector<std::vector<ex>> grad_l(nc);
+  std::vector<std::string> hess_rows;
+  for (size_t i = 0; i < nc; ++i) {
+    grad_l[i] = gradient(lengths[i], m.q);
+    for (size_t j = 0; j < n; ++j) jac(i, j) = grad_l[i][j];
+    const matrix h = hessian(grad_l[i], m.q);
+    for (size_t r = 0; r < n; ++r) {
+      hess_rows.push_back(cable_names[i] + "/" + qn[r]);
+      for (size_t c = 0; c < n; ++c) hess_l(i * n + r, c) = h(r, c);
+    }
+  }
+  add("cable_length_jacobian", "dl/dq (moment arms), m/rad", jac, cable_names, qn);
+  add("cable_length_hessian", "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", hess_l,
+      hess_rows, qn);
+  add("cable_tensions", "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>",
+      column(m.cable_tension), cable_names);
+
+  // centre of mass
+  add("com", "total centre of mass (x, y), m", column(m.com), {"x", "y"});
+  matrix com_jac(2, n);
+  for (size_t r = 0; r < 2; ++r)
+    for (size_t j = 0; j < n; ++j) com_jac(r, j) = m.com[r].diff(m.q[j]);
+  add("com_jacobian", "d com / dq, m/rad", com_jac, {"x", "y"}, qn);
+
+  // static equilibrium with inextensible cables: dU/dq + sum F_i dl_i/dq = 0
+  std::vector<ex> residual = grad_u;
+  matrix residual_jac = hess_u;
+  for (size_t i = 0; i < nc; ++i) {
+    if (mech.cables[i].model != CableModel::Inextensible) continue;
+    const ex& f = m.cable_force[i];
+    const matrix h = hessian(grad_l[i], m.q);
+    for (size_t r = 0; r < n; ++r) {
+      residual[r] += f * grad_l[i][r];
+      for (size_t c = 0; c < n; ++c) residual_jac(r, c) += f * h(r, c);
+    }
+  }
+  add("static_residual", "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m",
+      column(residual), qn);
+  add("static_residual_jacobian", "d static_residual / dq, N*m/rad", residual_jac, qn, qn);
+  if (np > 0) {
+    matrix dp(n, np);
+    for (size_t r = 0; r < n; ++r)
+      for (size_t j = 0; j < np; ++j) dp(r, j) = residual[r].diff(m.p[j]);
+    add("static_residual_dp", "d static_residual / dp", dp, qn, ks.in.p_names);
+  }
+
+  // positions for drawing and checks
+  std::vector<std::string> joint_names;
+  matrix joints(mech.bodies.size() - 1, 2);
+  for (size_t b = 1; b < mech.bodies.size(); ++b) {
+    joint_names.push_back(mech.bodies[b].name);
+    joints(b - 1, 0) = m.body_origin[b][0];
+    joints(b - 1, 1) = m.body_origin[b][1];
+  }
+  add("joint_positions", "world origin of each body frame (its joint), m", joints, joint_names,
+      {"x", "y"});
+  if (!mech.points.empty()) {
+    matrix pts(mech.points.size(), 2);
+    for (size_t i = 0; i < mech.points.size(); ++i)
+      for (size_t c = 0; c < 2; ++c) pts(i, c) = m.point_world[i][c];
+    add("point_positions", "world position of each named point, m", pts, names_of_points(mech),
+        {"x", "y"});
+  }
+  if (!mech.pulleys.empty()) {
+    matrix centres(mech.pulleys.size(), 3);
+    std::vector<std::string> names;
+    for (size_t i = 0; i < mech.pulleys.size(); ++i) {
+      names.push_back(mech.pulleys[i].name);
+      centres(i, 0) = m.pulley_world[i][0];
+      centres(i, 1) = m.pulley_world[i][1];
+      centres(i, 2) = mech.pulleys[i].radius.subs(m.fold);
+    }
+    add("pulley_centers", "world centre (x, y) and radius of each pulley, m", centres, names,
+        {"x", "y", "r"});
+  }
+  if (nc > 0) {
+    size_t rows = 0;
+    for (const CableGeometry& c : m.cables) rows += c.segments.size();
+    matrix path(rows, 4);
+    std::vector<std::string> names;
+    size_t r = 0;
+    for (size_t i = 0; i < nc; ++i)
+      for (size_t s = 0; s < m.cables[i].segments.size(); ++s, ++r) {
+        const CableSegment& seg = m.cables[i].segments[s];
+        names.push_back(cable_names[i] + "/" + std::to_string(s));
+        path(r, 0) = seg.start[0];
+        path(r, 1) = seg.start[1];
+        path(r, 2) = seg.end[0];
+        path(r, 3) = seg.end[1];
+      }
+    add("cable_segments", "straight cable pieces (x0, y0, x1, y1) in the world, m", path, names,
+        {"x0", "y0", "x1", "y1"});
+  }
+
+  ks.meta.push_back({"cables", cable_names});
+  ks.meta.push_back({"cable_models", cable_kinds});
+  ks.meta.push_back({"tension_only", tension_only});
+  std::vector<std::string> support;
+  for (const ex& e : mech.support_x) support.push_back(std::to_string(at_reference(m, e)));
+  ks.meta.push_back({"support_x", support});
+  std::vector<std::string> wraps;
+  for (size_t i = 0; i < nc; ++i)
+    for (size_t k = 0; k < m.cables[i].reference_wrap.size(); ++k)
+      if (mech.cables[i].path[k].kind == PathElement::Kind::Wrap)
+        wraps.push_back(cable_names[i] + "/" + mech.pulleys[mech.cables[i].path[k].pulley].name +
+                        "=" + std::to_string(m.cables[i].reference_wrap[k]));
+  ks.meta.push_back({"reference_wrap_angles", wraps});
+  return ks;
+}
+
+}  // namespace sinew

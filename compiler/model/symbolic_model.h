@@ -1,0 +1,77 @@
+// SymbolicModel: the mechanism as GiNaC expressions of the coordinates q and the kernel
+// parameters p. Stage 3 of the pipeline (build); derive (derive.h) turns it into a
+// KernelSet. Everything here is geometry and energy, not yet derivatives.
+//
+// Parameter treatment: a spec parameter either folds to its number before anything is
+// derived, or stays a symbol and becomes a kernel input (ParameterMode). Folding happens
+// once, on the Mechanism's expressions, so no derived expression ever carries a folded
+// parameter.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "compiler/mechanism/mechanism.h"
+
+namespace sinew {
+
+enum class ParameterMode {
+  Spec,      // as the spec says (symbolic: true -> input), the default
+  Symbolic,  // every spec parameter is an input (e.g. for design studies, benchmarks)
+  Folded,    // every spec parameter folds to its number (smallest kernels)
+};
+
+struct BuildOptions {
+  ParameterMode parameters = ParameterMode::Spec;
+};
+
+// One straight piece of a cable between two consecutive path elements.
+struct CableSegment {
+  GiNaC::ex length;      // tangent length sqrt(d^2 - (rho_a - rho_b)^2), m
+  GiNaC::ex direction;   // world angle of the segment (continuous in q, no atan2 cut near
+                         // the reference configuration), rad
+  Vec start, end;        // world tangent points, m (for drawing)
+};
+
+struct CableGeometry {
+  std::vector<CableSegment> segments;
+  std::vector<GiNaC::ex> wraps;        // per path element: r * wrap angle (0 at the ends), m
+  std::vector<double> reference_wrap;  // wrap angle at reference_q, rad (report/checks)
+  GiNaC::ex length;                    // total length l(q), m
+};
+
+struct SymbolicModel {
+  const Mechanism* mech = nullptr;     // not owned; outlives the model
+  std::vector<GiNaC::symbol> q;        // one per Mechanism::coords
+  std::vector<GiNaC::symbol> qd;
+  // kernel parameter vector: symbolic spec parameters (spec order), then F_<cable> of each
+  // inextensible cable, then active_<cable> of each elastic cable
+  std::vector<GiNaC::symbol> p;
+  std::vector<std::string> p_names, p_units;
+  std::vector<double> p_defaults;
+  GiNaC::exmap fold;                   // folded spec parameter -> number
+
+  std::vector<GiNaC::ex> body_angle;   // planar: world angle of each body frame, rad
+  std::vector<Vec> body_origin;        // world origin of each body frame, m
+  std::vector<Vec> point_world;        // Mechanism::points in the world, m
+  std::vector<Vec> pulley_world;       // pulley centres in the world, m
+  std::vector<CableGeometry> cables;   // Mechanism::cables order
+  std::vector<GiNaC::ex> cable_tension;  // N: elastic active*K*(l-l_v); inextensible F_<cable>
+  std::vector<GiNaC::symbol> cable_force;  // F_<cable> (inextensible) or active_<cable>
+  Vec com;                             // total centre of mass, world, m
+  GiNaC::ex total_mass;
+  GiNaC::ex potential;                 // gravity + elastic cables + springs, J
+};
+
+// Mechanism -> SymbolicModel. Throws UserError for specs the builder cannot model (e.g. a
+// spatial model in v1, a cable whose geometry is infeasible at the reference configuration).
+SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt = {});
+
+// Position of a point given in `body`'s frame, expressed in `frame`'s frame. Walks the tree
+// through the common ancestor with relative joint angles, so the expression only contains
+// the coordinates between the two bodies (frame 0 = world).
+Vec point_in_frame(const SymbolicModel& m, int body, const Vec& at, int frame);
+
+}  // namespace sinew

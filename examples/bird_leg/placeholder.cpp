@@ -1,1 +1,0 @@
-namespace sinew { int bird_leg_placeholder() { return 0; } }

@@ -1,0 +1,17 @@
+// Paper reproductions behind `sinew reproduce <paper>`.
+#pragma once
+
+#include <string>
+
+namespace sinew {
+
+struct ReproduceOptions {
+  std::string json;   // write the results here ("" = don't)
+  std::string out;    // write tables (CSV) and figures here ("" = don't)
+  bool plots = true;  // draw figures when out is set
+};
+
+// Chevallereau & Abourachid, "Modeling of bird leg" (2021), sections 2-5.
+int reproduce_bird_leg(const ReproduceOptions& opt);
+
+}  // namespace sinew
