@@ -80,7 +80,7 @@ void build_energy(SymbolicModel& m) {
   for (const Spring& s : mech.springs) {
     const Vec a = {s.from.at[0].subs(m.fold), s.from.at[1].subs(m.fold)};
     const Vec d = sub(point_in_frame(m, s.to.body, s.to.at, s.from.body), a);
-    const ex stretch = GiNaC::sqrt(dot(d, d)) - s.rest_length.subs(m.fold);
+    const ex stretch = GiNaC::sqrt(simplify_trig(dot(d, d))) - s.rest_length.subs(m.fold);
     potential += s.stiffness.subs(m.fold) * stretch * stretch / 2;
   }
   m.potential = potential;

@@ -70,6 +70,38 @@ bool depends_on_q(const SymbolicModel& m, const ex& e) {
   return false;
 }
 
+struct Placement {
+  int body;
+  Vec local;
+};
+
+bool same_point(const SymbolicModel& m, const Vec& u, const Vec& v) {
+  return (u[0] - v[0]).subs(m.fold).is_zero() && (u[1] - v[1]).subs(m.fold).is_zero();
+}
+
+// Every (body, local point) that describes the same material point as (body, local): the
+// point itself, and for a point on a revolute joint axis, the same point on the other body
+// of that joint.
+std::vector<Placement> placements(const SymbolicModel& m, int body, const Vec& local) {
+  const Mechanism& mech = *m.mech;
+  std::vector<Placement> out = {{body, local}};
+  const Joint& own = mech.bodies[body].joint;
+  if (body != 0 && own.type == JointType::Revolute && same_point(m, local, {0, 0}))
+    out.push_back({own.parent, own.at});
+  for (const Body& child : mech.bodies)
+    if (child.id != 0 && child.joint.parent == body && child.joint.type == JointType::Revolute &&
+        same_point(m, local, child.joint.at))
+      out.push_back({child.id, {0, 0}});
+  return out;
+}
+
+// number of coordinates a planar vector depends on
+int q_count(const SymbolicModel& m, const Vec& v) {
+  int n = 0;
+  for (const auto& s : m.q) n += v[0].has(s) || v[1].has(s);
+  return n;
+}
+
 }  // namespace
 
 CableGeometry build_cable(const SymbolicModel& m, const Cable& cable) {
@@ -81,9 +113,21 @@ CableGeometry build_cable(const SymbolicModel& m, const Cable& cable) {
   for (size_t k = 0; k + 1 < n; ++k) {
     const Element& a = el[k];
     const Element& b = el[k + 1];
-    const Vec d_vec = sub(point_in_frame(m, b.body, b.local, a.body),
-                          {a.local[0].subs(m.fold), a.local[1].subs(m.fold)});
-    const ex d2 = dot(d_vec, d_vec);
+    // D = centre(b) - centre(a), expressed in whichever body frame needs the fewest joint
+    // angles. A centre on a joint axis is fixed in both bodies of that joint, so each end
+    // may be placed on either (a pulley at a joint and the next one on the child body: D is
+    // constant in the child's frame).
+    Vec d_vec;
+    int frame = a.body, best = -1;
+    for (const Placement& pa : placements(m, a.body, a.local))
+      for (const Placement& pb : placements(m, b.body, b.local))
+        for (int f : {pa.body, pb.body}) {
+          const Vec da = point_in_frame(m, pa.body, pa.local, f);
+          const Vec d = sub(point_in_frame(m, pb.body, pb.local, f), da);
+          const int cost = q_count(m, d);
+          if (best < 0 || cost < best) best = cost, d_vec = d, frame = f;
+        }
+    const ex d2 = simplify_trig(dot(d_vec, d_vec));
     const ex drho = a.rho - b.rho;
     const double d2_ref = at_reference(m, d2, cable_element(cable));
     const double drho_ref = a.rho_ref - b.rho_ref;
@@ -108,7 +152,7 @@ CableGeometry build_cable(const SymbolicModel& m, const Cable& cable) {
       local_angle += GiNaC::atan2(cross(u0, d_vec), dot(u0, d_vec));
 
     CableSegment s;
-    s.direction = m.body_angle[a.body] + local_angle + GiNaC::asin(drho / GiNaC::sqrt(d2));
+    s.direction = m.body_angle[frame] + local_angle + GiNaC::asin(drho / GiNaC::sqrt(d2));
     s.length = GiNaC::sqrt(d2 - drho * drho);
     // tangent points: centre + rho * (u rotated by -90 deg), u = (cos phi, sin phi)
     const Vec normal = {GiNaC::sin(s.direction), -GiNaC::cos(s.direction)};

@@ -188,7 +188,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   ks.meta.push_back({"cable_models", cable_kinds});
   ks.meta.push_back({"tension_only", tension_only});
   std::vector<std::string> support;
-  for (const ex& e : mech.support_x) support.push_back(std::to_string(at_reference(m, e)));
+  for (const ex& e : mech.support_x) support.push_back(std::to_string(at_reference(m, e.subs(m.fold))));
   ks.meta.push_back({"support_x", support});
   std::vector<std::string> wraps;
   for (size_t i = 0; i < nc; ++i)

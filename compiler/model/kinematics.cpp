@@ -23,6 +23,12 @@ Vec scale(const ex& k, const Vec& a) { return {k * a[0], k * a[1]}; }
 ex dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
 ex cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
 
+ex simplify_trig(const ex& e) {
+  const GiNaC::wildcard x(0);
+  const ex rule = GiNaC::pow(GiNaC::sin(x), 2) == 1 - GiNaC::pow(GiNaC::cos(x), 2);
+  return e.expand().subs(rule, GiNaC::subs_options::algebraic).expand();
+}
+
 // Angle of `body` relative to its parent, rad.
 ex relative_angle(const SymbolicModel& m, int body) {
   const Joint& j = m.mech->bodies[body].joint;

@@ -13,6 +13,10 @@ Vec scale(const GiNaC::ex& k, const Vec& a);
 GiNaC::ex dot(const Vec& a, const Vec& b);
 GiNaC::ex cross(const Vec& a, const Vec& b);  // z component of a x b
 
+// sin(x)^2 -> 1 - cos(x)^2 after expansion, so squared distances between points on
+// rotating bodies lose their sin^2 + cos^2 pairs. Only for small polynomial-in-trig terms.
+GiNaC::ex simplify_trig(const GiNaC::ex& e);
+
 // Angle of `body` relative to its parent (offset + sign * q for revolute joints), rad.
 GiNaC::ex relative_angle(const SymbolicModel& m, int body);
 
