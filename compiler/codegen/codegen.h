@@ -1,0 +1,35 @@
+// Code generation entry points: KernelSet -> generated/<model>/{<model>.h,.cpp,.json}.
+// Pipeline: compiler/codegen/pipeline.h; formats: docs/codegen.md.
+#pragma once
+
+#include <string>
+
+#include "compiler/model/kernel_set.h"
+
+namespace sinew {
+
+inline constexpr const char* kSinewVersion = "0.1.0";
+
+struct GeneratedFiles {
+  std::string header, source, json;
+};
+
+// The three files of a model. Deterministic: the same KernelSet gives byte-identical text.
+// header and source are formatted with clang-format (compiler/codegen/clang_format.h) when
+// it is on PATH. Internal error (SINEW_ASSERT) on expressions code generation cannot lower.
+GeneratedFiles emit_model(const KernelSet& ks);
+
+// Writes out_dir/<model>/<model>.{h,cpp,json}, creating directories; a file whose content
+// is already the same is not rewritten (timestamps stay, builds do not redo work).
+// Throws std::runtime_error when a file cannot be written.
+void write_model(const KernelSet& ks, const std::string& out_dir);
+
+}  // namespace sinew
+
+namespace sinew::codegen {
+
+// Writes path (via a temporary file and a rename, so readers never see half a file)
+// unless it already holds exactly content. Returns whether it wrote.
+bool write_if_changed(const std::string& path, const std::string& content);
+
+}  // namespace sinew::codegen

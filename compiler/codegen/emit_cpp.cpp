@@ -1,0 +1,282 @@
+#include "compiler/codegen/emit_cpp.h"
+
+#include <sstream>
+
+#include "compiler/codegen/abi_block.h"
+#include "compiler/codegen/codegen.h"
+#include "compiler/diagnostics.h"
+
+namespace sinew::codegen {
+namespace {
+
+// One line of free text for a // comment: no line breaks, no trailing backslash (it would
+// continue the comment onto the next line).
+std::string comment_text(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '\n' || c == '\r' ? ' ' : c;
+  while (!out.empty() && (out.back() == '\\' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+std::string c_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+std::string shape(const Kernel& k) {
+  return "[" + std::to_string(k.rows()) + " x " + std::to_string(k.cols()) + "]";
+}
+
+// kernel[row][col] with the row/col names where known; vectors get one index.
+std::string entry_label(const Kernel& k, int r, int c) {
+  auto name = [](const std::vector<std::string>& names, int i) {
+    return names.empty() ? std::to_string(i) : names[i];
+  };
+  std::string s = k.name;
+  if (k.rows() > 1 || (k.rows() == 1 && k.cols() == 1 && !k.row_names.empty()))
+    s += "[" + name(k.row_names, r) + "]";
+  if (k.cols() > 1 || (k.cols() == 1 && !k.col_names.empty())) s += "[" + name(k.col_names, c) + "]";
+  return s;
+}
+
+std::string signature(const std::string& model, const std::string& fn) {
+  return "extern \"C\" void " + model + "_" + fn +
+         "(const double* q, const double* qd, const double* p, double* out) noexcept";
+}
+
+std::string evaluate_all_signature(const std::string& model) {
+  return "extern \"C\" void " + model +
+         "_evaluate_all(const double* q, const double* qd, const double* p, "
+         "double* const* outs) noexcept";
+}
+
+std::string ops_summary(const OpCounts& c) {
+  std::string s = std::to_string(c.add) + " add, " + std::to_string(c.mul) + " mul, " +
+                  std::to_string(c.div) + " div";
+  for (const auto& [name, n] : c.calls) s += ", " + std::to_string(n) + " " + name;
+  return s;
+}
+
+// Prints the straight-line code of one Function; temporaries are numbered in code order.
+class Printer {
+ public:
+  explicit Printer(const Function& f) : f_(f), temp_(f.code.size(), -1) {
+    int n = 0;
+    for (size_t i = 0; i < f.code.size(); ++i)
+      if (!f.code[i].leaf()) temp_[i] = n++;
+  }
+
+  std::string operand(int i) const {
+    const Instr& in = f_.code[i];
+    if (in.op == Op::Const) return format_double(in.value);
+    if (in.op == Op::Input) {
+      const char* arr = in.input == InputKind::Q ? "q" : in.input == InputKind::Qd ? "qd" : "p";
+      return std::string(arr) + "[" + std::to_string(in.index) + "]";
+    }
+    return "t" + std::to_string(temp_[i]);
+  }
+
+  // declarations of code[begin, end)
+  void code(std::ostream& s, int begin, int end) const {
+    for (int i = begin; i < end; ++i) {
+      const Instr& in = f_.code[i];
+      if (in.leaf()) continue;
+      if (in.partner >= 0) {
+        if (in.partner < i) continue;  // printed with its first member
+        s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
+          << " = " << expr(f_.code[in.partner]) << ";\n";
+        continue;
+      }
+      s << "const double " << operand(i) << " = " << expr(in) << ";\n";
+    }
+  }
+
+  void stores(std::ostream& s, const Kernel& k, const std::vector<int>& entries) const {
+    for (int r = 0, e = 0; r < k.rows(); ++r)
+      for (int c = 0; c < k.cols(); ++c, ++e)
+        s << "out[" << e << "] = " << operand(entries[e]) << ";  // "
+          << comment_text(entry_label(k, r, c)) << "\n";
+  }
+
+ private:
+  std::string expr(const Instr& in) const {
+    // operands come in Builder order: constants first in products ("2.0 * t3")
+    auto bin = [&](const char* op) { return operand(in.a) + " " + op + " " + operand(in.b); };
+    switch (in.op) {
+      case Op::Add: return bin("+");
+      case Op::Sub: return bin("-");
+      case Op::Mul: return bin("*");
+      case Op::Div: return bin("/");
+      case Op::Neg: return "-" + operand(in.a);
+      case Op::Call:
+        return std::string("std::") + fn_name(in.fn) + "(" + operand(in.a) +
+               (in.b >= 0 ? ", " + operand(in.b) : std::string()) + ")";
+      case Op::Const:
+      case Op::Input: break;
+    }
+    SINEW_ASSERT(false, "Printer::expr: leaf has no expression");
+  }
+
+  const Function& f_;
+  std::vector<int> temp_;
+};
+
+void unused_inputs(std::ostream& s, const Function& f, bool out_used, const char* out_name) {
+  if (!reads(f, InputKind::Q)) s << "(void)q;\n";
+  if (!reads(f, InputKind::Qd)) s << "(void)qd;\n";
+  if (!reads(f, InputKind::P)) s << "(void)p;\n";
+  if (!out_used) s << "(void)" << out_name << ";\n";
+}
+
+}  // namespace
+
+std::string emit_header(const KernelSet& ks) {
+  const std::string& m = ks.model;
+  const KernelInputs& in = ks.in;
+  std::ostringstream s;
+  // lines stay under the 100 columns of clang-format, which would otherwise reflow them
+  s << "// " << m << ".h: kernels of model '" << m << "' from " << comment_text(ks.source)
+    << ".\n"
+    << "// generated by sinew " << kSinewVersion << " — do not edit.\n"
+    << "//\n"
+    << "// Calling convention (C ABI; see the SINEW_ABI_V1 block below):\n"
+    << "//   void " << m << "_<kernel>(const double* q, const double* qd, const double* p,\n"
+    << "//        double* out);\n"
+    << "//     q:   " << in.q.size() << " generalized coordinates (below)\n"
+    << "//     qd:  " << in.q.size()
+    << " velocities; read only by kernels marked 'uses qd', may be null for the others\n"
+    << "//     p:   " << in.p.size() << " parameters (below)\n"
+    << "//     out: rows*cols doubles, row-major\n"
+    << "//   Kernels do not allocate, throw or touch globals; they are reentrant.\n"
+    << "//   " << m << "_evaluate_all(q, qd, p, outs): all kernels at once, sharing\n"
+    << "//     subexpressions; outs[k] is the out of kernel k (numbered below) or null to\n"
+    << "//     skip it; qd may be null, it then reads as zero velocities.\n"
+    << "//   " << m << "_model_info(): sizes, names, parameter defaults, kernel table.\n"
+    << "//\n"
+    << "// Coordinates q[i] (unit):\n";
+  for (size_t i = 0; i < in.q.size(); ++i)
+    s << "//   q[" << i << "]  " << comment_text(in.q_names[i])
+      << (in.q_units.empty() ? "" : "  (" + comment_text(in.q_units[i]) + ")") << "\n";
+  s << "// Parameters p[i] (unit) = default:\n";
+  if (in.p.empty()) s << "//   none\n";
+  for (size_t i = 0; i < in.p.size(); ++i)
+    s << "//   p[" << i << "]  " << comment_text(in.p_names[i])
+      << (in.p_units.empty() ? "" : "  (" + comment_text(in.p_units[i]) + ")") << " = "
+      << format_double(in.p_defaults[i]) << "\n";
+  s << "// Kernels (out is rows x cols, row-major):\n";
+  for (size_t k = 0; k < ks.kernels.size(); ++k) {
+    const Kernel& kn = ks.kernels[k];
+    s << "//   " << k << ": " << kn.name << " " << shape(kn) << (kn.uses_qd ? ", uses qd" : "")
+      << "\n"
+      << "//        " << comment_text(kn.doc) << "\n";
+    if (!kn.row_names.empty()) s << "//        rows: " << comment_text(join(kn.row_names)) << "\n";
+    if (!kn.col_names.empty()) s << "//        cols: " << comment_text(join(kn.col_names)) << "\n";
+  }
+  s << "#pragma once\n\n"
+    << "// clang-format off\n"
+    << abi_block() << "// clang-format on\n\n"
+    << "constexpr int " << m << "_nq = " << in.q.size() << ", " << m << "_np = " << in.p.size()
+    << ";\n\n";
+  for (const Kernel& kn : ks.kernels)
+    s << "// " << shape(kn) << " " << comment_text(kn.doc) << "\n"
+      << signature(m, kn.name) << ";\n";
+  s << "// all kernels; outs[k] may be null (skipped)\n"
+    << evaluate_all_signature(m) << ";\n"
+    << "extern \"C\" const sinew_model_info* " << m << "_model_info(void);\n";
+  return s.str();
+}
+
+std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
+  const std::string& m = ks.model;
+  const size_t nk = ks.kernels.size();
+  SINEW_ASSERT(lm.kernels.size() == nk && lm.all.outputs.size() == nk,
+               "emit_source: lowered model does not match the kernel set");
+  std::ostringstream s;
+  s << "// " << m << ".cpp: straight-line kernels of model '" << m << "' from "
+    << comment_text(ks.source) << ".\n"
+    << "// generated by sinew " << kSinewVersion << " — do not edit.\n"
+    << "// Each kernel has its own common subexpressions;\n"
+    << "// " << m << "_evaluate_all shares them across all kernels.\n"
+    << "#include \"" << m << ".h\"\n\n#include <cmath>\n\n";
+
+  for (size_t k = 0; k < nk; ++k) {
+    const Kernel& kn = ks.kernels[k];
+    const Function& f = lm.kernels[k];
+    Printer pr(f);
+    s << "// " << kn.name << " " << shape(kn) << ": " << comment_text(kn.doc) << "\n"
+      << "// ops: " << ops_summary(count_ops(f)) << "\n"
+      << signature(m, kn.name) << " {\n";
+    unused_inputs(s, f, kn.rows() * kn.cols() > 0, "out");
+    pr.code(s, 0, static_cast<int>(f.code.size()));
+    pr.stores(s, kn, f.outputs[0]);
+    s << "}\n\n";
+  }
+
+  const Function& all = lm.all;
+  Printer pr(all);
+  bool zero_qd = reads(all, InputKind::Qd);
+  s << "// all kernels with shared subexpressions; ops: " << ops_summary(count_ops(all)) << "\n";
+  if (zero_qd)
+    s << "static const double k_zero_qd[" << ks.in.q.size() << "] = {};  // qd = null\n";
+  s << evaluate_all_signature(m) << " {\n";
+  unused_inputs(s, all, nk > 0, "outs");
+  if (zero_qd) s << "if (!qd) qd = k_zero_qd;\n";
+  pr.code(s, 0, all.sections.empty() ? static_cast<int>(all.code.size()) : all.sections[0]);
+  for (size_t k = 0; k < nk; ++k) {
+    const Kernel& kn = ks.kernels[k];
+    s << "if (double* const out = outs[" << k << "]) {  // " << kn.name << " " << shape(kn)
+      << "\n";
+    pr.code(s, all.sections[k], all.section_end(static_cast<int>(k)));
+    pr.stores(s, kn, all.outputs[k]);
+    s << "}\n";
+  }
+  s << "}\n\n";
+
+  // read-only tables of the model; no zero-sized arrays (ill-formed C++), null instead
+  const KernelInputs& in = ks.in;
+  auto names = [&](const char* var, const std::vector<std::string>& v) {
+    if (v.empty()) return;
+    s << "static const char* const " << var << "[] = {";
+    for (size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << c_string(v[i]);
+    s << "};\n";
+  };
+  names("k_q_names", in.q_names);
+  names("k_p_names", in.p_names);
+  if (!in.p_defaults.empty()) {
+    s << "static const double k_p_defaults[] = {";
+    for (size_t i = 0; i < in.p_defaults.size(); ++i)
+      s << (i ? ", " : "") << format_double(in.p_defaults[i]);
+    s << "};\n";
+  }
+  if (nk > 0) {
+    s << "static const sinew_kernel_info k_kernels[] = {\n";
+    for (const Kernel& kn : ks.kernels)
+      s << "{" << c_string(kn.name) << ", " << kn.rows() << ", " << kn.cols() << ", " << m << "_"
+        << kn.name << ", " << c_string(kn.doc) << "},\n";
+    s << "};\n";
+  }
+  s << "static const sinew_model_info k_model_info = {" << c_string(m) << ", " << in.q.size()
+    << ", " << in.p.size() << ", " << (in.q_names.empty() ? "nullptr" : "k_q_names") << ", "
+    << (in.p_names.empty() ? "nullptr" : "k_p_names") << ", "
+    << (in.p_defaults.empty() ? "nullptr" : "k_p_defaults") << ", " << nk << ", "
+    << (nk > 0 ? "k_kernels" : "nullptr") << ", " << m << "_evaluate_all};\n\n"
+    << "extern \"C\" const sinew_model_info* " << m
+    << "_model_info(void) { return &k_model_info; }\n";
+  return s.str();
+}
+
+}  // namespace sinew::codegen

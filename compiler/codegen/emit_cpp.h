@@ -1,0 +1,23 @@
+// C++ emission: the generated header and source of a model, unformatted. The entry points
+// that also format them and write the files, emit_model and write_model, are in
+// compiler/codegen/codegen.h (included here). Layout and calling convention: docs/codegen.md.
+#pragma once
+
+#include <string>
+
+#include "compiler/codegen/codegen.h"
+#include "compiler/codegen/pipeline.h"
+#include "compiler/model/kernel_set.h"
+
+namespace sinew::codegen {
+
+// <model>.h: comment block (model, source, calling convention, units, names of q and p with
+// defaults, every kernel with shape, row/col names and doc), the SINEW_ABI_V1 block,
+// <model>_nq/_np and the extern "C" declarations. ks must pass validate().
+std::string emit_header(const KernelSet& ks);
+
+// <model>.cpp: one straight-line function per kernel, <model>_evaluate_all, and the
+// static const model table returned by <model>_model_info(). lm = lower_model(ks).
+std::string emit_source(const KernelSet& ks, const LoweredModel& lm);
+
+}  // namespace sinew::codegen

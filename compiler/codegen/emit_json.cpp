@@ -1,0 +1,45 @@
+#include "compiler/codegen/emit_json.h"
+
+#include "compiler/codegen/codegen.h"
+
+namespace sinew::codegen {
+
+nlohmann::json ops_json(const OpCounts& c) {
+  nlohmann::json calls = nlohmann::json::object();
+  for (const auto& [name, n] : c.calls) calls[name] = n;
+  return {{"add", c.add}, {"mul", c.mul}, {"div", c.div}, {"calls", calls}, {"total", c.total()}};
+}
+
+std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
+  using nlohmann::json;
+  json kernels = json::array();
+  for (size_t k = 0; k < ks.kernels.size(); ++k) {
+    const Kernel& kn = ks.kernels[k];
+    kernels.push_back({{"name", kn.name},
+                       {"rows", kn.rows()},
+                       {"cols", kn.cols()},
+                       {"doc", kn.doc},
+                       {"row_names", kn.row_names},
+                       {"col_names", kn.col_names},
+                       {"uses_qd", kn.uses_qd},
+                       {"ops", ops_json(count_ops(lm.kernels[k]))}});
+  }
+  json meta = json::object();
+  for (const auto& [key, values] : ks.meta) meta[key] = values;
+  json j = {{"model", ks.model},
+            {"source", ks.source},
+            {"nq", ks.in.q.size()},
+            {"np", ks.in.p.size()},
+            {"q_names", ks.in.q_names},
+            {"q_units", ks.in.q_units},
+            {"p_names", ks.in.p_names},
+            {"p_units", ks.in.p_units},
+            {"p_defaults", ks.in.p_defaults},
+            {"kernels", kernels},
+            {"evaluate_all", {{"ops", ops_json(count_ops(lm.all))}}},
+            {"meta", meta},
+            {"sinew_version", kSinewVersion}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace sinew::codegen

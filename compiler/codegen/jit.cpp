@@ -1,0 +1,113 @@
+#include "compiler/codegen/jit.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "compiler/codegen/codegen.h"
+
+namespace sinew {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string default_cache_dir() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg && *xdg) return std::string(xdg) + "/sinew";
+  const char* home = std::getenv("HOME");
+  if (home && *home) return std::string(home) + "/.cache/sinew";
+  return "/tmp/sinew-cache";
+}
+
+std::string compiler_of(const JitOptions& opts) {
+  if (!opts.compiler.empty()) return opts.compiler;
+#ifdef SINEW_CXX_COMPILER
+  return SINEW_CXX_COMPILER;
+#else
+  return "c++";
+#endif
+}
+
+std::string hex_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs cmd, returns its exit status and combined output.
+int run(const std::string& cmd, std::string& output) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) output.append(buf, n);
+  return pclose(pipe);
+}
+
+}  // namespace
+
+std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts) {
+  GeneratedFiles files = emit_model(ks);
+  const std::string cxx = compiler_of(opts);
+  std::vector<std::string> flags = {"-O2",   "-std=c++17", "-shared", "-fPIC",
+                                    "-Wall", "-Wextra",    "-Werror"};
+  flags.insert(flags.end(), opts.extra_flags.begin(), opts.extra_flags.end());
+  std::string key = files.header + '\0' + files.source + '\0' + cxx;
+  for (const auto& f : flags) key += '\0' + f;
+
+  const fs::path dir =
+      fs::path(opts.cache_dir.empty() ? default_cache_dir() : opts.cache_dir) / hex_hash(key);
+  const fs::path so = dir / ("lib" + ks.model + ".so");
+  const bool cached = fs::exists(so);
+  if (opts.verbose)
+    std::cerr << "compiling " << ks.model << " kernels (cached: " << (cached ? "yes" : "no")
+              << ")\n";
+  if (!cached) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("jit: cannot create " + dir.string() + ": " + ec.message());
+    codegen::write_if_changed((dir / (ks.model + ".h")).string(), files.header);
+    const fs::path src = dir / (ks.model + ".cpp");
+    codegen::write_if_changed(src.string(), files.source);
+    // compile to a private name and rename: a concurrent process never loads half a library
+    const fs::path tmp = dir / ("lib" + ks.model + ".so.tmp." + std::to_string(getpid()));
+    std::string cmd = shell_quote(cxx);
+    for (const auto& f : flags) cmd += " " + shell_quote(f);
+    cmd += " -o " + shell_quote(tmp.string()) + " " + shell_quote(src.string());
+    std::string output;
+    if (run(cmd, output) != 0) {
+      fs::remove(tmp, ec);
+      throw std::runtime_error("jit: compiling model '" + ks.model + "' failed:\n" + cmd + "\n" +
+                               output);
+    }
+    fs::rename(tmp, so, ec);
+    if (ec) throw std::runtime_error("jit: cannot move " + tmp.string() + ": " + ec.message());
+  }
+
+  void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error("jit: cannot load " + so.string() + ": " + dlerror());
+  std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
+  const std::string symbol = ks.model + "_model_info";
+  using InfoFn = const sinew_model_info* (*)();
+  auto info_fn = reinterpret_cast<InfoFn>(dlsym(handle, symbol.c_str()));
+  if (!info_fn)
+    throw std::runtime_error("jit: " + so.string() + " has no symbol " + symbol);
+  return std::make_shared<FunctionTableModel>(info_fn(), "generated (jit: " + so.string() + ")",
+                                              std::move(library));
+}
+
+}  // namespace sinew

@@ -1,0 +1,33 @@
+// Just-in-time compilation of a KernelSet: emit the model (compiler/codegen/codegen.h),
+// compile it into a shared object in a cache directory, dlopen it and return its function
+// table as a KernelModel. The cache key hashes the generated text, the compiler and the
+// flags, so an unchanged model loads without compiling.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/model/kernel_set.h"
+#include "runtime/kernel_model.h"
+
+namespace sinew {
+
+struct JitOptions {
+  // Where compiled models live: cache_dir/<hash>/. Empty: $XDG_CACHE_HOME/sinew, else
+  // $HOME/.cache/sinew, else /tmp/sinew-cache.
+  std::string cache_dir;
+  // Print "compiling <model> kernels (cached: no|yes)" to stderr.
+  bool verbose = false;
+  // C++ compiler; empty: the one sinew was built with (SINEW_CXX_COMPILER), else "c++".
+  std::string compiler;
+  // Added after the fixed flags -O2 -std=c++17 -shared -fPIC -Wall -Wextra -Werror.
+  std::vector<std::string> extra_flags;
+};
+
+// Throws std::runtime_error with the compiler's output when compilation fails, and when
+// the shared object cannot be loaded. The returned model keeps the library loaded; its
+// backend() is "generated (jit: <path of the .so>)".
+std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts = {});
+
+}  // namespace sinew

@@ -1,0 +1,39 @@
+#include "compiler/codegen/pipeline.h"
+
+#include "compiler/codegen/lower.h"
+#include "compiler/codegen/schedule.h"
+#include "compiler/codegen/sincos.h"
+#include "compiler/codegen/validate.h"
+#include "compiler/diagnostics.h"
+
+namespace sinew::codegen {
+
+bool reads(const Function& f, InputKind kind) {
+  for (const Instr& in : f.code)
+    if (in.op == Op::Input && in.input == kind) return true;
+  return false;
+}
+
+static Function lower_and_schedule(const KernelSet& ks, const std::vector<int>& kernels) {
+  Program prog = lower(ks, kernels);
+  pair_sincos(prog);
+  return schedule(prog);
+}
+
+LoweredModel lower_model(const KernelSet& ks) {
+  validate(ks);
+  LoweredModel lm;
+  std::vector<int> all;
+  for (int k = 0; k < static_cast<int>(ks.kernels.size()); ++k) {
+    lm.kernels.push_back(lower_and_schedule(ks, {k}));
+    // a kernel that reads qd while claiming not to would crash callers passing qd = null
+    SINEW_ASSERT(ks.kernels[k].uses_qd || !reads(lm.kernels.back(), InputKind::Qd),
+                 "model '" + ks.model + "': kernel '" + ks.kernels[k].name +
+                     "' reads qd but uses_qd is false");
+    all.push_back(k);
+  }
+  lm.all = lower_and_schedule(ks, all);
+  return lm;
+}
+
+}  // namespace sinew::codegen

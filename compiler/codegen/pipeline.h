@@ -1,0 +1,25 @@
+// The code generation pipeline as a flat list of passes, from a KernelSet to the
+// straight-line functions the emitters print:
+//   validate -> lower (+ CSE, power lowering, constant folding) -> pair_sincos -> schedule
+// once per kernel (each kernel function has its own CSE) and once for all kernels together
+// (evaluate_all, model-wide CSE).
+#pragma once
+
+#include <vector>
+
+#include "compiler/codegen/ir.h"
+#include "compiler/model/kernel_set.h"
+
+namespace sinew::codegen {
+
+struct LoweredModel {
+  std::vector<Function> kernels;  // one per KernelSet kernel, same order
+  Function all;                   // evaluate_all: outputs[k] and sections[k] for kernel k
+};
+
+LoweredModel lower_model(const KernelSet& ks);
+
+// Does f read any input of this kind (q, qd or p)?
+bool reads(const Function& f, InputKind kind);
+
+}  // namespace sinew::codegen

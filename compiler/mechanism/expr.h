@@ -1,0 +1,41 @@
+// Spec expressions: the strings such as "0.75*r_c" or "sqrt(a^2+b^2)" that a spec may write
+// wherever it expects a number. They are parsed by GiNaC's own parser (strict mode, so an
+// unknown name is an error, never a silently created symbol) against the parameter symbols
+// defined so far.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <set>
+#include <string>
+
+#include "compiler/diagnostics.h"
+
+namespace sinew {
+
+// The names an expression may use at one point of the spec.
+struct ExprScope {
+  GiNaC::symtab symbols;               // defined parameters (+ "pi" -> GiNaC::Pi)
+  std::set<std::string> later_params;  // declared further down: "used before it is defined"
+  std::set<std::string> coordinates;   // joint names: not allowed in spec values
+
+  ExprScope();  // starts with "pi" only
+};
+
+// Names GiNaC's parser reserves or that ExprScope predefines; a parameter may not take them.
+bool is_reserved_name(const std::string& name);
+
+// Parses `text` in `scope`. Throws UserError at `loc` for `element` on a syntax error, an
+// unknown name (named in the message), or an expression GiNaC cannot evaluate (e.g. 1/0).
+GiNaC::ex parse_expr(const std::string& text, const ExprScope& scope, const SourceLoc& loc,
+                     const std::string& element);
+
+// A spec number as a GiNaC number: an exact integer when `v` is integral (so that a mass of
+// 0 folds away exactly), otherwise the double itself. Deterministic.
+GiNaC::ex number_ex(double v);
+
+// The real value of `e` after substituting `values` and evaluating numerically. Returns
+// false when the result is not a finite real number (a symbol is left, or it is complex).
+bool real_value(const GiNaC::ex& e, const GiNaC::exmap& values, double* out);
+
+}  // namespace sinew

@@ -1,0 +1,111 @@
+#include "examples/common/loaded_model.h"
+
+#include "compiler/mechanism/resolve.h"
+#include "compiler/pipeline.h"
+#include "generated/registry.h"
+
+namespace sinew {
+
+Eigen::VectorXd LoadedModel::defaults() const {
+  const std::vector<double>& d = kernels->p_defaults();
+  return Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+}
+
+Eigen::VectorXd LoadedModel::with(Eigen::VectorXd p, const std::string& name,
+                                  double value) const {
+  p[statics->param(name)] = value;
+  return p;
+}
+
+StaticModelInfo static_model_info(const Mechanism& mech) {
+  StaticModelInfo info;
+  for (const Cable& c : mech.cables) {
+    info.cable_names.push_back(c.name);
+    info.inextensible.push_back(c.model == CableModel::Inextensible);
+    info.tension_only.push_back(c.model == CableModel::Inextensible || c.tension_only);
+  }
+  if (mech.support_x.size() == 2)
+    info.support_x = std::array<double, 2>{mech.value_of(mech.support_x[0]),
+                                           mech.value_of(mech.support_x[1])};
+  return info;
+}
+
+LoadedModel load_model(const std::string& path, bool prefer_linked) {
+  LoadedModel m;
+  m.mech = std::make_unique<Mechanism>(load_mechanism(path));
+  const sinew_model_info* linked = prefer_linked ? linked_model(m.mech->name) : nullptr;
+  if (linked) {
+    m.kernels = std::make_shared<FunctionTableModel>(linked, "generated (linked)");
+  } else {
+    const CompiledSpec spec = compile_spec(path);
+    m.kernels = make_model(spec, Backend::Jit);
+  }
+  m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.mech));
+  return m;
+}
+
+namespace {
+
+Eigen::MatrixXd eval(const KernelModel& k, const std::string& name, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& p) {
+  const int id = k.find(name);
+  if (id < 0) return {};
+  const KernelShape s = k.shape(id);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(s.rows, s.cols);
+  k.eval(id, q.data(), nullptr, p.data(), out.data());
+  return out;
+}
+
+nlohmann::json rows(const Eigen::MatrixXd& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    a.push_back(row);
+  }
+  return a;
+}
+
+}  // namespace
+
+nlohmann::json pose_json(const LoadedModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& p,
+                         const std::string& label, const std::string& style) {
+  const Mechanism& mech = *m.mech;
+  const KernelModel& k = *m.kernels;
+  const Eigen::MatrixXd joints = eval(k, "joint_positions", q, p);  // bodies 1.. origins
+  const Eigen::MatrixXd points = eval(k, "point_positions", q, p);
+  auto origin = [&](int body) -> Eigen::Vector2d {
+    if (body == 0) return Eigen::Vector2d::Zero();
+    return joints.row(body - 1).transpose();
+  };
+  // bones: each body's origin to its children's origins and to its named points
+  nlohmann::json lines = nlohmann::json::array();
+  for (const Body& b : mech.bodies) {
+    if (b.id == 0) continue;
+    const Eigen::Vector2d a = origin(b.joint.parent), c = origin(b.id);
+    if (b.joint.parent != 0) lines.push_back({a.x(), a.y(), c.x(), c.y()});
+  }
+  for (size_t i = 0; i < mech.points.size(); ++i) {
+    const Eigen::Vector2d a = origin(mech.points[i].body);
+    lines.push_back({a.x(), a.y(), points(i, 0), points(i, 1)});
+  }
+  nlohmann::json pose = {{"label", label}, {"style", style}, {"lines", lines},
+                         {"joints", rows(joints)}};
+  if (k.find("pulley_centers") >= 0) {
+    // a pulley swept down to radius 0 (a plain point) is not drawn
+    const Eigen::MatrixXd c = eval(k, "pulley_centers", q, p);
+    nlohmann::json pulleys = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < c.rows(); ++i)
+      if (c(i, 2) > 0) pulleys.push_back({c(i, 0), c(i, 1), c(i, 2)});
+    pose["pulleys"] = pulleys;
+  }
+  if (k.find("cable_segments") >= 0)
+    pose["cable_segments"] = rows(eval(k, "cable_segments", q, p));
+  const Eigen::Vector2d com = m.statics->com(q, p);
+  pose["com"] = {com.x(), com.y()};
+  if (m.statics->info().support_x)
+    pose["support"] = {(*m.statics->info().support_x)[0], (*m.statics->info().support_x)[1]};
+  return pose;
+}
+
+}  // namespace sinew

@@ -1,0 +1,194 @@
+#include "runtime/solvers/nonlinear.h"
+
+#include <unsupported/Eigen/NonLinearOptimization>
+
+#include <cmath>
+#include <cstdio>
+
+namespace sinew {
+
+std::string format_number(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", value);
+  return buf;
+}
+
+namespace {
+
+// One method's outcome before the two are combined.
+struct Attempt {
+  Eigen::VectorXd x;
+  double norm = INFINITY;
+  int iterations = 0;
+  bool converged = false;
+  std::string why;  // reason for stopping when not converged
+};
+
+// Adapts NonlinearSystem to the functor Eigen's solver expects; a negative return asks
+// the solver to stop, which is how a non-finite F or J ends the iteration.
+struct PowellFunctor {
+  const NonlinearSystem& sys;
+  bool non_finite = false;
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& F) {
+    F.resize(sys.n);
+    sys.residual(x, F);
+    if (!F.allFinite()) non_finite = true;
+    return non_finite ? -1 : 0;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
+    J.resize(sys.n, sys.n);
+    sys.jacobian(x, J);
+    if (!J.allFinite()) non_finite = true;
+    return non_finite ? -1 : 0;
+  }
+};
+
+std::string powell_reason(Eigen::HybridNonLinearSolverSpace::Status s) {
+  using namespace Eigen::HybridNonLinearSolverSpace;
+  switch (s) {
+    case ImproperInputParameters: return "improper input parameters";
+    case RelativeErrorTooSmall: return "step became too small before |F| reached tol";
+    case TooManyFunctionEvaluation: return "function evaluation limit reached";
+    case TolTooSmall: return "no further improvement possible at machine precision";
+    case NotMakingProgressJacobian: return "not making progress (Jacobian evaluations)";
+    case NotMakingProgressIterations: return "not making progress (iterations)";
+    case UserAsked: return "F or J not finite";
+    case Running: break;
+  }
+  return "stopped";
+}
+
+Attempt run_powell(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
+                   const NonlinearOptions& opt) {
+  PowellFunctor f{sys};
+  Eigen::HybridNonLinearSolver<PowellFunctor> solver(f);
+  solver.parameters.maxfev = opt.max_iterations;
+  // the step-size test must not stop the iteration before |F| <= tol does
+  solver.parameters.xtol = 1e-15;
+  Attempt a;
+  a.x = x0;
+  auto status = solver.solveInit(a.x);
+  while (status == Eigen::HybridNonLinearSolverSpace::Running && solver.fnorm > opt.tol)
+    status = solver.solveOneStep(a.x);
+  a.iterations = static_cast<int>(solver.nfev);
+  a.norm = f.non_finite ? INFINITY : solver.fnorm;
+  a.converged = a.norm <= opt.tol;
+  if (!a.converged) a.why = powell_reason(status);
+  return a;
+}
+
+Attempt run_newton(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
+                   const NonlinearOptions& opt) {
+  const int n = sys.n;
+  Attempt a;
+  a.x = x0;
+  Eigen::VectorXd F(n), Ft(n), dx(n), xt(n);
+  Eigen::MatrixXd J(n, n);
+  sys.residual(a.x, F);
+  if (!F.allFinite()) {
+    a.why = "F not finite at the initial guess";
+    return a;
+  }
+  a.norm = F.norm();
+  while (a.norm > opt.tol) {
+    if (a.iterations >= opt.max_iterations) {
+      a.why = "iteration limit reached";
+      return a;
+    }
+    sys.jacobian(a.x, J);
+    if (!J.allFinite()) {
+      a.why = "J not finite";
+      return a;
+    }
+    // column-pivoting QR still gives a usable step when J is (nearly) singular
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+    dx = qr.solve(-F);
+    if (!dx.allFinite()) {
+      a.why = "Newton step not finite (singular Jacobian)";
+      return a;
+    }
+    ++a.iterations;
+    // Armijo backtracking on phi = |F|^2 / 2: accept t when phi(x + t dx) <= (1 - 2c t) phi
+    const double phi = 0.5 * a.norm * a.norm, c = 1e-4;
+    double t = 1.0, phit = INFINITY;
+    for (int k = 0; k < 40; ++k, t *= 0.5) {
+      xt = a.x + t * dx;
+      sys.residual(xt, Ft);
+      phit = Ft.allFinite() ? 0.5 * Ft.squaredNorm() : INFINITY;
+      if (phit <= (1 - 2 * c * t) * phi) break;
+    }
+    if (!(phit < phi)) {
+      a.why = qr.rank() < n ? "line search failed (singular Jacobian, rank " +
+                                  std::to_string(qr.rank()) + " of " + std::to_string(n) + ")"
+                            : "line search failed (no descent along the Newton step)";
+      return a;
+    }
+    a.x = xt;
+    F = Ft;
+    a.norm = F.norm();
+  }
+  a.converged = true;
+  return a;
+}
+
+std::string summary(const Attempt& a, const char* method) {
+  if (a.converged)
+    return "converged in " + std::to_string(a.iterations) + " iterations, |F| = " +
+           format_number(a.norm) + " (" + method + ")";
+  return std::string(method) + ": " + a.why;
+}
+
+}  // namespace
+
+NonlinearResult solve_nonlinear(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
+                                const NonlinearOptions& opt) {
+  NonlinearResult r;
+  if (x0.size() != sys.n || !sys.residual || !sys.jacobian) {
+    r.x = x0;
+    r.residual_norm = INFINITY;
+    r.message = "invalid system: initial guess has size " + std::to_string(x0.size()) +
+                ", system has " + std::to_string(sys.n) + " unknowns";
+    return r;
+  }
+  if (sys.n == 0) {
+    r.x = x0;
+    r.converged = true;
+    r.method = "none (no unknowns)";
+    r.message = "converged: no unknowns";
+    return r;
+  }
+
+  std::string reasons;
+  Attempt best;
+  auto take = [&](Attempt a, const char* method) {
+    r.iterations += a.iterations;
+    reasons += (reasons.empty() ? "" : "; ") + summary(a, method);
+    if (a.converged || a.norm < best.norm || best.x.size() == 0) {
+      best = std::move(a);
+      r.method = method;
+    }
+  };
+  if (opt.method != NonlinearMethod::DampedNewton) take(run_powell(sys, x0, opt), "Powell hybrid");
+  if (opt.method == NonlinearMethod::DampedNewton ||
+      (opt.method == NonlinearMethod::Auto && !best.converged)) {
+    // Newton restarts from Powell's point only when that point is better than x0
+    Eigen::VectorXd start = x0;
+    if (best.x.size() == sys.n) {
+      Eigen::VectorXd F0(sys.n);
+      sys.residual(x0, F0);
+      if (!(F0.allFinite() && F0.norm() <= best.norm)) start = best.x;
+    }
+    take(run_newton(sys, start, opt), "damped Newton");
+  }
+
+  r.x = best.x;
+  r.converged = best.converged;
+  r.residual_norm = best.norm;
+  r.message = r.converged ? summary(best, r.method.c_str())
+                          : "did not converge after " + std::to_string(r.iterations) +
+                                " iterations, |F| = " + format_number(r.residual_norm) + " (" +
+                                reasons + ")";
+  return r;
+}
+
+}  // namespace sinew

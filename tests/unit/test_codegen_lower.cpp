@@ -1,0 +1,312 @@
+// Lowering and passes: powers, folding, CSE, sin/cos pairing, zeros, scheduling, asserts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "compiler/codegen/cse.h"
+#include "compiler/codegen/lower.h"
+#include "compiler/codegen/pipeline.h"
+#include "compiler/codegen/schedule.h"
+#include "compiler/codegen/sincos.h"
+#include "tests/unit/test_codegen_fixtures.h"
+
+namespace sinew::codegen {
+namespace {
+
+using sinew::testing::kernel;
+using sinew::testing::row;
+using sinew::testing::scalar;
+
+struct OneExpr {
+  GiNaC::symbol x{"x"}, y{"y"}, a{"a"};
+  KernelSet ks(const GiNaC::matrix& value) const {
+    KernelSet s;
+    s.model = "m";
+    s.in.q = {x, y};
+    s.in.q_names = {"x", "y"};
+    s.in.p = {a};
+    s.in.p_names = {"a"};
+    s.in.p_defaults = {1.5};
+    s.kernels.push_back(kernel("f", "test", value));
+    return s;
+  }
+  Function lower1(const GiNaC::ex& e) const { return lower_model(ks(scalar(e))).kernels[0]; }
+};
+
+int calls(const Function& f, const std::string& name) {
+  OpCounts c = count_ops(f);
+  return c.calls.count(name) ? c.calls.at(name) : 0;
+}
+
+// Straight-line text of a Function, for comparisons.
+std::string text(const Function& f) {
+  std::string s;
+  for (const Instr& in : f.code)
+    s += std::to_string(static_cast<int>(in.op)) + " " + std::to_string(in.a) + " " +
+         std::to_string(in.b) + " " + format_double(in.value) + " " +
+         std::to_string(static_cast<int>(in.fn)) + " " + std::to_string(in.index) + " " +
+         std::to_string(in.partner) + "\n";
+  for (const auto& o : f.outputs) {
+    for (int v : o) s += std::to_string(v) + " ";
+    s += "|\n";
+  }
+  return s;
+}
+
+TEST(CodegenLower, FormatDoubleIsFullPrecisionAndAlwaysADouble) {
+  EXPECT_EQ(format_double(2.0), "2.0");
+  EXPECT_EQ(format_double(-3.5), "-3.5");
+  EXPECT_EQ(format_double(0.1), "0.10000000000000001");
+  EXPECT_EQ(format_double(1.0 / 3.0), "0.33333333333333331");
+  EXPECT_EQ(format_double(1e20), "1e+20");
+  EXPECT_EQ(format_double(0.0), "0.0");
+  EXPECT_THROW(format_double(1.0 / 0.0), std::logic_error);
+}
+
+TEST(CodegenLower, IntegerPowersBecomeMultiplications) {
+  OneExpr t;
+  Function sq = t.lower1(GiNaC::pow(t.x, 2));
+  EXPECT_EQ(count_ops(sq).mul, 1);
+  EXPECT_EQ(count_ops(sq).total(), 1);
+  ASSERT_EQ(sq.code.back().op, Op::Mul);
+  EXPECT_EQ(sq.code.back().a, sq.code.back().b);  // x * x
+  // x^5 = (x^2)^2 * x: three multiplications by repeated squaring
+  EXPECT_EQ(count_ops(t.lower1(GiNaC::pow(t.x, 5))).mul, 3);
+  Function inv = t.lower1(GiNaC::pow(t.x, -1));
+  EXPECT_EQ(count_ops(inv).div, 1);
+  EXPECT_EQ(count_ops(inv).total(), 1);
+  EXPECT_EQ(calls(t.lower1(GiNaC::pow(t.x, 7)), "pow"), 0);
+}
+
+TEST(CodegenLower, HalfIntegerPowersUseSqrt) {
+  OneExpr t;
+  Function s = t.lower1(GiNaC::sqrt(t.x));
+  EXPECT_EQ(calls(s, "sqrt"), 1);
+  EXPECT_EQ(count_ops(s).total(), 1);
+  Function is = t.lower1(GiNaC::pow(t.x, GiNaC::numeric(-1, 2)));
+  EXPECT_EQ(calls(is, "sqrt"), 1);
+  EXPECT_EQ(count_ops(is).div, 1);
+  Function x32 = t.lower1(GiNaC::pow(t.x, GiNaC::numeric(3, 2)));
+  EXPECT_EQ(calls(x32, "sqrt"), 1);
+  EXPECT_EQ(count_ops(x32).mul, 1);
+  EXPECT_EQ(calls(x32, "pow"), 0);
+  // other exponents call pow
+  EXPECT_EQ(calls(t.lower1(GiNaC::pow(t.x, GiNaC::numeric(1, 3))), "pow"), 1);
+  EXPECT_EQ(calls(t.lower1(GiNaC::pow(t.x, t.y)), "pow"), 1);
+  // a float exponent that is an integer is an integer power
+  EXPECT_EQ(calls(t.lower1(GiNaC::pow(t.x + 1, GiNaC::numeric(2.0))), "pow"), 0);
+}
+
+TEST(CodegenLower, SumsUseSubtractionNotNegation) {
+  OneExpr t;
+  Function f = t.lower1(t.x - t.y);
+  OpCounts c = count_ops(f);
+  EXPECT_EQ(c.add, 1);
+  EXPECT_EQ(c.mul, 0);
+  EXPECT_EQ(f.code.back().op, Op::Sub);
+  // -x*y - 2*x: one negation-free product chain
+  Function g = t.lower1(-t.x * t.a - 2 * t.y);
+  EXPECT_EQ(count_ops(g).add, 2);  // -(x a) - 2 y: one negation, one subtraction
+  EXPECT_EQ(count_ops(g).mul, 2);
+}
+
+TEST(CodegenLower, ConstantsFold) {
+  OneExpr t;
+  // sin(1) stays symbolic in GiNaC; lowering folds it into one constant factor
+  Function f = t.lower1(GiNaC::sin(GiNaC::ex(1)) * t.x + GiNaC::numeric(1, 3) * GiNaC::Pi);
+  OpCounts c = count_ops(f);
+  EXPECT_EQ(c.calls.size(), 0u);
+  EXPECT_EQ(c.mul, 1);
+  EXPECT_EQ(c.add, 1);
+  bool found = false;
+  for (const Instr& in : f.code)
+    if (in.op == Op::Const && in.value == std::sin(1.0)) found = true;
+  EXPECT_TRUE(found);
+  // a constant entry needs no code at all
+  Function k = t.lower1(GiNaC::numeric(1, 3) + GiNaC::sqrt(GiNaC::ex(2)));
+  EXPECT_EQ(count_ops(k).total(), 0);
+  ASSERT_EQ(k.code.size(), 1u);
+  EXPECT_DOUBLE_EQ(k.code[0].value, 1.0 / 3.0 + std::sqrt(2.0));
+}
+
+TEST(CodegenLower, StructuralZerosComputeNothing) {
+  OneExpr t;
+  GiNaC::matrix m(2, 2);
+  m(0, 1) = t.x * t.y;
+  LoweredModel lm = lower_model(t.ks(m));
+  const Function& f = lm.kernels[0];
+  EXPECT_EQ(count_ops(f).total(), 1);
+  for (int e : {0, 2, 3}) {
+    EXPECT_EQ(f.code[f.outputs[0][e]].op, Op::Const);
+    EXPECT_EQ(f.code[f.outputs[0][e]].value, 0.0);
+  }
+}
+
+TEST(CodegenLower, CommonSubexpressionsWithinAKernel) {
+  OneExpr t;
+  GiNaC::ex s = GiNaC::sin(t.x + t.y);
+  Function f = t.lower1(s * t.a + GiNaC::pow(s, 2) + GiNaC::sqrt(t.x + t.y));
+  EXPECT_EQ(calls(f, "sin"), 1);
+  EXPECT_EQ(calls(f, "sqrt"), 1);
+  int adds_of_xy = 0;
+  for (const Instr& in : f.code)
+    if (in.op == Op::Add && f.code[in.a].leaf() && f.code[in.b].leaf()) ++adds_of_xy;
+  EXPECT_EQ(adds_of_xy, 1);  // x + y once
+}
+
+TEST(CodegenLower, CommonSubexpressionsAcrossKernelsInEvaluateAll) {
+  KernelSet ks = sinew::testing::shared_sin_set();
+  LoweredModel lm = lower_model(ks);
+  for (const Function& f : lm.kernels) EXPECT_EQ(calls(f, "sin"), 1);
+  EXPECT_EQ(calls(lm.all, "sin"), 1);
+  // sin(q1 + q2) is shared: computed before the first kernel's section
+  int sin_at = -1;
+  for (size_t i = 0; i < lm.all.code.size(); ++i)
+    if (lm.all.code[i].op == Op::Call) sin_at = static_cast<int>(i);
+  ASSERT_GE(sin_at, 0);
+  EXPECT_LT(sin_at, lm.all.sections[0]);
+  // q2 * q2 only serves k3: it lives in k3's section
+  ASSERT_EQ(lm.all.sections.size(), 3u);
+  const Instr& last = lm.all.code[lm.all.outputs[2][1]];
+  EXPECT_EQ(last.op, Op::Mul);
+  EXPECT_GE(lm.all.outputs[2][1], lm.all.sections[2]);
+}
+
+TEST(CodegenLower, SinAndCosOfOneArgumentArePaired) {
+  KernelSet ks = sinew::testing::pendulum_set();
+  LoweredModel lm = lower_model(ks);
+  const Function& pos = lm.kernels[static_cast<size_t>(3)];  // positions
+  OpCounts c = count_ops(pos);
+  EXPECT_EQ(c.calls.at("sincos"), 2);  // of q1 and of q1 + q2
+  EXPECT_EQ(c.calls.count("sin"), 0u);
+  EXPECT_EQ(c.calls.count("cos"), 0u);
+  for (size_t i = 0; i < pos.code.size(); ++i) {
+    const Instr& in = pos.code[i];
+    if (in.op != Op::Call) continue;
+    ASSERT_GE(in.partner, 0);
+    if (in.fn == Fn::Sin) {
+      EXPECT_EQ(in.partner, static_cast<int>(i) + 1);  // cos right after its sin
+      EXPECT_EQ(pos.code[i + 1].fn, Fn::Cos);
+      EXPECT_EQ(pos.code[i + 1].a, in.a);
+    }
+  }
+  // the potential only needs cos: nothing to pair
+  EXPECT_EQ(count_ops(lm.kernels[0]).calls.count("sincos"), 0u);
+  EXPECT_EQ(count_ops(lm.kernels[0]).calls.at("cos"), 2);
+}
+
+TEST(CodegenLower, ScheduleDropsDeadValuesAndNumbersDepthFirst) {
+  Program prog;
+  Builder b(prog);
+  int q0 = b.input(InputKind::Q, 0), p0 = b.input(InputKind::P, 0);
+  int dead = b.call(Fn::Exp, q0);
+  int s = b.add(q0, p0);
+  int out = b.mul(s, b.call(Fn::Log, p0));
+  prog.outputs = {{out, s}};
+  ASSERT_EQ(prog.values.size(), 6u);
+  Function f = schedule(prog);
+  EXPECT_EQ(f.code.size(), 5u);  // exp is gone
+  for (const Instr& in : f.code) EXPECT_FALSE(in.op == Op::Call && in.fn == Fn::Exp);
+  (void)dead;
+  // post-order from the first output: q0, p0, q0 + p0, log(p0), product
+  EXPECT_EQ(f.code[0].op, Op::Input);
+  EXPECT_EQ(f.code[1].op, Op::Input);
+  EXPECT_EQ(f.code[2].op, Op::Add);
+  EXPECT_EQ(f.code[3].op, Op::Call);
+  EXPECT_EQ(f.code[4].op, Op::Mul);
+  EXPECT_EQ(f.outputs[0], (std::vector<int>{4, 2}));
+}
+
+TEST(CodegenLower, BuilderHashConsesCommutedOperands) {
+  Program prog;
+  Builder b(prog);
+  int x = b.input(InputKind::Q, 0), y = b.input(InputKind::Q, 1);
+  EXPECT_EQ(b.add(x, y), b.add(y, x));
+  EXPECT_EQ(b.mul(x, y), b.mul(y, x));
+  EXPECT_NE(b.sub(x, y), b.sub(y, x));
+  EXPECT_EQ(b.mul(x, b.constant(1.0)), x);
+  EXPECT_EQ(b.add(x, b.constant(0.0)), x);
+  EXPECT_EQ(b.neg(b.neg(x)), x);
+  EXPECT_TRUE(b.is_const(b.mul(x, b.constant(0.0)), 0.0));
+  // no folding into a non-finite constant
+  int inf = b.div(b.constant(1.0), b.constant(0.0));
+  EXPECT_EQ(b.at(inf).op, Op::Div);
+}
+
+// GiNaC orders the terms of sums and products by hashes of symbol serials, so the same
+// expression built after a different number of symbols stores its operands in another
+// order. Lowering sorts operands by a structural key: the code must not change.
+TEST(CodegenLower, OperandOrderDoesNotDependOnGiNaCSymbolSerials) {
+  std::set<std::string> x_first_seen, texts;
+  for (int shift = 0; shift < 12; ++shift) {
+    std::vector<GiNaC::symbol> junk(static_cast<size_t>(shift));  // consume serials
+    GiNaC::symbol x("x"), y("y"), a("a");
+    GiNaC::ex sum = x + y;
+    x_first_seen.insert(sum.op(0).is_equal(x) ? "x first" : "y first");
+    GiNaC::ex f = GiNaC::sin(x + y) * x * a + x * GiNaC::pow(y, 2) + GiNaC::cos(y) * a +
+                  GiNaC::exp(x * y + a) + GiNaC::sqrt(x + y + a);
+    KernelSet ks;
+    ks.model = "m";
+    ks.in.q = {x, y};
+    ks.in.q_names = {"x", "y"};
+    ks.in.p = {a};
+    ks.in.p_names = {"a"};
+    ks.in.p_defaults = {1.0};
+    ks.kernels.push_back(kernel("f", "test", row({f, f.diff(x), f.diff(y)})));
+    texts.insert(text(lower_model(ks).all));
+  }
+  ASSERT_EQ(x_first_seen.size(), 2u) << "GiNaC kept one term order: the test proves nothing";
+  EXPECT_EQ(texts.size(), 1u);
+}
+
+TEST(CodegenLower, UnsupportedFunctionIsAnInternalErrorNamingIt) {
+  OneExpr t;
+  try {
+    t.lower1(GiNaC::sinh(t.x) + t.y);
+    FAIL() << "expected an internal error";
+  } catch (const std::logic_error& e) {
+    std::string what = e.what();
+    EXPECT_NE(what.find("unsupported function 'sinh'"), std::string::npos) << what;
+    EXPECT_NE(what.find("kernel 'f' of model 'm'"), std::string::npos) << what;
+  }
+}
+
+TEST(CodegenLower, SymbolThatIsNoInputIsAnInternalErrorNamingIt) {
+  OneExpr t;
+  GiNaC::symbol stray("stray");
+  try {
+    t.lower1(t.x * stray);
+    FAIL() << "expected an internal error";
+  } catch (const std::logic_error& e) {
+    std::string what = e.what();
+    EXPECT_NE(what.find("symbol 'stray' is not a kernel input"), std::string::npos) << what;
+    EXPECT_NE(what.find("kernel 'f'"), std::string::npos) << what;
+  }
+}
+
+TEST(CodegenLower, KernelReadingQdWithoutUsesQdIsAnInternalError) {
+  KernelSet ks = sinew::testing::pendulum_set();
+  ks.kernels.back().value(0, 0) = ks.in.qd[0];
+  try {
+    lower_model(ks);
+    FAIL() << "expected an internal error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("kernel 'structure' reads qd but uses_qd is false"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(CodegenLower, InconsistentKernelSetIsAnInternalError) {
+  KernelSet ks = sinew::testing::pendulum_set();
+  ks.in.p_defaults.pop_back();
+  EXPECT_THROW(lower_model(ks), std::logic_error);
+  ks = sinew::testing::pendulum_set();
+  ks.kernels[1].name = "potential";
+  EXPECT_THROW(lower_model(ks), std::logic_error);
+}
+
+}  // namespace
+}  // namespace sinew::codegen
