@@ -82,6 +82,7 @@ int Builder::sub(int a, int b) {
   if (is_const(a, 0.0)) return neg(b);
   if (is_const(b) && cval(b) < 0) return add(a, constant(-cval(b)));
   if (at(b).op == Op::Neg) return add(a, at(b).a);
+  if (at(a).op == Op::Neg) return neg(add(at(a).a, b));  // -x - y = -(x + y)
   return intern(binary(Op::Sub, a, b));
 }
 
@@ -95,6 +96,10 @@ int Builder::mul(int a, int b) {
   if (is_const(b, 1.0)) return a;
   if (is_const(a, -1.0)) return neg(b);
   if (is_const(b, -1.0)) return neg(a);
+  // signs move out of products, where sums and differences can absorb them
+  if (at(a).op == Op::Neg && at(b).op == Op::Neg) return mul(at(a).a, at(b).a);
+  if (at(a).op == Op::Neg) return neg(mul(at(a).a, b));
+  if (at(b).op == Op::Neg) return neg(mul(a, at(b).a));
   if (before(b, a)) std::swap(a, b);
   return intern(binary(Op::Mul, a, b));
 }
@@ -107,6 +112,9 @@ int Builder::div(int a, int b) {
   if (is_const(b, 1.0)) return a;
   if (is_const(b, -1.0)) return neg(a);
   if (is_const(a, 0.0) && !is_const(b, 0.0)) return constant(0.0);
+  if (at(a).op == Op::Neg && at(b).op == Op::Neg) return div(at(a).a, at(b).a);
+  if (at(a).op == Op::Neg) return neg(div(at(a).a, b));
+  if (at(b).op == Op::Neg) return neg(div(a, at(b).a));
   return intern(binary(Op::Div, a, b));
 }
 

@@ -50,6 +50,16 @@ struct InputRef {
   int index;
 };
 
+// An expression e as s * C(e): C(e) is a canonical representative up to sign, h its key.
+// GiNaC normalises the sign of a sum raised to an integer power by whichever term its
+// hash order puts first ((a - b)^2 or (b - a)^2, (a - b)^-1 or -(b - a)^-1), and its hashes
+// change from process to process (they are seeded with addresses). Keys and lowering go
+// through C(e), so both forms lower to the same code.
+struct Canon {
+  std::uint64_t h;
+  int s;  // +1 or -1
+};
+
 class Lowerer {
  public:
   Lowerer(const KernelSet& ks, Program& prog) : ks_(ks), b_(prog) {
@@ -60,12 +70,10 @@ class Lowerer {
 
   void set_kernel(const std::string& name) { kernel_ = name; }
 
+  // the value of e
   int lower(const ex& e) {
-    auto it = memo_.find(e);
-    if (it != memo_.end()) return it->second;
-    int v = lower_uncached(e);
-    memo_.emplace(e, v);
-    return v;
+    int v = lower_c(e);
+    return canon(e).s > 0 ? v : b_.neg(v);
   }
 
  private:
@@ -78,41 +86,88 @@ class Lowerer {
     return " in kernel '" + kernel_ + "' of model '" + ks_.model + "'";
   }
 
-  // A key that orders operands independently of GiNaC's serial-based term order.
-  std::uint64_t key(const ex& e) {
-    auto it = keys_.find(e);
-    if (it != keys_.end()) return it->second;
-    std::uint64_t h;
-    if (is_a<GiNaC::symbol>(e)) {
-      auto in = inputs_.find(e);
-      h = in != inputs_.end()
-              ? mix(mix(1, static_cast<std::uint64_t>(in->second.kind)), in->second.index)
-              : mix(2, hash_string(ex_to<GiNaC::symbol>(e).get_name()));
-    } else if (is_a<numeric>(e)) {
-      const numeric& n = ex_to<numeric>(e);
-      h = mix(mix(mix(3, hash_double(n.real().to_double())), hash_double(n.imag().to_double())),
-              n.is_rational());
-    } else if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
-      std::vector<std::uint64_t> ks;
-      for (size_t i = 0; i < e.nops(); ++i) ks.push_back(key(e.op(i)));
-      std::sort(ks.begin(), ks.end());
-      h = is_a<GiNaC::add>(e) ? 4 : 5;
-      for (auto k : ks) h = mix(h, k);
-    } else if (is_a<GiNaC::function>(e)) {
-      h = mix(6, hash_string(ex_to<GiNaC::function>(e).get_name()));
-      for (size_t i = 0; i < e.nops(); ++i) h = mix(h, key(e.op(i)));
-    } else {
-      // power (ordered operands) and anything lowering will reject
-      h = mix(7, hash_string(ex_to<GiNaC::basic>(e).class_name()));
-      for (size_t i = 0; i < e.nops(); ++i) h = mix(h, key(e.op(i)));
-    }
-    keys_.emplace(e, h);
-    return h;
+  static bool is_exact_integer(const ex& e) {
+    return is_a<numeric>(e) && ex_to<numeric>(e).is_integer();
   }
 
+  static bool is_negative_number(const ex& e) {
+    return is_a<numeric>(e) && ex_to<numeric>(e).is_real() && ex_to<numeric>(e).is_negative();
+  }
+
+  static std::uint64_t signed_key(const Canon& c) { return mix(c.h, c.s > 0 ? 1 : 2); }
+
+  Canon canon(const ex& e) {
+    auto it = canon_.find(e);
+    if (it != canon_.end()) return it->second;
+    Canon c{0, 1};
+    if (is_a<GiNaC::symbol>(e)) {
+      auto in = inputs_.find(e);
+      c.h = in != inputs_.end()
+                ? mix(mix(1, static_cast<std::uint64_t>(in->second.kind)), in->second.index)
+                : mix(2, hash_string(ex_to<GiNaC::symbol>(e).get_name()));
+    } else if (is_a<numeric>(e)) {
+      const numeric& n = ex_to<numeric>(e);
+      if (is_negative_number(e)) c.s = -1;
+      c.h = mix(mix(mix(3, hash_double(std::fabs(n.real().to_double()))),
+                    hash_double(n.imag().to_double())),
+                n.is_rational());
+    } else if (is_a<GiNaC::add>(e)) {
+      // the sign that makes the term with the smallest key positive
+      std::vector<Canon> terms;
+      for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
+      size_t first = 0;
+      for (size_t i = 1; i < terms.size(); ++i)
+        if (terms[i].h < terms[first].h) first = i;
+      c.s = terms[first].s;
+      std::vector<std::uint64_t> keys;
+      for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
+      std::sort(keys.begin(), keys.end());
+      c.h = 4;
+      for (auto k : keys) c.h = mix(c.h, k);
+    } else if (is_a<GiNaC::mul>(e)) {
+      // |coefficient| * product of canonical factors; the signs multiply
+      std::uint64_t coeff = hash_double(1.0);
+      std::vector<std::uint64_t> keys;
+      for (size_t i = 0; i < e.nops(); ++i) {
+        Canon f = canon(e.op(i));
+        c.s *= f.s;
+        if (is_a<numeric>(e.op(i)))
+          coeff = f.h;
+        else
+          keys.push_back(f.h);
+      }
+      std::sort(keys.begin(), keys.end());
+      // -x and x share C = x, so a lone factor with |coefficient| 1 keeps its own key
+      if (keys.size() == 1 && coeff == canon(GiNaC::ex(1)).h) {
+        c.h = keys[0];
+      } else {
+        c.h = mix(5, coeff);
+        for (auto k : keys) c.h = mix(c.h, k);
+      }
+    } else if (is_a<GiNaC::power>(e)) {
+      Canon base = canon(e.op(0)), expo = canon(e.op(1));
+      if (is_exact_integer(e.op(1))) {
+        // (s C)^n = s^n C^n
+        if (ex_to<numeric>(e.op(1)).is_odd()) c.s = base.s;
+        c.h = mix(mix(6, base.h), signed_key(expo));
+      } else {
+        c.h = mix(mix(7, signed_key(base)), signed_key(expo));
+      }
+    } else if (is_a<GiNaC::function>(e)) {
+      c.h = mix(8, hash_string(ex_to<GiNaC::function>(e).get_name()));
+      for (size_t i = 0; i < e.nops(); ++i) c.h = mix(c.h, signed_key(canon(e.op(i))));
+    } else {
+      // constants, and anything lowering will reject
+      c.h = mix(9, hash_string(str(e)));
+    }
+    canon_.emplace(e, c);
+    return c;
+  }
+
+  // operands of a sum or product, by canonical key: independent of GiNaC's order
   std::vector<ex> sorted_ops(const ex& e) {
     std::vector<std::pair<std::uint64_t, ex>> keyed;
-    for (size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)), e.op(i));
+    for (size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(canon(e.op(i)).h, e.op(i));
     std::stable_sort(keyed.begin(), keyed.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
     std::vector<ex> ops;
@@ -125,8 +180,17 @@ class Lowerer {
     return n.to_double();
   }
 
-  int lower_uncached(const ex& e) {
-    if (is_a<numeric>(e)) return b_.constant(to_double(ex_to<numeric>(e)));
+  // the value of C(e)
+  int lower_c(const ex& e) {
+    auto it = memo_.find(e);
+    if (it != memo_.end()) return it->second;
+    int v = lower_c_uncached(e);
+    memo_.emplace(e, v);
+    return v;
+  }
+
+  int lower_c_uncached(const ex& e) {
+    if (is_a<numeric>(e)) return b_.constant(std::fabs(to_double(ex_to<numeric>(e))));
     if (is_a<GiNaC::constant>(e)) return b_.constant(to_double(ex_to<numeric>(e.evalf())));
     if (is_a<GiNaC::symbol>(e)) {
       auto in = inputs_.find(e);
@@ -142,30 +206,18 @@ class Lowerer {
                             ex_to<GiNaC::basic>(e).class_name() + ")" + where());
   }
 
-  static bool negative_term(const ex& t) {
-    if (is_a<numeric>(t)) return ex_to<numeric>(t).is_real() && ex_to<numeric>(t).is_negative();
-    if (!is_a<GiNaC::mul>(t)) return false;
-    for (size_t i = 0; i < t.nops(); ++i)
-      if (is_a<numeric>(t.op(i)))
-        return ex_to<numeric>(t.op(i)).is_real() && ex_to<numeric>(t.op(i)).is_negative();
-    return false;
-  }
-
+  // C(sum) = positive canonical terms minus the others: no multiplications by -1
   int lower_add(const ex& e) {
+    const int s = canon(e).s;
     std::vector<int> pos, neg;
-    for (const ex& t : sorted_ops(e)) {
-      if (negative_term(t))
-        neg.push_back(lower(-t));
-      else
-        pos.push_back(lower(t));
-    }
+    for (const ex& t : sorted_ops(e)) (s * canon(t).s > 0 ? pos : neg).push_back(lower_c(t));
     int v;
     size_t n = 0;
     if (!pos.empty()) {
       v = pos[0];
       for (size_t i = 1; i < pos.size(); ++i) v = b_.add(v, pos[i]);
     } else {
-      v = b_.neg(neg[0]);
+      v = b_.neg(neg[0]);  // only on a key collision: the first term is positive
       n = 1;
     }
     for (; n < neg.size(); ++n) v = b_.sub(v, neg[n]);
@@ -178,24 +230,20 @@ class Lowerer {
     return v;
   }
 
-  // coefficient * (numerator factors) / (denominator factors)
+  // C(product) = |coefficient| * (numerator factors) / (denominator factors)
   int lower_mul(const ex& e) {
-    numeric coeff = 1;
+    double coeff = 1.0;
     std::vector<int> num, den;
     for (const ex& f : sorted_ops(e)) {
-      if (is_a<numeric>(f)) {
-        coeff = coeff * ex_to<numeric>(f);
-      } else if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) &&
-                 ex_to<numeric>(f.op(1)).is_real() && ex_to<numeric>(f.op(1)).is_negative()) {
+      if (is_a<numeric>(f))
+        coeff = std::fabs(to_double(ex_to<numeric>(f)));
+      else if (is_a<GiNaC::power>(f) && is_negative_number(f.op(1)))
         den.push_back(lower_power(f.op(0), -f.op(1)));
-      } else {
-        num.push_back(lower(f));
-      }
+      else
+        num.push_back(lower_c(f));
     }
-    double c = to_double(coeff);
-    int v = -1;
-    if (!num.empty()) v = product(num);
-    if (c != 1.0 || v < 0) v = v < 0 ? b_.constant(c) : b_.mul(b_.constant(c), v);
+    int v = num.empty() ? -1 : product(num);
+    if (coeff != 1.0 || v < 0) v = v < 0 ? b_.constant(coeff) : b_.mul(b_.constant(coeff), v);
     if (!den.empty()) v = b_.div(v, product(den));
     return v;
   }
@@ -211,6 +259,7 @@ class Lowerer {
     return result;
   }
 
+  // C(base^expo); for an exact integer exponent that is C(base)^expo
   int lower_power(const ex& base, const ex& expo) {
     if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_real()) {
       const numeric& n = ex_to<numeric>(expo);
@@ -221,7 +270,7 @@ class Lowerer {
       if (small && half_integer) {
         long m = std::lround(twice);  // expo = m / 2
         if (m == 0) return b_.constant(1.0);
-        int x = lower(base);
+        int x = n.is_integer() ? lower_c(base) : lower(base);
         long am = m < 0 ? -m : m;
         int v;
         if (am % 2 == 0) {
@@ -245,7 +294,8 @@ class Lowerer {
         {GiNaC::abs_SERIAL::serial, Fn::Abs}};
     const auto& f = ex_to<GiNaC::function>(e);
     unsigned serial = f.get_serial();
-    if (serial == GiNaC::atan2_SERIAL::serial) return b_.call(Fn::Atan2, lower(e.op(0)), lower(e.op(1)));
+    if (serial == GiNaC::atan2_SERIAL::serial)
+      return b_.call(Fn::Atan2, lower(e.op(0)), lower(e.op(1)));
     for (const auto& [s, fn] : unary)
       if (s == serial) return b_.call(fn, lower(e.op(0)));
     SINEW_ASSERT(false, "unsupported function '" + f.get_name() + "' in '" + str(e) + "'" +
@@ -258,7 +308,7 @@ class Lowerer {
   std::string kernel_;
   GiNaC::exhashmap<InputRef> inputs_;
   GiNaC::exhashmap<int> memo_;
-  GiNaC::exhashmap<std::uint64_t> keys_;
+  GiNaC::exhashmap<Canon> canon_;
 };
 
 }  // namespace
@@ -273,7 +323,8 @@ Program lower(const KernelSet& ks, const std::vector<int>& kernels) {
     lw.set_kernel(kernel.name);
     std::vector<int> entries;
     for (unsigned r = 0; r < kernel.value.rows(); ++r)
-      for (unsigned c = 0; c < kernel.value.cols(); ++c) entries.push_back(lw.lower(kernel.value(r, c)));
+      for (unsigned c = 0; c < kernel.value.cols(); ++c)
+        entries.push_back(lw.lower(kernel.value(r, c)));
     prog.outputs.push_back(std::move(entries));
   }
   return prog;

@@ -8,10 +8,13 @@
 //  - sums are sums and differences (no multiplications by -1), products are
 //    coefficient * numerator / denominator;
 //  - numbers (rationals, floats, GiNaC constants such as Pi) become doubles.
-// Operands of sums and products are ordered by a structural key that depends only on the
-// expression and on the positions of the input symbols, never on GiNaC's internal term
-// order (which follows symbol creation serials): the same KernelSet always lowers to the
-// same Program, whatever symbols the process created before.
+// GiNaC's term order and some of its normal forms follow its hash values, which depend on
+// symbol serials and on addresses (they change from process to process): e.g. (a - b)^2
+// prints as (b - a)^2 in every other run. Lowering does not depend on them: every
+// expression is lowered as sign * C, with C a representative that is canonical up to sign,
+// and operands of sums and products are ordered by a key that depends only on the
+// expression and the positions of the input symbols. The same KernelSet, and the same
+// KernelSet rebuilt in another process, lower to the same Program.
 //
 // Supported: add, mul, power, numeric (real), the input symbols, sin, cos, tan, asin, acos,
 // atan, atan2, exp, log, abs, and GiNaC constants. Anything else, or a symbol that is not

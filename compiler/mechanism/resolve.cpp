@@ -120,6 +120,12 @@ class Resolver {
     return g;
   }
 
+  // an optional section left empty ("pulleys:" with everything below commented out) is
+  // the same as no section
+  bool has_section(const std::string& key) const {
+    return top_.has(key) && !top_.get(key).IsNull();
+  }
+
   // ---- header ---------------------------------------------------------------------------
   void read_header() {
     m_.file = file();
@@ -200,7 +206,7 @@ class Resolver {
   // ---- parameters -------------------------------------------------------------------------
   void read_parameters() {
     std::vector<MapEntry> entries;
-    if (top_.has("parameters"))
+    if (has_section("parameters"))
       entries = map_entries(top_.get("parameters"), file(), "", "'parameters'");
     for (const MapEntry& e : entries) {
       const std::string element = quoted("parameter", e.key);
@@ -294,7 +300,7 @@ class Resolver {
     ground.com = zeros();
     ground.inertia = GiNaC::matrix(dim() == 2 ? 1 : 3, dim() == 2 ? 1 : 3);
     ground.loc = m_.loc;
-    if (top_.has("ground")) {
+    if (has_section("ground")) {
       MapReader map(top_.get("ground"), file(), "ground", {"points"}, "'ground'");
       ground.loc = map.loc();
       if (map.has("points")) read_points(map.get("points"), 0, "ground");
@@ -532,7 +538,7 @@ class Resolver {
   template <class F>
   void read_list(const std::string& key, const std::string& kind,
                  const std::vector<std::string>& keys, F read_one) {
-    if (!top_.has(key)) return;
+    if (!has_section(key)) return;
     const YAML::Node list = top_.get(key);
     expect_sequence(list, file(), "", "'" + key + "'", "write one '- name: ...' entry per " + kind);
     std::map<std::string, int> seen;  // name -> line

@@ -241,6 +241,16 @@ TEST(SpecParse, IntegralNumbersAreExact) {
   EXPECT_TRUE(GiNaC::ex_to<GiNaC::numeric>(tarsus.mass).is_integer());
 }
 
+TEST(SpecParse, EmptyOptionalSectionsAreAbsent) {
+  const Mechanism m = parse_mechanism(
+      "model: m\nparameters:\nground:\nbodies:\n  - {name: a, parent: ground, joint: {name: "
+      "q}}\npulleys:\ncables:\nsprings:\n",
+      "empty.yaml");
+  EXPECT_TRUE(m.params.empty());
+  EXPECT_TRUE(m.pulleys.empty());
+  EXPECT_EQ(m.coords.size(), 1u);
+}
+
 TEST(SpecParse, MissingFileIsAUserError) {
   EXPECT_THROW(load_mechanism(SINEW_SOURCE_DIR "/tests/error/does_not_exist.yaml"), UserError);
 }
