@@ -1,22 +1,38 @@
 #include "generated/registry.h"
 
-// One line per committed generated model; keep in spec-name order.
-static const sinew_model_info* const kModels[] = {
-    nullptr,  // placeholder so the array is never empty
+// The committed generated models (generated/<model>/), one per spec in specs/.
+// Regenerate all with: for s in specs/*.yaml; do build/sinew compile $s -o generated; done
+// tests/unit/test_generated_fresh.cpp checks they match the specs and that this list is
+// complete.
+#include "generated/double_pendulum_minus/double_pendulum_minus.h"
+#include "generated/double_pendulum_plus/double_pendulum_plus.h"
+#include "generated/quail_leg/quail_leg.h"
+#include "generated/quail_leg_3cables/quail_leg_3cables.h"
+#include "generated/quail_leg_bio4/quail_leg_bio4.h"
+#include "generated/quail_leg_finger_left/quail_leg_finger_left.h"
+
+namespace {
+const sinew_model_info* (*const kModels[])(void) = {
+    double_pendulum_minus_model_info,
+    double_pendulum_plus_model_info,
+    quail_leg_model_info,
+    quail_leg_3cables_model_info,
+    quail_leg_bio4_model_info,
+    quail_leg_finger_left_model_info,
 };
+}  // namespace
 
 namespace sinew {
 
 const sinew_model_info* linked_model(const std::string& name) {
-  for (const sinew_model_info* m : kModels)
-    if (m && name == m->name) return m;
+  for (auto info : kModels)
+    if (name == info()->name) return info();
   return nullptr;
 }
 
 std::vector<std::string> linked_model_names() {
   std::vector<std::string> names;
-  for (const sinew_model_info* m : kModels)
-    if (m) names.emplace_back(m->name);
+  for (auto info : kModels) names.emplace_back(info()->name);
   return names;
 }
 
