@@ -121,6 +121,7 @@ int Builder::div(int a, int b) {
 int Builder::neg(int a) {
   if (is_const(a)) return constant(-cval(a));
   if (at(a).op == Op::Neg) return at(a).a;
+  if (at(a).op == Op::Sub) return sub(at(a).b, at(a).a);  // -(x - y) = y - x
   Instr in;
   in.op = Op::Neg;
   in.a = a;

@@ -126,7 +126,8 @@ class Lowerer {
       for (auto k : keys) c.h = mix(c.h, k);
     } else if (is_a<GiNaC::mul>(e)) {
       // |coefficient| * product of canonical factors; the signs multiply
-      std::uint64_t coeff = hash_double(1.0);
+      const std::uint64_t one = canon(GiNaC::ex(1)).h;
+      std::uint64_t coeff = one;
       std::vector<std::uint64_t> keys;
       for (size_t i = 0; i < e.nops(); ++i) {
         Canon f = canon(e.op(i));
@@ -138,7 +139,7 @@ class Lowerer {
       }
       std::sort(keys.begin(), keys.end());
       // -x and x share C = x, so a lone factor with |coefficient| 1 keeps its own key
-      if (keys.size() == 1 && coeff == canon(GiNaC::ex(1)).h) {
+      if (keys.size() == 1 && coeff == one) {
         c.h = keys[0];
       } else {
         c.h = mix(5, coeff);

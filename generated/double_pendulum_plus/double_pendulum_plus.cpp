@@ -6,196 +6,187 @@
 #include <cmath>
 
 // potential [1 x 1]: potential energy U(q): gravity + elastic cables + springs, J
-// ops: 23 add, 17 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 21 add, 17 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_potential(const double* q, const double* qd, const double* p,
                                                double* out) noexcept {
   (void)qd;
-  const double t0 = 65.372045046061345 * p[1];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.19739555984988089 + q[1];
-  const double t3 = t1 + t2;
-  const double t4 = 19.569471624266146 * p[0];
-  const double t5 = 19.569471624266146 * p[1];
-  const double t6 = t4 - t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t3 - t7;
-  const double t9 = p[1] * t8;
-  const double t10 = p[0] * p[0];
-  const double t11 = t10 - 0.00015300000000000001;
-  const double t12 = -t11;
-  const double t13 = std::sqrt(t12);
-  const double t14 = p[1] * p[1];
-  const double t15 = t14 - 0.000234;
-  const double t16 = -t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[0] - p[1];
-  const double t19 = t18 * t18;
-  const double t20 = 0.0026112100000000001 - t19;
-  const double t21 = std::sqrt(t20);
-  const double t22 = t17 + t21;
-  const double t23 = t13 + t22;
-  const double t24 = t9 + t23;
-  const double t25 = 80.84520834544432 * p[0];
-  const double t26 = -t25;
-  const double t27 = std::asin(t26);
-  const double t28 = t27 - 0.244978663126864;
-  const double t29 = t28 - q[0];
-  const double t30 = t29 - t7;
-  const double t31 = p[0] * t30;
-  const double t32 = t24 - t31;
-  const double t33 = t32 - p[3];
-  const double t34 = t33 * t33;
-  const double t35 = p[2] * p[4];
-  const double t36 = t34 * t35;
-  const double t37 = 0.5 * t36;
-  const double t38 = std::sin(q[0]), t39 = std::cos(q[0]);
-  const double t40 = std::sin(q[1]), t41 = std::cos(q[1]);
-  const double t42 = 0.040000000000000001 * t41;
-  const double t43 = 0.0511 + t42;
-  const double t44 = t39 * t43;
-  const double t45 = 0.032899999999999999 + t44;
-  const double t46 = t37 + t45;
-  const double t47 = t38 * t40;
-  const double t48 = 0.040000000000000001 * t47;
-  const double t49 = t46 - t48;
-  out[0] = t49;  // potential
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = t31 * t31;
+  const double t33 = p[2] * p[4];
+  const double t34 = t32 * t33;
+  const double t35 = 0.5 * t34;
+  const double t36 = std::sin(q[0]), t37 = std::cos(q[0]);
+  const double t38 = std::sin(q[1]), t39 = std::cos(q[1]);
+  const double t40 = 0.040000000000000001 * t39;
+  const double t41 = 0.0511 + t40;
+  const double t42 = t37 * t41;
+  const double t43 = 0.032899999999999999 + t42;
+  const double t44 = t35 + t43;
+  const double t45 = t36 * t38;
+  const double t46 = 0.040000000000000001 * t45;
+  const double t47 = t44 - t46;
+  out[0] = t47;  // potential
 }
 
 // potential_gradient [2 x 1]: dU/dq, N*m (or N for prismatic coordinates)
-// ops: 25 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 22 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_potential_gradient(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.040000000000000001 * t1;
-  const double t3 = 0.0511 + t2;
-  const double t4 = std::sin(q[0]), t5 = std::cos(q[0]);
-  const double t6 = t3 * t4;
-  const double t7 = t5 * t0;
-  const double t8 = 0.040000000000000001 * t7;
-  const double t9 = t6 + t8;
-  const double t10 = 65.372045046061345 * p[1];
-  const double t11 = std::asin(t10);
-  const double t12 = 0.19739555984988089 + q[1];
-  const double t13 = t11 + t12;
-  const double t14 = 19.569471624266146 * p[0];
-  const double t15 = 19.569471624266146 * p[1];
-  const double t16 = t14 - t15;
-  const double t17 = std::asin(t16);
-  const double t18 = t13 - t17;
-  const double t19 = p[1] * t18;
-  const double t20 = p[0] * p[0];
-  const double t21 = t20 - 0.00015300000000000001;
-  const double t22 = -t21;
-  const double t23 = std::sqrt(t22);
-  const double t24 = p[1] * p[1];
-  const double t25 = t24 - 0.000234;
-  const double t26 = -t25;
-  const double t27 = std::sqrt(t26);
-  const double t28 = p[0] - p[1];
-  const double t29 = t28 * t28;
-  const double t30 = 0.0026112100000000001 - t29;
-  const double t31 = std::sqrt(t30);
-  const double t32 = t27 + t31;
-  const double t33 = t23 + t32;
-  const double t34 = t19 + t33;
-  const double t35 = 80.84520834544432 * p[0];
-  const double t36 = -t35;
-  const double t37 = std::asin(t36);
-  const double t38 = t37 - 0.244978663126864;
-  const double t39 = t38 - q[0];
-  const double t40 = t39 - t17;
-  const double t41 = p[0] * t40;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = p[0] * t32;
+  const double t34 = t31 * t33;
+  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
+  const double t37 = 0.040000000000000001 * t36;
+  const double t38 = 0.0511 + t37;
+  const double t39 = std::sin(q[0]), t40 = std::cos(q[0]);
+  const double t41 = t38 * t39;
   const double t42 = t34 - t41;
-  const double t43 = t42 - p[3];
-  const double t44 = p[2] * p[4];
-  const double t45 = p[0] * t44;
-  const double t46 = t43 * t45;
-  const double t47 = t9 - t46;
-  const double t48 = -t47;
-  const double t49 = t43 * t44;
-  const double t50 = p[1] * t49;
-  const double t51 = t1 * t4;
-  const double t52 = 0.040000000000000001 * t51;
-  const double t53 = t50 - t52;
-  const double t54 = t53 - t8;
-  out[0] = t48;  // potential_gradient[q_ankle]
-  out[1] = t54;  // potential_gradient[q_knee]
+  const double t43 = t40 * t35;
+  const double t44 = 0.040000000000000001 * t43;
+  const double t45 = t42 - t44;
+  const double t46 = t31 * t32;
+  const double t47 = p[1] * t46;
+  const double t48 = t36 * t39;
+  const double t49 = 0.040000000000000001 * t48;
+  const double t50 = t47 - t49;
+  const double t51 = t50 - t44;
+  out[0] = t45;  // potential_gradient[q_ankle]
+  out[1] = t51;  // potential_gradient[q_knee]
 }
 
 // potential_hessian [2 x 2]: d2U/dq2 (stiffness matrix), N*m/rad^2
-// ops: 8 add, 13 mul, 0 div, 2 sincos
+// ops: 6 add, 13 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_potential_hessian(const double* q, const double* qd,
                                                        const double* p, double* out) noexcept {
   (void)qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = 0.040000000000000001 * t3;
-  const double t5 = 0.0511 + t4;
-  const double t6 = t1 * t5;
-  const double t7 = p[0] * p[0];
-  const double t8 = p[2] * p[4];
-  const double t9 = t7 * t8;
-  const double t10 = t6 - t9;
-  const double t11 = t0 * t2;
-  const double t12 = 0.040000000000000001 * t11;
-  const double t13 = t10 - t12;
-  const double t14 = -t13;
-  const double t15 = p[0] * t8;
-  const double t16 = p[1] * t15;
-  const double t17 = t12 + t16;
-  const double t18 = t1 * t3;
-  const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t17 - t19;
-  const double t21 = p[1] * p[1];
-  const double t22 = t8 * t21;
-  const double t23 = t12 + t22;
-  const double t24 = t23 - t19;
-  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
-  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
-  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
-  out[3] = t24;  // potential_hessian[q_knee][q_knee]
+  const double t4 = t0 * t2;
+  const double t5 = 0.040000000000000001 * t4;
+  const double t6 = 0.040000000000000001 * t3;
+  const double t7 = 0.0511 + t6;
+  const double t8 = t1 * t7;
+  const double t9 = p[0] * p[0];
+  const double t10 = p[2] * p[4];
+  const double t11 = t9 * t10;
+  const double t12 = t8 - t11;
+  const double t13 = t5 - t12;
+  const double t14 = p[0] * t10;
+  const double t15 = p[1] * t14;
+  const double t16 = t1 * t3;
+  const double t17 = 0.040000000000000001 * t16;
+  const double t18 = t17 - t5;
+  const double t19 = t15 - t18;
+  const double t20 = p[1] * p[1];
+  const double t21 = t10 * t20;
+  const double t22 = t21 - t18;
+  out[0] = t13;  // potential_hessian[q_ankle][q_ankle]
+  out[1] = t19;  // potential_hessian[q_ankle][q_knee]
+  out[2] = t19;  // potential_hessian[q_knee][q_ankle]
+  out[3] = t22;  // potential_hessian[q_knee][q_knee]
 }
 
 // cable_lengths [1 x 1]: cable lengths l(q), m
-// ops: 18 add, 9 mul, 0 div, 3 asin, 3 sqrt
+// ops: 16 add, 9 mul, 0 div, 3 asin, 3 sqrt
 extern "C" void double_pendulum_plus_cable_lengths(const double* q, const double* qd,
                                                    const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 65.372045046061345 * p[1];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.19739555984988089 + q[1];
-  const double t3 = t1 + t2;
-  const double t4 = 19.569471624266146 * p[0];
-  const double t5 = 19.569471624266146 * p[1];
-  const double t6 = t4 - t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t3 - t7;
-  const double t9 = p[1] * t8;
-  const double t10 = p[0] * p[0];
-  const double t11 = t10 - 0.00015300000000000001;
-  const double t12 = -t11;
-  const double t13 = std::sqrt(t12);
-  const double t14 = p[1] * p[1];
-  const double t15 = t14 - 0.000234;
-  const double t16 = -t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[0] - p[1];
-  const double t19 = t18 * t18;
-  const double t20 = 0.0026112100000000001 - t19;
-  const double t21 = std::sqrt(t20);
-  const double t22 = t17 + t21;
-  const double t23 = t13 + t22;
-  const double t24 = t9 + t23;
-  const double t25 = 80.84520834544432 * p[0];
-  const double t26 = -t25;
-  const double t27 = std::asin(t26);
-  const double t28 = t27 - 0.244978663126864;
-  const double t29 = t28 - q[0];
-  const double t30 = t29 - t7;
-  const double t31 = p[0] * t30;
-  const double t32 = t24 - t31;
-  out[0] = t32;  // cable_lengths[ligament]
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  out[0] = t30;  // cable_lengths[ligament]
 }
 
 // cable_length_jacobian [1 x 2]: dl/dq (moment arms), m/rad
@@ -222,47 +213,45 @@ extern "C" void double_pendulum_plus_cable_length_hessian(const double* q, const
 }
 
 // cable_tensions [1 x 1]: cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>
-// ops: 19 add, 11 mul, 0 div, 3 asin, 3 sqrt
+// ops: 17 add, 11 mul, 0 div, 3 asin, 3 sqrt
 extern "C" void double_pendulum_plus_cable_tensions(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 65.372045046061345 * p[1];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.19739555984988089 + q[1];
-  const double t3 = t1 + t2;
-  const double t4 = 19.569471624266146 * p[0];
-  const double t5 = 19.569471624266146 * p[1];
-  const double t6 = t4 - t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t3 - t7;
-  const double t9 = p[1] * t8;
-  const double t10 = p[0] * p[0];
-  const double t11 = t10 - 0.00015300000000000001;
-  const double t12 = -t11;
-  const double t13 = std::sqrt(t12);
-  const double t14 = p[1] * p[1];
-  const double t15 = t14 - 0.000234;
-  const double t16 = -t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[0] - p[1];
-  const double t19 = t18 * t18;
-  const double t20 = 0.0026112100000000001 - t19;
-  const double t21 = std::sqrt(t20);
-  const double t22 = t17 + t21;
-  const double t23 = t13 + t22;
-  const double t24 = t9 + t23;
-  const double t25 = 80.84520834544432 * p[0];
-  const double t26 = -t25;
-  const double t27 = std::asin(t26);
-  const double t28 = t27 - 0.244978663126864;
-  const double t29 = t28 - q[0];
-  const double t30 = t29 - t7;
-  const double t31 = p[0] * t30;
-  const double t32 = t24 - t31;
-  const double t33 = t32 - p[3];
-  const double t34 = p[2] * p[4];
-  const double t35 = t33 * t34;
-  out[0] = t35;  // cable_tensions[ligament]
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = t31 * t32;
+  out[0] = t33;  // cable_tensions[ligament]
 }
 
 // com [2 x 1]: total centre of mass (x, y), m
@@ -290,243 +279,234 @@ extern "C" void double_pendulum_plus_com(const double* q, const double* qd, cons
 }
 
 // com_jacobian [2 x 2]: d com / dq, m/rad
-// ops: 9 add, 11 mul, 0 div, 2 sincos
+// ops: 7 add, 11 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double* qd,
                                                   const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = 0.040000000000000001 * t3;
-  const double t5 = 0.0511 + t4;
-  const double t6 = t1 * t5;
-  const double t7 = t0 * t2;
-  const double t8 = 0.040000000000000001 * t7;
-  const double t9 = t6 - t8;
-  const double t10 = -t9;
-  const double t11 = t1 * t3;
-  const double t12 = 0.040000000000000001 * t11;
-  const double t13 = t12 - t8;
-  const double t14 = -t13;
-  const double t15 = t5 * t0;
-  const double t16 = t1 * t2;
-  const double t17 = 0.040000000000000001 * t16;
-  const double t18 = t15 + t17;
-  const double t19 = -t18;
-  const double t20 = t3 * t0;
-  const double t21 = 0.040000000000000001 * t20;
-  const double t22 = t17 + t21;
-  const double t23 = -t22;
-  out[0] = t10;  // com_jacobian[x][q_ankle]
-  out[1] = t14;  // com_jacobian[x][q_knee]
-  out[2] = t19;  // com_jacobian[y][q_ankle]
-  out[3] = t23;  // com_jacobian[y][q_knee]
+  const double t4 = t0 * t2;
+  const double t5 = 0.040000000000000001 * t4;
+  const double t6 = 0.040000000000000001 * t3;
+  const double t7 = 0.0511 + t6;
+  const double t8 = t1 * t7;
+  const double t9 = t5 - t8;
+  const double t10 = t1 * t3;
+  const double t11 = 0.040000000000000001 * t10;
+  const double t12 = t5 - t11;
+  const double t13 = t7 * t0;
+  const double t14 = t1 * t2;
+  const double t15 = 0.040000000000000001 * t14;
+  const double t16 = t13 + t15;
+  const double t17 = -t16;
+  const double t18 = t3 * t0;
+  const double t19 = 0.040000000000000001 * t18;
+  const double t20 = t15 + t19;
+  const double t21 = -t20;
+  out[0] = t9;   // com_jacobian[x][q_ankle]
+  out[1] = t12;  // com_jacobian[x][q_knee]
+  out[2] = t17;  // com_jacobian[y][q_ankle]
+  out[3] = t21;  // com_jacobian[y][q_knee]
 }
 
 // static_residual [2 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
-// ops: 25 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 22 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_static_residual(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.040000000000000001 * t1;
-  const double t3 = 0.0511 + t2;
-  const double t4 = std::sin(q[0]), t5 = std::cos(q[0]);
-  const double t6 = t3 * t4;
-  const double t7 = t5 * t0;
-  const double t8 = 0.040000000000000001 * t7;
-  const double t9 = t6 + t8;
-  const double t10 = 65.372045046061345 * p[1];
-  const double t11 = std::asin(t10);
-  const double t12 = 0.19739555984988089 + q[1];
-  const double t13 = t11 + t12;
-  const double t14 = 19.569471624266146 * p[0];
-  const double t15 = 19.569471624266146 * p[1];
-  const double t16 = t14 - t15;
-  const double t17 = std::asin(t16);
-  const double t18 = t13 - t17;
-  const double t19 = p[1] * t18;
-  const double t20 = p[0] * p[0];
-  const double t21 = t20 - 0.00015300000000000001;
-  const double t22 = -t21;
-  const double t23 = std::sqrt(t22);
-  const double t24 = p[1] * p[1];
-  const double t25 = t24 - 0.000234;
-  const double t26 = -t25;
-  const double t27 = std::sqrt(t26);
-  const double t28 = p[0] - p[1];
-  const double t29 = t28 * t28;
-  const double t30 = 0.0026112100000000001 - t29;
-  const double t31 = std::sqrt(t30);
-  const double t32 = t27 + t31;
-  const double t33 = t23 + t32;
-  const double t34 = t19 + t33;
-  const double t35 = 80.84520834544432 * p[0];
-  const double t36 = -t35;
-  const double t37 = std::asin(t36);
-  const double t38 = t37 - 0.244978663126864;
-  const double t39 = t38 - q[0];
-  const double t40 = t39 - t17;
-  const double t41 = p[0] * t40;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = p[0] * t32;
+  const double t34 = t31 * t33;
+  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
+  const double t37 = 0.040000000000000001 * t36;
+  const double t38 = 0.0511 + t37;
+  const double t39 = std::sin(q[0]), t40 = std::cos(q[0]);
+  const double t41 = t38 * t39;
   const double t42 = t34 - t41;
-  const double t43 = t42 - p[3];
-  const double t44 = p[2] * p[4];
-  const double t45 = p[0] * t44;
-  const double t46 = t43 * t45;
-  const double t47 = t9 - t46;
-  const double t48 = -t47;
-  const double t49 = t43 * t44;
-  const double t50 = p[1] * t49;
-  const double t51 = t1 * t4;
-  const double t52 = 0.040000000000000001 * t51;
-  const double t53 = t50 - t52;
-  const double t54 = t53 - t8;
-  out[0] = t48;  // static_residual[q_ankle]
-  out[1] = t54;  // static_residual[q_knee]
+  const double t43 = t40 * t35;
+  const double t44 = 0.040000000000000001 * t43;
+  const double t45 = t42 - t44;
+  const double t46 = t31 * t32;
+  const double t47 = p[1] * t46;
+  const double t48 = t36 * t39;
+  const double t49 = 0.040000000000000001 * t48;
+  const double t50 = t47 - t49;
+  const double t51 = t50 - t44;
+  out[0] = t45;  // static_residual[q_ankle]
+  out[1] = t51;  // static_residual[q_knee]
 }
 
 // static_residual_jacobian [2 x 2]: d static_residual / dq, N*m/rad
-// ops: 8 add, 13 mul, 0 div, 2 sincos
+// ops: 6 add, 13 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_static_residual_jacobian(const double* q, const double* qd,
                                                               const double* p,
                                                               double* out) noexcept {
   (void)qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = 0.040000000000000001 * t3;
-  const double t5 = 0.0511 + t4;
-  const double t6 = t1 * t5;
-  const double t7 = p[0] * p[0];
-  const double t8 = p[2] * p[4];
-  const double t9 = t7 * t8;
-  const double t10 = t6 - t9;
-  const double t11 = t0 * t2;
-  const double t12 = 0.040000000000000001 * t11;
-  const double t13 = t10 - t12;
-  const double t14 = -t13;
-  const double t15 = p[0] * t8;
-  const double t16 = p[1] * t15;
-  const double t17 = t12 + t16;
-  const double t18 = t1 * t3;
-  const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t17 - t19;
-  const double t21 = p[1] * p[1];
-  const double t22 = t8 * t21;
-  const double t23 = t12 + t22;
-  const double t24 = t23 - t19;
-  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
-  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
-  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
-  out[3] = t24;  // static_residual_jacobian[q_knee][q_knee]
+  const double t4 = t0 * t2;
+  const double t5 = 0.040000000000000001 * t4;
+  const double t6 = 0.040000000000000001 * t3;
+  const double t7 = 0.0511 + t6;
+  const double t8 = t1 * t7;
+  const double t9 = p[0] * p[0];
+  const double t10 = p[2] * p[4];
+  const double t11 = t9 * t10;
+  const double t12 = t8 - t11;
+  const double t13 = t5 - t12;
+  const double t14 = p[0] * t10;
+  const double t15 = p[1] * t14;
+  const double t16 = t1 * t3;
+  const double t17 = 0.040000000000000001 * t16;
+  const double t18 = t17 - t5;
+  const double t19 = t15 - t18;
+  const double t20 = p[1] * p[1];
+  const double t21 = t10 * t20;
+  const double t22 = t21 - t18;
+  out[0] = t13;  // static_residual_jacobian[q_ankle][q_ankle]
+  out[1] = t19;  // static_residual_jacobian[q_ankle][q_knee]
+  out[2] = t19;  // static_residual_jacobian[q_knee][q_ankle]
+  out[3] = t22;  // static_residual_jacobian[q_knee][q_knee]
 }
 
 // static_residual_dp [2 x 5]: d static_residual / dp
-// ops: 43 add, 32 mul, 8 div, 3 asin, 6 sqrt
+// ops: 40 add, 33 mul, 8 div, 3 asin, 6 sqrt
 extern "C" void double_pendulum_plus_static_residual_dp(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 65.372045046061345 * p[1];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.19739555984988089 + q[1];
-  const double t3 = t1 + t2;
-  const double t4 = 19.569471624266146 * p[0];
-  const double t5 = 19.569471624266146 * p[1];
-  const double t6 = t4 - t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t3 - t7;
-  const double t9 = p[1] * t8;
-  const double t10 = p[0] * p[0];
-  const double t11 = t10 - 0.00015300000000000001;
-  const double t12 = -t11;
-  const double t13 = std::sqrt(t12);
-  const double t14 = p[1] * p[1];
-  const double t15 = t14 - 0.000234;
-  const double t16 = -t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[0] - p[1];
-  const double t19 = t18 * t18;
-  const double t20 = 0.0026112100000000001 - t19;
-  const double t21 = std::sqrt(t20);
-  const double t22 = t17 + t21;
-  const double t23 = t13 + t22;
-  const double t24 = t9 + t23;
-  const double t25 = 80.84520834544432 * p[0];
-  const double t26 = -t25;
-  const double t27 = std::asin(t26);
-  const double t28 = t27 - 0.244978663126864;
-  const double t29 = t28 - q[0];
-  const double t30 = t29 - t7;
-  const double t31 = p[0] * t30;
-  const double t32 = t24 - t31;
-  const double t33 = t32 - p[3];
-  const double t34 = p[2] * p[4];
-  const double t35 = t33 * t34;
-  const double t36 = t6 * t6;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = t31 * t32;
+  const double t34 = t3 / t6;
+  const double t35 = p[0] / t2;
+  const double t36 = t13 * t13;
   const double t37 = 1.0 - t36;
   const double t38 = std::sqrt(t37);
-  const double t39 = t5 / t38;
-  const double t40 = t18 / t21;
-  const double t41 = p[0] / t13;
-  const double t42 = t40 + t41;
-  const double t43 = t39 + t42;
-  const double t44 = t27 + t43;
-  const double t45 = 6535.9477124183004 * t10;
-  const double t46 = t45 - 1.0;
-  const double t47 = -t46;
-  const double t48 = std::sqrt(t47);
-  const double t49 = 80.84520834544432 / t48;
-  const double t50 = 19.569471624266146 / t38;
-  const double t51 = t49 + t50;
-  const double t52 = p[0] * t51;
-  const double t53 = t44 - t52;
-  const double t54 = t53 - 0.244978663126864;
-  const double t55 = t54 - q[0];
-  const double t56 = t55 - t7;
-  const double t57 = p[0] * t34;
-  const double t58 = t56 * t57;
-  const double t59 = t35 - t58;
-  const double t60 = 4273.5042735042734 * t14;
-  const double t61 = 1.0 - t60;
-  const double t62 = std::sqrt(t61);
-  const double t63 = 65.372045046061345 / t62;
-  const double t64 = t50 + t63;
-  const double t65 = p[1] * t64;
-  const double t66 = t2 + t40;
-  const double t67 = t65 + t66;
-  const double t68 = t1 + t67;
-  const double t69 = p[1] / t17;
+  const double t39 = t12 / t38;
+  const double t40 = t35 + t39;
+  const double t41 = t34 + t40;
+  const double t42 = t25 + t41;
+  const double t43 = 6535.9477124183004 * t0;
+  const double t44 = 1.0 - t43;
+  const double t45 = std::sqrt(t44);
+  const double t46 = 80.84520834544432 / t45;
+  const double t47 = 19.569471624266146 / t38;
+  const double t48 = t46 + t47;
+  const double t49 = p[0] * t48;
+  const double t50 = t42 - t49;
+  const double t51 = t50 - 0.244978663126864;
+  const double t52 = t51 - q[0];
+  const double t53 = t52 - t14;
+  const double t54 = p[4] * t53;
+  const double t55 = p[2] * t54;
+  const double t56 = p[0] * t55;
+  const double t57 = t33 - t56;
+  const double t58 = 4273.5042735042734 * t17;
+  const double t59 = 1.0 - t58;
+  const double t60 = std::sqrt(t59);
+  const double t61 = 65.372045046061345 / t60;
+  const double t62 = t47 + t61;
+  const double t63 = p[1] * t62;
+  const double t64 = t34 + t9;
+  const double t65 = t8 + t64;
+  const double t66 = t63 + t65;
+  const double t67 = p[1] / t19;
+  const double t68 = t66 - t67;
+  const double t69 = t11 / t38;
   const double t70 = t68 - t69;
-  const double t71 = t4 / t38;
-  const double t72 = t70 - t71;
-  const double t73 = t72 - t7;
-  const double t74 = t57 * t73;
-  const double t75 = p[0] * p[4];
-  const double t76 = t33 * t75;
-  const double t77 = -t57;
-  const double t78 = p[0] * p[2];
-  const double t79 = t33 * t78;
-  const double t80 = t34 * t56;
-  const double t81 = p[1] * t80;
-  const double t82 = -t81;
-  const double t83 = t34 * t73;
-  const double t84 = p[1] * t83;
-  const double t85 = t35 + t84;
-  const double t86 = p[4] * t33;
-  const double t87 = p[1] * t86;
-  const double t88 = p[1] * t34;
-  const double t89 = -t88;
-  const double t90 = p[2] * t33;
-  const double t91 = p[1] * t90;
-  out[0] = t59;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t74;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t76;  // static_residual_dp[q_ankle][K]
-  out[3] = t77;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t79;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t82;  // static_residual_dp[q_knee][r_c]
-  out[6] = t85;  // static_residual_dp[q_knee][r_g]
-  out[7] = t87;  // static_residual_dp[q_knee][K]
-  out[8] = t89;  // static_residual_dp[q_knee][l_v]
-  out[9] = t91;  // static_residual_dp[q_knee][active_ligament]
+  const double t71 = t70 - t14;
+  const double t72 = p[0] * t32;
+  const double t73 = t71 * t72;
+  const double t74 = p[0] * p[4];
+  const double t75 = t31 * t74;
+  const double t76 = -t72;
+  const double t77 = p[0] * p[2];
+  const double t78 = t31 * t77;
+  const double t79 = p[1] * t55;
+  const double t80 = -t79;
+  const double t81 = t32 * t71;
+  const double t82 = p[1] * t81;
+  const double t83 = t33 + t82;
+  const double t84 = p[4] * t31;
+  const double t85 = p[1] * t84;
+  const double t86 = p[1] * t32;
+  const double t87 = -t86;
+  const double t88 = p[2] * t31;
+  const double t89 = p[1] * t88;
+  out[0] = t57;  // static_residual_dp[q_ankle][r_c]
+  out[1] = t73;  // static_residual_dp[q_ankle][r_g]
+  out[2] = t75;  // static_residual_dp[q_ankle][K]
+  out[3] = t76;  // static_residual_dp[q_ankle][l_v]
+  out[4] = t78;  // static_residual_dp[q_ankle][active_ligament]
+  out[5] = t80;  // static_residual_dp[q_knee][r_c]
+  out[6] = t83;  // static_residual_dp[q_knee][r_g]
+  out[7] = t85;  // static_residual_dp[q_knee][K]
+  out[8] = t87;  // static_residual_dp[q_knee][l_v]
+  out[9] = t89;  // static_residual_dp[q_knee][active_ligament]
 }
 
 // joint_positions [2 x 2]: world origin of each body frame (its joint), m
@@ -547,7 +527,7 @@ extern "C" void double_pendulum_plus_joint_positions(const double* q, const doub
 }
 
 // point_positions [2 x 2]: world position of each named point, m
-// ops: 7 add, 8 mul, 0 div, 2 sincos
+// ops: 6 add, 8 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_point_positions(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
@@ -564,15 +544,14 @@ extern "C" void double_pendulum_plus_point_positions(const double* q, const doub
   const double t11 = t9 + t10;
   const double t12 = t11 * t7;
   const double t13 = t8 - t12;
-  const double t14 = t5 * t7;
-  const double t15 = t6 * t11;
+  const double t14 = t6 * t11;
+  const double t15 = t5 * t7;
   const double t16 = t14 + t15;
-  const double t17 = t16 - 0.032899999999999999;
-  const double t18 = -t17;
+  const double t17 = 0.032899999999999999 - t16;
   out[0] = -0.0030000000000000001;  // point_positions[sole_anchor][x]
   out[1] = 0.020899999999999998;    // point_positions[sole_anchor][y]
   out[2] = t13;                     // point_positions[thigh_insert][x]
-  out[3] = t18;                     // point_positions[thigh_insert][y]
+  out[3] = t17;                     // point_positions[thigh_insert][y]
 }
 
 // pulley_centers [2 x 3]: world centre (x, y) and radius of each pulley, m
@@ -594,7 +573,7 @@ extern "C" void double_pendulum_plus_pulley_centers(const double* q, const doubl
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
-// ops: 22 add, 22 mul, 0 div, 3 asin, 5 sincos
+// ops: 21 add, 22 mul, 0 div, 3 asin, 5 sincos
 extern "C" void double_pendulum_plus_cable_segments(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
@@ -645,11 +624,10 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t49 = t47 + t48;
   const double t50 = t22 * t49;
   const double t51 = t46 - t50;
-  const double t52 = t22 * t45;
-  const double t53 = t21 * t49;
+  const double t52 = t21 * t49;
+  const double t53 = t22 * t45;
   const double t54 = t52 + t53;
-  const double t55 = t54 - 0.032899999999999999;
-  const double t56 = -t55;
+  const double t55 = 0.032899999999999999 - t54;
   out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
   out[1] = 0.020899999999999998;    // cable_segments[ligament/0][y0]
   out[2] = t6;                      // cable_segments[ligament/0][x1]
@@ -661,122 +639,117 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   out[8] = t37;                     // cable_segments[ligament/2][x0]
   out[9] = t39;                     // cable_segments[ligament/2][y0]
   out[10] = t51;                    // cable_segments[ligament/2][x1]
-  out[11] = t56;                    // cable_segments[ligament/2][y1]
+  out[11] = t55;                    // cable_segments[ligament/2][y1]
 }
 
-// all kernels with shared subexpressions; ops: 88 add, 69 mul, 8 div, 3 asin, 5 sincos, 6 sqrt
+// all kernels with shared subexpressions; ops: 80 add, 70 mul, 8 div, 3 asin, 5 sincos, 6 sqrt
 extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double* qd,
                                                   const double* p, double* const* outs) noexcept {
   (void)qd;
-  const double t0 = 65.372045046061345 * p[1];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.19739555984988089 + q[1];
-  const double t3 = t1 + t2;
-  const double t4 = 19.569471624266146 * p[0];
-  const double t5 = 19.569471624266146 * p[1];
-  const double t6 = t4 - t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t3 - t7;
-  const double t9 = p[1] * t8;
-  const double t10 = p[0] * p[0];
-  const double t11 = t10 - 0.00015300000000000001;
-  const double t12 = -t11;
-  const double t13 = std::sqrt(t12);
-  const double t14 = p[1] * p[1];
-  const double t15 = t14 - 0.000234;
-  const double t16 = -t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[0] - p[1];
-  const double t19 = t18 * t18;
-  const double t20 = 0.0026112100000000001 - t19;
-  const double t21 = std::sqrt(t20);
-  const double t22 = t17 + t21;
-  const double t23 = t13 + t22;
-  const double t24 = t9 + t23;
-  const double t25 = 80.84520834544432 * p[0];
-  const double t26 = -t25;
-  const double t27 = std::asin(t26);
-  const double t28 = t27 - 0.244978663126864;
-  const double t29 = t28 - q[0];
-  const double t30 = t29 - t7;
-  const double t31 = p[0] * t30;
-  const double t32 = t24 - t31;
-  const double t33 = t32 - p[3];
-  const double t34 = p[2] * p[4];
-  const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
-  const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
-  const double t39 = 0.040000000000000001 * t38;
-  const double t40 = 0.0511 + t39;
-  const double t41 = t36 * t40;
-  const double t42 = 0.032899999999999999 + t41;
-  const double t43 = t35 * t37;
-  const double t44 = 0.040000000000000001 * t43;
-  const double t45 = t40 * t35;
-  const double t46 = t36 * t37;
-  const double t47 = 0.040000000000000001 * t46;
-  const double t48 = t45 + t47;
-  const double t49 = p[0] * t34;
-  const double t50 = t33 * t49;
-  const double t51 = t48 - t50;
-  const double t52 = -t51;
-  const double t53 = t33 * t34;
-  const double t54 = p[1] * t53;
-  const double t55 = t38 * t35;
-  const double t56 = 0.040000000000000001 * t55;
-  const double t57 = t54 - t56;
-  const double t58 = t57 - t47;
-  const double t59 = t10 * t34;
-  const double t60 = t41 - t59;
-  const double t61 = t60 - t44;
-  const double t62 = -t61;
-  const double t63 = p[1] * t49;
-  const double t64 = t44 + t63;
-  const double t65 = t36 * t38;
-  const double t66 = 0.040000000000000001 * t65;
-  const double t67 = t64 - t66;
-  const double t68 = t14 * t34;
-  const double t69 = t44 + t68;
-  const double t70 = t69 - t66;
-  const double t71 = -t48;
-  const double t72 = 0.0511 * t35;
-  const double t73 = -t72;
-  const double t74 = 0.0511 * t36;
-  const double t75 = 0.032899999999999999 + t74;
-  const double t76 = 0.0030000000000000001 * t37;
-  const double t77 = t76 - 0.0511;
-  const double t78 = 0.014999999999999999 * t38;
-  const double t79 = t77 - t78;
-  const double t80 = t35 * t79;
-  const double t81 = 0.0030000000000000001 * t38;
-  const double t82 = 0.014999999999999999 * t37;
-  const double t83 = t81 + t82;
-  const double t84 = t36 * t83;
-  const double t85 = t80 - t84;
-  const double t86 = t36 * t79;
-  const double t87 = t35 * t83;
-  const double t88 = t86 + t87;
-  const double t89 = t88 - 0.032899999999999999;
-  const double t90 = -t89;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] - p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = t11 - t12;
+  const double t14 = std::asin(t13);
+  const double t15 = t10 - t14;
+  const double t16 = p[1] * t15;
+  const double t17 = p[1] * p[1];
+  const double t18 = 0.000234 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = t16 + t19;
+  const double t21 = t6 + t20;
+  const double t22 = t2 + t21;
+  const double t23 = 80.84520834544432 * p[0];
+  const double t24 = -t23;
+  const double t25 = std::asin(t24);
+  const double t26 = t25 - 0.244978663126864;
+  const double t27 = t26 - q[0];
+  const double t28 = t27 - t14;
+  const double t29 = p[0] * t28;
+  const double t30 = t22 - t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = std::sin(q[0]), t34 = std::cos(q[0]);
+  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
+  const double t37 = 0.040000000000000001 * t36;
+  const double t38 = 0.0511 + t37;
+  const double t39 = t34 * t38;
+  const double t40 = 0.032899999999999999 + t39;
+  const double t41 = t33 * t35;
+  const double t42 = 0.040000000000000001 * t41;
+  const double t43 = p[0] * t32;
+  const double t44 = t31 * t43;
+  const double t45 = t38 * t33;
+  const double t46 = t44 - t45;
+  const double t47 = t34 * t35;
+  const double t48 = 0.040000000000000001 * t47;
+  const double t49 = t46 - t48;
+  const double t50 = t31 * t32;
+  const double t51 = p[1] * t50;
+  const double t52 = t36 * t33;
+  const double t53 = 0.040000000000000001 * t52;
+  const double t54 = t51 - t53;
+  const double t55 = t54 - t48;
+  const double t56 = t0 * t32;
+  const double t57 = t39 - t56;
+  const double t58 = t42 - t57;
+  const double t59 = p[1] * t43;
+  const double t60 = t34 * t36;
+  const double t61 = 0.040000000000000001 * t60;
+  const double t62 = t61 - t42;
+  const double t63 = t59 - t62;
+  const double t64 = t17 * t32;
+  const double t65 = t64 - t62;
+  const double t66 = t45 + t48;
+  const double t67 = -t66;
+  const double t68 = 0.0511 * t33;
+  const double t69 = -t68;
+  const double t70 = 0.0511 * t34;
+  const double t71 = 0.032899999999999999 + t70;
+  const double t72 = 0.0030000000000000001 * t35;
+  const double t73 = t72 - 0.0511;
+  const double t74 = 0.014999999999999999 * t36;
+  const double t75 = t73 - t74;
+  const double t76 = t33 * t75;
+  const double t77 = 0.0030000000000000001 * t36;
+  const double t78 = 0.014999999999999999 * t35;
+  const double t79 = t77 + t78;
+  const double t80 = t34 * t79;
+  const double t81 = t76 - t80;
+  const double t82 = t33 * t79;
+  const double t83 = t34 * t75;
+  const double t84 = t82 + t83;
+  const double t85 = 0.032899999999999999 - t84;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    const double t91 = t33 * t33;
-    const double t92 = t91 * t34;
-    const double t93 = 0.5 * t92;
-    const double t94 = t93 + t42;
-    const double t95 = t94 - t44;
-    out[0] = t95;  // potential
+    const double t86 = t31 * t31;
+    const double t87 = t86 * t32;
+    const double t88 = 0.5 * t87;
+    const double t89 = t88 + t40;
+    const double t90 = t89 - t42;
+    out[0] = t90;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
-    out[0] = t52;                     // potential_gradient[q_ankle]
-    out[1] = t58;                     // potential_gradient[q_knee]
+    out[0] = t49;                     // potential_gradient[q_ankle]
+    out[1] = t55;                     // potential_gradient[q_knee]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    out[0] = t62;                     // potential_hessian[q_ankle][q_ankle]
-    out[1] = t67;                     // potential_hessian[q_ankle][q_knee]
-    out[2] = t67;                     // potential_hessian[q_knee][q_ankle]
-    out[3] = t70;                     // potential_hessian[q_knee][q_knee]
+    out[0] = t58;                     // potential_hessian[q_ankle][q_ankle]
+    out[1] = t63;                     // potential_hessian[q_ankle][q_knee]
+    out[2] = t63;                     // potential_hessian[q_knee][q_ankle]
+    out[3] = t65;                     // potential_hessian[q_knee][q_knee]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
-    out[0] = t32;                     // cable_lengths[ligament]
+    out[0] = t30;                     // cable_lengths[ligament]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 2]
     out[0] = p[0];                    // cable_length_jacobian[q_ankle]
@@ -789,158 +762,156 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[3] = 0.0;                     // cable_length_hessian[ligament/q_knee][q_knee]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = t53;                     // cable_tensions[ligament]
+    out[0] = t50;                     // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t96 = t42 - t44;
-    out[0] = t71;  // com[x]
-    out[1] = t96;  // com[y]
+    const double t91 = t40 - t42;
+    out[0] = t67;  // com[x]
+    out[1] = t91;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t97 = t41 - t44;
-    const double t98 = -t97;
-    const double t99 = t66 - t44;
-    const double t100 = -t99;
-    const double t101 = t47 + t56;
-    const double t102 = -t101;
-    out[0] = t98;   // com_jacobian[x][q_ankle]
-    out[1] = t100;  // com_jacobian[x][q_knee]
-    out[2] = t71;   // com_jacobian[y][q_ankle]
-    out[3] = t102;  // com_jacobian[y][q_knee]
+    const double t92 = t42 - t39;
+    const double t93 = t42 - t61;
+    const double t94 = t48 + t53;
+    const double t95 = -t94;
+    out[0] = t92;  // com_jacobian[x][q_ankle]
+    out[1] = t93;  // com_jacobian[x][q_knee]
+    out[2] = t67;  // com_jacobian[y][q_ankle]
+    out[3] = t95;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
-    out[0] = t52;                     // static_residual[q_ankle]
-    out[1] = t58;                     // static_residual[q_knee]
+    out[0] = t49;                     // static_residual[q_ankle]
+    out[1] = t55;                     // static_residual[q_knee]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
-    out[0] = t62;                      // static_residual_jacobian[q_ankle][q_ankle]
-    out[1] = t67;                      // static_residual_jacobian[q_ankle][q_knee]
-    out[2] = t67;                      // static_residual_jacobian[q_knee][q_ankle]
-    out[3] = t70;                      // static_residual_jacobian[q_knee][q_knee]
+    out[0] = t58;                      // static_residual_jacobian[q_ankle][q_ankle]
+    out[1] = t63;                      // static_residual_jacobian[q_ankle][q_knee]
+    out[2] = t63;                      // static_residual_jacobian[q_knee][q_ankle]
+    out[3] = t65;                      // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
-    const double t103 = t6 * t6;
-    const double t104 = 1.0 - t103;
-    const double t105 = std::sqrt(t104);
-    const double t106 = t5 / t105;
-    const double t107 = t18 / t21;
-    const double t108 = p[0] / t13;
-    const double t109 = t107 + t108;
-    const double t110 = t106 + t109;
-    const double t111 = t27 + t110;
-    const double t112 = 6535.9477124183004 * t10;
-    const double t113 = t112 - 1.0;
-    const double t114 = -t113;
-    const double t115 = std::sqrt(t114);
-    const double t116 = 80.84520834544432 / t115;
-    const double t117 = 19.569471624266146 / t105;
-    const double t118 = t116 + t117;
-    const double t119 = p[0] * t118;
-    const double t120 = t111 - t119;
-    const double t121 = t120 - 0.244978663126864;
-    const double t122 = t121 - q[0];
-    const double t123 = t122 - t7;
-    const double t124 = t49 * t123;
-    const double t125 = t53 - t124;
-    const double t126 = 4273.5042735042734 * t14;
-    const double t127 = 1.0 - t126;
-    const double t128 = std::sqrt(t127);
-    const double t129 = 65.372045046061345 / t128;
-    const double t130 = t117 + t129;
-    const double t131 = p[1] * t130;
-    const double t132 = t2 + t107;
-    const double t133 = t131 + t132;
-    const double t134 = t1 + t133;
-    const double t135 = p[1] / t17;
-    const double t136 = t134 - t135;
-    const double t137 = t4 / t105;
-    const double t138 = t136 - t137;
-    const double t139 = t138 - t7;
-    const double t140 = t49 * t139;
-    const double t141 = p[0] * p[4];
-    const double t142 = t33 * t141;
-    const double t143 = -t49;
-    const double t144 = p[0] * p[2];
-    const double t145 = t33 * t144;
-    const double t146 = t34 * t123;
-    const double t147 = p[1] * t146;
+    const double t96 = t3 / t6;
+    const double t97 = p[0] / t2;
+    const double t98 = t13 * t13;
+    const double t99 = 1.0 - t98;
+    const double t100 = std::sqrt(t99);
+    const double t101 = t12 / t100;
+    const double t102 = t97 + t101;
+    const double t103 = t96 + t102;
+    const double t104 = t25 + t103;
+    const double t105 = 6535.9477124183004 * t0;
+    const double t106 = 1.0 - t105;
+    const double t107 = std::sqrt(t106);
+    const double t108 = 80.84520834544432 / t107;
+    const double t109 = 19.569471624266146 / t100;
+    const double t110 = t108 + t109;
+    const double t111 = p[0] * t110;
+    const double t112 = t104 - t111;
+    const double t113 = t112 - 0.244978663126864;
+    const double t114 = t113 - q[0];
+    const double t115 = t114 - t14;
+    const double t116 = p[4] * t115;
+    const double t117 = p[2] * t116;
+    const double t118 = p[0] * t117;
+    const double t119 = t50 - t118;
+    const double t120 = 4273.5042735042734 * t17;
+    const double t121 = 1.0 - t120;
+    const double t122 = std::sqrt(t121);
+    const double t123 = 65.372045046061345 / t122;
+    const double t124 = t109 + t123;
+    const double t125 = p[1] * t124;
+    const double t126 = t9 + t96;
+    const double t127 = t8 + t126;
+    const double t128 = t125 + t127;
+    const double t129 = p[1] / t19;
+    const double t130 = t128 - t129;
+    const double t131 = t11 / t100;
+    const double t132 = t130 - t131;
+    const double t133 = t132 - t14;
+    const double t134 = t43 * t133;
+    const double t135 = p[0] * p[4];
+    const double t136 = t31 * t135;
+    const double t137 = -t43;
+    const double t138 = p[0] * p[2];
+    const double t139 = t31 * t138;
+    const double t140 = p[1] * t117;
+    const double t141 = -t140;
+    const double t142 = t32 * t133;
+    const double t143 = p[1] * t142;
+    const double t144 = t50 + t143;
+    const double t145 = p[4] * t31;
+    const double t146 = p[1] * t145;
+    const double t147 = p[1] * t32;
     const double t148 = -t147;
-    const double t149 = t34 * t139;
+    const double t149 = p[2] * t31;
     const double t150 = p[1] * t149;
-    const double t151 = t53 + t150;
-    const double t152 = p[4] * t33;
-    const double t153 = p[1] * t152;
-    const double t154 = p[1] * t34;
-    const double t155 = -t154;
-    const double t156 = p[2] * t33;
-    const double t157 = p[1] * t156;
-    out[0] = t125;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t140;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t142;  // static_residual_dp[q_ankle][K]
-    out[3] = t143;  // static_residual_dp[q_ankle][l_v]
-    out[4] = t145;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t148;  // static_residual_dp[q_knee][r_c]
-    out[6] = t151;  // static_residual_dp[q_knee][r_g]
-    out[7] = t153;  // static_residual_dp[q_knee][K]
-    out[8] = t155;  // static_residual_dp[q_knee][l_v]
-    out[9] = t157;  // static_residual_dp[q_knee][active_ligament]
+    out[0] = t119;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t134;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t136;  // static_residual_dp[q_ankle][K]
+    out[3] = t137;  // static_residual_dp[q_ankle][l_v]
+    out[4] = t139;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t141;  // static_residual_dp[q_knee][r_c]
+    out[6] = t144;  // static_residual_dp[q_knee][r_g]
+    out[7] = t146;  // static_residual_dp[q_knee][K]
+    out[8] = t148;  // static_residual_dp[q_knee][l_v]
+    out[9] = t150;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
     out[0] = 0.0;                      // joint_positions[shank][x]
     out[1] = 0.032899999999999999;     // joint_positions[shank][y]
-    out[2] = t73;                      // joint_positions[thigh][x]
-    out[3] = t75;                      // joint_positions[thigh][y]
+    out[2] = t69;                      // joint_positions[thigh][x]
+    out[3] = t71;                      // joint_positions[thigh][y]
   }
   if (double* const out = outs[13]) {  // point_positions [2 x 2]
     out[0] = -0.0030000000000000001;   // point_positions[sole_anchor][x]
     out[1] = 0.020899999999999998;     // point_positions[sole_anchor][y]
-    out[2] = t85;                      // point_positions[thigh_insert][x]
-    out[3] = t90;                      // point_positions[thigh_insert][y]
+    out[2] = t81;                      // point_positions[thigh_insert][x]
+    out[3] = t85;                      // point_positions[thigh_insert][y]
   }
   if (double* const out = outs[14]) {  // pulley_centers [2 x 3]
     out[0] = 0.0;                      // pulley_centers[ankle_pulley][x]
     out[1] = 0.032899999999999999;     // pulley_centers[ankle_pulley][y]
     out[2] = p[0];                     // pulley_centers[ankle_pulley][r]
-    out[3] = t73;                      // pulley_centers[knee_pulley][x]
-    out[4] = t75;                      // pulley_centers[knee_pulley][y]
+    out[3] = t69;                      // pulley_centers[knee_pulley][x]
+    out[4] = t71;                      // pulley_centers[knee_pulley][y]
     out[5] = p[1];                     // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
-    const double t158 = 1.3258176636680326 + t27;
+    const double t151 = 1.3258176636680326 + t25;
+    const double t152 = std::sin(t151), t153 = std::cos(t151);
+    const double t154 = p[0] * t152;
+    const double t155 = p[0] * t153;
+    const double t156 = 0.032899999999999999 - t155;
+    const double t157 = 1.5707963267948966 + q[0];
+    const double t158 = t14 + t157;
     const double t159 = std::sin(t158), t160 = std::cos(t158);
     const double t161 = p[0] * t159;
     const double t162 = p[0] * t160;
     const double t163 = 0.032899999999999999 - t162;
-    const double t164 = 1.5707963267948966 + q[0];
-    const double t165 = t7 + t164;
-    const double t166 = std::sin(t165), t167 = std::cos(t165);
-    const double t168 = p[0] * t166;
-    const double t169 = p[0] * t167;
-    const double t170 = 0.032899999999999999 - t169;
-    const double t171 = p[1] * t166;
-    const double t172 = t171 - t72;
-    const double t173 = p[1] * t167;
-    const double t174 = t75 - t173;
-    const double t175 = q[0] + q[1];
-    const double t176 = t1 + t175;
-    const double t177 = 1.7681918866447774 + t176;
-    const double t178 = std::sin(t177), t179 = std::cos(t177);
-    const double t180 = p[1] * t178;
-    const double t181 = t180 - t72;
-    const double t182 = p[1] * t179;
-    const double t183 = t75 - t182;
+    const double t164 = p[1] * t159;
+    const double t165 = t164 - t68;
+    const double t166 = p[1] * t160;
+    const double t167 = t71 - t166;
+    const double t168 = q[0] + q[1];
+    const double t169 = t8 + t168;
+    const double t170 = 1.7681918866447774 + t169;
+    const double t171 = std::sin(t170), t172 = std::cos(t170);
+    const double t173 = p[1] * t171;
+    const double t174 = t173 - t68;
+    const double t175 = p[1] * t172;
+    const double t176 = t71 - t175;
     out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
     out[1] = 0.020899999999999998;    // cable_segments[ligament/0][y0]
-    out[2] = t161;                    // cable_segments[ligament/0][x1]
-    out[3] = t163;                    // cable_segments[ligament/0][y1]
-    out[4] = t168;                    // cable_segments[ligament/1][x0]
-    out[5] = t170;                    // cable_segments[ligament/1][y0]
-    out[6] = t172;                    // cable_segments[ligament/1][x1]
-    out[7] = t174;                    // cable_segments[ligament/1][y1]
-    out[8] = t181;                    // cable_segments[ligament/2][x0]
-    out[9] = t183;                    // cable_segments[ligament/2][y0]
-    out[10] = t85;                    // cable_segments[ligament/2][x1]
-    out[11] = t90;                    // cable_segments[ligament/2][y1]
+    out[2] = t154;                    // cable_segments[ligament/0][x1]
+    out[3] = t156;                    // cable_segments[ligament/0][y1]
+    out[4] = t161;                    // cable_segments[ligament/1][x0]
+    out[5] = t163;                    // cable_segments[ligament/1][y0]
+    out[6] = t165;                    // cable_segments[ligament/1][x1]
+    out[7] = t167;                    // cable_segments[ligament/1][y1]
+    out[8] = t174;                    // cable_segments[ligament/2][x0]
+    out[9] = t176;                    // cable_segments[ligament/2][y0]
+    out[10] = t81;                    // cable_segments[ligament/2][x1]
+    out[11] = t85;                    // cable_segments[ligament/2][y1]
   }
 }
 

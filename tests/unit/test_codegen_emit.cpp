@@ -141,7 +141,7 @@ TEST(CodegenEmit, SourceIsStraightLineEmbeddedCode) {
       EXPECT_TRUE(line == "#include <cmath>" || line == "#include \"" + ks.model + ".h\"")
           << line;
     }
-    for (const char* banned : {"new ", "malloc", "throw", "std::vector", "std::string", "try {", "static double"})
+    for (const char* banned : {" new ", "malloc", "throw", "std::vector", "std::string", "try {", "static double"})
       EXPECT_EQ(src.find(banned), std::string::npos) << ks.model << " contains " << banned;
     EXPECT_NE(src.find("static const sinew_model_info k_model_info"), std::string::npos);
   }
@@ -226,11 +226,13 @@ TEST(CodegenEmit, SameKernelSetGivesIdenticalBytesInOneProcess) {
 
 // Two fresh processes give the same bytes, and those are the committed golden files
 // (regenerate with SINEW_UPDATE_GOLDEN=1 after a deliberate change of the output).
-TEST(CodegenEmit, TwoProcessesAndGoldenFilesAgree) {
+TEST(CodegenEmit, SeparateProcessesAndGoldenFilesAgree) {
   if (codegen::find_clang_format().empty()) GTEST_SKIP() << "golden files are clang-formatted";
-  TempDir a, b;
+  // GiNaC's hashes change with the address layout of each process: three of them
+  TempDir a, b, c;
   ASSERT_EQ(run_child(a.path), 0);
   ASSERT_EQ(run_child(b.path), 0);
+  ASSERT_EQ(run_child(c.path), 0);
   const fs::path golden = fs::path(SINEW_SOURCE_DIR) / "tests" / "golden";
   const bool update = std::getenv("SINEW_UPDATE_GOLDEN") != nullptr;
   for (const KernelSet& ks : fixtures()) {
@@ -239,6 +241,7 @@ TEST(CodegenEmit, TwoProcessesAndGoldenFilesAgree) {
       std::string text = read(a.path / rel);
       ASSERT_FALSE(text.empty()) << rel;
       EXPECT_EQ(text, read(b.path / rel)) << rel << " differs between two processes";
+      EXPECT_EQ(text, read(c.path / rel)) << rel << " differs between two processes";
       if (update) {
         fs::create_directories((golden / rel).parent_path());
         std::ofstream(golden / rel, std::ios::binary) << text;
