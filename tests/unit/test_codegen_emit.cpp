@@ -256,9 +256,10 @@ TEST(CodegenEmit, WithoutClangFormatWarnsOnceAndStillEmitsValidCode) {
   std::string out;
   // PATH without clang-format; the child is started by absolute path
   ASSERT_EQ(run_child(dir.path, "PATH=/nonexistent", &out), 0) << out;
-  size_t first = out.find("sinew: warning: clang-format not found on PATH");
-  EXPECT_NE(first, std::string::npos) << out;
-  EXPECT_EQ(out.find("clang-format not found", first + 1), std::string::npos) << "warned twice";
+  const std::string warning = "sinew: warning: clang-format not found on PATH";
+  size_t first = out.find(warning);
+  ASSERT_NE(first, std::string::npos) << out;
+  EXPECT_EQ(out.find(warning, first + warning.size()), std::string::npos) << "warned twice";
   std::string src = read(dir.path / "shared" / "shared.cpp");
   EXPECT_NE(src.find("extern \"C\" void shared_k1("), std::string::npos);
   if (on_path("g++")) {

@@ -1,0 +1,152 @@
+// `sinew reproduce bird-leg` checked against independent results, not against its own output:
+//  - Sinew's equilibrium solves the paper's closed-form equations (eq 13, 18) once eq 6 is
+//    corrected: the derived model and the hand derivation agree;
+//  - the paper's printed equations, solved here, give the paper's printed numbers (to the
+//    precision of its printed parameters): the differences are the erratum, not the solver;
+//  - K_min is eq 29-30's max(y1 / r_d^2, y2 / r_c^2) at Sinew's equilibrium;
+//  - the three special cases of sec 2.5 hold exactly;
+//  - physics the paper states: one cable is never stable (det K(1:2, 1:2) < 0), three and
+//    four ligaments are, and a single bi-articular ligament cannot stabilise the double
+//    pendulum on either route (closed form: docs/paper-errata.md, section 5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "examples/bird_leg/paper_equations.h"
+#include "examples/reproduce.h"
+
+namespace sinew {
+namespace {
+
+namespace paper = bird_leg::paper;
+
+class BirdLeg : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string path = ::testing::TempDir() + "bird_leg.json";
+    ReproduceOptions opt;
+    opt.json = path;
+    std::stringstream sink;
+    std::streambuf* old = std::cout.rdbuf(sink.rdbuf());
+    status_ = reproduce_bird_leg(opt);
+    std::cout.rdbuf(old);
+    std::ifstream f(path);
+    j_ = new nlohmann::json(nlohmann::json::parse(f));
+  }
+  static void TearDownTestSuite() { delete j_; }
+  const nlohmann::json& j() const { return *j_; }
+  static inline int status_ = -1;
+  static inline nlohmann::json* j_ = nullptr;
+};
+
+Eigen::Vector4d vec4(const nlohmann::json& a) {
+  return Eigen::Vector4d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>(),
+                         a[3].get<double>());
+}
+
+TEST_F(BirdLeg, RunsCleanly) {
+  EXPECT_EQ(status_, 0);
+  EXPECT_TRUE(j()["failures"].empty()) << j()["failures"].dump(1);
+  for (const char* key : {"l_meas", "qe", "Fe", "fig6", "K_min", "minors_K20000", "sec3", "sec4",
+                          "sec5"})
+    EXPECT_TRUE(j().contains(key)) << key;
+}
+
+TEST_F(BirdLeg, EquilibriumSolvesThePapersCorrectedClosedForm) {
+  const Eigen::Vector4d qe = vec4(j()["qe"]);
+  const double Fe = j()["Fe"];
+  const paper::Equilibrium hand =
+      paper::solve_eq18(j()["l_meas"].get<double>(), qe + Eigen::Vector4d::Constant(0.02), 0.5,
+                        paper::r_d, /*printed_eq6=*/false);
+  ASSERT_TRUE(hand.converged);
+  EXPECT_LT((hand.q - qe).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(hand.F, Fe, 1e-6);
+  // Fig. 6 lengths too
+  for (const auto& c : j()["fig6"]) {
+    const double len = c["length"].get<double>() - 0.0523 + j()["l_meas"].get<double>();
+    const paper::Equilibrium h = paper::solve_eq18(len, vec4(c["qe"]), c["Fe"].get<double>(),
+                                                   paper::r_d, false);
+    ASSERT_TRUE(h.converged);
+    EXPECT_LT((h.q - vec4(c["qe"])).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+TEST_F(BirdLeg, PrintedEquationsGiveThePapersNumbers) {
+  // sec 2.4: qe = [0.1288, -0.2779, 0.5749, -1.6494], Fe = 0.6268 mg for l - l0 = 0.0523;
+  // the printed parameters have 3-4 digits, so agreement to a few 1e-3 is all they allow
+  const paper::Equilibrium e = paper::solve_eq18(0.0523, Eigen::Vector4d(0.1, -0.3, 0.6, -1.6));
+  ASSERT_TRUE(e.converged);
+  const Eigen::Vector4d printed(0.1288, -0.2779, 0.5749, -1.6494);
+  EXPECT_LT((e.q - printed).cwiseAbs().maxCoeff(), 4e-3);
+  EXPECT_NEAR(e.F, 0.6268, 5e-3);
+  // Fig. 6 forces
+  const double len[4] = {0.0443, 0.0503, 0.0563, 0.0623}, F[4] = {0.0852, 0.4933, 0.8854, 1.2474};
+  for (int c = 0; c < 4; ++c) {
+    const paper::Equilibrium f = paper::solve_eq18(len[c], e.q, e.F);
+    ASSERT_TRUE(f.converged);
+    EXPECT_NEAR(f.F, F[c], 6e-3) << "case " << c;
+  }
+  // and the measured configuration's length with the printed eq 6 is the paper's 0.0523
+  EXPECT_NEAR(paper::variable_length(Eigen::Vector4d(0.0493, -0.5055, 1.1088, -1.4057)), 0.0523,
+              1e-4);
+}
+
+TEST_F(BirdLeg, KminIsEq29And30AtTheEquilibrium) {
+  const Eigen::Vector4d q = vec4(j()["qe"]);
+  const double lG = std::hypot(paper::L_CoM - paper::L_at, paper::l_CoM - paper::l_at);
+  // eq 3-4: l_G cos(t + theta_G) = (l_CoM - l_at) cos t + (L_CoM - L_at) sin t
+  const double thetaG = std::atan2(-(paper::L_CoM - paper::L_at), paper::l_CoM - paper::l_at);
+  const double t1 = q[0], t2 = t1 + q[1], t3 = t2 + q[2], t4 = t3 + q[3] + thetaG;
+  const double y1 = paper::l_p * std::cos(t1) + paper::l_j * std::cos(t2) +
+                    paper::l_c * std::cos(t3) + lG * std::cos(t4);
+  const double y2 = paper::l_j * std::cos(t2) + paper::l_c * std::cos(t3) + lG * std::cos(t4);
+  const double kmin = std::max(y1 / (paper::r_d * paper::r_d), y2 / (paper::r_c * paper::r_c));
+  EXPECT_NEAR(j()["K_min"].get<double>(), kmin, 1e-6 * kmin);
+}
+
+TEST_F(BirdLeg, OneCableIsNeverStable) {
+  EXPECT_LT(j()["minors_K20000"][1].get<double>(), 0);  // eq 38
+  EXPECT_FALSE(j()["sec2_stable_for_some_K"].get<bool>());
+}
+
+TEST_F(BirdLeg, SpecialCasesOfSection25) {
+  const auto& s = j()["sec2_5"];
+  EXPECT_NEAR(s["knee_over_finger_dx"].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(s["com_over_finger_dx"].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(s["vertical_foot_q1"].get<double>(), 0, 1e-12);
+}
+
+TEST_F(BirdLeg, ThreeLigamentsAreStableWithThePapersRadii) {
+  const auto& s = j()["sec3"];
+  EXPECT_NEAR(s["Rc"].get<double>(), 0.0022, 5e-5);
+  EXPECT_NEAR(s["Rd"].get<double>(), 0.0032, 5e-5);
+  EXPECT_TRUE(s["stable"].get<bool>());
+  // q1, q2 are the measured ones: the two ligaments balance those joints alone
+  EXPECT_NEAR(s["qe"][0].get<double>(), 0.0493, 1e-6);
+  EXPECT_NEAR(s["qe"][1].get<double>(), -0.5055, 1e-6);
+  for (const auto& f : s["forces"]) EXPECT_GE(f.get<double>(), -1e-9);
+}
+
+TEST_F(BirdLeg, FourLigamentsRespectTheForceBoundAndStiffen) {
+  const auto& s = j()["sec4"];
+  for (const auto& f : s["F"]) EXPECT_GE(f.get<double>(), 0.05 - 1e-7);
+  ASSERT_FALSE(s["K_min_identical"].is_null());
+  EXPECT_GT(s["K_min_identical"].get<double>(), 1e4);
+  EXPECT_LT(s["K_min_identical"].get<double>(), 2e5);
+}
+
+TEST_F(BirdLeg, SingleBiarticularLigamentNeverStabilisesTheDoublePendulum) {
+  for (const char* route : {"plus", "minus"}) {
+    const auto& s = j()["sec5"][route];
+    EXPECT_GE(s["cases"].get<int>(), 50) << route;
+    EXPECT_EQ(s["positive_definite"].get<int>(), 0) << route;
+  }
+}
+
+}  // namespace
+}  // namespace sinew
