@@ -58,12 +58,11 @@ std::string clang_format(const std::string& text, const std::string& filename) {
     return text;
   }
   close(fd);
-  {
-    std::ofstream(tmpl, std::ios::binary) << text;
-  }
+  { std::ofstream(tmpl, std::ios::binary) << text; }
   // the style is explicit, so no .clang-format lookup happens
   std::string cmd = shell_quote(exe) + " --style=" + shell_quote(kClangFormatStyle) +
-                    " --assume-filename=" + shell_quote(filename) + " < " + shell_quote(tmpl) + " 2>/dev/null";
+                    " --assume-filename=" + shell_quote(filename) + " < " + shell_quote(tmpl) +
+                    " 2>/dev/null";
   std::string out;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe) {

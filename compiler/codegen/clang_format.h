@@ -13,8 +13,8 @@ inline constexpr const char* kClangFormatStyle = "{BasedOnStyle: Google, ColumnL
 const std::string& find_clang_format();
 
 // text formatted with kClangFormatStyle; filename (e.g. "quail_leg.cpp") tells clang-format the
-// language and which include is the file's own header. When clang-format is missing or fails, returns
-// text unchanged and prints one warning to stderr (once per process).
+// language and which include is the file's own header. When clang-format is missing or fails,
+// returns text unchanged and prints one warning to stderr (once per process).
 std::string clang_format(const std::string& text, const std::string& filename);
 
 }  // namespace sinew::codegen

@@ -12,8 +12,12 @@ namespace sinew::codegen {
 int Builder::intern(const Instr& in) {
   std::uint64_t bits = 0;
   if (in.op == Op::Const) std::memcpy(&bits, &in.value, sizeof bits);
-  Key key{static_cast<int>(in.op), in.a, in.b, bits,
-          in.op == Op::Input ? static_cast<int>(in.input) : 0, in.op == Op::Input ? in.index : 0,
+  Key key{static_cast<int>(in.op),
+          in.a,
+          in.b,
+          bits,
+          in.op == Op::Input ? static_cast<int>(in.input) : 0,
+          in.op == Op::Input ? in.index : 0,
           in.op == Op::Call ? static_cast<int>(in.fn) : 0};
   auto it = table_.find(key);
   if (it != table_.end()) return it->second;
@@ -130,18 +134,30 @@ int Builder::neg(int a) {
 
 static double evaluate(Fn fn, double x, double y) {
   switch (fn) {
-    case Fn::Sin: return std::sin(x);
-    case Fn::Cos: return std::cos(x);
-    case Fn::Tan: return std::tan(x);
-    case Fn::Asin: return std::asin(x);
-    case Fn::Acos: return std::acos(x);
-    case Fn::Atan: return std::atan(x);
-    case Fn::Atan2: return std::atan2(x, y);
-    case Fn::Exp: return std::exp(x);
-    case Fn::Log: return std::log(x);
-    case Fn::Abs: return std::fabs(x);
-    case Fn::Sqrt: return std::sqrt(x);
-    case Fn::Pow: return std::pow(x, y);
+    case Fn::Sin:
+      return std::sin(x);
+    case Fn::Cos:
+      return std::cos(x);
+    case Fn::Tan:
+      return std::tan(x);
+    case Fn::Asin:
+      return std::asin(x);
+    case Fn::Acos:
+      return std::acos(x);
+    case Fn::Atan:
+      return std::atan(x);
+    case Fn::Atan2:
+      return std::atan2(x, y);
+    case Fn::Exp:
+      return std::exp(x);
+    case Fn::Log:
+      return std::log(x);
+    case Fn::Abs:
+      return std::fabs(x);
+    case Fn::Sqrt:
+      return std::sqrt(x);
+    case Fn::Pow:
+      return std::pow(x, y);
   }
   SINEW_ASSERT(false, "evaluate: unknown Fn");
 }

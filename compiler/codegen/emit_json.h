@@ -4,9 +4,8 @@
 // 2-space indent, final newline: the text is deterministic.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "compiler/codegen/ir.h"
 #include "compiler/codegen/pipeline.h"

@@ -1,9 +1,19 @@
 #include "compiler/codegen/interpret.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace sinew {
+
+// evalf takes x^2.0 of a negative x through the complex logarithm and leaves an imaginary
+// part of rounding size; anything larger is a genuinely complex value.
+static bool negligibly_complex(const GiNaC::numeric& n) {
+  if (n.is_real()) return true;
+  double re = n.real().to_double(), im = n.imag().to_double();
+  return std::fabs(im) <= 1e-14 * std::max(1.0, std::fabs(re));
+}
 
 InterpretedModel::InterpretedModel(KernelSet ks) : ks_(std::move(ks)) {}
 
@@ -18,13 +28,13 @@ void InterpretedModel::eval(int k, const double* q, const double* qd, const doub
   for (int r = 0, e = 0; r < kn.rows(); ++r)
     for (int c = 0; c < kn.cols(); ++c, ++e) {
       GiNaC::ex v = kn.value(r, c).subs(values).evalf();
-      if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+      if (!GiNaC::is_a<GiNaC::numeric>(v) || !negligibly_complex(GiNaC::ex_to<GiNaC::numeric>(v))) {
         std::ostringstream s;
         s << "interpreted model '" << ks_.model << "': kernel '" << kn.name << "' entry [" << r
           << "][" << c << "] is not a real number: " << v;
         throw std::runtime_error(s.str());
       }
-      out[e] = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+      out[e] = GiNaC::ex_to<GiNaC::numeric>(v).real().to_double();
     }
 }
 

@@ -24,15 +24,13 @@ class InterpretedModel : public KernelModel {
   const std::vector<double>& p_defaults() const override { return ks_.in.p_defaults; }
   int nkernels() const override { return static_cast<int>(ks_.kernels.size()); }
   const std::string& kernel_name(int k) const override { return ks_.kernels[k].name; }
-  KernelShape shape(int k) const override {
-    return {ks_.kernels[k].rows(), ks_.kernels[k].cols()};
-  }
+  KernelShape shape(int k) const override { return {ks_.kernels[k].rows(), ks_.kernels[k].cols()}; }
   // q: nq values, qd: nq values or null (then qd symbols stay symbols, and a kernel that
   // reads them throws), p: np values, out: rows*cols, row-major.
   // Throws std::runtime_error naming model, kernel and entry when an entry does not
-  // evaluate to a real number. Not thread-safe (GiNaC is not).
-  void eval(int k, const double* q, const double* qd, const double* p,
-            double* out) const override;
+  // evaluate to a real number (an imaginary part of rounding size, as evalf leaves for
+  // x^2.0 with x < 0, is dropped). Not thread-safe (GiNaC is not).
+  void eval(int k, const double* q, const double* qd, const double* p, double* out) const override;
   std::string backend() const override { return "interpreted (GiNaC)"; }
 
   const KernelSet& kernel_set() const { return ks_; }

@@ -9,18 +9,30 @@ namespace sinew::codegen {
 
 const char* fn_name(Fn fn) {
   switch (fn) {
-    case Fn::Sin: return "sin";
-    case Fn::Cos: return "cos";
-    case Fn::Tan: return "tan";
-    case Fn::Asin: return "asin";
-    case Fn::Acos: return "acos";
-    case Fn::Atan: return "atan";
-    case Fn::Atan2: return "atan2";
-    case Fn::Exp: return "exp";
-    case Fn::Log: return "log";
-    case Fn::Abs: return "fabs";
-    case Fn::Sqrt: return "sqrt";
-    case Fn::Pow: return "pow";
+    case Fn::Sin:
+      return "sin";
+    case Fn::Cos:
+      return "cos";
+    case Fn::Tan:
+      return "tan";
+    case Fn::Asin:
+      return "asin";
+    case Fn::Acos:
+      return "acos";
+    case Fn::Atan:
+      return "atan";
+    case Fn::Atan2:
+      return "atan2";
+    case Fn::Exp:
+      return "exp";
+    case Fn::Log:
+      return "log";
+    case Fn::Abs:
+      return "fabs";
+    case Fn::Sqrt:
+      return "sqrt";
+    case Fn::Pow:
+      return "pow";
   }
   SINEW_ASSERT(false, "fn_name: unknown Fn");
 }
@@ -39,12 +51,19 @@ OpCounts count_ops(const Function& f) {
     const Instr& in = f.code[i];
     switch (in.op) {
       case Op::Const:
-      case Op::Input: break;
+      case Op::Input:
+        break;
       case Op::Add:
       case Op::Sub:
-      case Op::Neg: ++c.add; break;
-      case Op::Mul: ++c.mul; break;
-      case Op::Div: ++c.div; break;
+      case Op::Neg:
+        ++c.add;
+        break;
+      case Op::Mul:
+        ++c.mul;
+        break;
+      case Op::Div:
+        ++c.div;
+        break;
       case Op::Call:
         // a pair is counted at its first member only
         if (in.partner < 0)

@@ -23,11 +23,11 @@ enum class InputKind { Q, Qd, P };
 
 struct Instr {
   Op op = Op::Const;
-  int a = -1, b = -1;             // operands (value indices); b only for binary ops / 2-arg calls
-  double value = 0.0;             // Const
+  int a = -1, b = -1;              // operands (value indices); b only for binary ops / 2-arg calls
+  double value = 0.0;              // Const
   InputKind input = InputKind::Q;  // Input
-  int index = 0;                  // Input: q[index], qd[index] or p[index]
-  Fn fn = Fn::Sin;                // Call
+  int index = 0;                   // Input: q[index], qd[index] or p[index]
+  Fn fn = Fn::Sin;                 // Call
   // sin/cos of the same argument, computed together: the index of the other one, else -1.
   int partner = -1;
 

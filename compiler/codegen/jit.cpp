@@ -104,8 +104,7 @@ std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& 
   const std::string symbol = ks.model + "_model_info";
   using InfoFn = const sinew_model_info* (*)();
   auto info_fn = reinterpret_cast<InfoFn>(dlsym(handle, symbol.c_str()));
-  if (!info_fn)
-    throw std::runtime_error("jit: " + so.string() + " has no symbol " + symbol);
+  if (!info_fn) throw std::runtime_error("jit: " + so.string() + " has no symbol " + symbol);
   return std::make_shared<FunctionTableModel>(info_fn(), "generated (jit: " + so.string() + ")",
                                               std::move(library));
 }

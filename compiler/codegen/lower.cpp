@@ -82,9 +82,7 @@ class Lowerer {
       inputs_.emplace(syms[i], InputRef{kind, static_cast<int>(i)});
   }
 
-  std::string where() const {
-    return " in kernel '" + kernel_ + "' of model '" + ks_.model + "'";
-  }
+  std::string where() const { return " in kernel '" + kernel_ + "' of model '" + ks_.model + "'"; }
 
   static bool is_exact_integer(const ex& e) {
     return is_a<numeric>(e) && ex_to<numeric>(e).is_integer();

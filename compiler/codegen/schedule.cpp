@@ -39,8 +39,8 @@ std::vector<int> owners(const Program& prog) {
     std::vector<char> seen(prog.values.size(), 0);
     for (int root : prog.outputs[k])
       post_order(prog, root, seen, [&](int v) {
-        owner[v] = owner[v] == kUnused || owner[v] == static_cast<int>(k) ? static_cast<int>(k)
-                                                                          : kShared;
+        owner[v] =
+            owner[v] == kUnused || owner[v] == static_cast<int>(k) ? static_cast<int>(k) : kShared;
       });
   }
   // a sin/cos pair is computed in one place: shared when its members' kernels differ

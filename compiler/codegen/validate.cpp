@@ -29,9 +29,9 @@ void validate(const KernelSet& ks) {
   for (const Kernel& k : ks.kernels) {
     const std::string km = m + "kernel '" + k.name + "': ";
     SINEW_ASSERT(is_c_identifier(k.name), km + "name is not a C identifier");
-    SINEW_ASSERT(k.name != "evaluate_all" && k.name != "model_info" && k.name != "nq" &&
-                     k.name != "np",
-                 km + "name clashes with a generated function");
+    SINEW_ASSERT(
+        k.name != "evaluate_all" && k.name != "model_info" && k.name != "nq" && k.name != "np",
+        km + "name clashes with a generated function");
     SINEW_ASSERT(names.insert(k.name).second, km + "duplicate kernel name");
     SINEW_ASSERT(k.row_names.empty() || static_cast<int>(k.row_names.size()) == k.rows(),
                  km + "row_names must be empty or have one name per row");

@@ -1,5 +1,7 @@
 #include "examples/common/loaded_model.h"
 
+#include <cmath>
+
 #include "compiler/mechanism/resolve.h"
 #include "compiler/pipeline.h"
 #include "generated/registry.h"
@@ -99,8 +101,29 @@ nlohmann::json pose_json(const LoadedModel& m, const Eigen::VectorXd& q, const E
       if (c(i, 2) > 0) pulleys.push_back({c(i, 0), c(i, 1), c(i, 2)});
     pose["pulleys"] = pulleys;
   }
-  if (k.find("cable_segments") >= 0)
-    pose["cable_segments"] = rows(eval(k, "cable_segments", q, p));
+  if (k.find("cable_segments") >= 0) {
+    const Eigen::MatrixXd seg = eval(k, "cable_segments", q, p);
+    const Eigen::MatrixXd centres = eval(k, "pulley_centers", q, p);
+    pose["cable_segments"] = rows(seg);
+    // wrap arcs between the end of the piece arriving at a pulley and the start of the one
+    // leaving it; counter-clockwise from theta0 to theta1 (docs/figures.md)
+    nlohmann::json arcs = nlohmann::json::array();
+    int row = 0;
+    for (const Cable& c : mech.cables) {
+      for (size_t e = 1; e + 1 < c.path.size(); ++e) {
+        const PathElement& pe = c.path[e];
+        if (pe.kind != PathElement::Kind::Wrap || centres(pe.pulley, 2) <= 0) continue;
+        const Eigen::Vector2d ctr = centres.row(pe.pulley).head<2>().transpose();
+        const Eigen::Vector2d in = seg.row(row + e - 1).segment<2>(2).transpose() - ctr;
+        const Eigen::Vector2d out = seg.row(row + e).head<2>().transpose() - ctr;
+        double a = std::atan2(in.y(), in.x()), b = std::atan2(out.y(), out.x());
+        if (pe.side == Side::Left) std::swap(a, b);  // clockwise wrap
+        arcs.push_back({ctr.x(), ctr.y(), centres(pe.pulley, 2), a, b});
+      }
+      row += static_cast<int>(c.path.size()) - 1;
+    }
+    pose["cable_arcs"] = arcs;
+  }
   const Eigen::Vector2d com = m.statics->com(q, p);
   pose["com"] = {com.x(), com.y()};
   if (m.statics->info().support_x)

@@ -122,8 +122,10 @@ TEST(CodegenEmit, HeaderDocumentsTheModel) {
            "//   5: kinetic_energy [1 x 1], uses qd",
            "#pragma once",
            "constexpr int pendulum2_nq = 2, pendulum2_np = 5;",
-           "extern \"C\" void pendulum2_potential(const double* q, const double* qd, const double* p,",
-           "extern \"C\" void pendulum2_evaluate_all(const double* q, const double* qd, const double* p,",
+           "extern \"C\" void pendulum2_potential(const double* q, const double* qd, const double* "
+           "p,",
+           "extern \"C\" void pendulum2_evaluate_all(const double* q, const double* qd, const "
+           "double* p,",
            "double* const* outs) noexcept;",
            "extern \"C\" const sinew_model_info* pendulum2_model_info(void);",
        })
@@ -138,10 +140,10 @@ TEST(CodegenEmit, SourceIsStraightLineEmbeddedCode) {
     std::string line;
     while (std::getline(lines, line)) {
       if (line.rfind("#include", 0) != 0) continue;
-      EXPECT_TRUE(line == "#include <cmath>" || line == "#include \"" + ks.model + ".h\"")
-          << line;
+      EXPECT_TRUE(line == "#include <cmath>" || line == "#include \"" + ks.model + ".h\"") << line;
     }
-    for (const char* banned : {" new ", "malloc", "throw", "std::vector", "std::string", "try {", "static double"})
+    for (const char* banned :
+         {" new ", "malloc", "throw", "std::vector", "std::string", "try {", "static double"})
       EXPECT_EQ(src.find(banned), std::string::npos) << ks.model << " contains " << banned;
     EXPECT_NE(src.find("static const sinew_model_info k_model_info"), std::string::npos);
   }
@@ -202,8 +204,8 @@ TEST(CodegenEmit, JsonSidecarHasSizesNamesAndOpCounts) {
   const auto& ops = j["kernels"][3]["ops"];  // positions
   EXPECT_EQ(ops["calls"]["sincos"], 2);
   EXPECT_FALSE(ops["calls"].contains("sin"));
-  EXPECT_EQ(ops["total"].get<int>(), ops["add"].get<int>() + ops["mul"].get<int>() +
-                                         ops["div"].get<int>() + 2);
+  EXPECT_EQ(ops["total"].get<int>(),
+            ops["add"].get<int>() + ops["mul"].get<int>() + ops["div"].get<int>() + 2);
   EXPECT_EQ(j["kernels"][6]["ops"]["total"], 2);  // structure: l1 * l1 * g
   EXPECT_TRUE(j["evaluate_all"]["ops"].contains("total"));
 }

@@ -81,8 +81,7 @@ inline KernelSet pendulum_set() {
                 GiNaC::numeric(1, 2) * m2 * (GiNaC::pow(vel(x2), 2) + GiNaC::pow(vel(y2), 2));
   const std::vector<std::string> qn = {"q1", "q2"};
   ks.kernels.push_back(kernel("potential", "gravitational potential energy U (J)", scalar(U)));
-  ks.kernels.push_back(
-      kernel("potential_gradient", "dU/dq (J/rad)", gradient(U, ks.in.q), qn, {}));
+  ks.kernels.push_back(kernel("potential_gradient", "dU/dq (J/rad)", gradient(U, ks.in.q), qn, {}));
   ks.kernels.push_back(
       kernel("potential_hessian", "d2U/dq2 (J/rad^2)", hessian(U, ks.in.q), qn, qn));
   GiNaC::matrix pos(2, 2);
@@ -90,11 +89,11 @@ inline KernelSet pendulum_set() {
   pos(0, 1) = y1;
   pos(1, 0) = x2;
   pos(1, 1) = y2;
-  ks.kernels.push_back(kernel("positions", "link end positions (m)", pos, {"link1", "link2"},
-                              {"x", "y"}));
+  ks.kernels.push_back(
+      kernel("positions", "link end positions (m)", pos, {"link1", "link2"}, {"x", "y"}));
   GiNaC::ex Texp = T.expand();
-  ks.kernels.push_back(kernel("mass_matrix", "M(q) = d2T/dqd2 (kg m^2)",
-                              hessian(Texp, ks.in.qd), qn, qn));
+  ks.kernels.push_back(
+      kernel("mass_matrix", "M(q) = d2T/dqd2 (kg m^2)", hessian(Texp, ks.in.qd), qn, qn));
   ks.kernels.push_back(kernel("kinetic_energy", "T(q, qd) (J)", scalar(T), {}, {}, true));
   GiNaC::matrix st(2, 2);
   st(0, 0) = 0;
@@ -134,10 +133,10 @@ inline KernelSet cable_set() {
   J(0, 1) = L.diff(q2);
   ks.kernels.push_back(kernel("cable_jacobian", "dL/dq (m/rad)", J, {"cable"}, qn));
   ks.kernels.push_back(kernel("cable_hessian", "d2L/dq2 (m/rad^2)", hessian(L, ks.in.q), qn, qn));
-  ks.kernels.push_back(kernel("elastic_energy", "k/2 (L - l0)^2 (J)",
-                              scalar(k / 2 * pow(L - l0, 2))));
-  ks.kernels.push_back(kernel("cable_speed", "dL/dt (m/s)",
-                              scalar(J(0, 0) * qd1 + J(0, 1) * qd2), {}, {}, true));
+  ks.kernels.push_back(
+      kernel("elastic_energy", "k/2 (L - l0)^2 (J)", scalar(k / 2 * pow(L - l0, 2))));
+  ks.kernels.push_back(
+      kernel("cable_speed", "dL/dt (m/s)", scalar(J(0, 0) * qd1 + J(0, 1) * qd2), {}, {}, true));
   std::vector<GiNaC::ex> f = {
       GiNaC::exp(-pow(q1, 2)) * GiNaC::log(2 + pow(q2, 2)),
       GiNaC::tan(q1 / 3) - GiNaC::acos(q2 / 4),
@@ -166,7 +165,8 @@ inline KernelSet shared_sin_set() {
   GiNaC::ex s = GiNaC::sin(q1 + q2);
   ks.kernels.push_back(kernel("k1", "a sin(q1 + q2)", scalar(a * s)));
   ks.kernels.push_back(kernel("k2", "sin(q1 + q2) + q1", scalar(s + q1)));
-  ks.kernels.push_back(kernel("k3", "sin(q1 + q2)^2 and q2^2", row({GiNaC::pow(s, 2), GiNaC::pow(q2, 2)})));
+  ks.kernels.push_back(
+      kernel("k3", "sin(q1 + q2)^2 and q2^2", row({GiNaC::pow(s, 2), GiNaC::pow(q2, 2)})));
   return ks;
 }
 

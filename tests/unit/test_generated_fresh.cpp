@@ -68,5 +68,25 @@ TEST(Generated, EverySpecIsLinked) {
   EXPECT_EQ(models, linked);
 }
 
+// The committed kernels compile warning-free as C++17 with both compilers, on their own
+// (the header carries the ABI block: no Sinew include path needed).
+TEST(Generated, CompileWarningFreeWithGccAndClang) {
+  for (const char* cxx : {"g++", "clang++"}) {
+    if (std::system((std::string("command -v ") + cxx + " > /dev/null").c_str()) != 0) {
+      ADD_FAILURE() << cxx << " not found (.ci/setup installs it)";
+      continue;
+    }
+    for (const std::string& spec : spec_files()) {
+      const std::string model = load_mechanism(spec).name;
+      const std::string src = kRoot + "/generated/" + model + "/" + model + ".cpp";
+      const std::string obj = ::testing::TempDir() + model + "_" + cxx + ".o";
+      const std::string cmd = std::string(cxx) +
+                              " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Werror -Wshadow "
+                              "-Wconversion -Wno-sign-conversion -c '" + src + "' -o '" + obj + "'";
+      EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sinew
