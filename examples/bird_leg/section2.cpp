@@ -153,16 +153,21 @@ void section2(Report& r) {
              "paper_eq_q3", "paper_eq_q4", "paper_eq_F"},
             csv);
     nlohmann::json angles = {{"ylabel", "joint angle (rad)"}, {"series", nlohmann::json::array()}};
-    for (int j = 0; j < 4; ++j) {
-      angles["series"].push_back(series("q" + std::to_string(j + 1), x, q[j]));
-      angles["series"].push_back(
-          series("q" + std::to_string(j + 1) + " (paper's printed eqs)", x, pq[j], "dashed"));
+    for (int j = 0; j < 4; ++j) {  // each coordinate and its printed-eq twin in one colour
+      const std::string colour = "C" + std::to_string(j);
+      nlohmann::json a = series("q" + std::to_string(j + 1), x, q[j]);
+      nlohmann::json b = series("q" + std::to_string(j + 1) + " (paper's printed eqs)", x, pq[j],
+                                "dashed");
+      a["color"] = b["color"] = colour;
+      angles["series"].push_back(a);
+      angles["series"].push_back(b);
     }
     nlohmann::json force = {{"ylabel", "F / mg"},
                             {"series", {series("Sinew", x, F), series("paper's printed eqs", x, pF,
                                                                       "dashed")}}};
     for (int c = 0; c < 4; ++c)
-      force["markers"].push_back({{"x", kFig6Length[c]}, {"y", kFig6F[c]}, {"label", "paper Fig. 6"}});
+      force["markers"].push_back(
+          {{"x", kFig6Length[c]}, {"y", kFig6F[c]}, {"label", c == 0 ? "paper Fig. 6" : ""}});
     r.figures.push_back(
         {{"id", "fig07_vs_cable_length"}, {"kind", "curves"},
          {"title", "Equilibrium, CoM projection and cable force vs cable length (Fig. 7)"},
