@@ -35,7 +35,22 @@ struct Parameter {
   SourceLoc loc;
 };
 
-enum class JointType { Revolute, Prismatic, Fixed };
+// Revolute/Prismatic: 1 coordinate. PlanarFloating (planar only): x, y, theta of the body
+// frame in the parent frame, 3 coordinates. Free (spatial only): x, y, z then Z-Y-X Euler
+// angles (yaw, pitch, roll) of the body frame in the parent frame, 6 coordinates.
+enum class JointType { Revolute, Prismatic, Fixed, PlanarFloating, Free };
+
+// number of generalized coordinates a joint type adds
+inline int joint_dofs(JointType t) {
+  switch (t) {
+    case JointType::Revolute:
+    case JointType::Prismatic: return 1;
+    case JointType::Fixed: return 0;
+    case JointType::PlanarFloating: return 3;
+    case JointType::Free: return 6;
+  }
+  return 0;
+}
 
 struct Joint {
   std::string name;          // also the generalized coordinate's name (q1, knee, ...)
@@ -45,7 +60,8 @@ struct Joint {
   Vec axis;                  // rotation/translation axis in the parent's frame (3D); planar:
                              // {0,0,+1} or {0,0,-1}; sign flips the coordinate's direction
   GiNaC::ex offset = 0;      // body angle (or position) = offset + q at q = 0
-  int coord = -1;            // index into Mechanism::coords; -1 for fixed joints
+  int coord = -1;            // index of its first coordinate in Mechanism::coords (it owns
+                             // joint_dofs(type) consecutive ones); -1 for fixed joints
   SourceLoc loc;
 };
 
@@ -120,11 +136,31 @@ struct Spring {
   SourceLoc loc;
 };
 
+// A closed kinematic loop: point a (on one body) and point b (on another) coincide, and with
+// `orientation` the two bodies keep their relative angle (planar: 1 equation; spatial: 3).
+// Planar: 2 (+1) constraint equations Phi(q) = 0; spatial: 3 (+3).
+struct Loop {
+  std::string name;
+  PointRef a, b;
+  bool orientation = false;
+  GiNaC::ex angle_offset = 0;     // planar, with orientation: theta_b - theta_a = angle_offset
+  SourceLoc loc;
+};
+
+// A point that can touch the ground plane (planar: y = 0; spatial: z = 0), e.g. heel, toe.
+// When in contact it is held by a unilateral constraint (normal force >= 0) and friction.
+struct Contact {
+  std::string name;
+  PointRef point;
+  SourceLoc loc;
+};
+
 struct Coordinate {
   std::string name;
   int body = 0;                   // body whose joint this coordinate drives
   std::string unit;               // "rad" or "m"
   SourceLoc loc;
+  bool actuated = false;          // a joint actuator applies a generalized force here
 };
 
 struct Mechanism {
@@ -139,6 +175,8 @@ struct Mechanism {
   std::vector<Pulley> pulleys;
   std::vector<Cable> cables;
   std::vector<Spring> springs;
+  std::vector<Loop> loops;
+  std::vector<Contact> contacts;
   std::vector<GiNaC::ex> support_x; // planar: [x_min, x_max] of the ground support (e.g. the
                                     // toes), for the "CoM over the support" check; may be empty
   std::vector<double> reference_q;  // configuration used to fix branch choices (wrap

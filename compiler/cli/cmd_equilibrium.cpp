@@ -1,0 +1,93 @@
+// sinew equilibrium SPEC [--set n=v]... [--cable NAME=LENGTH]... [--guess q] [--json]:
+// the static equilibrium of any spec. Inextensible cables are held at a length (their
+// tensions are unknowns); elastic cables and springs act through the potential, so a spec
+// without inextensible cables gets a critical point of U. Exit status 0 for a valid
+// equilibrium, 3 when the solve did not converge or gives no physical equilibrium.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "compiler/cli/cli_util.h"
+#include "compiler/cli/commands.h"
+#include "compiler/cli/static_session.h"
+
+namespace sinew::cli {
+
+namespace {
+
+struct Opts {
+  std::string spec, guess;
+  std::vector<std::string> set, cable;
+  bool json = false;
+};
+
+constexpr int kNoEquilibrium = 3;
+
+void print_text(const StaticSession& s, const EquilibriumResult& r) {
+  const Mechanism& mech = s.mech();
+  std::cout << std::setprecision(10);
+  std::cout << (r.converged ? "q" : "last iterate (NOT an equilibrium: the solve did not converge)")
+            << ":\n";
+  for (int i = 0; i < r.q.size(); ++i)
+    std::cout << "  " << s.q_names()[i] << " = " << r.q[i] << ' '
+              << (i < static_cast<int>(mech.coords.size()) ? mech.coords[i].unit : "") << '\n';
+  if (!r.tensions.empty()) std::cout << "tensions (N):\n";
+  for (const CableTension& t : r.tensions)
+    std::cout << "  " << t.name << " = " << t.tension << (t.slack ? "  (slack: removed)" : "")
+              << '\n';
+  std::cout << "com = (" << r.com.x() << ", " << r.com.y() << ") m";
+  if (const auto& sup = s.statics->info().support_x)
+    std::cout << ", x " << (r.com_over_support.value_or(false) ? "over" : "NOT over")
+              << " the support [" << (*sup)[0] << ", " << (*sup)[1] << "]";
+  std::cout << "\nresidual = " << format_number(r.residual) << ", iterations = " << r.iterations
+            << "\n" << r.message << '\n';
+}
+
+int run(const Opts& o) {
+  const StaticSession s = open_static_session(o.spec, o.set);
+  const StaticModel& m = *s.statics;
+  const Eigen::VectorXd q0 = o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
+
+  EquilibriumResult r;
+  if (m.inextensible_cables().empty()) {
+    if (!o.cable.empty()) held_lengths(s, o.cable);  // reports the unknown or elastic cable
+    std::cerr << "sinew: " << m.kernels().name()
+              << " has no inextensible cable: solving for a critical point of the potential\n";
+    r = solve_critical_point(m, s.p, q0);
+  } else {
+    EquilibriumInput in;
+    in.p = s.p;
+    in.target_lengths = held_lengths(s, o.cable);
+    in.q0 = q0;
+    in.F0 = tension_guess(s, q0, s.p);
+    r = solve_equilibrium(m, in);
+  }
+  for (const std::string& w : r.warnings) std::cerr << "sinew: warning: " << w << '\n';
+  if (!r.converged)
+    std::cerr << "sinew: no equilibrium found: " << r.message << '\n';
+  else if (!r.valid)
+    std::cerr << "sinew: not a valid equilibrium: " << r.message << '\n';
+
+  if (o.json)
+    std::cout << equilibrium_json(s, r).dump() << '\n';
+  else
+    print_text(s, r);
+  return r.valid ? 0 : kNoEquilibrium;
+}
+
+}  // namespace
+
+Command add_equilibrium(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("equilibrium", "solve for the static equilibrium of a spec");
+  sub->add_option("spec", o->spec, "spec file (YAML)")->required();
+  sub->add_option("--set", o->set, "name=value for a parameter (repeatable)");
+  sub->add_option("--cable", o->cable,
+                  "NAME=LENGTH: hold inextensible cable NAME at LENGTH m (repeatable; default: "
+                  "its length at reference_q)");
+  sub->add_option("--guess", o->guess, "initial configuration, comma-separated (default: reference_q)");
+  sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");
+  return {sub, [o] { return run(*o); }};
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,191 @@
+// sinew stability SPEC --q ... [--set n=v]... [--order i,j,...] [--stiffness CABLE=K]... [--json]:
+// the stiffness matrix at a configuration, its leading principal minors in a chosen order,
+// its eigenvalues and the verdict (positive definite = strict local minimum).
+//   H = potential_hessian + sum_i F_i d2 l_i/dq2 (inextensible cables, F_i = F_<cable> from
+//       --set: the tension at that equilibrium) + sum_i K_i J_i^T J_i (--stiffness).
+// Without --stiffness an inextensible cable is a constant force (a cable of negligible
+// stiffness); the smallest stiffness that would make H definite is reported instead.
+// Exit status 0 for either verdict.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "compiler/cli/cli_util.h"
+#include "compiler/cli/commands.h"
+#include "compiler/cli/static_session.h"
+#include "runtime/analysis/result_json.h"
+#include "runtime/analysis/stability.h"
+
+namespace sinew::cli {
+
+namespace {
+
+struct Opts {
+  std::string spec, q, order;
+  std::vector<std::string> set, stiffness;
+  bool json = false;
+};
+
+// A configuration this far from the static balance is probably not an equilibrium.
+constexpr double kResidualNote = 1e-6;
+
+// "2,1,q3": 1-based coordinate indices or coordinate names -> 0-based permutation.
+std::vector<int> parse_order(const StaticSession& s, const std::string& text) {
+  const int nq = s.statics->nq();
+  std::vector<int> order;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    int index = -1;
+    for (int i = 0; i < nq; ++i)
+      if (s.q_names()[i] == item) index = i;
+    if (index < 0 && !item.empty() && item.size() < 6 &&
+        item.find_first_not_of("0123456789") == std::string::npos)
+      index = std::stoi(item) - 1;
+    if (index < 0 || index >= nq)
+      throw UserError({}, "--order " + text, "'" + item + "' is not a coordinate",
+                      "give 1-based indices 1.." + std::to_string(nq) + " or names (" +
+                          s.q_list() + ")");
+    for (int seen : order)
+      if (seen == index)
+        throw UserError({}, "--order " + text, "coordinate '" + item + "' is given twice",
+                        "give each coordinate once");
+    order.push_back(index);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (static_cast<int>(order.size()) != nq)
+    throw UserError({}, "--order " + text,
+                    "expected all " + std::to_string(nq) + " coordinates, got " +
+                        std::to_string(order.size()),
+                    "give a permutation of " + s.q_list());
+  return order;
+}
+
+nlohmann::json matrix_rows(const Eigen::MatrixXd& H) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < H.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < H.cols(); ++c) row.push_back(H(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int run(const Opts& o) {
+  const StaticSession s = open_static_session(o.spec, o.set);
+  const StaticModel& m = *s.statics;
+  const StaticModelInfo& info = m.info();
+  if (o.q.empty())
+    throw UserError({}, "--q", "a configuration is required",
+                    "give " + std::to_string(m.nq()) + " comma-separated values (" + s.q_list() +
+                        "), e.g. the q printed by sinew equilibrium");
+  const Eigen::VectorXd q = parse_configuration(s, o.q, "--q");
+  const std::map<int, double> stiffness = parse_stiffnesses(s, o.stiffness);
+  StabilityOptions opt;
+  if (!o.order.empty()) opt.order = parse_order(s, o.order);
+
+  const Eigen::MatrixXd H0 = equilibrium_stiffness(m, q, s.p);
+  const Eigen::MatrixXd H = H0 + cable_stiffness(s, stiffness, q, s.p);
+  const StabilityResult st = analyse_stability(H, opt);
+
+  // how each cable enters H, and what it would take to make H definite
+  const Eigen::VectorXd tension = m.cable_tensions(q, s.p);
+  const Eigen::MatrixXd J = m.cable_length_jacobian(q, s.p);
+  nlohmann::json cables = nlohmann::json::object();
+  for (int c = 0; c < m.ncables(); ++c) {
+    const std::string& name = info.cable_names[c];
+    const std::string force = "F_" + name;
+    nlohmann::json jc = {{"tension", tension[c]}};
+    if (!info.inextensible[c]) {
+      jc["kind"] = "elastic";
+      jc["treated_as"] = "elastic (in the potential)";
+      if (info.tension_only[c] && tension[c] < 0)
+        std::cerr << "sinew: warning: elastic cable '" << name << "' pushes at q ("
+                  << format_number(tension[c]) << " N) but is in the potential; --set active_"
+                  << name << "=0 removes it\n";
+    } else if (stiffness.count(c)) {
+      jc["kind"] = "inextensible";
+      jc["treated_as"] = "stiffness";
+      jc["stiffness"] = stiffness.at(c);
+    } else {
+      jc["kind"] = "inextensible";
+      jc["treated_as"] = "constant force";
+      const MinStiffnessResult k =
+          min_stiffness_for_definiteness(H, J.row(c).transpose() * J.row(c));
+      jc["min_stiffness"] = k.exists ? nlohmann::json(k.k) : nlohmann::json();
+      std::cerr << "sinew: cable '" << name << "' is treated as a constant force F = "
+                << format_number(tension[c]) << " N (no stiffness), so the verdict holds for a "
+                << "cable of negligible stiffness; --stiffness " << name
+                << "=K adds K J^T J. "
+                << (k.exists ? "H is positive definite for K > " + format_number(k.k) + " N/m"
+                             : "no stiffness of this cable alone makes H positive definite")
+                << '\n';
+    }
+    if (info.inextensible[c] && !s.set.count(force))
+      std::cerr << "sinew: warning: " << force << " not given: using " << format_number(tension[c])
+                << " N; give --set " << force << "=F with the tension at this equilibrium "
+                << "(sinew equilibrium prints it)\n";
+    cables[name] = jc;
+  }
+  // the verdict is about an equilibrium: say so when q does not balance
+  const double residual = m.static_residual(q, s.p).norm();
+  if (residual > kResidualNote)
+    std::cerr << "sinew: warning: q is not a static equilibrium at these parameters (|static "
+                 "residual| = "
+              << format_number(residual) << "); the verdict is about H at q only\n";
+
+  std::vector<std::string> order_names;
+  for (int i : st.order) order_names.push_back(s.q_names()[i]);
+  if (o.json) {
+    nlohmann::json j = to_json(st);
+    j["coordinates"] = s.q_names();
+    j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+    j["order_names"] = order_names;
+    j["min_eigenvalue"] = st.min_eigenvalue;
+    j["hessian"] = matrix_rows(H);
+    j["cables"] = cables;
+    j["static_residual"] = residual;
+    std::cout << j.dump() << '\n';
+    return 0;
+  }
+  std::cout << std::setprecision(10) << "stiffness matrix H (" << s.q_list() << "):\n";
+  for (int r = 0; r < H.rows(); ++r) {
+    std::cout << ' ';
+    for (int c = 0; c < H.cols(); ++c) std::cout << "  " << std::setw(18) << H(r, c);
+    std::cout << '\n';
+  }
+  std::cout << "leading principal minors (order";
+  for (const std::string& n : order_names) std::cout << ' ' << n;
+  std::cout << "):\n";
+  for (size_t k = 0; k < st.minors.size(); ++k)
+    std::cout << "  D" << k + 1 << " = " << st.minors[k] << '\n';
+  std::cout << "eigenvalues:";
+  for (int i = 0; i < st.eigenvalues.size(); ++i) std::cout << ' ' << st.eigenvalues[i];
+  std::cout << '\n' << (st.stable ? "stable: " : "NOT stable: ") << st.message << '\n';
+  return 0;
+}
+
+}  // namespace
+
+Command add_stability(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub =
+      app.add_subcommand("stability", "minors, eigenvalues and verdict of the stiffness at q");
+  sub->add_option("spec", o->spec, "spec file (YAML)")->required();
+  sub->add_option("--q", o->q, "configuration, comma-separated (rad, m)");
+  sub->add_option("--set", o->set,
+                  "name=value for a parameter (repeatable); F_<cable> = tension of an "
+                  "inextensible cable at this equilibrium");
+  sub->add_option("--order", o->order,
+                  "coordinate order of the minors: 1-based indices or names, comma-separated");
+  sub->add_option("--stiffness", o->stiffness,
+                  "CABLE=K: inextensible cable of stiffness K N/m, adds K J^T J (repeatable)");
+  sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");
+  return {sub, [o] { return run(*o); }};
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,171 @@
+#include "compiler/cli/static_session.h"
+
+#include <iostream>
+
+#include "compiler/cli/cli_util.h"
+#include "compiler/mechanism/expr.h"
+#include "examples/common/loaded_model.h"
+#include "runtime/analysis/result_json.h"
+
+namespace sinew::cli {
+
+namespace {
+
+std::string cable_list(const StaticModel& m) {
+  std::string names;
+  for (const std::string& n : m.info().cable_names) names += (names.empty() ? "" : ", ") + n;
+  return names.empty() ? "(none)" : names;
+}
+
+// The support interval at the session's parameters: the spec's expressions folded down to
+// the symbolic parameters, which take their (possibly --set) values from p.
+std::optional<std::array<double, 2>> support_at(const Mechanism& mech, const KernelModel& k,
+                                                const std::vector<double>& p) {
+  if (mech.support_x.size() != 2) return std::nullopt;
+  GiNaC::exmap values;
+  for (const Parameter& par : mech.params)
+    if (par.symbolic) {
+      const int i = k.find_param(par.name);
+      values[par.sym] = GiNaC::numeric(i >= 0 ? p[i] : par.value);
+    }
+  std::array<double, 2> x{};
+  for (int i = 0; i < 2; ++i)
+    if (!real_value(mech.support_x[i].subs(mech.folding_map()), values, &x[i]))
+      return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
+std::string StaticSession::q_list() const {
+  std::string names;
+  for (const std::string& n : q_names()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
+StaticSession open_static_session(const std::string& path, const std::vector<std::string>& set) {
+  StaticSession s;
+  s.set = parse_assignments(set, "--set");
+  s.session = open_session(path, s.set, Backend::Jit, false);
+  StaticModelInfo info = static_model_info(s.mech());
+  info.support_x = support_at(s.mech(), s.kernels(), s.session.p);
+  try {
+    s.statics = std::make_unique<StaticModel>(s.kernels(), info);
+  } catch (const std::runtime_error& e) {
+    throw UserError({path, 0, 0}, "model '" + s.kernels().name() + "'",
+                    std::string("cannot run static analyses: ") + e.what(),
+                    "static analyses need a planar spec with the static kernels");
+  }
+  s.p = Eigen::Map<const Eigen::VectorXd>(s.session.p.data(),
+                                          static_cast<Eigen::Index>(s.session.p.size()));
+  const std::vector<double>& ref = s.mech().reference_q;
+  s.reference_q = Eigen::VectorXd::Zero(s.statics->nq());
+  for (int i = 0; i < s.statics->nq() && i < static_cast<int>(ref.size()); ++i)
+    s.reference_q[i] = ref[i];
+  return s;
+}
+
+Eigen::VectorXd parse_configuration(const StaticSession& s, const std::string& text,
+                                    const std::string& flag) {
+  const std::vector<double> v = parse_vector(text, flag);
+  const int nq = s.statics->nq();
+  if (static_cast<int>(v.size()) != nq)
+    throw UserError({}, flag,
+                    "model '" + s.kernels().name() + "' has " + std::to_string(nq) +
+                        " coordinates (" + s.q_list() + "), got " + std::to_string(v.size()) +
+                        " values",
+                    "give " + flag + " as " + std::to_string(nq) + " comma-separated numbers");
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), nq);
+}
+
+int find_cable(const StaticSession& s, const std::string& name, const std::string& option) {
+  const auto& names = s.statics->info().cable_names;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  throw UserError({}, option + " " + name,
+                  "model '" + s.kernels().name() + "' has no cable '" + name + "'",
+                  "known cables: " + cable_list(*s.statics));
+}
+
+Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::string>& lengths,
+                             int skip) {
+  const StaticModel& m = *s.statics;
+  std::map<int, double> given;
+  for (const auto& [name, length] : parse_assignments(lengths, "--cable")) {
+    const int c = find_cable(s, name, "--cable");
+    if (!m.info().inextensible[c])
+      throw UserError({}, "--cable " + name,
+                      "cable '" + name + "' is elastic: its length follows from the equilibrium",
+                      "change its rest length or stiffness with --set");
+    if (c == skip)
+      throw UserError({}, "--cable " + name,
+                      "the length of cable '" + name + "' is already set by --vary",
+                      "give it in one option only");
+    if (!(length > 0))
+      throw UserError({}, "--cable " + name, "a cable length must be positive (m)");
+    given[c] = length;
+  }
+  const auto& inext = m.inextensible_cables();
+  const Eigen::VectorXd at_ref = m.cable_lengths(s.reference_q, s.p);
+  Eigen::VectorXd out(static_cast<Eigen::Index>(inext.size()));
+  for (size_t i = 0; i < inext.size(); ++i) {
+    const int c = inext[i];
+    out[static_cast<Eigen::Index>(i)] = given.count(c) ? given[c] : at_ref[c];
+    if (!given.count(c) && c != skip)
+      std::cerr << "sinew: cable '" << m.info().cable_names[c] << "' held at "
+                << format_number(at_ref[c])
+                << " m, its length at the spec's reference_q (give --cable "
+                << m.info().cable_names[c] << "=LENGTH to choose)\n";
+  }
+  return out;
+}
+
+std::map<int, double> parse_stiffnesses(const StaticSession& s,
+                                        const std::vector<std::string>& items) {
+  std::map<int, double> out;
+  for (const auto& [name, k] : parse_assignments(items, "--stiffness")) {
+    const int c = find_cable(s, name, "--stiffness");
+    if (!s.statics->info().inextensible[c])
+      throw UserError({}, "--stiffness " + name,
+                      "cable '" + name + "' is elastic: its stiffness is part of the potential",
+                      "change it with --set on its stiffness parameter");
+    if (!(k >= 0))
+      throw UserError({}, "--stiffness " + name, "a stiffness must be >= 0 (N/m)");
+    out[c] = k;
+  }
+  return out;
+}
+
+Eigen::MatrixXd cable_stiffness(const StaticSession& s, const std::map<int, double>& stiffness,
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& p) {
+  const Eigen::MatrixXd J = s.statics->cable_length_jacobian(q, p);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(q.size(), q.size());
+  for (const auto& [c, k] : stiffness) K += k * J.row(c).transpose() * J.row(c);
+  return K;
+}
+
+Eigen::VectorXd tension_guess(const StaticSession& s, const Eigen::VectorXd& q0,
+                              const Eigen::VectorXd& p) {
+  const StaticModel& m = *s.statics;
+  const auto& inext = m.inextensible_cables();
+  if (inext.empty()) return {};
+  Eigen::VectorXd pz = p;
+  for (int c : inext) pz[m.cable_param(c)] = 0;  // the gradient without the cable forces
+  const Eigen::MatrixXd J = m.cable_length_jacobian(q0, pz);
+  Eigen::MatrixXd Ji(static_cast<Eigen::Index>(inext.size()), m.nq());
+  for (size_t i = 0; i < inext.size(); ++i) Ji.row(static_cast<Eigen::Index>(i)) = J.row(inext[i]);
+  const Eigen::VectorXd g = m.potential_gradient(q0, pz);
+  return Ji.transpose().completeOrthogonalDecomposition().solve(-g);
+}
+
+nlohmann::json equilibrium_json(const StaticSession& s, const EquilibriumResult& r) {
+  nlohmann::json j = to_json(r);
+  j["coordinates"] = s.q_names();
+  if (!r.converged) {
+    j["last_iterate"] = j["q"];
+    j["q"] = nullptr;
+  }
+  return j;
+}
+
+}  // namespace sinew::cli
