@@ -14,5 +14,20 @@ foreach(src ${SINEW_TEST_SRC})
   target_link_libraries(${name} PRIVATE sinew_examples sinew_compiler sinew_generated
                         GTest::gtest GTest::gtest_main)
   add_dependencies(${name} sinew)
+  if(name MATCHES "^test_dynamics_mujoco")  # compares with MuJoCo (libmujoco-dev)
+    find_package(mujoco REQUIRED)
+    # Debian 12's mujoco target names /usr/include/libqhull_r/, which only libqhull-dev
+    # (not a dependency, not needed by the headers) provides: keep the existing directories
+    get_target_property(mujoco_dirs mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+    set(mujoco_include "")
+    foreach(dir ${mujoco_dirs})
+      if(EXISTS "${dir}")
+        list(APPEND mujoco_include "${dir}")
+      endif()
+    endforeach()
+    set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+                          "${mujoco_include}")
+    target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

@@ -26,27 +26,31 @@ constexpr int kNoEquilibrium = 3;
 void print_text(const StaticSession& s, const EquilibriumResult& r) {
   const Mechanism& mech = s.mech();
   std::cout << std::setprecision(10);
-  std::cout << (r.converged ? "q" : "last iterate (NOT an equilibrium: the solve did not converge)")
+  std::cout << (!r.converged ? "last iterate (NOT an equilibrium: the solve did not converge)"
+                : !r.valid   ? "q (NOT a valid equilibrium: see the last line)"
+                             : "q")
             << ":\n";
   for (int i = 0; i < r.q.size(); ++i)
     std::cout << "  " << s.q_names()[i] << " = " << r.q[i] << ' '
               << (i < static_cast<int>(mech.coords.size()) ? mech.coords[i].unit : "") << '\n';
   if (!r.tensions.empty()) std::cout << "tensions (N):\n";
-  for (const CableTension& t : r.tensions)
-    std::cout << "  " << t.name << " = " << t.tension << (t.slack ? "  (slack: removed)" : "")
+  for (const CableTension& t : r.tensions)  // + 0.0: a released cable prints 0, not -0
+    std::cout << "  " << t.name << " = " << t.tension + 0.0 << (t.slack ? "  (slack: removed)" : "")
               << '\n';
   std::cout << "com = (" << r.com.x() << ", " << r.com.y() << ") m";
   if (const auto& sup = s.statics->info().support_x)
     std::cout << ", x " << (r.com_over_support.value_or(false) ? "over" : "NOT over")
               << " the support [" << (*sup)[0] << ", " << (*sup)[1] << "]";
   std::cout << "\nresidual = " << format_number(r.residual) << ", iterations = " << r.iterations
-            << "\n" << r.message << '\n';
+            << "\n"
+            << r.message << '\n';
 }
 
 int run(const Opts& o) {
   const StaticSession s = open_static_session(o.spec, o.set);
   const StaticModel& m = *s.statics;
-  const Eigen::VectorXd q0 = o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
+  const Eigen::VectorXd q0 =
+      o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
 
   EquilibriumResult r;
   if (m.inextensible_cables().empty()) {
@@ -85,7 +89,8 @@ Command add_equilibrium(CLI::App& app) {
   sub->add_option("--cable", o->cable,
                   "NAME=LENGTH: hold inextensible cable NAME at LENGTH m (repeatable; default: "
                   "its length at reference_q)");
-  sub->add_option("--guess", o->guess, "initial configuration, comma-separated (default: reference_q)");
+  sub->add_option("--guess", o->guess,
+                  "initial configuration, comma-separated (default: reference_q)");
   sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");
   return {sub, [o] { return run(*o); }};
 }

@@ -46,9 +46,9 @@ std::vector<int> parse_order(const StaticSession& s, const std::string& text) {
         item.find_first_not_of("0123456789") == std::string::npos)
       index = std::stoi(item) - 1;
     if (index < 0 || index >= nq)
-      throw UserError({}, "--order " + text, "'" + item + "' is not a coordinate",
-                      "give 1-based indices 1.." + std::to_string(nq) + " or names (" +
-                          s.q_list() + ")");
+      throw UserError(
+          {}, "--order " + text, "'" + item + "' is not a coordinate",
+          "give 1-based indices 1.." + std::to_string(nq) + " or names (" + s.q_list() + ")");
     for (int seen : order)
       if (seen == index)
         throw UserError({}, "--order " + text, "coordinate '" + item + "' is given twice",
@@ -58,10 +58,10 @@ std::vector<int> parse_order(const StaticSession& s, const std::string& text) {
     start = comma + 1;
   }
   if (static_cast<int>(order.size()) != nq)
-    throw UserError({}, "--order " + text,
-                    "expected all " + std::to_string(nq) + " coordinates, got " +
-                        std::to_string(order.size()),
-                    "give a permutation of " + s.q_list());
+    throw UserError(
+        {}, "--order " + text,
+        "expected all " + std::to_string(nq) + " coordinates, got " + std::to_string(order.size()),
+        "give a permutation of " + s.q_list());
   return order;
 }
 
@@ -117,10 +117,10 @@ int run(const Opts& o) {
       const MinStiffnessResult k =
           min_stiffness_for_definiteness(H, J.row(c).transpose() * J.row(c));
       jc["min_stiffness"] = k.exists ? nlohmann::json(k.k) : nlohmann::json();
-      std::cerr << "sinew: cable '" << name << "' is treated as a constant force F = "
-                << format_number(tension[c]) << " N (no stiffness), so the verdict holds for a "
-                << "cable of negligible stiffness; --stiffness " << name
-                << "=K adds K J^T J. "
+      std::cerr << "sinew: cable '" << name
+                << "' is treated as a constant force F = " << format_number(tension[c])
+                << " N (no stiffness), so the verdict holds for a "
+                << "cable of negligible stiffness; --stiffness " << name << "=K adds K J^T J. "
                 << (k.exists ? "H is positive definite for K > " + format_number(k.k) + " N/m"
                              : "no stiffness of this cable alone makes H positive definite")
                 << '\n';

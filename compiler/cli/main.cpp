@@ -2,7 +2,11 @@
 //   sinew check SPEC                      validate, print a summary
 //   sinew compile SPEC -o DIR             write DIR/<model>/<model>.{h,cpp,json}
 //   sinew eval SPEC KERNEL --q ... [--qd ...] [--set n=v]... [--json] [--interpreted]
+//   sinew equilibrium SPEC [--set n=v]... [--cable NAME=LENGTH]... [--guess ...] [--json]
+//   sinew stability SPEC --q ... [--order ...] [--stiffness CABLE=K]... [--json]
+//   sinew sweep SPEC --vary NAME=FROM:TO:STEPS [--json FILE] [--plot FILE.png]
 //   sinew reproduce bird-leg [--json FILE] [--out DIR]
+// (docs/cli.md)
 // User errors print "file:line:col: error: element: message" and a hint, exit status 1.
 #include <CLI/CLI.hpp>
 #include <iostream>

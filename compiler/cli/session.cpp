@@ -16,7 +16,16 @@ Session open_session(const std::string& path, const std::map<std::string, double
   };
   CompileOptions folded;
   for (const auto& [name, value] : set)
-    if (!is_input(name)) folded.load.set[name] = value;
+    if (!is_input(name)) {
+      if (s.spec.mech->find_param(name) < 0) {
+        std::string known;
+        for (const auto& prm : s.spec.mech->params) known += (known.empty() ? "" : ", ") + prm.name;
+        for (const auto& pn : in.p_names) known += ", " + pn;
+        throw UserError({}, "parameter '" + name + "'", "--set names an unknown parameter",
+                        "known parameters: " + known);
+      }
+      folded.load.set[name] = value;
+    }
   if (!folded.load.set.empty()) {
     std::cerr << "sinew: recompiling " << path << " with folded parameter(s)";
     for (const auto& [name, value] : folded.load.set) std::cerr << ' ' << name << '=' << value;

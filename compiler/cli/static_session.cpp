@@ -30,8 +30,7 @@ std::optional<std::array<double, 2>> support_at(const Mechanism& mech, const Ker
     }
   std::array<double, 2> x{};
   for (int i = 0; i < 2; ++i)
-    if (!real_value(mech.support_x[i].subs(mech.folding_map()), values, &x[i]))
-      return std::nullopt;
+    if (!real_value(mech.support_x[i].subs(mech.folding_map()), values, &x[i])) return std::nullopt;
   return x;
 }
 
@@ -129,8 +128,7 @@ std::map<int, double> parse_stiffnesses(const StaticSession& s,
       throw UserError({}, "--stiffness " + name,
                       "cable '" + name + "' is elastic: its stiffness is part of the potential",
                       "change it with --set on its stiffness parameter");
-    if (!(k >= 0))
-      throw UserError({}, "--stiffness " + name, "a stiffness must be >= 0 (N/m)");
+    if (!(k >= 0)) throw UserError({}, "--stiffness " + name, "a stiffness must be >= 0 (N/m)");
     out[c] = k;
   }
   return out;

@@ -5,9 +5,9 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -18,11 +18,11 @@
 namespace sinew::cli {
 
 struct StaticSession {
-  Session session;                      // the compiled spec and its kernel model
+  Session session;  // the compiled spec and its kernel model
   std::unique_ptr<StaticModel> statics;
-  Eigen::VectorXd p;                    // np kernel parameters, --set applied
-  Eigen::VectorXd reference_q;          // nq, the spec's reference_q (zeros when not given)
-  std::map<std::string, double> set;    // the --set assignments as given
+  Eigen::VectorXd p;                  // np kernel parameters, --set applied
+  Eigen::VectorXd reference_q;        // nq, the spec's reference_q (zeros when not given)
+  std::map<std::string, double> set;  // the --set assignments as given
 
   const Mechanism& mech() const { return *session.spec.mech; }
   const KernelModel& kernels() const { return *session.model; }

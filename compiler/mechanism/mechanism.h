@@ -60,6 +60,11 @@ struct Joint {
   Vec axis;                  // rotation/translation axis in the parent's frame (3D); planar:
                              // {0,0,+1} or {0,0,-1}; sign flips the coordinate's direction
   GiNaC::ex offset = 0;      // body angle (or position) = offset + q at q = 0
+  // spatial only (the spec's `rotation:`): orientation of the body frame in the parent
+  // frame at q = 0, 3x3 orthonormal, v_parent = rotation * v_body. The joint motion acts in
+  // the parent frame on top of it: revolute R = Rot(axis, offset + q) * rotation. Identity
+  // when not given, for floating joints and in planar models.
+  GiNaC::matrix rotation{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   int coord = -1;            // index of its first coordinate in Mechanism::coords (it owns
                              // joint_dofs(type) consecutive ones); -1 for fixed joints
   SourceLoc loc;

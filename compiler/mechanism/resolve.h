@@ -24,8 +24,13 @@ Mechanism load_mechanism(const std::string& path, const LoadOptions& options = {
 Mechanism parse_mechanism(const std::string& yaml_text, const std::string& file_name,
                           const LoadOptions& options = {});
 
-// Human-readable summary for `sinew check`: counts, coordinates, parameters (symbolic ones
-// marked), the body tree, pulleys, cables (path and model) and springs. Deterministic.
+// Human-readable summary for `sinew check`: counts, coordinates (actuated ones marked),
+// parameters (symbolic ones marked), the body tree, pulleys, cables (path and model),
+// springs, loops and contacts. Deterministic.
 std::string summarize(const Mechanism& mechanism);
+
+// The spec's spelling of a joint type: "revolute", "prismatic", "fixed", "planar_floating",
+// "free".
+const char* joint_type_name(JointType type);
 
 }  // namespace sinew

@@ -1,4 +1,5 @@
 // build: Mechanism -> SymbolicModel (kernel inputs, kinematics, cables, energy).
+// Planar and spatial; cables and pulleys are planar only.
 #include <set>
 
 #include "compiler/model/cable_geometry.h"
@@ -55,20 +56,22 @@ void build_cables(SymbolicModel& m) {
 
 void build_energy(SymbolicModel& m) {
   const Mechanism& mech = *m.mech;
-  const Vec g = {mech.gravity[0].subs(m.fold), mech.gravity[1].subs(m.fold)};
+  const size_t dim = static_cast<size_t>(mech.dim);
+  Vec g(dim);
+  for (size_t i = 0; i < dim; ++i) g[i] = mech.gravity[i].subs(m.fold);
   ex mass = 0, potential = 0;
-  Vec moment = {0, 0};
+  Vec moment(dim, ex(0));
   for (size_t b = 1; b < mech.bodies.size(); ++b) {
     const ex mb = mech.bodies[b].mass.subs(m.fold);
     if (mb.is_zero()) continue;
-    const Vec r = point_in_frame(m, static_cast<int>(b), mech.bodies[b].com, 0);
+    const Vec& r = m.body_com[b];
     mass += mb;
     moment = add(moment, scale(mb, r));
-    potential -= mb * dot(g, r);  // U = -m g . r (g points down: U = m |g| y)
+    potential -= mb * dot(g, r);  // U = -m g . r (g points down: U = m |g| height)
   }
   m.total_mass = mass;
-  if (!mass.is_zero()) m.com = {moment[0] / mass, moment[1] / mass};
-  else m.com = {0, 0};
+  m.com = mass.is_zero() ? Vec(dim, ex(0)) : scale(1 / mass, moment);
+  m.gravity_potential = potential;
 
   for (size_t i = 0; i < mech.cables.size(); ++i) {
     const Cable& c = mech.cables[i];
@@ -78,7 +81,8 @@ void build_energy(SymbolicModel& m) {
     potential += m.cable_force[i] * k * stretch * stretch / 2;
   }
   for (const Spring& s : mech.springs) {
-    const Vec a = {s.from.at[0].subs(m.fold), s.from.at[1].subs(m.fold)};
+    Vec a(dim);
+    for (size_t i = 0; i < dim; ++i) a[i] = s.from.at[i].subs(m.fold);
     const Vec d = sub(point_in_frame(m, s.to.body, s.to.at, s.from.body), a);
     const ex stretch = GiNaC::sqrt(simplify_trig(dot(d, d))) - s.rest_length.subs(m.fold);
     potential += s.stiffness.subs(m.fold) * stretch * stretch / 2;
@@ -86,13 +90,32 @@ void build_energy(SymbolicModel& m) {
   m.potential = potential;
 }
 
+// DynamicsMode::Auto: the mechanism declares something only a dynamic model uses
+bool wants_dynamics(const Mechanism& mech) {
+  if (mech.dim == 3 || !mech.loops.empty() || !mech.contacts.empty()) return true;
+  for (const Coordinate& c : mech.coords)
+    if (c.actuated) return true;
+  for (const Body& b : mech.bodies)
+    if (b.joint.type == JointType::PlanarFloating || b.joint.type == JointType::Free) return true;
+  return false;
+}
+
+bool has_mass(const Mechanism& mech) {
+  for (const Body& b : mech.bodies)
+    if (!b.mass.is_zero()) return true;
+  return false;
+}
+
 }  // namespace
 
 SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
-  if (mech.dim != 2)
-    throw UserError(mech.loc, "model '" + mech.name + "'",
-                    "spatial (planar: false) models are not supported by the v1 builder yet",
-                    "use planar: true; 3D support comes with the dynamics work");
+  if (mech.dim == 3 && (!mech.cables.empty() || !mech.pulleys.empty())) {
+    const SourceLoc& at = mech.cables.empty() ? mech.pulleys[0].loc : mech.cables[0].loc;
+    throw UserError(at, "model '" + mech.name + "'",
+                    "cables and pulleys are planar only: the builder has no spatial cable "
+                    "geometry yet",
+                    "use planar: true, or model the cable as a spring between two points");
+  }
   SymbolicModel m;
   m.mech = &mech;
   // coordinates first, in spec order: GiNaC orders terms by symbol creation
@@ -101,6 +124,9 @@ SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
     m.qd.emplace_back(c.name + "_dot");
   }
   setup_parameters(m, opt.parameters);
+  m.dynamics = opt.dynamics == DynamicsMode::On ||
+               (opt.dynamics == DynamicsMode::Auto && wants_dynamics(mech));
+  m.dynamics = m.dynamics && has_mass(mech);
   build_kinematics(m);
   build_cables(m);
   build_energy(m);

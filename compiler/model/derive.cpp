@@ -3,6 +3,7 @@
 // they are exactly symmetric and share their entries.
 #include "compiler/model/derive.h"
 
+#include "compiler/model/derive_util.h"
 #include "compiler/model/kinematics.h"
 
 namespace sinew {
@@ -11,18 +12,6 @@ using GiNaC::ex;
 using GiNaC::matrix;
 
 namespace {
-
-matrix column(const std::vector<ex>& v) {
-  matrix m(v.size(), 1);
-  for (size_t i = 0; i < v.size(); ++i) m(i, 0) = v[i];
-  return m;
-}
-
-std::vector<ex> gradient(const ex& f, const std::vector<GiNaC::symbol>& q) {
-  std::vector<ex> g;
-  for (const auto& s : q) g.push_back(f.diff(s));
-  return g;
-}
 
 // d2 f / dq2 from its gradient, upper triangle mirrored
 matrix hessian(const std::vector<ex>& grad, const std::vector<GiNaC::symbol>& q) {
@@ -68,14 +57,11 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   }
   auto add = [&](std::string name, std::string doc, matrix value,
                  std::vector<std::string> rows = {}, std::vector<std::string> cols = {}) {
-    Kernel k;
-    k.name = std::move(name);
-    k.doc = std::move(doc);
-    k.value = std::move(value);
-    k.row_names = std::move(rows);
-    k.col_names = std::move(cols);
-    ks.kernels.push_back(std::move(k));
+    add_kernel(ks, std::move(name), std::move(doc), std::move(value), std::move(rows),
+               std::move(cols));
   };
+  const size_t dim = static_cast<size_t>(mech.dim);
+  const std::vector<std::string> axes = axis_names(mech.dim);
 
   // potential energy and its derivatives
   const std::vector<ex> grad_u = gradient(m.potential, m.q);
@@ -108,11 +94,9 @@ KernelSet derive_kernels(const SymbolicModel& m) {
       column(m.cable_tension), cable_names);
 
   // centre of mass
-  add("com", "total centre of mass (x, y), m", column(m.com), {"x", "y"});
-  matrix com_jac(2, n);
-  for (size_t r = 0; r < 2; ++r)
-    for (size_t j = 0; j < n; ++j) com_jac(r, j) = m.com[r].diff(m.q[j]);
-  add("com_jacobian", "d com / dq, m/rad", com_jac, {"x", "y"}, qn);
+  add("com", dim == 2 ? "total centre of mass (x, y), m" : "total centre of mass (x, y, z), m",
+      column(m.com), axes);
+  add("com_jacobian", "d com / dq, m/rad", jacobian(m.com, m.q), axes, qn);
 
   // static equilibrium with inextensible cables: dU/dq + sum F_i dl_i/dq = 0
   std::vector<ex> residual = grad_u;
@@ -138,20 +122,19 @@ KernelSet derive_kernels(const SymbolicModel& m) {
 
   // positions for drawing and checks
   std::vector<std::string> joint_names;
-  matrix joints(mech.bodies.size() - 1, 2);
+  matrix joints(mech.bodies.size() - 1, dim);
   for (size_t b = 1; b < mech.bodies.size(); ++b) {
     joint_names.push_back(mech.bodies[b].name);
-    joints(b - 1, 0) = m.body_origin[b][0];
-    joints(b - 1, 1) = m.body_origin[b][1];
+    for (size_t c = 0; c < dim; ++c) joints(b - 1, c) = m.body_origin[b][c];
   }
   add("joint_positions", "world origin of each body frame (its joint), m", joints, joint_names,
-      {"x", "y"});
+      axes);
   if (!mech.points.empty()) {
-    matrix pts(mech.points.size(), 2);
+    matrix pts(mech.points.size(), dim);
     for (size_t i = 0; i < mech.points.size(); ++i)
-      for (size_t c = 0; c < 2; ++c) pts(i, c) = m.point_world[i][c];
+      for (size_t c = 0; c < dim; ++c) pts(i, c) = m.point_world[i][c];
     add("point_positions", "world position of each named point, m", pts, names_of_points(mech),
-        {"x", "y"});
+        axes);
   }
   if (!mech.pulleys.empty()) {
     matrix centres(mech.pulleys.size(), 3);
@@ -183,6 +166,9 @@ KernelSet derive_kernels(const SymbolicModel& m) {
     add("cable_segments", "straight cable pieces (x0, y0, x1, y1) in the world, m", path, names,
         {"x0", "y0", "x1", "y1"});
   }
+
+  if (m.dynamics) derive_dynamics(m, ks);
+  derive_constraints(m, ks);
 
   ks.meta.push_back({"cables", cable_names});
   ks.meta.push_back({"cable_models", cable_kinds});

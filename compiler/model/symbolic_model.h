@@ -1,6 +1,6 @@
 // SymbolicModel: the mechanism as GiNaC expressions of the coordinates q and the kernel
 // parameters p. Stage 3 of the pipeline (build); derive (derive.h) turns it into a
-// KernelSet. Everything here is geometry and energy, not yet derivatives.
+// KernelSet. Everything here is geometry, velocity Jacobians and energy; derive differentiates.
 //
 // Parameter treatment: a spec parameter either folds to its number before anything is
 // derived, or stays a symbol and becomes a kernel input (ParameterMode). Folding happens
@@ -23,8 +23,15 @@ enum class ParameterMode {
   Folded,    // every spec parameter folds to its number (smallest kernels)
 };
 
+// Whether derive emits the dynamics kernels (mass_matrix, bias, ...; docs/dynamics.md).
+// They need a body with mass. Auto emits them when the mechanism also declares something
+// only a dynamic model uses (spatial, loops, contacts, actuated coordinates, floating
+// joints), so the static v1 specs keep exactly their kernels.
+enum class DynamicsMode { Auto, On, Off };
+
 struct BuildOptions {
   ParameterMode parameters = ParameterMode::Spec;
+  DynamicsMode dynamics = DynamicsMode::Auto;
 };
 
 // One straight piece of a cable between two consecutive path elements.
@@ -53,8 +60,16 @@ struct SymbolicModel {
   std::vector<double> p_defaults;
   GiNaC::exmap fold;                   // folded spec parameter -> number
 
+  bool dynamics = false;               // derive emits the dynamics kernels (BuildOptions)
+
   std::vector<GiNaC::ex> body_angle;   // planar: world angle of each body frame, rad
+  std::vector<GiNaC::matrix> joint_rotation;  // spatial: body frame in its parent's, 3x3
+  std::vector<GiNaC::matrix> body_rotation;   // spatial: body frame in the world, 3x3
   std::vector<Vec> body_origin;        // world origin of each body frame, m
+  std::vector<Vec> body_com;           // world centre of mass of each body, m
+  // angular velocity Jacobian of each body, omega = J qd: planar 1 x n (rad/s per unit
+  // qd); spatial 3 x n with omega in the body's own frame (where its inertia is constant)
+  std::vector<GiNaC::matrix> omega_jacobian;
   std::vector<Vec> point_world;        // Mechanism::points in the world, m
   std::vector<Vec> pulley_world;       // pulley centres in the world, m
   std::vector<CableGeometry> cables;   // Mechanism::cables order
@@ -63,15 +78,17 @@ struct SymbolicModel {
   Vec com;                             // total centre of mass, world, m
   GiNaC::ex total_mass;
   GiNaC::ex potential;                 // gravity + elastic cables + springs, J
+  GiNaC::ex gravity_potential;         // the gravity part of potential, J
 };
 
-// Mechanism -> SymbolicModel. Throws UserError for specs the builder cannot model (e.g. a
-// spatial model in v1, a cable whose geometry is infeasible at the reference configuration).
+// Mechanism -> SymbolicModel. Throws UserError for specs the builder cannot model (e.g.
+// cables or pulleys in a spatial model, a cable whose geometry is infeasible at the
+// reference configuration).
 SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt = {});
 
-// Position of a point given in `body`'s frame, expressed in `frame`'s frame. Walks the tree
-// through the common ancestor with relative joint angles, so the expression only contains
-// the coordinates between the two bodies (frame 0 = world).
+// Position of a point given in `body`'s frame, expressed in `frame`'s frame, m (dim
+// entries). Walks the tree through the common ancestor with relative joint transforms, so
+// the expression only contains the coordinates between the two bodies (frame 0 = world).
 Vec point_in_frame(const SymbolicModel& m, int body, const Vec& at, int frame);
 
 }  // namespace sinew

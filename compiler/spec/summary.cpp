@@ -44,21 +44,46 @@ std::string plural(size_t n, const std::string& word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-const char* joint_type(JointType t) {
-  switch (t) {
-    case JointType::Revolute:
-      return "revolute";
-    case JointType::Prismatic:
-      return "prismatic";
-    case JointType::Fixed:
-      return "fixed";
-  }
-  return "?";
-}
-
 std::string place(const Mechanism& m, int body, const Vec& at, const std::string& point) {
   if (!point.empty()) return point;
   return m.bodies[body].name + " " + text(at);
+}
+
+std::string place(const Mechanism& m, const PointRef& r) { return place(m, r.body, r.at, r.point); }
+
+// "planar_floating: base_x, base_y, base_theta" for joints with several coordinates
+std::string joint_kind(const Mechanism& m, const Joint& j) {
+  std::string s = joint_type_name(j.type);
+  if (joint_dofs(j.type) < 2) return s;
+  for (int i = 0; i < joint_dofs(j.type); ++i) s += (i ? ", " : ": ") + m.coords[j.coord + i].name;
+  return s;
+}
+
+bool is_identity(const Mechanism& m, const GiNaC::matrix& r) {
+  for (unsigned i = 0; i < 3; ++i)
+    for (unsigned k = 0; k < 3; ++k)
+      if (m.value_of(r(i, k)) != (i == k ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+// the joint's geometry beyond its origin: axis (spatial, or planar prismatic) and rotation
+std::string joint_geometry(const Mechanism& m, const Joint& j) {
+  std::string s;
+  const bool one_axis = j.type == JointType::Revolute || j.type == JointType::Prismatic;
+  if (one_axis && (m.dim == 3 || j.type == JointType::Prismatic))
+    s += " axis " + text(Vec(j.axis.begin(), j.axis.begin() + m.dim));
+  if (one_axis && m.dim == 2 && j.type == JointType::Revolute && m.value_of(j.axis[2]) < 0)
+    s += " axis -z";
+  if (m.dim == 3 && !is_identity(m, j.rotation)) {
+    s += " rotation [";
+    for (unsigned i = 0; i < 3; ++i) {
+      s += i ? ", [" : "[";
+      for (unsigned k = 0; k < 3; ++k) s += (k ? ", " : "") + number(m.value_of(j.rotation(i, k)));
+      s += "]";
+    }
+    s += "]";
+  }
+  return s;
 }
 
 void print_parameters(const Mechanism& m, std::ostream& out) {
@@ -79,8 +104,8 @@ void print_bodies(const Mechanism& m, std::ostream& out) {
     const Body& b = m.bodies[id];
     out << std::string(2 * depth + 2, ' ') << b.name;
     if (id != 0) {
-      out << "  joint " << b.joint.name << " (" << joint_type(b.joint.type) << ") at "
-          << text(b.joint.at);
+      out << "  joint " << b.joint.name << " (" << joint_kind(m, b.joint) << ") at "
+          << text(b.joint.at) << joint_geometry(m, b.joint);
       if (!b.joint.offset.is_zero()) out << " offset " << text(b.joint.offset);
       out << "  mass " << text(b.mass);
       if (!b.mass.is_zero()) out << " com " << text(b.com);
@@ -118,24 +143,41 @@ void print_cables(const Mechanism& m, std::ostream& out) {
   }
 }
 
+void print_loops(const Mechanism& m, std::ostream& out) {
+  out << "loops:\n";
+  for (const Loop& l : m.loops) {
+    const int equations = (m.dim == 2 ? 2 : 3) + (l.orientation ? (m.dim == 2 ? 1 : 3) : 0);
+    out << "  " << l.name << "  " << place(m, l.a) << " = " << place(m, l.b);
+    if (l.orientation) {
+      out << "  orientation";
+      if (!l.angle_offset.is_zero()) out << " offset " << text(l.angle_offset);
+    }
+    out << "  (" << plural(static_cast<size_t>(equations), "equation") << ")\n";
+  }
+}
+
 }  // namespace
 
 std::string summarize(const Mechanism& m) {
   std::ostringstream out;
-  size_t symbolic = 0;
+  size_t symbolic = 0, actuated = 0;
   for (const Parameter& p : m.params) symbolic += p.symbolic;
+  for (const Coordinate& c : m.coords) actuated += c.actuated;
   out << "model " << m.name << ": " << (m.dim == 2 ? "planar" : "spatial") << ", "
-      << plural(m.coords.size(), "coordinate") << ", "
+      << plural(m.coords.size(), "coordinate")
+      << (actuated ? " (" + std::to_string(actuated) + " actuated)" : "") << ", "
       << (std::to_string(m.bodies.size()) + (m.bodies.size() == 1 ? " body" : " bodies"))
       << " (incl. ground), " << plural(m.params.size(), "parameter") << " (" << symbolic
       << " symbolic), " << plural(m.points.size(), "point") << ", "
       << plural(m.pulleys.size(), "pulley") << ", " << plural(m.cables.size(), "cable") << ", "
-      << plural(m.springs.size(), "spring") << "\n";
+      << plural(m.springs.size(), "spring") << ", " << plural(m.loops.size(), "loop") << ", "
+      << plural(m.contacts.size(), "contact") << "\n";
   out << "gravity: " << text(m.gravity) << "\n";
   out << "coordinates:\n";
   for (size_t i = 0; i < m.coords.size(); ++i)
     out << "  q[" << i << "] " << m.coords[i].name << " (" << m.coords[i].unit << ")  joint of "
-        << m.bodies[m.coords[i].body].name << "  reference " << number(m.reference_q[i]) << "\n";
+        << m.bodies[m.coords[i].body].name << "  reference " << number(m.reference_q[i])
+        << (m.coords[i].actuated ? "  [actuated]" : "") << "\n";
   print_parameters(m, out);
   print_bodies(m, out);
   out << "pulleys:\n";
@@ -148,6 +190,9 @@ std::string summarize(const Mechanism& m) {
     out << "  " << s.name << "  k " << text(s.stiffness) << " rest " << text(s.rest_length) << ": "
         << place(m, s.from.body, s.from.at, s.from.point) << " -> "
         << place(m, s.to.body, s.to.at, s.to.point) << "\n";
+  print_loops(m, out);
+  out << "contacts:\n";
+  for (const Contact& c : m.contacts) out << "  " << c.name << "  " << place(m, c.point) << "\n";
   return out.str();
 }
 

@@ -134,29 +134,42 @@ void section3(Report& r) {
   std::vector<std::vector<double>> csv;
   nlohmann::json poses = nlohmann::json::array();
   const double lv0 = p[leg.param("l_v")];
-  Eigen::VectorXd guess = el.q;
-  const int steps = 30;
+  const int steps = 30, zero = 25;  // dl = -0.005 + 0.0002 i; i = 25 is dl = 0
+  struct Point {
+    EquilibriumResult eq;
+    StabilityResult st;
+    bool ok = false;
+  };
+  std::vector<Point> pts(steps + 1);
+  // from dl = 0 (the designed equilibrium) outwards, warm-starting each solve from its
+  // neighbour: a cold start far from the design finds nothing
+  for (int dir : {-1, 1}) {
+    Eigen::VectorXd guess = el.q;
+    for (int i = zero; i >= 0 && i <= steps; i += dir) {
+      const double dl = -0.005 + 0.006 * i / steps;
+      Point& pt = pts[i];
+      pt.eq = solve_critical_point(sm, leg.with(p, "l_v", lv0 + dl), guess);
+      pt.ok = pt.eq.valid && pt.eq.slack_cables.empty();
+      if (!pt.ok) continue;
+      guess = pt.eq.q;
+      pt.st = analyse_stability(sm.potential_hessian(pt.eq.q, pt.eq.p), {{3, 2, 1, 0}, 1e-9, 1e-9});
+    }
+  }
   for (int i = 0; i <= steps; ++i) {
     const double dl = -0.005 + 0.006 * i / steps;
-    const Eigen::VectorXd pi = leg.with(p, "l_v", lv0 + dl);
-    const EquilibriumResult s = solve_critical_point(sm, pi, guess);
-    const bool ok = s.valid && s.slack_cables.empty();
-    StabilityResult si;
-    if (ok) {
-      guess = s.q;
-      si = analyse_stability(sm.potential_hessian(s.q, s.p), {{3, 2, 1, 0}, 1e-9, 1e-9});
-    }
+    const Point& pt = pts[i];
+    const bool ok = pt.ok;
     x.push_back(dl);
-    for (int j = 0; j < 4; ++j) q[j].push_back(ok ? s.q[j] : kNaN);
-    for (int j = 0; j < 3; ++j) F[j].push_back(ok ? s.tensions[j].tension : kNaN);
-    for (int j = 0; j < 4; ++j) minors[j].push_back(ok ? si.minors[j] : kNaN);
-    xcom.push_back(ok ? s.com.x() : kNaN);
+    for (int j = 0; j < 4; ++j) q[j].push_back(ok ? pt.eq.q[j] : kNaN);
+    for (int j = 0; j < 3; ++j) F[j].push_back(ok ? pt.eq.tensions[j].tension : kNaN);
+    for (int j = 0; j < 4; ++j) minors[j].push_back(ok ? pt.st.minors[j] : kNaN);
+    xcom.push_back(ok ? pt.eq.com.x() : kNaN);
     csv.push_back({dl, q[0].back(), q[1].back(), q[2].back(), q[3].back(), F[0].back(),
                    F[1].back(), F[2].back(), minors[0].back(), minors[1].back(),
                    minors[2].back(), minors[3].back(), xcom.back()});
-    for (double shown : {-0.005, -0.003, -0.001, 0.001})
+    for (double shown : {-0.005, -0.003, -0.001, 0.0002})
       if (ok && std::fabs(dl - shown) < 1e-9)
-        poses.push_back(pose_json(leg, s.q, s.p, "dl = " + std::to_string(shown).substr(0, 6)));
+        poses.push_back(pose_json(leg, pt.eq.q, pt.eq.p, "dl = " + std::to_string(shown).substr(0, 7)));
   }
   r.table("fig13_three_ligaments_vs_rest_length",
           {"dl_v", "q1", "q2", "q3", "q4", "F_long", "F_finger", "F_ankle", "minor_q4",

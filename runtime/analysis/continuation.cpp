@@ -203,6 +203,7 @@ Curve trace_arclength(const ParametricSystem& sys, const Eigen::VectorXd& x0, do
       }
       continue;
     }
+    // a copy, never a reference: cs.x is overwritten with x (size n, not n + 1) below
     const Eigen::VectorXd u_new = cs.x;
     const double det_new = arc.det(u_new, t_new);
     const int k = static_cast<int>(c.points.size()) - 1;

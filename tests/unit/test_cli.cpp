@@ -38,7 +38,7 @@ std::string read_file(const fs::path& path) {
 // Single-quoted for sh; the arguments the tests build contain no single quotes.
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-struct Run {
+struct Outcome {
   int status = -1;  // exit status; -1 when the program did not exit normally
   std::string out, err;
 };
@@ -56,14 +56,15 @@ class Cli : public ::testing::Test {
   }
 
   // Runs `sinew <args>` in the source tree (so spec paths are relative, as in the docs).
-  Run sinew(const std::string& args) const {
+  Outcome sinew(const std::string& args) const {
     const fs::path out = tmp_ / "stdout.txt", err = tmp_ / "stderr.txt";
-    const std::string cmd = "cd " + quote(SINEW_SOURCE_DIR) + " && XDG_CACHE_HOME=" +
-                            quote(std::string(SINEW_BINARY_DIR) + "/test_cli_cache") + " " +
-                            quote(SINEW_SINEW_EXE) + " " + args + " >" + quote(out.string()) +
-                            " 2>" + quote(err.string());
+    const std::string cmd =
+        "cd " + quote(SINEW_SOURCE_DIR) +
+        " && XDG_CACHE_HOME=" + quote(std::string(SINEW_BINARY_DIR) + "/test_cli_cache") + " " +
+        quote(SINEW_SINEW_EXE) + " " + args + " >" + quote(out.string()) + " 2>" +
+        quote(err.string());
     const int raw = std::system(cmd.c_str());
-    Run r;
+    Outcome r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     r.out = read_file(out);
     r.err = read_file(err);
@@ -73,7 +74,7 @@ class Cli : public ::testing::Test {
   // `sinew eval` with --json that must succeed; returns the one JSON document on stdout
   // (json::parse rejects anything after it but white space).
   json eval_json(const std::string& args) const {
-    const Run r = sinew("eval " + std::string(kQuail) + " " + args + " --json");
+    const Outcome r = sinew("eval " + std::string(kQuail) + " " + args + " --json");
     EXPECT_EQ(r.status, 0) << r.err;
     try {
       return json::parse(r.out);
@@ -120,14 +121,13 @@ void expect_near_all(const std::vector<double>& a, const std::vector<double>& b,
 // ---- check -------------------------------------------------------------------------------
 
 TEST_F(Cli, CheckPrintsTheSummaryOfTheQuailLeg) {
-  const Run r = sinew("check " + std::string(kQuail));
+  const Outcome r = sinew("check " + std::string(kQuail));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("model quail_leg: planar, 4 coordinates"), std::string::npos) << r.out;
   for (const char* q : {"q1 (rad)", "q2 (rad)", "q3 (rad)", "q4 (rad)"})
     EXPECT_NE(r.out.find(q), std::string::npos) << q << " missing in\n" << r.out;
-  EXPECT_NE(r.out.find("long  inextensible: toe_rear -> toe_pulley"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("long  inextensible: toe_rear -> toe_pulley"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("specs/quail_leg.yaml: ok"), std::string::npos) << r.out;
 }
 
@@ -145,7 +145,7 @@ TEST_F(Cli, CheckReportsAnUnknownParentAtItsLineAndColumn) {
                          "  - name: b\n"
                          "    parent: nowhere\n"  // line 11, 'nowhere' at column 13
                          "    joint: {name: q2, type: revolute, at: [0, l]}\n";
-  const Run r = sinew("check " + quote(spec.string()));
+  const Outcome r = sinew("check " + quote(spec.string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find(spec.string() + ":11:13: error: body 'b': parent 'nowhere' not found"),
@@ -156,7 +156,7 @@ TEST_F(Cli, CheckReportsAnUnknownParentAtItsLineAndColumn) {
 
 TEST_F(Cli, CheckReportsAMissingFile) {
   const std::string path = (tmp_ / "absent.yaml").string();
-  const Run r = sinew("check " + quote(path));
+  const Outcome r = sinew("check " + quote(path));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find(path + ": error: cannot open the spec file"), std::string::npos) << r.err;
 }
@@ -166,7 +166,7 @@ TEST_F(Cli, CheckReportsAMissingFile) {
 TEST_F(Cli, CompileIsDeterministicAndMatchesTheCommittedKernels) {
   const fs::path a = tmp_ / "a", b = tmp_ / "b";
   for (const fs::path& dir : {a, b}) {
-    const Run r = sinew("compile " + std::string(kQuail) + " -o " + quote(dir.string()));
+    const Outcome r = sinew("compile " + std::string(kQuail) + " -o " + quote(dir.string()));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_NE(r.err.find("sinew: wrote " + dir.string() + "/quail_leg/ (16 kernels"),
@@ -179,8 +179,8 @@ TEST_F(Cli, CompileIsDeterministicAndMatchesTheCommittedKernels) {
     EXPECT_FALSE(first.empty()) << file;
     EXPECT_TRUE(first == read_file(b / "quail_leg" / file)) << file << " differs between runs";
     EXPECT_TRUE(first == read_file(committed / file))
-        << file << " differs from generated/quail_leg/ (regenerate: sinew compile "
-        << kQuail << " -o generated)";
+        << file << " differs from generated/quail_leg/ (regenerate: sinew compile " << kQuail
+        << " -o generated)";
   }
 }
 
@@ -233,7 +233,7 @@ TEST_F(Cli, EvalPrintsAMatrixKernelAsRows) {
 TEST_F(Cli, EvalSetOfASymbolicParameterChangesTheResultWithoutRecompiling) {
   const std::string q = " --q " + std::string(kMeasuredQ);
   const double U = eval_json("potential" + q).at("value")[0].get<double>();
-  const Run r = sinew("eval " + std::string(kQuail) + " potential --set r_d=0.003 --json" + q);
+  const Outcome r = sinew("eval " + std::string(kQuail) + " potential --set r_d=0.003 --json" + q);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.find("recompiling"), std::string::npos) << r.err;
   const double U3 = json::parse(r.out).at("value")[0].get<double>();
@@ -247,8 +247,8 @@ TEST_F(Cli, EvalSetOfASymbolicParameterChangesTheResultWithoutRecompiling) {
 TEST_F(Cli, EvalSetOfAFoldedParameterRecompilesAndSaysSo) {
   const std::string q = " --q " + std::string(kMeasuredQ);
   const std::vector<double> g = flatten(eval_json("potential_gradient" + q).at("value"));
-  const Run r = sinew("eval " + std::string(kQuail) +
-                      " potential_gradient --set l_p=0.033 --json" + q);
+  const Outcome r =
+      sinew("eval " + std::string(kQuail) + " potential_gradient --set l_p=0.033 --json" + q);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("sinew: recompiling specs/quail_leg.yaml with folded parameter(s) "
                        "l_p=0.033"),
@@ -262,7 +262,7 @@ TEST_F(Cli, EvalSetOfAFoldedParameterRecompilesAndSaysSo) {
 }
 
 TEST_F(Cli, EvalRejectsAConfigurationOfTheWrongSize) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3");
+  const Outcome r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("<command line>: error: --q: kernel 'potential_gradient' of model "
@@ -272,7 +272,7 @@ TEST_F(Cli, EvalRejectsAConfigurationOfTheWrongSize) {
 }
 
 TEST_F(Cli, EvalNamesTheKnownKernelsForAnUnknownOne) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradiant --q 1,2,3,4");
+  const Outcome r = sinew("eval " + std::string(kQuail) + " potential_gradiant --q 1,2,3,4");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("error: kernel 'potential_gradiant': model 'quail_leg' has no such kernel"),
@@ -285,7 +285,7 @@ TEST_F(Cli, EvalNamesTheKnownKernelsForAnUnknownOne) {
 }
 
 TEST_F(Cli, EvalSaysWhichEntryIsNotANumber) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,abc,3,4");
+  const Outcome r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,abc,3,4");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("error: --q entry 2: 'abc' is not a finite number"), std::string::npos)
@@ -293,13 +293,14 @@ TEST_F(Cli, EvalSaysWhichEntryIsNotANumber) {
 }
 
 TEST_F(Cli, EvalRequiresAConfiguration) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradient");
+  const Outcome r = sinew("eval " + std::string(kQuail) + " potential_gradient");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("error: --q: a configuration is required"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, EvalRejectsAnUnknownSetName) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3,4 --set zz=1");
+  const Outcome r =
+      sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3,4 --set zz=1");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("error: parameter 'zz': --set names an unknown parameter"),
@@ -308,12 +309,11 @@ TEST_F(Cli, EvalRejectsAnUnknownSetName) {
   EXPECT_NE(r.err.find("known parameters: l_p, l_j, l_c, r_d,"), std::string::npos) << r.err;
 }
 
-// Cosmetic bug (compiler/cli/session.cpp, open_session): every --set name that is not a kernel
-// input is taken for a folded parameter, so an unknown name first prints "sinew: recompiling
-// specs/quail_leg.yaml with folded parameter(s) zz=1 ..." and only then the error. The
-// message should come only once the names are known to be spec parameters.
-TEST_F(Cli, DISABLED_EvalDoesNotAnnounceARecompileForAnUnknownSetName) {
-  const Run r = sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3,4 --set zz=1");
+// An unknown --set name is an error before anything is recompiled (open_session checks the
+// names against the spec first).
+TEST_F(Cli, EvalDoesNotAnnounceARecompileForAnUnknownSetName) {
+  const Outcome r =
+      sinew("eval " + std::string(kQuail) + " potential_gradient --q 1,2,3,4 --set zz=1");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err.find("recompiling"), std::string::npos) << r.err;
 }
@@ -333,7 +333,7 @@ TEST_F(Cli, EvalTakesNegativeNumbersInBothOptionForms) {
 
 TEST_F(Cli, ReproduceBirdLegWritesTheResultsAsJson) {
   const fs::path file = tmp_ / "b.json";
-  const Run r = sinew("reproduce bird-leg --json " + quote(file.string()));
+  const Outcome r = sinew("reproduce bird-leg --json " + quote(file.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("analyses:"), std::string::npos) << r.out;
   json j;
@@ -353,7 +353,7 @@ TEST_F(Cli, ReproduceBirdLegWritesTheResultsAsJson) {
 
 TEST_F(Cli, ReproduceBirdLegWritesTablesAndFigureDataWithoutPlots) {
   const fs::path dir = tmp_ / "out";
-  const Run r = sinew("reproduce bird-leg --no-plots --out " + quote(dir.string()));
+  const Outcome r = sinew("reproduce bird-leg --no-plots --out " + quote(dir.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   int csv = 0;
   for (const auto& e : fs::directory_iterator(dir)) {

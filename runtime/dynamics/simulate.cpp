@@ -1,0 +1,384 @@
+#include "runtime/dynamics/simulate.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+
+#include "runtime/dynamics/impact.h"
+#include "runtime/dynamics/kkt.h"
+#include "runtime/solvers/nonlinear.h"
+
+namespace sinew {
+
+namespace {
+
+// The continuous phase seen by the CVODE callbacks: which contacts are pinned where.
+struct Phase {
+  const DynamicModel& model;
+  const Eigen::VectorXd& p;
+  const SimulationOptions& opt;
+  const Controller& controller;
+  ContactSet active;
+  Eigen::MatrixXd anchors;  // nc x dim; rows of the active contacts are used
+  std::exception_ptr error;  // a callback cannot throw through C: kept and rethrown
+
+  int n() const { return model.nq(); }
+
+  // Loop residuals, then (position - anchor) of each active contact.
+  Eigen::VectorXd values(const Eigen::VectorXd& q) const {
+    const int m = model.nloop_rows(), dim = model.contact_dim();
+    Eigen::VectorXd C(m + dim * static_cast<int>(active.active.size()));
+    C.head(m) = model.constraints(q, p);
+    if (!active.active.empty()) {
+      const Eigen::MatrixXd pos = model.contact_positions(q, p);
+      for (size_t i = 0; i < active.active.size(); ++i) {
+        const int c = active.active[i];
+        C.segment(m + dim * static_cast<int>(i), dim) = (pos.row(c) - anchors.row(c)).transpose();
+      }
+    }
+    return C;
+  }
+
+  Eigen::VectorXd tau(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+    if (!controller) return Eigen::VectorXd::Zero(n());
+    Eigen::VectorXd u = controller(t, q, qd);
+    if (u.size() != n())
+      throw std::invalid_argument("simulate: controller returned " + std::to_string(u.size()) +
+                                  " generalized forces, nq = " + std::to_string(n()));
+    return u;
+  }
+
+  // qdd and the multipliers; Baumgarte terms in the constraint rows when selected.
+  std::pair<ConstraintStack, KktSolution> accelerations(double t, const Eigen::VectorXd& q,
+                                                        const Eigen::VectorXd& qd) const {
+    ConstraintStack s = model.stack(q, qd, p, active);
+    Eigen::VectorXd c = -s.bias;
+    if (opt.stabilisation == Stabilisation::Baumgarte && s.rows() > 0)
+      c -= 2 * opt.baumgarte_alpha * (s.J * qd) +
+           opt.baumgarte_beta * opt.baumgarte_beta * values(q);
+    KktSolution k = solve_kkt(model.mass_matrix(q, p), s.J, tau(t, q, qd) - model.bias(q, qd, p),
+                              c, opt.dynamics.rank_tol);
+    return {std::move(s), std::move(k)};
+  }
+
+  // Normal force of each active contact (ContactSet order).
+  std::vector<double> normals(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+    const auto [s, k] = accelerations(t, q, qd);
+    const int dim = model.contact_dim();
+    std::vector<double> N;
+    for (size_t i = 0; i < s.contacts.size(); ++i)
+      N.push_back(k.mu[s.loop_rows + dim * static_cast<int>(i) + dim - 1]);
+    return N;
+  }
+
+  // Gauss-Newton onto the position manifold, then qd onto the null space of J.
+  bool project(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
+    if (values(q).size() == 0) return true;
+    for (int it = 0;; ++it) {
+      const Eigen::VectorXd C = values(q);
+      if (C.cwiseAbs().maxCoeff() <= opt.projection_tol) break;
+      if (it == 20) return false;
+      q -= solve_least_squares(model.stack(q, Eigen::VectorXd(), p, active).J, C, 1e-12).x;
+    }
+    const Eigen::MatrixXd J = model.stack(q, Eigen::VectorXd(), p, active).J;
+    qd -= solve_least_squares(J, J * qd, 1e-12).x;
+    return true;
+  }
+};
+
+Eigen::Map<Eigen::VectorXd> view(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v))};
+}
+
+int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  auto& ph = *static_cast<Phase*>(data);
+  const int n = ph.n();
+  try {
+    const auto Y = view(y);
+    auto D = view(ydot);
+    const Eigen::VectorXd q = Y.head(n), qd = Y.tail(n);
+    D.head(n) = qd;
+    D.tail(n) = ph.accelerations(t, q, qd).second.x;
+    return D.allFinite() ? 0 : 1;  // recoverable: CVODE retries with a smaller step
+  } catch (...) {
+    ph.error = std::current_exception();
+    return -1;
+  }
+}
+
+// One root function per contact: the height of a free contact, the normal force of a held one.
+int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+  auto& ph = *static_cast<Phase*>(data);
+  const int n = ph.n(), dim = ph.model.contact_dim();
+  try {
+    const auto Y = view(y);
+    const Eigen::VectorXd q = Y.head(n), qd = Y.tail(n);
+    const Eigen::MatrixXd pos = ph.model.contact_positions(q, ph.p);
+    for (int c = 0; c < ph.model.ncontacts(); ++c) g[c] = pos(c, dim - 1);
+    const std::vector<double> N = ph.normals(t, q, qd);
+    for (size_t i = 0; i < N.size(); ++i) g[ph.active.active[i]] = N[i];
+    return 0;
+  } catch (...) {
+    ph.error = std::current_exception();
+    return -1;
+  }
+}
+
+int projection(sunrealtype, N_Vector ycur, N_Vector corr, sunrealtype, N_Vector err, void* data) {
+  auto& ph = *static_cast<Phase*>(data);
+  const int n = ph.n();
+  try {
+    const auto Y = view(ycur);
+    Eigen::VectorXd q = Y.head(n), qd = Y.tail(n);
+    if (!ph.project(q, qd)) return 1;  // recoverable: CVODE cuts the step
+    auto C = view(corr);
+    C.head(n) = q - Y.head(n);
+    C.tail(n) = qd - Y.tail(n);
+    if (err && ph.values(q).size() > 0) {
+      // the error estimate loses its components normal to the manifold, as the state did
+      auto E = view(err);
+      const Eigen::MatrixXd J = ph.model.stack(q, Eigen::VectorXd(), ph.p, ph.active).J;
+      for (int half = 0; half < 2; ++half) {
+        const Eigen::VectorXd e = E.segment(half * n, n);
+        E.segment(half * n, n) = e - solve_least_squares(J, J * e, 1e-12).x;
+      }
+    }
+    return 0;
+  } catch (...) {
+    ph.error = std::current_exception();
+    return -1;
+  }
+}
+
+// CVODE objects, freed in reverse order whatever happens.
+struct Cvode {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = nullptr;
+  ~Cvode() {
+    if (mem) CVodeFree(&mem);
+    if (ls) SUNLinSolFree(ls);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+  void check(int flag, const char* what) const {
+    if (flag < 0) {
+      char* name = CVodeGetReturnFlagName(flag);
+      const std::string s = std::string("simulate: ") + what + " failed: " + name;
+      std::free(name);
+      throw std::runtime_error(s);
+    }
+  }
+};
+
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name;
+  std::free(name);
+  return s;
+}
+
+std::string names(const DynamicModel& model, const std::vector<int>& contacts) {
+  std::string s;
+  for (int c : contacts) s += (s.empty() ? "'" : ", '") + model.contact_name(c) + "'";
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
+                    const Eigen::VectorXd& qd0, const Eigen::VectorXd& p,
+                    const ContactSet& initial_contacts, const std::vector<double>& output_times,
+                    const SimulationOptions& opt, const Controller& controller) {
+  const int n = model.nq(), nc = model.ncontacts(), dim = model.contact_dim();
+  if (q0.size() != n || qd0.size() != n || p.size() != model.np())
+    throw std::invalid_argument("simulate: q0, qd0, p have sizes " + std::to_string(q0.size()) +
+                                ", " + std::to_string(qd0.size()) + ", " +
+                                std::to_string(p.size()) + "; the model has nq = " +
+                                std::to_string(n) + ", np = " + std::to_string(model.np()));
+  if (output_times.empty() || !std::is_sorted(output_times.begin(), output_times.end()))
+    throw std::invalid_argument("simulate: output_times must be non-empty and ascending");
+  if (opt.stabilisation == Stabilisation::Projection && opt.integrator != Integrator::Bdf)
+    throw std::invalid_argument(
+        "simulate: CVODE projects onto the constraint manifold only with BDF; use "
+        "Integrator::Bdf or Stabilisation::Baumgarte");
+  model.check(initial_contacts);
+
+  Phase ph{model, p, opt, controller, initial_contacts, Eigen::MatrixXd::Zero(nc, dim), nullptr};
+  Eigen::VectorXd q = q0, qd = qd0;
+  auto anchor = [&](int c) {
+    ph.anchors.row(c) = model.contact_positions(q, p).row(c);
+    ph.anchors(c, dim - 1) = 0;
+  };
+  for (int c : ph.active.active) anchor(c);
+
+  Trajectory tr;
+  auto stop = [&](const std::string& why) {
+    tr.message = why;
+    return tr;
+  };
+  if (opt.stabilisation != Stabilisation::None && !ph.project(q, qd))
+    return stop("the initial state cannot be projected onto the constraints (|Phi| = " +
+                format_number(ph.values(q).cwiseAbs().maxCoeff()) + ")");
+
+  Cvode cv;
+  double t = output_times.front();
+  cv.check(SUNContext_Create(nullptr, &cv.ctx), "SUNContext_Create");
+  cv.y = N_VNew_Serial(2 * n, cv.ctx);
+  auto Y = view(cv.y);
+  Y << q, qd;
+  cv.mem = CVodeCreate(opt.integrator == Integrator::Bdf ? CV_BDF : CV_ADAMS, cv.ctx);
+  if (!cv.mem) throw std::runtime_error("simulate: CVodeCreate failed");
+  cv.check(CVodeInit(cv.mem, rhs, t, cv.y), "CVodeInit");
+  cv.check(CVodeSStolerances(cv.mem, opt.rtol, opt.atol), "CVodeSStolerances");
+  cv.check(CVodeSetUserData(cv.mem, &ph), "CVodeSetUserData");
+  cv.A = SUNDenseMatrix(2 * n, 2 * n, cv.ctx);
+  cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
+  cv.check(CVodeSetLinearSolver(cv.mem, cv.ls, cv.A), "CVodeSetLinearSolver");
+  cv.check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
+  if (nc > 0) {
+    cv.check(CVodeRootInit(cv.mem, nc, roots), "CVodeRootInit");
+    std::vector<int> downward(nc, -1);
+    cv.check(CVodeSetRootDirection(cv.mem, downward.data()), "CVodeSetRootDirection");
+  }
+  if (opt.stabilisation == Stabilisation::Projection)
+    cv.check(CVodeSetProjFn(cv.mem, projection), "CVodeSetProjFn");
+
+  auto count = [&] {
+    long steps = 0, evals = 0;
+    CVodeGetNumSteps(cv.mem, &steps);
+    CVodeGetNumRhsEvals(cv.mem, &evals);
+    tr.steps += steps;
+    tr.rhs_evals += evals;
+  };
+  auto sample = [&] {
+    TrajectorySample s;
+    s.t = t;
+    s.q = q;
+    s.qd = qd;
+    s.kinetic = model.kinetic_energy(q, qd, p);
+    s.energy = s.kinetic + model.potential(q, p);
+    const Eigen::VectorXd C = ph.values(q);
+    s.constraint_residual = C.size() ? C.cwiseAbs().maxCoeff() : 0.0;
+    const Eigen::MatrixXd J = model.stack(q, Eigen::VectorXd(), p, ph.active).J;
+    s.velocity_residual = J.rows() ? (J * qd).cwiseAbs().maxCoeff() : 0.0;
+    s.contacts = ph.active.active;
+    tr.samples.push_back(std::move(s));
+    return !opt.progress || opt.progress(t, q, qd);
+  };
+  auto release = [&](int c, SimulationEvent& e) {
+    auto& a = ph.active.active;
+    a.erase(std::find(a.begin(), a.end(), c));
+    e.kind = SimulationEvent::Kind::LiftOff;
+    e.contact = c;
+    e.after = a;
+  };
+  // Contacts that would pull right after an event leave, most negative first.
+  auto release_pulling = [&] {
+    for (;;) {
+      const std::vector<double> N = ph.normals(t, q, qd);
+      const auto it = std::min_element(N.begin(), N.end());
+      if (it == N.end() || *it >= -opt.dynamics.sign_tol) return;
+      SimulationEvent e;
+      e.t = t;
+      e.before = ph.active.active;
+      e.kinetic_before = e.kinetic_after = model.kinetic_energy(q, qd, p);
+      const int c = ph.active.active[it - N.begin()];
+      release(c, e);
+      e.message = "release of '" + model.contact_name(c) + "' at t = " + format_number(t) +
+                  ": it would pull (N = " + format_number(*it) + " N)";
+      tr.events.push_back(e);
+    }
+  };
+  release_pulling();
+
+  for (double tout : output_times) {
+    while (t < tout) {
+      sunrealtype tret = t;
+      const int flag = CVode(cv.mem, tout, cv.y, &tret, CV_NORMAL);
+      if (ph.error) std::rethrow_exception(ph.error);
+      t = tret;
+      q = Y.head(n);
+      qd = Y.tail(n);
+      if (flag < 0) {
+        count();
+        return stop("CVODE failed at t = " + format_number(t) + ": " + flag_name(flag));
+      }
+      if (flag != CV_ROOT_RETURN) continue;
+      std::vector<int> found(nc, 0);
+      CVodeGetRootInfo(cv.mem, found.data());
+      for (int c = 0; c < nc; ++c) {
+        if (found[c] == 0) continue;
+        if (static_cast<int>(tr.events.size()) >= opt.max_events) {
+          count();
+          return stop("stopped at t = " + format_number(t) + ": more than " +
+                      std::to_string(opt.max_events) + " events");
+        }
+        SimulationEvent e;
+        e.t = t;
+        e.before = ph.active.active;
+        e.kinetic_before = model.kinetic_energy(q, qd, p);
+        if (ph.active.contains(c)) {
+          release(c, e);
+          e.message = "lift-off of '" + model.contact_name(c) + "' at t = " + format_number(t);
+        } else {
+          const ImpactOutcomes o =
+              plastic_impact(model, q, qd, p, ContactSet{{c}}, ph.active, opt.dynamics);
+          const int count_outcomes = static_cast<int>(o.outcomes.size());
+          int pick = -1;
+          for (int i = 0; i < count_outcomes && pick < 0; ++i) {
+            const int j = opt.impact_preference == ImpactPreference::LiftOff ? i : count_outcomes - 1 - i;
+            if (o.outcomes[j].consistent) pick = j;
+          }
+          if (pick < 0) {
+            count();
+            return stop("impact of '" + model.contact_name(c) + "' at t = " + format_number(t) +
+                        " has no consistent outcome: " + o.message);
+          }
+          qd = o.outcomes[pick].qd_plus;
+          ph.active = o.outcomes[pick].held;
+          anchor(c);
+          e.kind = SimulationEvent::Kind::Impact;
+          e.contact = c;
+          e.after = ph.active.active;
+          e.message = "impact of '" + model.contact_name(c) + "' at t = " + format_number(t) +
+                      ": contacts now " + names(model, ph.active.active) + " (outcome " +
+                      std::to_string(pick + 1) + " of " + std::to_string(count_outcomes) + ")";
+        }
+        if (opt.stabilisation != Stabilisation::None && !ph.project(q, qd)) {
+          count();
+          return stop("after the event at t = " + format_number(t) +
+                      " the state cannot be projected onto the constraints");
+        }
+        e.kinetic_after = model.kinetic_energy(q, qd, p);
+        tr.events.push_back(e);
+      }
+      release_pulling();
+      count();
+      Y << q, qd;
+      cv.check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit");
+    }
+    if (!sample()) {
+      count();
+      return stop("cancelled by the progress callback at t = " + format_number(t));
+    }
+  }
+  count();
+  tr.completed = true;
+  tr.message = "completed: " + std::to_string(tr.samples.size()) + " samples, " +
+               std::to_string(tr.events.size()) + " events, " + std::to_string(tr.steps) +
+               " steps";
+  return tr;
+}
+
+}  // namespace sinew

@@ -1,0 +1,87 @@
+// Hybrid simulation of a constrained mechanism with unilateral ground contacts.
+//
+// Continuous phases: the index-1 ODE y = (q, qd), ydot = (qd, qdd) with qdd from the KKT
+// solve (forward_dynamics) for the loops and the active contacts, integrated by SUNDIALS
+// CVODE (BDF or Adams, Newton iteration with a dense difference-quotient Jacobian). An
+// active contact is a no-slip point pinned at its anchor: (x at touchdown, 0).
+// Drift: by default CVODE's projection (BDF only) after every accepted step, q onto
+// {Phi(q) = 0, contact points at their anchors} by Gauss-Newton with minimum-norm steps,
+// then qd onto the null space of the stacked J; Baumgarte stabilisation
+// (Jdot qd + 2 alpha J qd + beta^2 Phi in the constraint row) for Adams; or none.
+// Events (CVODE rootfinding, one function per contact): an inactive contact's height
+// crossing 0 downward is an impact (plastic_impact; the first consistent outcome from the
+// all-lift-off end, or from the all-stay end with ImpactPreference::Stay);
+// an active contact's normal force crossing 0 downward is a lift-off. After every event
+// the integrator restarts, and contacts that would pull are released one at a time.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "runtime/dynamics/dynamic_model.h"
+#include "runtime/dynamics/forward_dynamics.h"
+
+namespace sinew {
+
+enum class Integrator { Bdf, Adams };
+enum class Stabilisation { Projection, Baumgarte, None };
+enum class ImpactPreference { LiftOff, Stay };
+
+// Generalized forces tau (n) applied at time t (s) and state (q, qd); empty: passive.
+using Controller =
+    std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+
+struct SimulationOptions {
+  Integrator integrator = Integrator::Bdf;
+  Stabilisation stabilisation = Stabilisation::Projection;  // needs Integrator::Bdf
+  double rtol = 1e-10, atol = 1e-10;   // CVODE tolerances on y = (q, qd)
+  double projection_tol = 1e-12;       // target max |Phi| (m) of the projection
+  double baumgarte_alpha = 20, baumgarte_beta = 20;  // 1/s
+  long max_steps = 5000000;            // CVODE steps over the whole run
+  int max_events = 1000;
+  ImpactPreference impact_preference = ImpactPreference::LiftOff;  // when both are consistent
+  DynamicsOptions dynamics;
+  // Called at every output sample with (t, q, qd); returning false stops the run.
+  std::function<bool(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> progress;
+};
+
+struct TrajectorySample {
+  double t = 0;                       // s
+  Eigen::VectorXd q, qd;              // n
+  double kinetic = 0, energy = 0;     // J; energy = T + U (NaN without a potential kernel)
+  double constraint_residual = 0;     // max |Phi| over loops and active contacts (m)
+  double velocity_residual = 0;       // max |J qd| of the stacked rows
+  std::vector<int> contacts;          // active contact indices
+};
+
+struct SimulationEvent {
+  enum class Kind { Impact, LiftOff };
+  Kind kind = Kind::Impact;
+  double t = 0;                       // s
+  int contact = -1;                   // the contact touching down / lifting off
+  std::vector<int> before, after;     // active contacts
+  double kinetic_before = 0, kinetic_after = 0;  // J
+  std::string message;  // "impact of 'foot' at t = 0.452: contacts now 'foot' (outcome 1 of 1)"
+};
+
+struct Trajectory {
+  std::vector<TrajectorySample> samples;  // at the requested output times reached
+  std::vector<SimulationEvent> events;
+  bool completed = false;                 // every output time reached
+  long steps = 0, rhs_evals = 0;          // CVODE counters, summed over phases
+  // "completed: 1001 samples, 2 events, 13021 steps" or why it stopped
+  std::string message;
+};
+
+// output_times: ascending, the first >= 0 is the start time t0 = output_times[0].
+// (q0, qd0): initial state; with stabilisation on it is first projected onto the manifold.
+// Throws std::invalid_argument for bad sizes, unsorted times or Projection with Adams.
+Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
+                    const Eigen::VectorXd& qd0, const Eigen::VectorXd& p,
+                    const ContactSet& initial_contacts, const std::vector<double>& output_times,
+                    const SimulationOptions& options = {}, const Controller& controller = {});
+
+}  // namespace sinew
