@@ -184,6 +184,24 @@ TEST_F(Cli, CompileIsDeterministicAndMatchesTheCommittedKernels) {
   }
 }
 
+// --dynamics on adds the dynamics kernels to a static (v1) spec; auto leaves them out there
+TEST_F(Cli, CompileDynamicsOnAddsTheDynamicsKernels) {
+  const fs::path on = tmp_ / "on", automatic = tmp_ / "auto";
+  ASSERT_EQ(sinew("compile " + std::string(kQuail) + " --dynamics on -o " + quote(on.string()))
+                .status,
+            0);
+  ASSERT_EQ(sinew("compile " + std::string(kQuail) + " -o " + quote(automatic.string())).status, 0);
+  const std::string with = read_file(on / "quail_leg" / "quail_leg.h");
+  const std::string without = read_file(automatic / "quail_leg" / "quail_leg.h");
+  for (const char* k : {"quail_leg_mass_matrix(", "quail_leg_bias(", "quail_leg_kinetic_energy("}) {
+    EXPECT_NE(with.find(k), std::string::npos) << k;
+    EXPECT_EQ(without.find(k), std::string::npos) << k;
+  }
+  const Outcome bad = sinew("compile " + std::string(kQuail) + " --dynamics maybe -o " +
+                            quote(on.string()));
+  EXPECT_NE(bad.status, 0);
+}
+
 // ---- eval ---------------------------------------------------------------------------------
 
 TEST_F(Cli, EvalPrintsOneJsonDocumentForAVectorKernel) {
