@@ -4,6 +4,12 @@
 
 namespace sinew {
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 int KernelModel::find(const std::string& kernel) const {
   for (int k = 0; k < nkernels(); ++k)
     if (kernel_name(k) == kernel) return k;
@@ -20,10 +26,10 @@ int KernelModel::find_param(const std::string& n) const {
 int KernelModel::require(const std::string& kernel) const {
   int k = find(kernel);
   if (k >= 0) return k;
-  std::string known;
-  for (int i = 0; i < nkernels(); ++i) known += (i ? ", " : "") + kernel_name(i);
+  std::vector<std::string> known;
+  for (int i = 0; i < nkernels(); ++i) known.push_back(kernel_name(i));
   throw std::runtime_error("model '" + name() + "' has no kernel '" + kernel +
-                           "' (known: " + known + ")");
+                           "' (known: " + join_names(known) + ")");
 }
 
 FunctionTableModel::FunctionTableModel(const sinew_model_info* info, std::string backend,

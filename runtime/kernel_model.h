@@ -12,6 +12,9 @@
 
 namespace sinew {
 
+// "a, b, c": the name lists of the runtime's error messages.
+std::string join_names(const std::vector<std::string>& names);
+
 struct KernelShape {
   int rows = 0, cols = 0;
   int size() const { return rows * cols; }

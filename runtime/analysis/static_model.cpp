@@ -5,16 +5,6 @@
 
 namespace sinew {
 
-namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-}  // namespace
-
 StaticModel::StaticModel(const KernelModel& model, StaticModelInfo info)
     : model_(model), info_(std::move(info)) {
   const int nc = ncables(), n = nq();
@@ -58,7 +48,7 @@ StaticModel::StaticModel(const KernelModel& model, StaticModelInfo info)
       throw std::runtime_error(who + "cable '" + info_.cable_names[i] + "' is " +
                                (info_.inextensible[i] ? "inextensible" : "elastic") +
                                " but the model has no parameter '" + pname +
-                               "' (parameters: " + join(model_.p_names()) + ")");
+                               "' (parameters: " + join_names(model_.p_names()) + ")");
     param_.push_back(j);
     if (info_.inextensible[i]) inext_.push_back(i);
   }
@@ -68,14 +58,14 @@ int StaticModel::cable(const std::string& name) const {
   for (int i = 0; i < ncables(); ++i)
     if (info_.cable_names[i] == name) return i;
   throw std::invalid_argument("model '" + model_.name() + "' has no cable '" + name +
-                              "' (cables: " + join(info_.cable_names) + ")");
+                              "' (cables: " + join_names(info_.cable_names) + ")");
 }
 
 int StaticModel::param(const std::string& name) const {
   int j = model_.find_param(name);
   if (j < 0)
     throw std::invalid_argument("model '" + model_.name() + "' has no parameter '" + name +
-                                "' (parameters: " + join(model_.p_names()) + ")");
+                                "' (parameters: " + join_names(model_.p_names()) + ")");
   return j;
 }
 

@@ -6,16 +6,6 @@
 
 namespace sinew {
 
-namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-}  // namespace
-
 bool ContactSet::contains(int contact) const {
   return std::find(active.begin(), active.end(), contact) != active.end();
 }
@@ -59,7 +49,7 @@ DynamicModel::DynamicModel(const KernelModel& model, DynamicModelInfo info)
         if (ks[i] < 0)
           throw std::runtime_error(who + "has kernel '" + names[present - ks.begin()] +
                                    "' but no kernel '" + names[i] + "' (the group is " +
-                                   join(names) + ")");
+                                   join_names(names) + ")");
     return ks;
   };
   const auto loops = group({"constraints", "constraint_jacobian", "constraint_bias"});
@@ -101,7 +91,7 @@ int DynamicModel::contact(const std::string& name) const {
   for (int i = 0; i < nc_; ++i)
     if (contact_names_[i] == name) return i;
   throw std::invalid_argument("model '" + model_.name() + "' has no contact '" + name +
-                              "' (contacts: " + join(contact_names_) + ")");
+                              "' (contacts: " + join_names(contact_names_) + ")");
 }
 
 int DynamicModel::coordinate(const std::string& name) const {
@@ -109,7 +99,7 @@ int DynamicModel::coordinate(const std::string& name) const {
   for (size_t i = 0; i < qn.size(); ++i)
     if (qn[i] == name) return static_cast<int>(i);
   throw std::invalid_argument("model '" + model_.name() + "' has no coordinate '" + name +
-                              "' (coordinates: " + join(qn) + ")");
+                              "' (coordinates: " + join_names(qn) + ")");
 }
 
 Eigen::MatrixXd DynamicModel::eval(int kernel, const Eigen::VectorXd& q,
