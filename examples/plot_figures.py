@@ -220,15 +220,15 @@ class Pose:
         self.support = None if support is None else support * MM_PER_M
         self.text = node.string("text")
 
-    def extent(self):
-        """(xmin, xmax, ymin, ymax) of everything drawn, ground level included."""
+    def extent(self, ground=True):
+        """(xmin, xmax, ymin, ymax) of everything drawn, ground level included if drawn."""
         xs = [self.lines[:, 0], self.lines[:, 2], self.joints[:, 0],
               self.cable_segments[:, 0], self.cable_segments[:, 2],
               self.pulleys[:, 0] - self.pulleys[:, 2], self.pulleys[:, 0] + self.pulleys[:, 2]]
         ys = [self.lines[:, 1], self.lines[:, 3], self.joints[:, 1],
               self.cable_segments[:, 1], self.cable_segments[:, 3],
               self.pulleys[:, 1] - self.pulleys[:, 2], self.pulleys[:, 1] + self.pulleys[:, 2],
-              np.zeros(1)]
+              np.zeros(1 if ground else 0)]
         if self.com is not None:
             xs.append(self.com[:1])
             ys.append(self.com[1:])
@@ -280,15 +280,15 @@ def draw_pose(ax, pose):
                 markerfacecolor=st["com"], markeredgecolor=st["com"], zorder=z + 0.4)
 
 
-def pose_limits(poses):
+def pose_limits(poses, ground=True):
     """Shared (xlim, ylim) with a margin, so grid panels compare directly."""
-    ext = np.array([p.extent() for p in poses])
+    ext = np.array([p.extent(ground) for p in poses])
     xmin, xmax = ext[:, 0].min(), ext[:, 1].max()
     ymin, ymax = ext[:, 2].min(), ext[:, 3].max()
     span = max(xmax - xmin, ymax - ymin, 1e-9)
     m = 0.07 * span
     # room below the ground line for its hatching
-    return (xmin - m, xmax + m), (min(ymin, 0.0) - m, ymax + m)
+    return (xmin - m, xmax + m), ((min(ymin, 0.0) if ground else ymin) - m, ymax + m)
 
 
 def draw_ground(ax, xlim, ylim):
@@ -298,11 +298,12 @@ def draw_ground(ax, xlim, ylim):
                     edgecolor="0.6", hatch="////", linewidth=0.0, zorder=0.5)
 
 
-def setup_pose_axes(ax, xlim, ylim, xlabel=True, ylabel=True):
+def setup_pose_axes(ax, xlim, ylim, xlabel=True, ylabel=True, ground=True):
     ax.set_xlim(xlim)
     ax.set_ylim(ylim)
     ax.set_aspect("equal", adjustable="box")
-    draw_ground(ax, xlim, ylim)
+    if ground:
+        draw_ground(ax, xlim, ylim)
     if xlabel:
         ax.set_xlabel("x (mm)")
     if ylabel:
@@ -326,7 +327,8 @@ def figure_poses(fig_node, title):
     if not nodes:
         fig_node.fail("must hold at least one pose", "poses")
     poses = [Pose(n) for n in nodes]
-    xlim, ylim = pose_limits(poses)
+    ground = fig_node.boolean("ground", True)
+    xlim, ylim = pose_limits(poses, ground)
     aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
 
     if layout == "overlay":
@@ -335,7 +337,7 @@ def figure_poses(fig_node, title):
         # reference poses first so the main pose is drawn on top
         for pose in sorted(poses, key=lambda p: POSE_STYLES[p.style]["zorder"]):
             draw_pose(ax, pose)
-        setup_pose_axes(ax, xlim, ylim)
+        setup_pose_axes(ax, xlim, ylim, ground=ground)
         handles = [pose_legend_handle(p) for p in poses if p.label or p.text]
         if handles:
             # above the axes: inside it would hide part of a tall leg
@@ -360,7 +362,7 @@ def figure_poses(fig_node, title):
         r, c = divmod(i, cols)
         last_in_col = (r + 1) * cols + c >= len(poses)
         draw_pose(ax, pose)
-        setup_pose_axes(ax, xlim, ylim, xlabel=last_in_col, ylabel=(c == 0))
+        setup_pose_axes(ax, xlim, ylim, xlabel=last_in_col, ylabel=(c == 0), ground=ground)
         if last_in_col:
             ax.xaxis.set_tick_params(labelbottom=True)
         # the annotation goes under the label: inside the axes it would cover the pose

@@ -14,4 +14,8 @@ struct ReproduceOptions {
 // Chevallereau & Abourachid, "Modeling of bird leg" (2021), sections 2-5.
 int reproduce_bird_leg(const ReproduceOptions& opt);
 
+// Aoustin & Hamon, crossed four-bar knee (2013): the knee's instantaneous centre of rotation
+// and the actuated angle alpha_1 against the knee angle over the flexion range.
+int reproduce_four_bar_kinematics(const ReproduceOptions& opt);
+
 }  // namespace sinew

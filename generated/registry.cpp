@@ -6,19 +6,25 @@
 // complete.
 #include "generated/double_pendulum_minus/double_pendulum_minus.h"
 #include "generated/double_pendulum_plus/double_pendulum_plus.h"
+#include "generated/four_bar_biped/four_bar_biped.h"
+#include "generated/human_leg/human_leg.h"
 #include "generated/quail_leg/quail_leg.h"
 #include "generated/quail_leg_3cables/quail_leg_3cables.h"
 #include "generated/quail_leg_bio4/quail_leg_bio4.h"
 #include "generated/quail_leg_finger_left/quail_leg_finger_left.h"
+#include "generated/revolute_knee_biped/revolute_knee_biped.h"
 
 namespace {
 const sinew_model_info* (*const kModels[])(void) = {
     double_pendulum_minus_model_info,
     double_pendulum_plus_model_info,
+    four_bar_biped_model_info,
+    human_leg_model_info,
     quail_leg_model_info,
     quail_leg_3cables_model_info,
     quail_leg_bio4_model_info,
     quail_leg_finger_left_model_info,
+    revolute_knee_biped_model_info,
 };
 }  // namespace
 

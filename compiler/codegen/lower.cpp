@@ -229,20 +229,45 @@ class Lowerer {
     return v;
   }
 
-  // C(product) = |coefficient| * (numerator factors) / (denominator factors)
+  // no kernel input in e: a number, or an exact constant such as sqrt(3) or cos(1/5)
+  bool is_constant(const ex& e) {
+    if (is_a<numeric>(e) || is_a<GiNaC::constant>(e)) return true;
+    if (is_a<GiNaC::symbol>(e)) return false;
+    auto it = constant_.find(e);
+    if (it != constant_.end()) return it->second;
+    bool c = true;
+    for (size_t i = 0; c && i < e.nops(); ++i) c = is_constant(e.op(i));
+    constant_.emplace(e, c);
+    return c;
+  }
+
+  double value_of(const ex& e) {
+    const ex v = e.evalf();
+    SINEW_ASSERT(is_a<numeric>(v), "constant '" + str(e) + "' has no numeric value" + where());
+    return to_double(ex_to<numeric>(v));
+  }
+
+  // C(product) = coefficient * (numerator factors) / (denominator factors). Exact constant
+  // factors (specs are exact: sqrt(3)/100 stays a radical) join the coefficient, so that
+  // they cost no multiplication per call.
   int lower_mul(const ex& e) {
     double coeff = 1.0;
     std::vector<int> num, den;
     for (const ex& f : sorted_ops(e)) {
       if (is_a<numeric>(f))
-        coeff = std::fabs(to_double(ex_to<numeric>(f)));
+        coeff *= std::fabs(to_double(ex_to<numeric>(f)));
+      else if (is_constant(f))
+        coeff *= canon(f).s * value_of(f);  // the value of C(f)
       else if (is_a<GiNaC::power>(f) && is_negative_number(f.op(1)))
         den.push_back(lower_power(f.op(0), -f.op(1)));
       else
         num.push_back(lower_c(f));
     }
     int v = num.empty() ? -1 : product(num);
-    if (coeff != 1.0 || v < 0) v = v < 0 ? b_.constant(coeff) : b_.mul(b_.constant(coeff), v);
+    if (coeff == -1.0 && v >= 0)
+      v = b_.neg(v);
+    else if (coeff != 1.0 || v < 0)
+      v = v < 0 ? b_.constant(coeff) : b_.mul(b_.constant(coeff), v);
     if (!den.empty()) v = b_.div(v, product(den));
     return v;
   }
@@ -308,6 +333,7 @@ class Lowerer {
   GiNaC::exhashmap<InputRef> inputs_;
   GiNaC::exhashmap<int> memo_;
   GiNaC::exhashmap<Canon> canon_;
+  GiNaC::exhashmap<bool> constant_;
 };
 
 }  // namespace

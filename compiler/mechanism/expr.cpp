@@ -1,6 +1,8 @@
 #include "compiler/mechanism/expr.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "compiler/spec/suggest.h"
@@ -58,7 +60,7 @@ GiNaC::ex parse_expr(const std::string& text, const ExprScope& scope, const Sour
                     "write a number or an expression such as 0.75*r_c");
   GiNaC::parser reader(scope.symbols, /*strict=*/true);
   try {
-    return reader(text);
+    return exact_numbers(reader(text));
   } catch (const GiNaC::parse_error& e) {
     throw UserError(loc, element,
                     "cannot parse expression '" + text + "': " + parse_reason(e.what()),
@@ -95,7 +97,44 @@ GiNaC::ex parse_expr(const std::string& text, const ExprScope& scope, const Sour
 GiNaC::ex number_ex(double v) {
   if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0)  // 2^53
     return GiNaC::numeric(static_cast<long>(v));
-  return GiNaC::numeric(v);
+  if (!std::isfinite(v)) return GiNaC::numeric(v);
+  // the shortest decimal that reads back as v: 0.029 -> "0.029" -> 29/1000
+  char buf[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  // buf is [-]d.ddde[+-]x: mantissa digits over a power of ten
+  const std::string text = buf;
+  const auto e_pos = text.find('e');
+  std::string mantissa = text.substr(0, e_pos);
+  const long exponent = std::strtol(text.c_str() + e_pos + 1, nullptr, 10);
+  const bool negative = mantissa[0] == '-';
+  if (negative) mantissa.erase(0, 1);
+  const auto dot = mantissa.find('.');
+  long shift = exponent;
+  if (dot != std::string::npos) {
+    shift -= static_cast<long>(mantissa.size() - dot - 1);
+    mantissa.erase(dot, 1);
+  }
+  GiNaC::numeric r(mantissa.c_str());
+  const GiNaC::numeric scale = GiNaC::numeric(10).power(GiNaC::numeric(shift >= 0 ? shift : -shift));
+  r = shift >= 0 ? r * scale : r / scale;
+  return negative ? -r : r;
+}
+
+GiNaC::ex exact_numbers(const GiNaC::ex& e) {
+  struct : GiNaC::map_function {
+    GiNaC::ex operator()(const GiNaC::ex& x) override {
+      if (GiNaC::is_a<GiNaC::numeric>(x)) {
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(x);
+        if (n.is_real() && !n.is_rational()) return number_ex(n.to_double());
+        return x;
+      }
+      return x.map(*this);
+    }
+  } to_exact;
+  return to_exact(e);
 }
 
 bool real_value(const GiNaC::ex& e, const GiNaC::exmap& values, double* out) {

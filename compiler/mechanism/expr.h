@@ -30,9 +30,16 @@ bool is_reserved_name(const std::string& name);
 GiNaC::ex parse_expr(const std::string& text, const ExprScope& scope, const SourceLoc& loc,
                      const std::string& element);
 
-// A spec number as a GiNaC number: an exact integer when `v` is integral (so that a mass of
-// 0 folds away exactly), otherwise the double itself. Deterministic.
+// A spec number as an exact GiNaC rational: the shortest decimal that reads back as `v`
+// (0.029 -> 29/1000, integers exactly). Derivations then run in exact arithmetic: their
+// results cannot depend on the order GiNaC keeps terms in (which follows hashes seeded
+// with addresses, so it changes from process to process), and the generated code is the
+// same in every run. A float coefficient would be summed in that order and come out with
+// other last bits, or as 1e-17 instead of an exact cancellation.
 GiNaC::ex number_ex(double v);
+
+// `e` with every inexact real number replaced by number_ex of its value.
+GiNaC::ex exact_numbers(const GiNaC::ex& e);
 
 // The real value of `e` after substituting `values` and evaluating numerically. Returns
 // false when the result is not a finite real number (a symbol is left, or it is complex).

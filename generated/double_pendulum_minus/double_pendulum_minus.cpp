@@ -6,57 +6,58 @@
 #include <cmath>
 
 // potential [1 x 1]: potential energy U(q): gravity + elastic cables + springs, J
-// ops: 21 add, 17 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 21 add, 18 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_minus_potential(const double* q, const double* qd, const double* p,
                                                 double* out) noexcept {
   (void)qd;
-  const double t0 = 80.84520834544432 * p[0];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.24497866312686423 + t1;
-  const double t3 = 19.569471624266146 * p[0];
-  const double t4 = 19.569471624266146 * p[1];
-  const double t5 = t3 + t4;
-  const double t6 = -t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t2 - t7;
-  const double t9 = t8 - q[0];
-  const double t10 = p[0] * t9;
-  const double t11 = p[0] + p[1];
-  const double t12 = t11 * t11;
-  const double t13 = 0.0026112100000000001 - t12;
-  const double t14 = std::sqrt(t13);
-  const double t15 = p[0] * p[0];
-  const double t16 = 0.00015300000000000001 - t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[1] * p[1];
-  const double t19 = 0.000234 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = 65.372045046061345 * p[1];
-  const double t22 = std::asin(t21);
-  const double t23 = 0.19739555984988089 + q[1];
-  const double t24 = t22 + t23;
-  const double t25 = t24 - t7;
-  const double t26 = p[1] * t25;
-  const double t27 = t20 + t26;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
+  const double t24 = p[1] * p[1];
+  const double t25 = 0.000234 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t23 + t26;
   const double t28 = t17 + t27;
-  const double t29 = t14 + t28;
-  const double t30 = t10 + t29;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
   const double t31 = t30 - p[3];
   const double t32 = t31 * t31;
-  const double t33 = p[2] * p[4];
-  const double t34 = t32 * t33;
+  const double t33 = p[4] * t32;
+  const double t34 = p[2] * t33;
   const double t35 = 0.5 * t34;
-  const double t36 = std::sin(q[0]), t37 = std::cos(q[0]);
-  const double t38 = std::sin(q[1]), t39 = std::cos(q[1]);
-  const double t40 = 0.040000000000000001 * t39;
-  const double t41 = 0.0511 + t40;
-  const double t42 = t37 * t41;
-  const double t43 = 0.032899999999999999 + t42;
-  const double t44 = t35 + t43;
-  const double t45 = t36 * t38;
-  const double t46 = 0.040000000000000001 * t45;
-  const double t47 = t44 - t46;
-  out[0] = t47;  // potential
+  const double t36 = std::sin(q[1]), t37 = std::cos(q[1]);
+  const double t38 = 400.0 * t37;
+  const double t39 = 511.0 + t38;
+  const double t40 = std::sin(q[0]), t41 = std::cos(q[0]);
+  const double t42 = t39 * t41;
+  const double t43 = 0.0001 * t42;
+  const double t44 = 0.032899999999999999 + t43;
+  const double t45 = t35 + t44;
+  const double t46 = t40 * t36;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t45 - t47;
+  out[0] = t48;  // potential
 }
 
 // potential_gradient [2 x 1]: dU/dq, N*m (or N for prismatic coordinates)
@@ -64,92 +65,93 @@ extern "C" void double_pendulum_minus_potential(const double* q, const double* q
 extern "C" void double_pendulum_minus_potential_gradient(const double* q, const double* qd,
                                                          const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t1 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 80.84520834544432 * p[0];
-  const double t7 = std::asin(t6);
-  const double t8 = 0.24497866312686423 + t7;
-  const double t9 = 19.569471624266146 * p[0];
-  const double t10 = 19.569471624266146 * p[1];
-  const double t11 = t9 + t10;
-  const double t12 = -t11;
-  const double t13 = std::asin(t12);
-  const double t14 = t8 - t13;
-  const double t15 = t14 - q[0];
-  const double t16 = p[0] * t15;
-  const double t17 = p[0] + p[1];
-  const double t18 = t17 * t17;
-  const double t19 = 0.0026112100000000001 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = p[0] * p[0];
-  const double t22 = 0.00015300000000000001 - t21;
-  const double t23 = std::sqrt(t22);
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
   const double t24 = p[1] * p[1];
   const double t25 = 0.000234 - t24;
   const double t26 = std::sqrt(t25);
-  const double t27 = 65.372045046061345 * p[1];
-  const double t28 = std::asin(t27);
-  const double t29 = 0.19739555984988089 + q[1];
-  const double t30 = t28 + t29;
-  const double t31 = t30 - t13;
-  const double t32 = p[1] * t31;
-  const double t33 = t26 + t32;
-  const double t34 = t23 + t33;
-  const double t35 = t20 + t34;
-  const double t36 = t16 + t35;
-  const double t37 = t36 - p[3];
-  const double t38 = p[2] * p[4];
-  const double t39 = p[0] * t38;
-  const double t40 = t37 * t39;
-  const double t41 = 0.040000000000000001 * t3;
-  const double t42 = 0.0511 + t41;
-  const double t43 = t42 * t0;
-  const double t44 = t40 + t43;
-  const double t45 = t5 + t44;
-  const double t46 = -t45;
-  const double t47 = t37 * t38;
-  const double t48 = p[1] * t47;
-  const double t49 = t3 * t0;
+  const double t27 = t23 + t26;
+  const double t28 = t17 + t27;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = t31 * t32;
+  const double t34 = p[0] * t33;
+  const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
+  const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
+  const double t39 = t36 * t37;
+  const double t40 = 0.040000000000000001 * t39;
+  const double t41 = 400.0 * t38;
+  const double t42 = 511.0 + t41;
+  const double t43 = t42 * t35;
+  const double t44 = 0.0001 * t43;
+  const double t45 = t40 + t44;
+  const double t46 = t34 + t45;
+  const double t47 = -t46;
+  const double t48 = p[1] * t33;
+  const double t49 = t38 * t35;
   const double t50 = 0.040000000000000001 * t49;
-  const double t51 = t48 - t50;
-  const double t52 = t51 - t5;
-  out[0] = t46;  // potential_gradient[q_ankle]
+  const double t51 = t40 + t50;
+  const double t52 = t48 - t51;
+  out[0] = t47;  // potential_gradient[q_ankle]
   out[1] = t52;  // potential_gradient[q_knee]
 }
 
 // potential_hessian [2 x 2]: d2U/dq2 (stiffness matrix), N*m/rad^2
-// ops: 7 add, 13 mul, 0 div, 2 sincos
+// ops: 7 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_minus_potential_hessian(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t0 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = p[0] * p[0];
-  const double t10 = p[2] * p[4];
-  const double t11 = t9 * t10;
-  const double t12 = t8 - t11;
-  const double t13 = t5 - t12;
-  const double t14 = t1 * t3;
-  const double t15 = 0.040000000000000001 * t14;
-  const double t16 = p[0] * t10;
-  const double t17 = p[1] * t16;
-  const double t18 = t15 + t17;
-  const double t19 = t5 - t18;
-  const double t20 = p[1] * p[1];
-  const double t21 = t10 * t20;
-  const double t22 = t15 - t5;
-  const double t23 = t21 - t22;
-  out[0] = t13;  // potential_hessian[q_ankle][q_ankle]
-  out[1] = t19;  // potential_hessian[q_ankle][q_knee]
-  out[2] = t19;  // potential_hessian[q_knee][q_ankle]
-  out[3] = t23;  // potential_hessian[q_knee][q_knee]
+  const double t0 = p[0] * p[0];
+  const double t1 = p[2] * p[4];
+  const double t2 = t0 * t1;
+  const double t3 = std::sin(q[1]), t4 = std::cos(q[1]);
+  const double t5 = 400.0 * t4;
+  const double t6 = 511.0 + t5;
+  const double t7 = std::sin(q[0]), t8 = std::cos(q[0]);
+  const double t9 = t6 * t8;
+  const double t10 = 0.0001 * t9;
+  const double t11 = t7 * t3;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t10 - t12;
+  const double t14 = t2 - t13;
+  const double t15 = t4 * t8;
+  const double t16 = 0.040000000000000001 * t15;
+  const double t17 = t12 - t16;
+  const double t18 = p[0] * t1;
+  const double t19 = p[1] * t18;
+  const double t20 = t17 - t19;
+  const double t21 = p[1] * p[1];
+  const double t22 = t1 * t21;
+  const double t23 = t12 + t22;
+  const double t24 = t23 - t16;
+  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
+  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
+  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
+  out[3] = t24;  // potential_hessian[q_knee][q_knee]
 }
 
 // cable_lengths [1 x 1]: cable lengths l(q), m
@@ -157,37 +159,37 @@ extern "C" void double_pendulum_minus_potential_hessian(const double* q, const d
 extern "C" void double_pendulum_minus_cable_lengths(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 80.84520834544432 * p[0];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.24497866312686423 + t1;
-  const double t3 = 19.569471624266146 * p[0];
-  const double t4 = 19.569471624266146 * p[1];
-  const double t5 = t3 + t4;
-  const double t6 = -t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t2 - t7;
-  const double t9 = t8 - q[0];
-  const double t10 = p[0] * t9;
-  const double t11 = p[0] + p[1];
-  const double t12 = t11 * t11;
-  const double t13 = 0.0026112100000000001 - t12;
-  const double t14 = std::sqrt(t13);
-  const double t15 = p[0] * p[0];
-  const double t16 = 0.00015300000000000001 - t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[1] * p[1];
-  const double t19 = 0.000234 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = 65.372045046061345 * p[1];
-  const double t22 = std::asin(t21);
-  const double t23 = 0.19739555984988089 + q[1];
-  const double t24 = t22 + t23;
-  const double t25 = t24 - t7;
-  const double t26 = p[1] * t25;
-  const double t27 = t20 + t26;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
+  const double t24 = p[1] * p[1];
+  const double t25 = 0.000234 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t23 + t26;
   const double t28 = t17 + t27;
-  const double t29 = t14 + t28;
-  const double t30 = t10 + t29;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
   out[0] = t30;  // cable_lengths[ligament]
 }
 
@@ -220,37 +222,37 @@ extern "C" void double_pendulum_minus_cable_length_hessian(const double* q, cons
 extern "C" void double_pendulum_minus_cable_tensions(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 80.84520834544432 * p[0];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.24497866312686423 + t1;
-  const double t3 = 19.569471624266146 * p[0];
-  const double t4 = 19.569471624266146 * p[1];
-  const double t5 = t3 + t4;
-  const double t6 = -t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t2 - t7;
-  const double t9 = t8 - q[0];
-  const double t10 = p[0] * t9;
-  const double t11 = p[0] + p[1];
-  const double t12 = t11 * t11;
-  const double t13 = 0.0026112100000000001 - t12;
-  const double t14 = std::sqrt(t13);
-  const double t15 = p[0] * p[0];
-  const double t16 = 0.00015300000000000001 - t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[1] * p[1];
-  const double t19 = 0.000234 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = 65.372045046061345 * p[1];
-  const double t22 = std::asin(t21);
-  const double t23 = 0.19739555984988089 + q[1];
-  const double t24 = t22 + t23;
-  const double t25 = t24 - t7;
-  const double t26 = p[1] * t25;
-  const double t27 = t20 + t26;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
+  const double t24 = p[1] * p[1];
+  const double t25 = 0.000234 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t23 + t26;
   const double t28 = t17 + t27;
-  const double t29 = t14 + t28;
-  const double t30 = t10 + t29;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
   const double t31 = t30 - p[3];
   const double t32 = p[2] * p[4];
   const double t33 = t31 * t32;
@@ -258,31 +260,33 @@ extern "C" void double_pendulum_minus_cable_tensions(const double* q, const doub
 }
 
 // com [2 x 1]: total centre of mass (x, y), m
-// ops: 5 add, 7 mul, 0 div, 2 sincos
+// ops: 5 add, 9 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_minus_com(const double* q, const double* qd, const double* p,
                                           double* out) noexcept {
   (void)qd;
   (void)p;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.040000000000000001 * t1;
-  const double t3 = 0.0511 + t2;
-  const double t4 = std::sin(q[0]), t5 = std::cos(q[0]);
-  const double t6 = t3 * t4;
-  const double t7 = t5 * t0;
-  const double t8 = 0.040000000000000001 * t7;
-  const double t9 = t6 + t8;
-  const double t10 = -t9;
-  const double t11 = t3 * t5;
-  const double t12 = 0.032899999999999999 + t11;
-  const double t13 = t4 * t0;
-  const double t14 = 0.040000000000000001 * t13;
-  const double t15 = t12 - t14;
-  out[0] = t10;  // com[x]
-  out[1] = t15;  // com[y]
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
+  const double t4 = t1 * t2;
+  const double t5 = 0.040000000000000001 * t4;
+  const double t6 = 400.0 * t3;
+  const double t7 = 511.0 + t6;
+  const double t8 = t7 * t0;
+  const double t9 = 0.0001 * t8;
+  const double t10 = t5 + t9;
+  const double t11 = -t10;
+  const double t12 = t1 * t7;
+  const double t13 = 0.0001 * t12;
+  const double t14 = 0.032899999999999999 + t13;
+  const double t15 = t2 * t0;
+  const double t16 = 0.040000000000000001 * t15;
+  const double t17 = t14 - t16;
+  out[0] = t11;  // com[x]
+  out[1] = t17;  // com[y]
 }
 
 // com_jacobian [2 x 2]: d com / dq, m/rad
-// ops: 7 add, 11 mul, 0 div, 2 sincos
+// ops: 7 add, 13 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_minus_com_jacobian(const double* q, const double* qd,
                                                    const double* p, double* out) noexcept {
   (void)qd;
@@ -291,26 +295,28 @@ extern "C" void double_pendulum_minus_com_jacobian(const double* q, const double
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
   const double t4 = t0 * t2;
   const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = t5 - t8;
-  const double t10 = t1 * t3;
-  const double t11 = 0.040000000000000001 * t10;
-  const double t12 = t5 - t11;
-  const double t13 = t7 * t0;
+  const double t6 = 400.0 * t3;
+  const double t7 = 511.0 + t6;
+  const double t8 = t7 * t1;
+  const double t9 = 0.0001 * t8;
+  const double t10 = t5 - t9;
+  const double t11 = t3 * t1;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t5 - t12;
   const double t14 = t1 * t2;
   const double t15 = 0.040000000000000001 * t14;
-  const double t16 = t13 + t15;
-  const double t17 = -t16;
-  const double t18 = t3 * t0;
-  const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t15 + t19;
-  const double t21 = -t20;
-  out[0] = t9;   // com_jacobian[x][q_ankle]
-  out[1] = t12;  // com_jacobian[x][q_knee]
-  out[2] = t17;  // com_jacobian[y][q_ankle]
-  out[3] = t21;  // com_jacobian[y][q_knee]
+  const double t16 = t7 * t0;
+  const double t17 = 0.0001 * t16;
+  const double t18 = t15 + t17;
+  const double t19 = -t18;
+  const double t20 = t3 * t0;
+  const double t21 = 0.040000000000000001 * t20;
+  const double t22 = t15 + t21;
+  const double t23 = -t22;
+  out[0] = t10;  // com_jacobian[x][q_ankle]
+  out[1] = t13;  // com_jacobian[x][q_knee]
+  out[2] = t19;  // com_jacobian[y][q_ankle]
+  out[3] = t23;  // com_jacobian[y][q_knee]
 }
 
 // static_residual [2 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
@@ -318,202 +324,220 @@ extern "C" void double_pendulum_minus_com_jacobian(const double* q, const double
 extern "C" void double_pendulum_minus_static_residual(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t1 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 80.84520834544432 * p[0];
-  const double t7 = std::asin(t6);
-  const double t8 = 0.24497866312686423 + t7;
-  const double t9 = 19.569471624266146 * p[0];
-  const double t10 = 19.569471624266146 * p[1];
-  const double t11 = t9 + t10;
-  const double t12 = -t11;
-  const double t13 = std::asin(t12);
-  const double t14 = t8 - t13;
-  const double t15 = t14 - q[0];
-  const double t16 = p[0] * t15;
-  const double t17 = p[0] + p[1];
-  const double t18 = t17 * t17;
-  const double t19 = 0.0026112100000000001 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = p[0] * p[0];
-  const double t22 = 0.00015300000000000001 - t21;
-  const double t23 = std::sqrt(t22);
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
   const double t24 = p[1] * p[1];
   const double t25 = 0.000234 - t24;
   const double t26 = std::sqrt(t25);
-  const double t27 = 65.372045046061345 * p[1];
-  const double t28 = std::asin(t27);
-  const double t29 = 0.19739555984988089 + q[1];
-  const double t30 = t28 + t29;
-  const double t31 = t30 - t13;
-  const double t32 = p[1] * t31;
-  const double t33 = t26 + t32;
-  const double t34 = t23 + t33;
-  const double t35 = t20 + t34;
-  const double t36 = t16 + t35;
-  const double t37 = t36 - p[3];
-  const double t38 = p[2] * p[4];
-  const double t39 = p[0] * t38;
-  const double t40 = t37 * t39;
-  const double t41 = 0.040000000000000001 * t3;
-  const double t42 = 0.0511 + t41;
-  const double t43 = t42 * t0;
-  const double t44 = t40 + t43;
-  const double t45 = t5 + t44;
-  const double t46 = -t45;
-  const double t47 = t37 * t38;
-  const double t48 = p[1] * t47;
-  const double t49 = t3 * t0;
+  const double t27 = t23 + t26;
+  const double t28 = t17 + t27;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
+  const double t31 = t30 - p[3];
+  const double t32 = p[2] * p[4];
+  const double t33 = t31 * t32;
+  const double t34 = p[0] * t33;
+  const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
+  const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
+  const double t39 = t36 * t37;
+  const double t40 = 0.040000000000000001 * t39;
+  const double t41 = 400.0 * t38;
+  const double t42 = 511.0 + t41;
+  const double t43 = t42 * t35;
+  const double t44 = 0.0001 * t43;
+  const double t45 = t40 + t44;
+  const double t46 = t34 + t45;
+  const double t47 = -t46;
+  const double t48 = p[1] * t33;
+  const double t49 = t38 * t35;
   const double t50 = 0.040000000000000001 * t49;
-  const double t51 = t48 - t50;
-  const double t52 = t51 - t5;
-  out[0] = t46;  // static_residual[q_ankle]
+  const double t51 = t40 + t50;
+  const double t52 = t48 - t51;
+  out[0] = t47;  // static_residual[q_ankle]
   out[1] = t52;  // static_residual[q_knee]
 }
 
 // static_residual_jacobian [2 x 2]: d static_residual / dq, N*m/rad
-// ops: 7 add, 13 mul, 0 div, 2 sincos
+// ops: 7 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_minus_static_residual_jacobian(const double* q, const double* qd,
                                                                const double* p,
                                                                double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t0 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = p[0] * p[0];
-  const double t10 = p[2] * p[4];
-  const double t11 = t9 * t10;
-  const double t12 = t8 - t11;
-  const double t13 = t5 - t12;
-  const double t14 = t1 * t3;
-  const double t15 = 0.040000000000000001 * t14;
-  const double t16 = p[0] * t10;
-  const double t17 = p[1] * t16;
-  const double t18 = t15 + t17;
-  const double t19 = t5 - t18;
-  const double t20 = p[1] * p[1];
-  const double t21 = t10 * t20;
-  const double t22 = t15 - t5;
-  const double t23 = t21 - t22;
-  out[0] = t13;  // static_residual_jacobian[q_ankle][q_ankle]
-  out[1] = t19;  // static_residual_jacobian[q_ankle][q_knee]
-  out[2] = t19;  // static_residual_jacobian[q_knee][q_ankle]
-  out[3] = t23;  // static_residual_jacobian[q_knee][q_knee]
+  const double t0 = p[0] * p[0];
+  const double t1 = p[2] * p[4];
+  const double t2 = t0 * t1;
+  const double t3 = std::sin(q[1]), t4 = std::cos(q[1]);
+  const double t5 = 400.0 * t4;
+  const double t6 = 511.0 + t5;
+  const double t7 = std::sin(q[0]), t8 = std::cos(q[0]);
+  const double t9 = t6 * t8;
+  const double t10 = 0.0001 * t9;
+  const double t11 = t7 * t3;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t10 - t12;
+  const double t14 = t2 - t13;
+  const double t15 = t4 * t8;
+  const double t16 = 0.040000000000000001 * t15;
+  const double t17 = t12 - t16;
+  const double t18 = p[0] * t1;
+  const double t19 = p[1] * t18;
+  const double t20 = t17 - t19;
+  const double t21 = p[1] * p[1];
+  const double t22 = t1 * t21;
+  const double t23 = t12 + t22;
+  const double t24 = t23 - t16;
+  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
+  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
+  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
+  out[3] = t24;  // static_residual_jacobian[q_knee][q_knee]
 }
 
 // static_residual_dp [2 x 5]: d static_residual / dp
-// ops: 42 add, 33 mul, 8 div, 3 asin, 6 sqrt
+// ops: 43 add, 47 mul, 10 div, 3 asin, 6 sqrt
 extern "C" void double_pendulum_minus_static_residual_dp(const double* q, const double* qd,
                                                          const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] + p[1];
-  const double t1 = t0 * t0;
-  const double t2 = 0.0026112100000000001 - t1;
+  const double t0 = 78183.0 * p[0];
+  const double t1 = p[0] * p[0];
+  const double t2 = 0.00015300000000000001 - t1;
   const double t3 = std::sqrt(t2);
   const double t4 = t0 / t3;
-  const double t5 = 19.569471624266146 * p[0];
-  const double t6 = 19.569471624266146 * p[1];
-  const double t7 = t5 + t6;
-  const double t8 = -t7;
-  const double t9 = std::asin(t8);
-  const double t10 = p[0] * p[0];
-  const double t11 = 0.00015300000000000001 - t10;
-  const double t12 = std::sqrt(t11);
-  const double t13 = p[0] / t12;
-  const double t14 = t9 + t13;
-  const double t15 = q[0] + t14;
-  const double t16 = t4 + t15;
-  const double t17 = 80.84520834544432 * p[0];
-  const double t18 = std::asin(t17);
-  const double t19 = t16 - t18;
-  const double t20 = t19 - 0.24497866312686423;
-  const double t21 = 6535.9477124183004 * t10;
+  const double t5 = p[0] + p[1];
+  const double t6 = 78183.0 * t5;
+  const double t7 = t5 * t5;
+  const double t8 = 0.0026112100000000001 - t7;
+  const double t9 = std::sqrt(t8);
+  const double t10 = t6 / t9;
+  const double t11 = 78183.0 * q[0];
+  const double t12 = 19.569471624266146 * p[1];
+  const double t13 = 19.569471624266146 * p[0];
+  const double t14 = t12 + t13;
+  const double t15 = -t14;
+  const double t16 = std::asin(t15);
+  const double t17 = 78183.0 * t16;
+  const double t18 = t11 + t17;
+  const double t19 = t10 + t18;
+  const double t20 = t4 + t19;
+  const double t21 = 382.96421965295781 * t7;
   const double t22 = 1.0 - t21;
   const double t23 = std::sqrt(t22);
-  const double t24 = 80.84520834544432 / t23;
-  const double t25 = t7 * t7;
+  const double t24 = 1530.0 / t23;
+  const double t25 = 6535.9477124183004 * t1;
   const double t26 = 1.0 - t25;
   const double t27 = std::sqrt(t26);
-  const double t28 = 19.569471624266146 / t27;
+  const double t28 = 6320.720924071873 / t27;
   const double t29 = t24 + t28;
   const double t30 = p[0] * t29;
-  const double t31 = t20 - t30;
-  const double t32 = t6 / t27;
-  const double t33 = t31 - t32;
-  const double t34 = p[2] * p[4];
-  const double t35 = p[0] * t34;
-  const double t36 = t33 * t35;
-  const double t37 = 0.24497866312686423 + t18;
-  const double t38 = t37 - t9;
-  const double t39 = t38 - q[0];
-  const double t40 = p[0] * t39;
-  const double t41 = p[1] * p[1];
-  const double t42 = 0.000234 - t41;
-  const double t43 = std::sqrt(t42);
-  const double t44 = 65.372045046061345 * p[1];
-  const double t45 = std::asin(t44);
-  const double t46 = 0.19739555984988089 + q[1];
-  const double t47 = t45 + t46;
-  const double t48 = t47 - t9;
-  const double t49 = p[1] * t48;
-  const double t50 = t43 + t49;
-  const double t51 = t12 + t50;
-  const double t52 = t3 + t51;
-  const double t53 = t40 + t52;
-  const double t54 = t53 - p[3];
-  const double t55 = t54 * t34;
-  const double t56 = t36 - t55;
-  const double t57 = t5 / t27;
-  const double t58 = 4273.5042735042734 * t41;
-  const double t59 = 1.0 - t58;
-  const double t60 = std::sqrt(t59);
-  const double t61 = 65.372045046061345 / t60;
-  const double t62 = t28 + t61;
-  const double t63 = p[1] * t62;
-  const double t64 = t46 + t63;
-  const double t65 = t45 + t64;
-  const double t66 = t57 + t65;
-  const double t67 = t66 - t9;
-  const double t68 = p[1] / t43;
-  const double t69 = t67 - t68;
-  const double t70 = t69 - t4;
-  const double t71 = p[4] * t70;
-  const double t72 = p[2] * t71;
-  const double t73 = p[0] * t72;
-  const double t74 = -t73;
-  const double t75 = p[0] * p[4];
-  const double t76 = t54 * t75;
-  const double t77 = -t76;
-  const double t78 = p[0] * p[2];
-  const double t79 = t54 * t78;
-  const double t80 = -t79;
-  const double t81 = t34 * t33;
-  const double t82 = p[1] * t81;
-  const double t83 = -t82;
-  const double t84 = p[1] * t72;
-  const double t85 = t55 + t84;
-  const double t86 = p[4] * t54;
-  const double t87 = p[1] * t86;
-  const double t88 = p[1] * t34;
-  const double t89 = -t88;
-  const double t90 = p[2] * t54;
-  const double t91 = p[1] * t90;
-  out[0] = t56;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t74;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t77;  // static_residual_dp[q_ankle][K]
-  out[3] = t35;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t80;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t83;  // static_residual_dp[q_knee][r_c]
-  out[6] = t85;  // static_residual_dp[q_knee][r_g]
-  out[7] = t87;  // static_residual_dp[q_knee][K]
-  out[8] = t89;  // static_residual_dp[q_knee][l_v]
-  out[9] = t91;  // static_residual_dp[q_knee][active_ligament]
+  const double t31 = 1000.0 * t30;
+  const double t32 = t20 - t31;
+  const double t33 = 1530000.0 * p[1];
+  const double t34 = t33 / t23;
+  const double t35 = t32 - t34;
+  const double t36 = 80.84520834544432 * p[0];
+  const double t37 = std::asin(t36);
+  const double t38 = 78183.0 * t37;
+  const double t39 = t35 - t38;
+  const double t40 = t39 - 19153.166819247625;
+  const double t41 = p[2] * p[4];
+  const double t42 = p[0] * t41;
+  const double t43 = t40 * t42;
+  const double t44 = 1.2790504329585715e-05 * t43;
+  const double t45 = 65.372045046061345 * p[1];
+  const double t46 = std::asin(t45);
+  const double t47 = 0.19739555984988089 + q[1];
+  const double t48 = t46 + t47;
+  const double t49 = t48 - t16;
+  const double t50 = p[1] * t49;
+  const double t51 = 0.24497866312686423 + t37;
+  const double t52 = t51 - t16;
+  const double t53 = t52 - q[0];
+  const double t54 = p[0] * t53;
+  const double t55 = p[1] * p[1];
+  const double t56 = 0.000234 - t55;
+  const double t57 = std::sqrt(t56);
+  const double t58 = t54 + t57;
+  const double t59 = t50 + t58;
+  const double t60 = t9 + t59;
+  const double t61 = t3 + t60;
+  const double t62 = t61 - p[3];
+  const double t63 = t62 * t41;
+  const double t64 = t44 - t63;
+  const double t65 = 4273.5042735042734 * t55;
+  const double t66 = 1.0 - t65;
+  const double t67 = std::sqrt(t66);
+  const double t68 = 390.83984571688694 / t67;
+  const double t69 = 117.0 / t23;
+  const double t70 = t68 + t69;
+  const double t71 = p[1] * t70;
+  const double t72 = 10000.0 * t71;
+  const double t73 = 59787.0 * q[1];
+  const double t74 = 1170000.0 * p[0];
+  const double t75 = t74 / t23;
+  const double t76 = 59787.0 * t46;
+  const double t77 = t75 + t76;
+  const double t78 = t73 + t77;
+  const double t79 = t72 + t78;
+  const double t80 = 11801.688336744828 + t79;
+  const double t81 = 59787.0 * p[1];
+  const double t82 = t81 / t57;
+  const double t83 = t80 - t82;
+  const double t84 = 59787.0 * t5;
+  const double t85 = t84 / t9;
+  const double t86 = t83 - t85;
+  const double t87 = 59787.0 * t16;
+  const double t88 = t86 - t87;
+  const double t89 = t42 * t88;
+  const double t90 = 1.6726044123304398e-05 * t89;
+  const double t91 = -t90;
+  const double t92 = p[4] * t62;
+  const double t93 = p[0] * t92;
+  const double t94 = -t93;
+  const double t95 = p[2] * t62;
+  const double t96 = p[0] * t95;
+  const double t97 = -t96;
+  const double t98 = p[1] * t41;
+  const double t99 = t40 * t98;
+  const double t100 = 1.2790504329585715e-05 * t99;
+  const double t101 = -t100;
+  const double t102 = t41 * t88;
+  const double t103 = p[1] * t102;
+  const double t104 = 1.6726044123304398e-05 * t103;
+  const double t105 = t63 + t104;
+  const double t106 = p[1] * t92;
+  const double t107 = -t98;
+  const double t108 = p[1] * t95;
+  out[0] = t64;   // static_residual_dp[q_ankle][r_c]
+  out[1] = t91;   // static_residual_dp[q_ankle][r_g]
+  out[2] = t94;   // static_residual_dp[q_ankle][K]
+  out[3] = t42;   // static_residual_dp[q_ankle][l_v]
+  out[4] = t97;   // static_residual_dp[q_ankle][active_ligament]
+  out[5] = t101;  // static_residual_dp[q_knee][r_c]
+  out[6] = t105;  // static_residual_dp[q_knee][r_g]
+  out[7] = t106;  // static_residual_dp[q_knee][K]
+  out[8] = t107;  // static_residual_dp[q_knee][l_v]
+  out[9] = t108;  // static_residual_dp[q_knee][active_ligament]
 }
 
 // joint_positions [2 x 2]: world origin of each body frame (its joint), m
@@ -534,31 +558,35 @@ extern "C" void double_pendulum_minus_joint_positions(const double* q, const dou
 }
 
 // point_positions [2 x 2]: world position of each named point, m
-// ops: 6 add, 8 mul, 0 div, 2 sincos
+// ops: 7 add, 11 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_minus_point_positions(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.0030000000000000001 * t0;
-  const double t3 = t2 - 0.0511;
-  const double t4 = 0.014999999999999999 * t1;
-  const double t5 = t3 - t4;
-  const double t6 = std::sin(q[0]), t7 = std::cos(q[0]);
-  const double t8 = t5 * t6;
-  const double t9 = 0.0030000000000000001 * t1;
-  const double t10 = 0.014999999999999999 * t0;
-  const double t11 = t9 + t10;
-  const double t12 = t11 * t7;
-  const double t13 = t8 - t12;
-  const double t14 = t6 * t11;
-  const double t15 = t5 * t7;
-  const double t16 = t14 + t15;
-  const double t17 = 0.032899999999999999 - t16;
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
+  const double t4 = 5.0 * t2;
+  const double t5 = t3 + t4;
+  const double t6 = t1 * t5;
+  const double t7 = 0.0030000000000000001 * t6;
+  const double t8 = 150.0 * t3;
+  const double t9 = 511.0 + t8;
+  const double t10 = 30.0 * t2;
+  const double t11 = t9 - t10;
+  const double t12 = t0 * t11;
+  const double t13 = 0.0001 * t12;
+  const double t14 = t7 + t13;
+  const double t15 = -t14;
+  const double t16 = t5 * t0;
+  const double t17 = 0.0030000000000000001 * t16;
+  const double t18 = t1 * t11;
+  const double t19 = 0.0001 * t18;
+  const double t20 = t17 - t19;
+  const double t21 = 0.032899999999999999 - t20;
   out[0] = 0.0030000000000000001;  // point_positions[sole_anchor][x]
   out[1] = 0.020899999999999998;   // point_positions[sole_anchor][y]
-  out[2] = t13;                    // point_positions[thigh_insert][x]
-  out[3] = t17;                    // point_positions[thigh_insert][y]
+  out[2] = t15;                    // point_positions[thigh_insert][x]
+  out[3] = t21;                    // point_positions[thigh_insert][y]
 }
 
 // pulley_centers [2 x 3]: world centre (x, y) and radius of each pulley, m
@@ -580,7 +608,7 @@ extern "C" void double_pendulum_minus_pulley_centers(const double* q, const doub
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
-// ops: 23 add, 22 mul, 0 div, 3 asin, 5 sincos
+// ops: 24 add, 25 mul, 0 div, 3 asin, 5 sincos
 extern "C" void double_pendulum_minus_cable_segments(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
@@ -592,8 +620,8 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   const double t6 = -t5;
   const double t7 = p[0] * t4;
   const double t8 = 0.032899999999999999 + t7;
-  const double t9 = 19.569471624266146 * p[0];
-  const double t10 = 19.569471624266146 * p[1];
+  const double t9 = 19.569471624266146 * p[1];
+  const double t10 = 19.569471624266146 * p[0];
   const double t11 = t9 + t10;
   const double t12 = -t11;
   const double t13 = std::asin(t12);
@@ -615,28 +643,32 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   const double t31 = 65.372045046061345 * p[1];
   const double t32 = std::asin(t31);
   const double t33 = q[0] + q[1];
-  const double t34 = t32 + t33;
-  const double t35 = 1.7681918866447774 + t34;
+  const double t34 = 1.7681918866447774 + t33;
+  const double t35 = t32 + t34;
   const double t36 = std::sin(t35), t37 = std::cos(t35);
   const double t38 = p[1] * t36;
   const double t39 = t38 - t25;
   const double t40 = p[1] * t37;
   const double t41 = t28 - t40;
   const double t42 = std::sin(q[1]), t43 = std::cos(q[1]);
-  const double t44 = 0.0030000000000000001 * t42;
-  const double t45 = t44 - 0.0511;
-  const double t46 = 0.014999999999999999 * t43;
-  const double t47 = t45 - t46;
-  const double t48 = t23 * t47;
-  const double t49 = 0.0030000000000000001 * t43;
-  const double t50 = 0.014999999999999999 * t42;
-  const double t51 = t49 + t50;
-  const double t52 = t24 * t51;
-  const double t53 = t48 - t52;
-  const double t54 = t23 * t51;
-  const double t55 = t24 * t47;
-  const double t56 = t54 + t55;
-  const double t57 = 0.032899999999999999 - t56;
+  const double t44 = 5.0 * t42;
+  const double t45 = t43 + t44;
+  const double t46 = t24 * t45;
+  const double t47 = 0.0030000000000000001 * t46;
+  const double t48 = 150.0 * t43;
+  const double t49 = 511.0 + t48;
+  const double t50 = 30.0 * t42;
+  const double t51 = t49 - t50;
+  const double t52 = t23 * t51;
+  const double t53 = 0.0001 * t52;
+  const double t54 = t47 + t53;
+  const double t55 = -t54;
+  const double t56 = t23 * t45;
+  const double t57 = 0.0030000000000000001 * t56;
+  const double t58 = t24 * t51;
+  const double t59 = 0.0001 * t58;
+  const double t60 = t57 - t59;
+  const double t61 = 0.032899999999999999 - t60;
   out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
   out[1] = 0.020899999999999998;   // cable_segments[ligament/0][y0]
   out[2] = t6;                     // cable_segments[ligament/0][x1]
@@ -647,124 +679,130 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   out[7] = t30;                    // cable_segments[ligament/1][y1]
   out[8] = t39;                    // cable_segments[ligament/2][x0]
   out[9] = t41;                    // cable_segments[ligament/2][y0]
-  out[10] = t53;                   // cable_segments[ligament/2][x1]
-  out[11] = t57;                   // cable_segments[ligament/2][y1]
+  out[10] = t55;                   // cable_segments[ligament/2][x1]
+  out[11] = t61;                   // cable_segments[ligament/2][y1]
 }
 
-// all kernels with shared subexpressions; ops: 87 add, 70 mul, 8 div, 3 asin, 5 sincos, 6 sqrt
+// all kernels with shared subexpressions; ops: 86 add, 90 mul, 10 div, 3 asin, 5 sincos, 6 sqrt
 extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double* qd,
                                                    const double* p, double* const* outs) noexcept {
   (void)qd;
-  const double t0 = 80.84520834544432 * p[0];
-  const double t1 = std::asin(t0);
-  const double t2 = 0.24497866312686423 + t1;
-  const double t3 = 19.569471624266146 * p[0];
-  const double t4 = 19.569471624266146 * p[1];
-  const double t5 = t3 + t4;
-  const double t6 = -t5;
-  const double t7 = std::asin(t6);
-  const double t8 = t2 - t7;
-  const double t9 = t8 - q[0];
-  const double t10 = p[0] * t9;
-  const double t11 = p[0] + p[1];
-  const double t12 = t11 * t11;
-  const double t13 = 0.0026112100000000001 - t12;
-  const double t14 = std::sqrt(t13);
-  const double t15 = p[0] * p[0];
-  const double t16 = 0.00015300000000000001 - t15;
-  const double t17 = std::sqrt(t16);
-  const double t18 = p[1] * p[1];
-  const double t19 = 0.000234 - t18;
-  const double t20 = std::sqrt(t19);
-  const double t21 = 65.372045046061345 * p[1];
-  const double t22 = std::asin(t21);
-  const double t23 = 0.19739555984988089 + q[1];
-  const double t24 = t22 + t23;
-  const double t25 = t24 - t7;
-  const double t26 = p[1] * t25;
-  const double t27 = t20 + t26;
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = t8 + t9;
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t16 = t10 - t15;
+  const double t17 = p[1] * t16;
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t22 = t21 - q[0];
+  const double t23 = p[0] * t22;
+  const double t24 = p[1] * p[1];
+  const double t25 = 0.000234 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t23 + t26;
   const double t28 = t17 + t27;
-  const double t29 = t14 + t28;
-  const double t30 = t10 + t29;
+  const double t29 = t6 + t28;
+  const double t30 = t2 + t29;
   const double t31 = t30 - p[3];
-  const double t32 = p[2] * p[4];
-  const double t33 = std::sin(q[0]), t34 = std::cos(q[0]);
-  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
-  const double t37 = 0.040000000000000001 * t36;
-  const double t38 = 0.0511 + t37;
-  const double t39 = t34 * t38;
+  const double t32 = std::sin(q[1]), t33 = std::cos(q[1]);
+  const double t34 = 400.0 * t33;
+  const double t35 = 511.0 + t34;
+  const double t36 = std::sin(q[0]), t37 = std::cos(q[0]);
+  const double t38 = t35 * t37;
+  const double t39 = 0.0001 * t38;
   const double t40 = 0.032899999999999999 + t39;
-  const double t41 = t33 * t35;
+  const double t41 = t36 * t32;
   const double t42 = 0.040000000000000001 * t41;
-  const double t43 = t34 * t35;
-  const double t44 = 0.040000000000000001 * t43;
-  const double t45 = p[0] * t32;
-  const double t46 = t31 * t45;
-  const double t47 = t38 * t33;
-  const double t48 = t46 + t47;
-  const double t49 = t44 + t48;
-  const double t50 = -t49;
-  const double t51 = t31 * t32;
-  const double t52 = p[1] * t51;
-  const double t53 = t36 * t33;
-  const double t54 = 0.040000000000000001 * t53;
-  const double t55 = t52 - t54;
-  const double t56 = t55 - t44;
-  const double t57 = t15 * t32;
-  const double t58 = t39 - t57;
-  const double t59 = t42 - t58;
-  const double t60 = t34 * t36;
-  const double t61 = 0.040000000000000001 * t60;
-  const double t62 = p[1] * t45;
-  const double t63 = t61 + t62;
-  const double t64 = t42 - t63;
-  const double t65 = t18 * t32;
-  const double t66 = t61 - t42;
-  const double t67 = t65 - t66;
-  const double t68 = t47 + t44;
-  const double t69 = -t68;
-  const double t70 = 0.0511 * t33;
-  const double t71 = -t70;
-  const double t72 = 0.0511 * t34;
-  const double t73 = 0.032899999999999999 + t72;
-  const double t74 = 0.0030000000000000001 * t35;
-  const double t75 = t74 - 0.0511;
-  const double t76 = 0.014999999999999999 * t36;
-  const double t77 = t75 - t76;
-  const double t78 = t33 * t77;
-  const double t79 = 0.0030000000000000001 * t36;
-  const double t80 = 0.014999999999999999 * t35;
-  const double t81 = t79 + t80;
-  const double t82 = t34 * t81;
-  const double t83 = t78 - t82;
-  const double t84 = t33 * t81;
-  const double t85 = t34 * t77;
-  const double t86 = t84 + t85;
-  const double t87 = 0.032899999999999999 - t86;
+  const double t43 = p[2] * p[4];
+  const double t44 = t31 * t43;
+  const double t45 = p[0] * t44;
+  const double t46 = t37 * t32;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t35 * t36;
+  const double t49 = 0.0001 * t48;
+  const double t50 = t47 + t49;
+  const double t51 = t45 + t50;
+  const double t52 = -t51;
+  const double t53 = p[1] * t44;
+  const double t54 = t33 * t36;
+  const double t55 = 0.040000000000000001 * t54;
+  const double t56 = t47 + t55;
+  const double t57 = t53 - t56;
+  const double t58 = t0 * t43;
+  const double t59 = t39 - t42;
+  const double t60 = t58 - t59;
+  const double t61 = t33 * t37;
+  const double t62 = 0.040000000000000001 * t61;
+  const double t63 = t42 - t62;
+  const double t64 = p[0] * t43;
+  const double t65 = p[1] * t64;
+  const double t66 = t63 - t65;
+  const double t67 = t24 * t43;
+  const double t68 = t42 + t67;
+  const double t69 = t68 - t62;
+  const double t70 = -t50;
+  const double t71 = 0.0511 * t36;
+  const double t72 = -t71;
+  const double t73 = 0.0511 * t37;
+  const double t74 = 0.032899999999999999 + t73;
+  const double t75 = 5.0 * t32;
+  const double t76 = t33 + t75;
+  const double t77 = t37 * t76;
+  const double t78 = 0.0030000000000000001 * t77;
+  const double t79 = 150.0 * t33;
+  const double t80 = 511.0 + t79;
+  const double t81 = 30.0 * t32;
+  const double t82 = t80 - t81;
+  const double t83 = t36 * t82;
+  const double t84 = 0.0001 * t83;
+  const double t85 = t78 + t84;
+  const double t86 = -t85;
+  const double t87 = t36 * t76;
+  const double t88 = 0.0030000000000000001 * t87;
+  const double t89 = t37 * t82;
+  const double t90 = 0.0001 * t89;
+  const double t91 = t88 - t90;
+  const double t92 = 0.032899999999999999 - t91;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    const double t88 = t31 * t31;
-    const double t89 = t88 * t32;
-    const double t90 = 0.5 * t89;
-    const double t91 = t90 + t40;
-    const double t92 = t91 - t42;
-    out[0] = t92;  // potential
+    const double t93 = t31 * t31;
+    const double t94 = p[4] * t93;
+    const double t95 = p[2] * t94;
+    const double t96 = 0.5 * t95;
+    const double t97 = t96 + t40;
+    const double t98 = t97 - t42;
+    out[0] = t98;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
-    out[0] = t50;                     // potential_gradient[q_ankle]
-    out[1] = t56;                     // potential_gradient[q_knee]
+    out[0] = t52;                     // potential_gradient[q_ankle]
+    out[1] = t57;                     // potential_gradient[q_knee]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    out[0] = t59;                     // potential_hessian[q_ankle][q_ankle]
-    out[1] = t64;                     // potential_hessian[q_ankle][q_knee]
-    out[2] = t64;                     // potential_hessian[q_knee][q_ankle]
-    out[3] = t67;                     // potential_hessian[q_knee][q_knee]
+    out[0] = t60;                     // potential_hessian[q_ankle][q_ankle]
+    out[1] = t66;                     // potential_hessian[q_ankle][q_knee]
+    out[2] = t66;                     // potential_hessian[q_knee][q_ankle]
+    out[3] = t69;                     // potential_hessian[q_knee][q_knee]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     out[0] = t30;                     // cable_lengths[ligament]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 2]
-    const double t93 = -p[0];
-    out[0] = t93;   // cable_length_jacobian[q_ankle]
+    const double t99 = -p[0];
+    out[0] = t99;   // cable_length_jacobian[q_ankle]
     out[1] = p[1];  // cable_length_jacobian[q_knee]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [2 x 2]
@@ -774,160 +812,175 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     out[3] = 0.0;                     // cable_length_hessian[ligament/q_knee][q_knee]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = t51;                     // cable_tensions[ligament]
+    out[0] = t44;                     // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t94 = t40 - t42;
-    out[0] = t69;  // com[x]
-    out[1] = t94;  // com[y]
+    const double t100 = t40 - t42;
+    out[0] = t70;   // com[x]
+    out[1] = t100;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t95 = t42 - t39;
-    const double t96 = t42 - t61;
-    const double t97 = t44 + t54;
-    const double t98 = -t97;
-    out[0] = t95;  // com_jacobian[x][q_ankle]
-    out[1] = t96;  // com_jacobian[x][q_knee]
-    out[2] = t69;  // com_jacobian[y][q_ankle]
-    out[3] = t98;  // com_jacobian[y][q_knee]
+    const double t101 = t42 - t39;
+    const double t102 = -t56;
+    out[0] = t101;  // com_jacobian[x][q_ankle]
+    out[1] = t63;   // com_jacobian[x][q_knee]
+    out[2] = t70;   // com_jacobian[y][q_ankle]
+    out[3] = t102;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
-    out[0] = t50;                     // static_residual[q_ankle]
-    out[1] = t56;                     // static_residual[q_knee]
+    out[0] = t52;                     // static_residual[q_ankle]
+    out[1] = t57;                     // static_residual[q_knee]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
-    out[0] = t59;                      // static_residual_jacobian[q_ankle][q_ankle]
-    out[1] = t64;                      // static_residual_jacobian[q_ankle][q_knee]
-    out[2] = t64;                      // static_residual_jacobian[q_knee][q_ankle]
-    out[3] = t67;                      // static_residual_jacobian[q_knee][q_knee]
+    out[0] = t60;                      // static_residual_jacobian[q_ankle][q_ankle]
+    out[1] = t66;                      // static_residual_jacobian[q_ankle][q_knee]
+    out[2] = t66;                      // static_residual_jacobian[q_knee][q_ankle]
+    out[3] = t69;                      // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
-    const double t99 = t11 / t14;
-    const double t100 = p[0] / t17;
-    const double t101 = t7 + t100;
-    const double t102 = q[0] + t101;
-    const double t103 = t99 + t102;
-    const double t104 = t103 - t1;
-    const double t105 = t104 - 0.24497866312686423;
-    const double t106 = 6535.9477124183004 * t15;
-    const double t107 = 1.0 - t106;
-    const double t108 = std::sqrt(t107);
-    const double t109 = 80.84520834544432 / t108;
-    const double t110 = t5 * t5;
-    const double t111 = 1.0 - t110;
-    const double t112 = std::sqrt(t111);
-    const double t113 = 19.569471624266146 / t112;
-    const double t114 = t109 + t113;
-    const double t115 = p[0] * t114;
-    const double t116 = t105 - t115;
-    const double t117 = t4 / t112;
-    const double t118 = t116 - t117;
-    const double t119 = t45 * t118;
-    const double t120 = t119 - t51;
-    const double t121 = t3 / t112;
-    const double t122 = 4273.5042735042734 * t18;
-    const double t123 = 1.0 - t122;
-    const double t124 = std::sqrt(t123);
-    const double t125 = 65.372045046061345 / t124;
-    const double t126 = t113 + t125;
-    const double t127 = p[1] * t126;
-    const double t128 = t23 + t127;
-    const double t129 = t22 + t128;
-    const double t130 = t121 + t129;
-    const double t131 = t130 - t7;
-    const double t132 = p[1] / t20;
-    const double t133 = t131 - t132;
-    const double t134 = t133 - t99;
-    const double t135 = p[4] * t134;
-    const double t136 = p[2] * t135;
-    const double t137 = p[0] * t136;
-    const double t138 = -t137;
-    const double t139 = p[0] * p[4];
-    const double t140 = t31 * t139;
-    const double t141 = -t140;
-    const double t142 = p[0] * p[2];
-    const double t143 = t31 * t142;
-    const double t144 = -t143;
-    const double t145 = t32 * t118;
-    const double t146 = p[1] * t145;
-    const double t147 = -t146;
-    const double t148 = p[1] * t136;
-    const double t149 = t51 + t148;
-    const double t150 = p[4] * t31;
-    const double t151 = p[1] * t150;
-    const double t152 = p[1] * t32;
-    const double t153 = -t152;
-    const double t154 = p[2] * t31;
-    const double t155 = p[1] * t154;
-    out[0] = t120;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t138;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t141;  // static_residual_dp[q_ankle][K]
-    out[3] = t45;   // static_residual_dp[q_ankle][l_v]
-    out[4] = t144;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t147;  // static_residual_dp[q_knee][r_c]
-    out[6] = t149;  // static_residual_dp[q_knee][r_g]
-    out[7] = t151;  // static_residual_dp[q_knee][K]
-    out[8] = t153;  // static_residual_dp[q_knee][l_v]
-    out[9] = t155;  // static_residual_dp[q_knee][active_ligament]
+    const double t103 = 78183.0 * p[0];
+    const double t104 = t103 / t2;
+    const double t105 = 78183.0 * t3;
+    const double t106 = t105 / t6;
+    const double t107 = 78183.0 * q[0];
+    const double t108 = 78183.0 * t15;
+    const double t109 = t107 + t108;
+    const double t110 = t106 + t109;
+    const double t111 = t104 + t110;
+    const double t112 = 382.96421965295781 * t4;
+    const double t113 = 1.0 - t112;
+    const double t114 = std::sqrt(t113);
+    const double t115 = 1530.0 / t114;
+    const double t116 = 6535.9477124183004 * t0;
+    const double t117 = 1.0 - t116;
+    const double t118 = std::sqrt(t117);
+    const double t119 = 6320.720924071873 / t118;
+    const double t120 = t115 + t119;
+    const double t121 = p[0] * t120;
+    const double t122 = 1000.0 * t121;
+    const double t123 = t111 - t122;
+    const double t124 = 1530000.0 * p[1];
+    const double t125 = t124 / t114;
+    const double t126 = t123 - t125;
+    const double t127 = 78183.0 * t19;
+    const double t128 = t126 - t127;
+    const double t129 = t128 - 19153.166819247625;
+    const double t130 = t64 * t129;
+    const double t131 = 1.2790504329585715e-05 * t130;
+    const double t132 = t131 - t44;
+    const double t133 = 4273.5042735042734 * t24;
+    const double t134 = 1.0 - t133;
+    const double t135 = std::sqrt(t134);
+    const double t136 = 390.83984571688694 / t135;
+    const double t137 = 117.0 / t114;
+    const double t138 = t136 + t137;
+    const double t139 = p[1] * t138;
+    const double t140 = 10000.0 * t139;
+    const double t141 = 59787.0 * q[1];
+    const double t142 = 1170000.0 * p[0];
+    const double t143 = t142 / t114;
+    const double t144 = 59787.0 * t8;
+    const double t145 = t143 + t144;
+    const double t146 = t141 + t145;
+    const double t147 = t140 + t146;
+    const double t148 = 11801.688336744828 + t147;
+    const double t149 = 59787.0 * p[1];
+    const double t150 = t149 / t26;
+    const double t151 = t148 - t150;
+    const double t152 = 59787.0 * t3;
+    const double t153 = t152 / t6;
+    const double t154 = t151 - t153;
+    const double t155 = 59787.0 * t15;
+    const double t156 = t154 - t155;
+    const double t157 = t64 * t156;
+    const double t158 = 1.6726044123304398e-05 * t157;
+    const double t159 = -t158;
+    const double t160 = p[4] * t31;
+    const double t161 = p[0] * t160;
+    const double t162 = -t161;
+    const double t163 = p[2] * t31;
+    const double t164 = p[0] * t163;
+    const double t165 = -t164;
+    const double t166 = p[1] * t43;
+    const double t167 = t129 * t166;
+    const double t168 = 1.2790504329585715e-05 * t167;
+    const double t169 = -t168;
+    const double t170 = t43 * t156;
+    const double t171 = p[1] * t170;
+    const double t172 = 1.6726044123304398e-05 * t171;
+    const double t173 = t44 + t172;
+    const double t174 = p[1] * t160;
+    const double t175 = -t166;
+    const double t176 = p[1] * t163;
+    out[0] = t132;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t159;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t162;  // static_residual_dp[q_ankle][K]
+    out[3] = t64;   // static_residual_dp[q_ankle][l_v]
+    out[4] = t165;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t169;  // static_residual_dp[q_knee][r_c]
+    out[6] = t173;  // static_residual_dp[q_knee][r_g]
+    out[7] = t174;  // static_residual_dp[q_knee][K]
+    out[8] = t175;  // static_residual_dp[q_knee][l_v]
+    out[9] = t176;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
     out[0] = 0.0;                      // joint_positions[shank][x]
     out[1] = 0.032899999999999999;     // joint_positions[shank][y]
-    out[2] = t71;                      // joint_positions[thigh][x]
-    out[3] = t73;                      // joint_positions[thigh][y]
+    out[2] = t72;                      // joint_positions[thigh][x]
+    out[3] = t74;                      // joint_positions[thigh][y]
   }
   if (double* const out = outs[13]) {  // point_positions [2 x 2]
     out[0] = 0.0030000000000000001;    // point_positions[sole_anchor][x]
     out[1] = 0.020899999999999998;     // point_positions[sole_anchor][y]
-    out[2] = t83;                      // point_positions[thigh_insert][x]
-    out[3] = t87;                      // point_positions[thigh_insert][y]
+    out[2] = t86;                      // point_positions[thigh_insert][x]
+    out[3] = t92;                      // point_positions[thigh_insert][y]
   }
   if (double* const out = outs[14]) {  // pulley_centers [2 x 3]
     out[0] = 0.0;                      // pulley_centers[ankle_pulley][x]
     out[1] = 0.032899999999999999;     // pulley_centers[ankle_pulley][y]
     out[2] = p[0];                     // pulley_centers[ankle_pulley][r]
-    out[3] = t71;                      // pulley_centers[knee_pulley][x]
-    out[4] = t73;                      // pulley_centers[knee_pulley][y]
+    out[3] = t72;                      // pulley_centers[knee_pulley][x]
+    out[4] = t74;                      // pulley_centers[knee_pulley][y]
     out[5] = p[1];                     // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
-    const double t156 = 1.8157749899217608 + t1;
-    const double t157 = std::sin(t156), t158 = std::cos(t156);
-    const double t159 = p[0] * t157;
-    const double t160 = -t159;
-    const double t161 = p[0] * t158;
-    const double t162 = 0.032899999999999999 + t161;
-    const double t163 = 1.5707963267948966 + t7;
-    const double t164 = q[0] + t163;
-    const double t165 = std::sin(t164), t166 = std::cos(t164);
-    const double t167 = p[0] * t165;
-    const double t168 = -t167;
-    const double t169 = p[0] * t166;
-    const double t170 = 0.032899999999999999 + t169;
-    const double t171 = p[1] * t165;
-    const double t172 = t171 - t70;
-    const double t173 = p[1] * t166;
-    const double t174 = t73 - t173;
-    const double t175 = q[0] + q[1];
-    const double t176 = t22 + t175;
-    const double t177 = 1.7681918866447774 + t176;
+    const double t177 = 1.8157749899217608 + t19;
     const double t178 = std::sin(t177), t179 = std::cos(t177);
-    const double t180 = p[1] * t178;
-    const double t181 = t180 - t70;
-    const double t182 = p[1] * t179;
-    const double t183 = t73 - t182;
+    const double t180 = p[0] * t178;
+    const double t181 = -t180;
+    const double t182 = p[0] * t179;
+    const double t183 = 0.032899999999999999 + t182;
+    const double t184 = 1.5707963267948966 + t15;
+    const double t185 = q[0] + t184;
+    const double t186 = std::sin(t185), t187 = std::cos(t185);
+    const double t188 = p[0] * t186;
+    const double t189 = -t188;
+    const double t190 = p[0] * t187;
+    const double t191 = 0.032899999999999999 + t190;
+    const double t192 = p[1] * t186;
+    const double t193 = t192 - t71;
+    const double t194 = p[1] * t187;
+    const double t195 = t74 - t194;
+    const double t196 = q[0] + q[1];
+    const double t197 = 1.7681918866447774 + t196;
+    const double t198 = t8 + t197;
+    const double t199 = std::sin(t198), t200 = std::cos(t198);
+    const double t201 = p[1] * t199;
+    const double t202 = t201 - t71;
+    const double t203 = p[1] * t200;
+    const double t204 = t74 - t203;
     out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
     out[1] = 0.020899999999999998;   // cable_segments[ligament/0][y0]
-    out[2] = t160;                   // cable_segments[ligament/0][x1]
-    out[3] = t162;                   // cable_segments[ligament/0][y1]
-    out[4] = t168;                   // cable_segments[ligament/1][x0]
-    out[5] = t170;                   // cable_segments[ligament/1][y0]
-    out[6] = t172;                   // cable_segments[ligament/1][x1]
-    out[7] = t174;                   // cable_segments[ligament/1][y1]
-    out[8] = t181;                   // cable_segments[ligament/2][x0]
-    out[9] = t183;                   // cable_segments[ligament/2][y0]
-    out[10] = t83;                   // cable_segments[ligament/2][x1]
-    out[11] = t87;                   // cable_segments[ligament/2][y1]
+    out[2] = t181;                   // cable_segments[ligament/0][x1]
+    out[3] = t183;                   // cable_segments[ligament/0][y1]
+    out[4] = t189;                   // cable_segments[ligament/1][x0]
+    out[5] = t191;                   // cable_segments[ligament/1][y0]
+    out[6] = t193;                   // cable_segments[ligament/1][x1]
+    out[7] = t195;                   // cable_segments[ligament/1][y1]
+    out[8] = t202;                   // cable_segments[ligament/2][x0]
+    out[9] = t204;                   // cable_segments[ligament/2][y0]
+    out[10] = t86;                   // cable_segments[ligament/2][x1]
+    out[11] = t92;                   // cable_segments[ligament/2][y1]
   }
 }
 

@@ -6,57 +6,58 @@
 #include <cmath>
 
 // potential [1 x 1]: potential energy U(q): gravity + elastic cables + springs, J
-// ops: 21 add, 17 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 21 add, 18 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_potential(const double* q, const double* qd, const double* p,
                                                double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   const double t31 = t30 - p[3];
   const double t32 = t31 * t31;
   const double t33 = p[2] * p[4];
   const double t34 = t32 * t33;
   const double t35 = 0.5 * t34;
-  const double t36 = std::sin(q[0]), t37 = std::cos(q[0]);
-  const double t38 = std::sin(q[1]), t39 = std::cos(q[1]);
-  const double t40 = 0.040000000000000001 * t39;
-  const double t41 = 0.0511 + t40;
-  const double t42 = t37 * t41;
-  const double t43 = 0.032899999999999999 + t42;
-  const double t44 = t35 + t43;
-  const double t45 = t36 * t38;
-  const double t46 = 0.040000000000000001 * t45;
-  const double t47 = t44 - t46;
-  out[0] = t47;  // potential
+  const double t36 = std::sin(q[1]), t37 = std::cos(q[1]);
+  const double t38 = 400.0 * t37;
+  const double t39 = 511.0 + t38;
+  const double t40 = std::sin(q[0]), t41 = std::cos(q[0]);
+  const double t42 = t39 * t41;
+  const double t43 = 0.0001 * t42;
+  const double t44 = 0.032899999999999999 + t43;
+  const double t45 = t35 + t44;
+  const double t46 = t40 * t36;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t45 - t47;
+  out[0] = t48;  // potential
 }
 
 // potential_gradient [2 x 1]: dU/dq, N*m (or N for prismatic coordinates)
@@ -64,90 +65,92 @@ extern "C" void double_pendulum_plus_potential(const double* q, const double* qd
 extern "C" void double_pendulum_plus_potential_gradient(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   const double t31 = t30 - p[3];
   const double t32 = p[2] * p[4];
-  const double t33 = p[0] * t32;
-  const double t34 = t31 * t33;
-  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
-  const double t37 = 0.040000000000000001 * t36;
-  const double t38 = 0.0511 + t37;
-  const double t39 = std::sin(q[0]), t40 = std::cos(q[0]);
-  const double t41 = t38 * t39;
-  const double t42 = t34 - t41;
-  const double t43 = t40 * t35;
-  const double t44 = 0.040000000000000001 * t43;
-  const double t45 = t42 - t44;
-  const double t46 = t31 * t32;
-  const double t47 = p[1] * t46;
-  const double t48 = t36 * t39;
+  const double t33 = t31 * t32;
+  const double t34 = p[0] * t33;
+  const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
+  const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
+  const double t39 = t36 * t37;
+  const double t40 = 0.040000000000000001 * t39;
+  const double t41 = 400.0 * t38;
+  const double t42 = 511.0 + t41;
+  const double t43 = t42 * t35;
+  const double t44 = 0.0001 * t43;
+  const double t45 = t40 + t44;
+  const double t46 = t34 - t45;
+  const double t47 = p[1] * t33;
+  const double t48 = t38 * t35;
   const double t49 = 0.040000000000000001 * t48;
-  const double t50 = t47 - t49;
-  const double t51 = t50 - t44;
-  out[0] = t45;  // potential_gradient[q_ankle]
+  const double t50 = t40 + t49;
+  const double t51 = t47 - t50;
+  out[0] = t46;  // potential_gradient[q_ankle]
   out[1] = t51;  // potential_gradient[q_knee]
 }
 
 // potential_hessian [2 x 2]: d2U/dq2 (stiffness matrix), N*m/rad^2
-// ops: 6 add, 13 mul, 0 div, 2 sincos
+// ops: 7 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_potential_hessian(const double* q, const double* qd,
                                                        const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t0 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = p[0] * p[0];
-  const double t10 = p[2] * p[4];
-  const double t11 = t9 * t10;
-  const double t12 = t8 - t11;
-  const double t13 = t5 - t12;
-  const double t14 = p[0] * t10;
-  const double t15 = p[1] * t14;
-  const double t16 = t1 * t3;
-  const double t17 = 0.040000000000000001 * t16;
-  const double t18 = t17 - t5;
-  const double t19 = t15 - t18;
-  const double t20 = p[1] * p[1];
-  const double t21 = t10 * t20;
-  const double t22 = t21 - t18;
-  out[0] = t13;  // potential_hessian[q_ankle][q_ankle]
-  out[1] = t19;  // potential_hessian[q_ankle][q_knee]
-  out[2] = t19;  // potential_hessian[q_knee][q_ankle]
-  out[3] = t22;  // potential_hessian[q_knee][q_knee]
+  const double t0 = p[0] * p[0];
+  const double t1 = p[2] * p[4];
+  const double t2 = t0 * t1;
+  const double t3 = std::sin(q[1]), t4 = std::cos(q[1]);
+  const double t5 = 400.0 * t4;
+  const double t6 = 511.0 + t5;
+  const double t7 = std::sin(q[0]), t8 = std::cos(q[0]);
+  const double t9 = t6 * t8;
+  const double t10 = 0.0001 * t9;
+  const double t11 = t7 * t3;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t10 - t12;
+  const double t14 = t2 - t13;
+  const double t15 = p[0] * t1;
+  const double t16 = p[1] * t15;
+  const double t17 = t12 + t16;
+  const double t18 = t4 * t8;
+  const double t19 = 0.040000000000000001 * t18;
+  const double t20 = t17 - t19;
+  const double t21 = p[1] * p[1];
+  const double t22 = t1 * t21;
+  const double t23 = t12 + t22;
+  const double t24 = t23 - t19;
+  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
+  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
+  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
+  out[3] = t24;  // potential_hessian[q_knee][q_knee]
 }
 
 // cable_lengths [1 x 1]: cable lengths l(q), m
@@ -155,37 +158,37 @@ extern "C" void double_pendulum_plus_potential_hessian(const double* q, const do
 extern "C" void double_pendulum_plus_cable_lengths(const double* q, const double* qd,
                                                    const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   out[0] = t30;  // cable_lengths[ligament]
 }
 
@@ -217,37 +220,37 @@ extern "C" void double_pendulum_plus_cable_length_hessian(const double* q, const
 extern "C" void double_pendulum_plus_cable_tensions(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   const double t31 = t30 - p[3];
   const double t32 = p[2] * p[4];
   const double t33 = t31 * t32;
@@ -255,31 +258,33 @@ extern "C" void double_pendulum_plus_cable_tensions(const double* q, const doubl
 }
 
 // com [2 x 1]: total centre of mass (x, y), m
-// ops: 5 add, 7 mul, 0 div, 2 sincos
+// ops: 5 add, 9 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_com(const double* q, const double* qd, const double* p,
                                          double* out) noexcept {
   (void)qd;
   (void)p;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.040000000000000001 * t1;
-  const double t3 = 0.0511 + t2;
-  const double t4 = std::sin(q[0]), t5 = std::cos(q[0]);
-  const double t6 = t3 * t4;
-  const double t7 = t5 * t0;
-  const double t8 = 0.040000000000000001 * t7;
-  const double t9 = t6 + t8;
-  const double t10 = -t9;
-  const double t11 = t3 * t5;
-  const double t12 = 0.032899999999999999 + t11;
-  const double t13 = t4 * t0;
-  const double t14 = 0.040000000000000001 * t13;
-  const double t15 = t12 - t14;
-  out[0] = t10;  // com[x]
-  out[1] = t15;  // com[y]
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
+  const double t4 = t1 * t2;
+  const double t5 = 0.040000000000000001 * t4;
+  const double t6 = 400.0 * t3;
+  const double t7 = 511.0 + t6;
+  const double t8 = t7 * t0;
+  const double t9 = 0.0001 * t8;
+  const double t10 = t5 + t9;
+  const double t11 = -t10;
+  const double t12 = t1 * t7;
+  const double t13 = 0.0001 * t12;
+  const double t14 = 0.032899999999999999 + t13;
+  const double t15 = t2 * t0;
+  const double t16 = 0.040000000000000001 * t15;
+  const double t17 = t14 - t16;
+  out[0] = t11;  // com[x]
+  out[1] = t17;  // com[y]
 }
 
 // com_jacobian [2 x 2]: d com / dq, m/rad
-// ops: 7 add, 11 mul, 0 div, 2 sincos
+// ops: 7 add, 13 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double* qd,
                                                   const double* p, double* out) noexcept {
   (void)qd;
@@ -288,26 +293,28 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
   const double t4 = t0 * t2;
   const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = t5 - t8;
-  const double t10 = t1 * t3;
-  const double t11 = 0.040000000000000001 * t10;
-  const double t12 = t5 - t11;
-  const double t13 = t7 * t0;
+  const double t6 = 400.0 * t3;
+  const double t7 = 511.0 + t6;
+  const double t8 = t7 * t1;
+  const double t9 = 0.0001 * t8;
+  const double t10 = t5 - t9;
+  const double t11 = t3 * t1;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t5 - t12;
   const double t14 = t1 * t2;
   const double t15 = 0.040000000000000001 * t14;
-  const double t16 = t13 + t15;
-  const double t17 = -t16;
-  const double t18 = t3 * t0;
-  const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t15 + t19;
-  const double t21 = -t20;
-  out[0] = t9;   // com_jacobian[x][q_ankle]
-  out[1] = t12;  // com_jacobian[x][q_knee]
-  out[2] = t17;  // com_jacobian[y][q_ankle]
-  out[3] = t21;  // com_jacobian[y][q_knee]
+  const double t16 = t7 * t0;
+  const double t17 = 0.0001 * t16;
+  const double t18 = t15 + t17;
+  const double t19 = -t18;
+  const double t20 = t3 * t0;
+  const double t21 = 0.040000000000000001 * t20;
+  const double t22 = t15 + t21;
+  const double t23 = -t22;
+  out[0] = t10;  // com_jacobian[x][q_ankle]
+  out[1] = t13;  // com_jacobian[x][q_knee]
+  out[2] = t19;  // com_jacobian[y][q_ankle]
+  out[3] = t23;  // com_jacobian[y][q_knee]
 }
 
 // static_residual [2 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
@@ -315,198 +322,218 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
 extern "C" void double_pendulum_plus_static_residual(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   const double t31 = t30 - p[3];
   const double t32 = p[2] * p[4];
-  const double t33 = p[0] * t32;
-  const double t34 = t31 * t33;
-  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
-  const double t37 = 0.040000000000000001 * t36;
-  const double t38 = 0.0511 + t37;
-  const double t39 = std::sin(q[0]), t40 = std::cos(q[0]);
-  const double t41 = t38 * t39;
-  const double t42 = t34 - t41;
-  const double t43 = t40 * t35;
-  const double t44 = 0.040000000000000001 * t43;
-  const double t45 = t42 - t44;
-  const double t46 = t31 * t32;
-  const double t47 = p[1] * t46;
-  const double t48 = t36 * t39;
+  const double t33 = t31 * t32;
+  const double t34 = p[0] * t33;
+  const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
+  const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
+  const double t39 = t36 * t37;
+  const double t40 = 0.040000000000000001 * t39;
+  const double t41 = 400.0 * t38;
+  const double t42 = 511.0 + t41;
+  const double t43 = t42 * t35;
+  const double t44 = 0.0001 * t43;
+  const double t45 = t40 + t44;
+  const double t46 = t34 - t45;
+  const double t47 = p[1] * t33;
+  const double t48 = t38 * t35;
   const double t49 = 0.040000000000000001 * t48;
-  const double t50 = t47 - t49;
-  const double t51 = t50 - t44;
-  out[0] = t45;  // static_residual[q_ankle]
+  const double t50 = t40 + t49;
+  const double t51 = t47 - t50;
+  out[0] = t46;  // static_residual[q_ankle]
   out[1] = t51;  // static_residual[q_knee]
 }
 
 // static_residual_jacobian [2 x 2]: d static_residual / dq, N*m/rad
-// ops: 6 add, 13 mul, 0 div, 2 sincos
+// ops: 7 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_static_residual_jacobian(const double* q, const double* qd,
                                                               const double* p,
                                                               double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
-  const double t4 = t0 * t2;
-  const double t5 = 0.040000000000000001 * t4;
-  const double t6 = 0.040000000000000001 * t3;
-  const double t7 = 0.0511 + t6;
-  const double t8 = t1 * t7;
-  const double t9 = p[0] * p[0];
-  const double t10 = p[2] * p[4];
-  const double t11 = t9 * t10;
-  const double t12 = t8 - t11;
-  const double t13 = t5 - t12;
-  const double t14 = p[0] * t10;
-  const double t15 = p[1] * t14;
-  const double t16 = t1 * t3;
-  const double t17 = 0.040000000000000001 * t16;
-  const double t18 = t17 - t5;
-  const double t19 = t15 - t18;
-  const double t20 = p[1] * p[1];
-  const double t21 = t10 * t20;
-  const double t22 = t21 - t18;
-  out[0] = t13;  // static_residual_jacobian[q_ankle][q_ankle]
-  out[1] = t19;  // static_residual_jacobian[q_ankle][q_knee]
-  out[2] = t19;  // static_residual_jacobian[q_knee][q_ankle]
-  out[3] = t22;  // static_residual_jacobian[q_knee][q_knee]
+  const double t0 = p[0] * p[0];
+  const double t1 = p[2] * p[4];
+  const double t2 = t0 * t1;
+  const double t3 = std::sin(q[1]), t4 = std::cos(q[1]);
+  const double t5 = 400.0 * t4;
+  const double t6 = 511.0 + t5;
+  const double t7 = std::sin(q[0]), t8 = std::cos(q[0]);
+  const double t9 = t6 * t8;
+  const double t10 = 0.0001 * t9;
+  const double t11 = t7 * t3;
+  const double t12 = 0.040000000000000001 * t11;
+  const double t13 = t10 - t12;
+  const double t14 = t2 - t13;
+  const double t15 = p[0] * t1;
+  const double t16 = p[1] * t15;
+  const double t17 = t12 + t16;
+  const double t18 = t4 * t8;
+  const double t19 = 0.040000000000000001 * t18;
+  const double t20 = t17 - t19;
+  const double t21 = p[1] * p[1];
+  const double t22 = t1 * t21;
+  const double t23 = t12 + t22;
+  const double t24 = t23 - t19;
+  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
+  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
+  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
+  out[3] = t24;  // static_residual_jacobian[q_knee][q_knee]
 }
 
 // static_residual_dp [2 x 5]: d static_residual / dp
-// ops: 40 add, 33 mul, 8 div, 3 asin, 6 sqrt
+// ops: 40 add, 49 mul, 10 div, 3 asin, 6 sqrt
 extern "C" void double_pendulum_plus_static_residual_dp(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
-  const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
-  const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
-  const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
+  const double t0 = p[0] - p[1];
+  const double t1 = t0 * t0;
+  const double t2 = 382.96421965295781 * t1;
+  const double t3 = 1.0 - t2;
+  const double t4 = std::sqrt(t3);
+  const double t5 = 1530.0 / t4;
+  const double t6 = p[0] * p[0];
+  const double t7 = 6535.9477124183004 * t6;
+  const double t8 = 1.0 - t7;
+  const double t9 = std::sqrt(t8);
+  const double t10 = 6320.720924071873 / t9;
+  const double t11 = t5 + t10;
+  const double t12 = p[0] * t11;
+  const double t13 = 1000.0 * t12;
+  const double t14 = 19.569471624266146 * p[0];
+  const double t15 = 19.569471624266146 * p[1];
+  const double t16 = t14 - t15;
+  const double t17 = std::asin(t16);
+  const double t18 = 78183.0 * t17;
+  const double t19 = 78183.0 * q[0];
+  const double t20 = 19153.16681924761 + t19;
+  const double t21 = t18 + t20;
+  const double t22 = t13 + t21;
   const double t23 = 80.84520834544432 * p[0];
   const double t24 = -t23;
   const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
-  const double t31 = t30 - p[3];
-  const double t32 = p[2] * p[4];
-  const double t33 = t31 * t32;
-  const double t34 = t3 / t6;
-  const double t35 = p[0] / t2;
-  const double t36 = t13 * t13;
-  const double t37 = 1.0 - t36;
-  const double t38 = std::sqrt(t37);
-  const double t39 = t12 / t38;
-  const double t40 = t35 + t39;
-  const double t41 = t34 + t40;
-  const double t42 = t25 + t41;
-  const double t43 = 6535.9477124183004 * t0;
-  const double t44 = 1.0 - t43;
-  const double t45 = std::sqrt(t44);
-  const double t46 = 80.84520834544432 / t45;
-  const double t47 = 19.569471624266146 / t38;
-  const double t48 = t46 + t47;
-  const double t49 = p[0] * t48;
-  const double t50 = t42 - t49;
-  const double t51 = t50 - 0.244978663126864;
-  const double t52 = t51 - q[0];
-  const double t53 = t52 - t14;
-  const double t54 = p[4] * t53;
-  const double t55 = p[2] * t54;
-  const double t56 = p[0] * t55;
-  const double t57 = t33 - t56;
-  const double t58 = 4273.5042735042734 * t17;
-  const double t59 = 1.0 - t58;
-  const double t60 = std::sqrt(t59);
-  const double t61 = 65.372045046061345 / t60;
-  const double t62 = t47 + t61;
-  const double t63 = p[1] * t62;
-  const double t64 = t34 + t9;
-  const double t65 = t8 + t64;
-  const double t66 = t63 + t65;
-  const double t67 = p[1] / t19;
-  const double t68 = t66 - t67;
-  const double t69 = t11 / t38;
-  const double t70 = t68 - t69;
-  const double t71 = t70 - t14;
-  const double t72 = p[0] * t32;
-  const double t73 = t71 * t72;
-  const double t74 = p[0] * p[4];
-  const double t75 = t31 * t74;
-  const double t76 = -t72;
-  const double t77 = p[0] * p[2];
-  const double t78 = t31 * t77;
-  const double t79 = p[1] * t55;
-  const double t80 = -t79;
-  const double t81 = t32 * t71;
-  const double t82 = p[1] * t81;
-  const double t83 = t33 + t82;
-  const double t84 = p[4] * t31;
-  const double t85 = p[1] * t84;
-  const double t86 = p[1] * t32;
-  const double t87 = -t86;
-  const double t88 = p[2] * t31;
-  const double t89 = p[1] * t88;
-  out[0] = t57;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t73;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t75;  // static_residual_dp[q_ankle][K]
-  out[3] = t76;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t78;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t80;  // static_residual_dp[q_knee][r_c]
-  out[6] = t83;  // static_residual_dp[q_knee][r_g]
-  out[7] = t85;  // static_residual_dp[q_knee][K]
-  out[8] = t87;  // static_residual_dp[q_knee][l_v]
-  out[9] = t89;  // static_residual_dp[q_knee][active_ligament]
+  const double t26 = 78183.0 * t25;
+  const double t27 = t22 - t26;
+  const double t28 = 78183.0 * t0;
+  const double t29 = 0.0026112100000000001 - t1;
+  const double t30 = std::sqrt(t29);
+  const double t31 = t28 / t30;
+  const double t32 = t27 - t31;
+  const double t33 = 78183.0 * p[0];
+  const double t34 = 0.00015300000000000001 - t6;
+  const double t35 = std::sqrt(t34);
+  const double t36 = t33 / t35;
+  const double t37 = t32 - t36;
+  const double t38 = 1530000.0 * p[1];
+  const double t39 = t38 / t4;
+  const double t40 = t37 - t39;
+  const double t41 = p[2] * p[4];
+  const double t42 = p[0] * t41;
+  const double t43 = t40 * t42;
+  const double t44 = 1.2790504329585715e-05 * t43;
+  const double t45 = 0.244978663126864 + t17;
+  const double t46 = q[0] + t45;
+  const double t47 = t46 - t25;
+  const double t48 = p[0] * t47;
+  const double t49 = 65.372045046061345 * p[1];
+  const double t50 = std::asin(t49);
+  const double t51 = 0.19739555984988089 + q[1];
+  const double t52 = t50 + t51;
+  const double t53 = t52 - t17;
+  const double t54 = p[1] * t53;
+  const double t55 = p[1] * p[1];
+  const double t56 = 0.000234 - t55;
+  const double t57 = std::sqrt(t56);
+  const double t58 = t30 + t57;
+  const double t59 = t35 + t58;
+  const double t60 = t54 + t59;
+  const double t61 = t48 + t60;
+  const double t62 = t61 - p[3];
+  const double t63 = t41 * t62;
+  const double t64 = t44 + t63;
+  const double t65 = 59787.0 * q[1];
+  const double t66 = 4273.5042735042734 * t55;
+  const double t67 = 1.0 - t66;
+  const double t68 = std::sqrt(t67);
+  const double t69 = 390.83984571688694 / t68;
+  const double t70 = 117.0 / t4;
+  const double t71 = t69 + t70;
+  const double t72 = p[1] * t71;
+  const double t73 = 10000.0 * t72;
+  const double t74 = 59787.0 * t0;
+  const double t75 = t74 / t30;
+  const double t76 = 59787.0 * t50;
+  const double t77 = t75 + t76;
+  const double t78 = t73 + t77;
+  const double t79 = t65 + t78;
+  const double t80 = 11801.688336744828 + t79;
+  const double t81 = 59787.0 * p[1];
+  const double t82 = t81 / t57;
+  const double t83 = t80 - t82;
+  const double t84 = 1170000.0 * p[0];
+  const double t85 = t84 / t4;
+  const double t86 = t83 - t85;
+  const double t87 = 59787.0 * t17;
+  const double t88 = t86 - t87;
+  const double t89 = p[4] * t88;
+  const double t90 = p[2] * t89;
+  const double t91 = p[0] * t90;
+  const double t92 = 1.6726044123304398e-05 * t91;
+  const double t93 = p[4] * t62;
+  const double t94 = p[0] * t93;
+  const double t95 = -t42;
+  const double t96 = p[2] * t62;
+  const double t97 = p[0] * t96;
+  const double t98 = t40 * t41;
+  const double t99 = p[1] * t98;
+  const double t100 = 1.2790504329585715e-05 * t99;
+  const double t101 = p[1] * t90;
+  const double t102 = 1.6726044123304398e-05 * t101;
+  const double t103 = t63 + t102;
+  const double t104 = p[1] * t93;
+  const double t105 = p[1] * t41;
+  const double t106 = -t105;
+  const double t107 = p[1] * t96;
+  out[0] = t64;   // static_residual_dp[q_ankle][r_c]
+  out[1] = t92;   // static_residual_dp[q_ankle][r_g]
+  out[2] = t94;   // static_residual_dp[q_ankle][K]
+  out[3] = t95;   // static_residual_dp[q_ankle][l_v]
+  out[4] = t97;   // static_residual_dp[q_ankle][active_ligament]
+  out[5] = t100;  // static_residual_dp[q_knee][r_c]
+  out[6] = t103;  // static_residual_dp[q_knee][r_g]
+  out[7] = t104;  // static_residual_dp[q_knee][K]
+  out[8] = t106;  // static_residual_dp[q_knee][l_v]
+  out[9] = t107;  // static_residual_dp[q_knee][active_ligament]
 }
 
 // joint_positions [2 x 2]: world origin of each body frame (its joint), m
@@ -527,31 +554,35 @@ extern "C" void double_pendulum_plus_joint_positions(const double* q, const doub
 }
 
 // point_positions [2 x 2]: world position of each named point, m
-// ops: 6 add, 8 mul, 0 div, 2 sincos
+// ops: 7 add, 11 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_point_positions(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
-  const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
-  const double t2 = 0.0030000000000000001 * t0;
-  const double t3 = t2 - 0.0511;
-  const double t4 = 0.014999999999999999 * t1;
-  const double t5 = t3 - t4;
-  const double t6 = std::sin(q[0]), t7 = std::cos(q[0]);
-  const double t8 = t5 * t6;
-  const double t9 = 0.0030000000000000001 * t1;
-  const double t10 = 0.014999999999999999 * t0;
-  const double t11 = t9 + t10;
-  const double t12 = t11 * t7;
-  const double t13 = t8 - t12;
-  const double t14 = t6 * t11;
-  const double t15 = t5 * t7;
-  const double t16 = t14 + t15;
-  const double t17 = 0.032899999999999999 - t16;
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
+  const double t4 = 5.0 * t2;
+  const double t5 = t3 + t4;
+  const double t6 = t1 * t5;
+  const double t7 = 0.0030000000000000001 * t6;
+  const double t8 = 150.0 * t3;
+  const double t9 = 511.0 + t8;
+  const double t10 = 30.0 * t2;
+  const double t11 = t9 - t10;
+  const double t12 = t0 * t11;
+  const double t13 = 0.0001 * t12;
+  const double t14 = t7 + t13;
+  const double t15 = -t14;
+  const double t16 = t5 * t0;
+  const double t17 = 0.0030000000000000001 * t16;
+  const double t18 = t1 * t11;
+  const double t19 = 0.0001 * t18;
+  const double t20 = t17 - t19;
+  const double t21 = 0.032899999999999999 - t20;
   out[0] = -0.0030000000000000001;  // point_positions[sole_anchor][x]
   out[1] = 0.020899999999999998;    // point_positions[sole_anchor][y]
-  out[2] = t13;                     // point_positions[thigh_insert][x]
-  out[3] = t17;                     // point_positions[thigh_insert][y]
+  out[2] = t15;                     // point_positions[thigh_insert][x]
+  out[3] = t21;                     // point_positions[thigh_insert][y]
 }
 
 // pulley_centers [2 x 3]: world centre (x, y) and radius of each pulley, m
@@ -573,7 +604,7 @@ extern "C" void double_pendulum_plus_pulley_centers(const double* q, const doubl
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
-// ops: 21 add, 22 mul, 0 div, 3 asin, 5 sincos
+// ops: 22 add, 25 mul, 0 div, 3 asin, 5 sincos
 extern "C" void double_pendulum_plus_cable_segments(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
@@ -589,8 +620,8 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t10 = 19.569471624266146 * p[1];
   const double t11 = t9 - t10;
   const double t12 = std::asin(t11);
-  const double t13 = 1.5707963267948966 + q[0];
-  const double t14 = t12 + t13;
+  const double t13 = 1.5707963267948966 + t12;
+  const double t14 = q[0] + t13;
   const double t15 = std::sin(t14), t16 = std::cos(t14);
   const double t17 = p[0] * t15;
   const double t18 = p[0] * t16;
@@ -606,28 +637,32 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t29 = 65.372045046061345 * p[1];
   const double t30 = std::asin(t29);
   const double t31 = q[0] + q[1];
-  const double t32 = t30 + t31;
-  const double t33 = 1.7681918866447774 + t32;
+  const double t32 = 1.7681918866447774 + t31;
+  const double t33 = t30 + t32;
   const double t34 = std::sin(t33), t35 = std::cos(t33);
   const double t36 = p[1] * t34;
   const double t37 = t36 - t23;
   const double t38 = p[1] * t35;
   const double t39 = t26 - t38;
   const double t40 = std::sin(q[1]), t41 = std::cos(q[1]);
-  const double t42 = 0.0030000000000000001 * t40;
-  const double t43 = t42 - 0.0511;
-  const double t44 = 0.014999999999999999 * t41;
-  const double t45 = t43 - t44;
-  const double t46 = t21 * t45;
-  const double t47 = 0.0030000000000000001 * t41;
-  const double t48 = 0.014999999999999999 * t40;
-  const double t49 = t47 + t48;
-  const double t50 = t22 * t49;
-  const double t51 = t46 - t50;
-  const double t52 = t21 * t49;
-  const double t53 = t22 * t45;
-  const double t54 = t52 + t53;
-  const double t55 = 0.032899999999999999 - t54;
+  const double t42 = 5.0 * t40;
+  const double t43 = t41 + t42;
+  const double t44 = t22 * t43;
+  const double t45 = 0.0030000000000000001 * t44;
+  const double t46 = 150.0 * t41;
+  const double t47 = 511.0 + t46;
+  const double t48 = 30.0 * t40;
+  const double t49 = t47 - t48;
+  const double t50 = t21 * t49;
+  const double t51 = 0.0001 * t50;
+  const double t52 = t45 + t51;
+  const double t53 = -t52;
+  const double t54 = t21 * t43;
+  const double t55 = 0.0030000000000000001 * t54;
+  const double t56 = t22 * t49;
+  const double t57 = 0.0001 * t56;
+  const double t58 = t55 - t57;
+  const double t59 = 0.032899999999999999 - t58;
   out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
   out[1] = 0.020899999999999998;    // cable_segments[ligament/0][y0]
   out[2] = t6;                      // cable_segments[ligament/0][x1]
@@ -638,115 +673,121 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   out[7] = t28;                     // cable_segments[ligament/1][y1]
   out[8] = t37;                     // cable_segments[ligament/2][x0]
   out[9] = t39;                     // cable_segments[ligament/2][y0]
-  out[10] = t51;                    // cable_segments[ligament/2][x1]
-  out[11] = t55;                    // cable_segments[ligament/2][y1]
+  out[10] = t53;                    // cable_segments[ligament/2][x1]
+  out[11] = t59;                    // cable_segments[ligament/2][y1]
 }
 
-// all kernels with shared subexpressions; ops: 80 add, 70 mul, 8 div, 3 asin, 5 sincos, 6 sqrt
+// all kernels with shared subexpressions; ops: 80 add, 91 mul, 10 div, 3 asin, 5 sincos, 6 sqrt
 extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double* qd,
                                                   const double* p, double* const* outs) noexcept {
   (void)qd;
-  const double t0 = p[0] * p[0];
-  const double t1 = 0.00015300000000000001 - t0;
-  const double t2 = std::sqrt(t1);
-  const double t3 = p[0] - p[1];
-  const double t4 = t3 * t3;
-  const double t5 = 0.0026112100000000001 - t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 65.372045046061345 * p[1];
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t5 = q[0] + t4;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
   const double t8 = std::asin(t7);
-  const double t9 = 0.19739555984988089 + q[1];
-  const double t10 = t8 + t9;
-  const double t11 = 19.569471624266146 * p[0];
-  const double t12 = 19.569471624266146 * p[1];
-  const double t13 = t11 - t12;
-  const double t14 = std::asin(t13);
-  const double t15 = t10 - t14;
+  const double t9 = t5 - t8;
+  const double t10 = p[0] * t9;
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = t12 + t13;
+  const double t15 = t14 - t3;
   const double t16 = p[1] * t15;
-  const double t17 = p[1] * p[1];
-  const double t18 = 0.000234 - t17;
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
   const double t19 = std::sqrt(t18);
-  const double t20 = t16 + t19;
-  const double t21 = t6 + t20;
-  const double t22 = t2 + t21;
-  const double t23 = 80.84520834544432 * p[0];
-  const double t24 = -t23;
-  const double t25 = std::asin(t24);
-  const double t26 = t25 - 0.244978663126864;
-  const double t27 = t26 - q[0];
-  const double t28 = t27 - t14;
-  const double t29 = p[0] * t28;
-  const double t30 = t22 - t29;
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t29 = t16 + t28;
+  const double t30 = t10 + t29;
   const double t31 = t30 - p[3];
   const double t32 = p[2] * p[4];
-  const double t33 = std::sin(q[0]), t34 = std::cos(q[0]);
-  const double t35 = std::sin(q[1]), t36 = std::cos(q[1]);
-  const double t37 = 0.040000000000000001 * t36;
-  const double t38 = 0.0511 + t37;
-  const double t39 = t34 * t38;
-  const double t40 = 0.032899999999999999 + t39;
-  const double t41 = t33 * t35;
-  const double t42 = 0.040000000000000001 * t41;
-  const double t43 = p[0] * t32;
-  const double t44 = t31 * t43;
-  const double t45 = t38 * t33;
-  const double t46 = t44 - t45;
-  const double t47 = t34 * t35;
-  const double t48 = 0.040000000000000001 * t47;
-  const double t49 = t46 - t48;
-  const double t50 = t31 * t32;
-  const double t51 = p[1] * t50;
-  const double t52 = t36 * t33;
-  const double t53 = 0.040000000000000001 * t52;
-  const double t54 = t51 - t53;
-  const double t55 = t54 - t48;
-  const double t56 = t0 * t32;
-  const double t57 = t39 - t56;
-  const double t58 = t42 - t57;
-  const double t59 = p[1] * t43;
-  const double t60 = t34 * t36;
-  const double t61 = 0.040000000000000001 * t60;
-  const double t62 = t61 - t42;
-  const double t63 = t59 - t62;
-  const double t64 = t17 * t32;
-  const double t65 = t64 - t62;
-  const double t66 = t45 + t48;
-  const double t67 = -t66;
-  const double t68 = 0.0511 * t33;
-  const double t69 = -t68;
-  const double t70 = 0.0511 * t34;
-  const double t71 = 0.032899999999999999 + t70;
-  const double t72 = 0.0030000000000000001 * t35;
-  const double t73 = t72 - 0.0511;
-  const double t74 = 0.014999999999999999 * t36;
-  const double t75 = t73 - t74;
-  const double t76 = t33 * t75;
-  const double t77 = 0.0030000000000000001 * t36;
-  const double t78 = 0.014999999999999999 * t35;
-  const double t79 = t77 + t78;
-  const double t80 = t34 * t79;
-  const double t81 = t76 - t80;
-  const double t82 = t33 * t79;
-  const double t83 = t34 * t75;
-  const double t84 = t82 + t83;
-  const double t85 = 0.032899999999999999 - t84;
+  const double t33 = std::sin(q[1]), t34 = std::cos(q[1]);
+  const double t35 = 400.0 * t34;
+  const double t36 = 511.0 + t35;
+  const double t37 = std::sin(q[0]), t38 = std::cos(q[0]);
+  const double t39 = t36 * t38;
+  const double t40 = 0.0001 * t39;
+  const double t41 = 0.032899999999999999 + t40;
+  const double t42 = t37 * t33;
+  const double t43 = 0.040000000000000001 * t42;
+  const double t44 = t31 * t32;
+  const double t45 = p[0] * t44;
+  const double t46 = t38 * t33;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t36 * t37;
+  const double t49 = 0.0001 * t48;
+  const double t50 = t47 + t49;
+  const double t51 = t45 - t50;
+  const double t52 = p[1] * t44;
+  const double t53 = t34 * t37;
+  const double t54 = 0.040000000000000001 * t53;
+  const double t55 = t47 + t54;
+  const double t56 = t52 - t55;
+  const double t57 = t17 * t32;
+  const double t58 = t40 - t43;
+  const double t59 = t57 - t58;
+  const double t60 = p[0] * t32;
+  const double t61 = p[1] * t60;
+  const double t62 = t43 + t61;
+  const double t63 = t34 * t38;
+  const double t64 = 0.040000000000000001 * t63;
+  const double t65 = t62 - t64;
+  const double t66 = t20 * t32;
+  const double t67 = t43 + t66;
+  const double t68 = t67 - t64;
+  const double t69 = -t50;
+  const double t70 = 0.0511 * t37;
+  const double t71 = -t70;
+  const double t72 = 0.0511 * t38;
+  const double t73 = 0.032899999999999999 + t72;
+  const double t74 = 5.0 * t33;
+  const double t75 = t34 + t74;
+  const double t76 = t38 * t75;
+  const double t77 = 0.0030000000000000001 * t76;
+  const double t78 = 150.0 * t34;
+  const double t79 = 511.0 + t78;
+  const double t80 = 30.0 * t33;
+  const double t81 = t79 - t80;
+  const double t82 = t37 * t81;
+  const double t83 = 0.0001 * t82;
+  const double t84 = t77 + t83;
+  const double t85 = -t84;
+  const double t86 = t37 * t75;
+  const double t87 = 0.0030000000000000001 * t86;
+  const double t88 = t38 * t81;
+  const double t89 = 0.0001 * t88;
+  const double t90 = t87 - t89;
+  const double t91 = 0.032899999999999999 - t90;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    const double t86 = t31 * t31;
-    const double t87 = t86 * t32;
-    const double t88 = 0.5 * t87;
-    const double t89 = t88 + t40;
-    const double t90 = t89 - t42;
-    out[0] = t90;  // potential
+    const double t92 = t31 * t31;
+    const double t93 = t92 * t32;
+    const double t94 = 0.5 * t93;
+    const double t95 = t94 + t41;
+    const double t96 = t95 - t43;
+    out[0] = t96;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
-    out[0] = t49;                     // potential_gradient[q_ankle]
-    out[1] = t55;                     // potential_gradient[q_knee]
+    out[0] = t51;                     // potential_gradient[q_ankle]
+    out[1] = t56;                     // potential_gradient[q_knee]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    out[0] = t58;                     // potential_hessian[q_ankle][q_ankle]
-    out[1] = t63;                     // potential_hessian[q_ankle][q_knee]
-    out[2] = t63;                     // potential_hessian[q_knee][q_ankle]
-    out[3] = t65;                     // potential_hessian[q_knee][q_knee]
+    out[0] = t59;                     // potential_hessian[q_ankle][q_ankle]
+    out[1] = t65;                     // potential_hessian[q_ankle][q_knee]
+    out[2] = t65;                     // potential_hessian[q_knee][q_ankle]
+    out[3] = t68;                     // potential_hessian[q_knee][q_knee]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     out[0] = t30;                     // cable_lengths[ligament]
@@ -762,156 +803,173 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[3] = 0.0;                     // cable_length_hessian[ligament/q_knee][q_knee]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = t50;                     // cable_tensions[ligament]
+    out[0] = t44;                     // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t91 = t40 - t42;
-    out[0] = t67;  // com[x]
-    out[1] = t91;  // com[y]
+    const double t97 = t41 - t43;
+    out[0] = t69;  // com[x]
+    out[1] = t97;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t92 = t42 - t39;
-    const double t93 = t42 - t61;
-    const double t94 = t48 + t53;
-    const double t95 = -t94;
-    out[0] = t92;  // com_jacobian[x][q_ankle]
-    out[1] = t93;  // com_jacobian[x][q_knee]
-    out[2] = t67;  // com_jacobian[y][q_ankle]
-    out[3] = t95;  // com_jacobian[y][q_knee]
+    const double t98 = t43 - t40;
+    const double t99 = t43 - t64;
+    const double t100 = -t55;
+    out[0] = t98;   // com_jacobian[x][q_ankle]
+    out[1] = t99;   // com_jacobian[x][q_knee]
+    out[2] = t69;   // com_jacobian[y][q_ankle]
+    out[3] = t100;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
-    out[0] = t49;                     // static_residual[q_ankle]
-    out[1] = t55;                     // static_residual[q_knee]
+    out[0] = t51;                     // static_residual[q_ankle]
+    out[1] = t56;                     // static_residual[q_knee]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
-    out[0] = t58;                      // static_residual_jacobian[q_ankle][q_ankle]
-    out[1] = t63;                      // static_residual_jacobian[q_ankle][q_knee]
-    out[2] = t63;                      // static_residual_jacobian[q_knee][q_ankle]
-    out[3] = t65;                      // static_residual_jacobian[q_knee][q_knee]
+    out[0] = t59;                      // static_residual_jacobian[q_ankle][q_ankle]
+    out[1] = t65;                      // static_residual_jacobian[q_ankle][q_knee]
+    out[2] = t65;                      // static_residual_jacobian[q_knee][q_ankle]
+    out[3] = t68;                      // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
-    const double t96 = t3 / t6;
-    const double t97 = p[0] / t2;
-    const double t98 = t13 * t13;
-    const double t99 = 1.0 - t98;
-    const double t100 = std::sqrt(t99);
-    const double t101 = t12 / t100;
-    const double t102 = t97 + t101;
-    const double t103 = t96 + t102;
-    const double t104 = t25 + t103;
-    const double t105 = 6535.9477124183004 * t0;
+    const double t101 = 382.96421965295781 * t24;
+    const double t102 = 1.0 - t101;
+    const double t103 = std::sqrt(t102);
+    const double t104 = 1530.0 / t103;
+    const double t105 = 6535.9477124183004 * t17;
     const double t106 = 1.0 - t105;
     const double t107 = std::sqrt(t106);
-    const double t108 = 80.84520834544432 / t107;
-    const double t109 = 19.569471624266146 / t100;
-    const double t110 = t108 + t109;
-    const double t111 = p[0] * t110;
-    const double t112 = t104 - t111;
-    const double t113 = t112 - 0.244978663126864;
-    const double t114 = t113 - q[0];
-    const double t115 = t114 - t14;
-    const double t116 = p[4] * t115;
-    const double t117 = p[2] * t116;
-    const double t118 = p[0] * t117;
-    const double t119 = t50 - t118;
-    const double t120 = 4273.5042735042734 * t17;
-    const double t121 = 1.0 - t120;
-    const double t122 = std::sqrt(t121);
-    const double t123 = 65.372045046061345 / t122;
-    const double t124 = t109 + t123;
-    const double t125 = p[1] * t124;
-    const double t126 = t9 + t96;
-    const double t127 = t8 + t126;
-    const double t128 = t125 + t127;
-    const double t129 = p[1] / t19;
-    const double t130 = t128 - t129;
-    const double t131 = t11 / t100;
-    const double t132 = t130 - t131;
-    const double t133 = t132 - t14;
-    const double t134 = t43 * t133;
-    const double t135 = p[0] * p[4];
-    const double t136 = t31 * t135;
-    const double t137 = -t43;
-    const double t138 = p[0] * p[2];
-    const double t139 = t31 * t138;
-    const double t140 = p[1] * t117;
-    const double t141 = -t140;
-    const double t142 = t32 * t133;
-    const double t143 = p[1] * t142;
-    const double t144 = t50 + t143;
-    const double t145 = p[4] * t31;
-    const double t146 = p[1] * t145;
-    const double t147 = p[1] * t32;
-    const double t148 = -t147;
-    const double t149 = p[2] * t31;
-    const double t150 = p[1] * t149;
-    out[0] = t119;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t134;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t136;  // static_residual_dp[q_ankle][K]
-    out[3] = t137;  // static_residual_dp[q_ankle][l_v]
-    out[4] = t139;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t141;  // static_residual_dp[q_knee][r_c]
-    out[6] = t144;  // static_residual_dp[q_knee][r_g]
-    out[7] = t146;  // static_residual_dp[q_knee][K]
-    out[8] = t148;  // static_residual_dp[q_knee][l_v]
-    out[9] = t150;  // static_residual_dp[q_knee][active_ligament]
+    const double t108 = 6320.720924071873 / t107;
+    const double t109 = t104 + t108;
+    const double t110 = p[0] * t109;
+    const double t111 = 1000.0 * t110;
+    const double t112 = 78183.0 * t3;
+    const double t113 = 78183.0 * q[0];
+    const double t114 = 19153.16681924761 + t113;
+    const double t115 = t112 + t114;
+    const double t116 = t111 + t115;
+    const double t117 = 78183.0 * t8;
+    const double t118 = t116 - t117;
+    const double t119 = 78183.0 * t23;
+    const double t120 = t119 / t26;
+    const double t121 = t118 - t120;
+    const double t122 = 78183.0 * p[0];
+    const double t123 = t122 / t19;
+    const double t124 = t121 - t123;
+    const double t125 = 1530000.0 * p[1];
+    const double t126 = t125 / t103;
+    const double t127 = t124 - t126;
+    const double t128 = t60 * t127;
+    const double t129 = 1.2790504329585715e-05 * t128;
+    const double t130 = t44 + t129;
+    const double t131 = 59787.0 * q[1];
+    const double t132 = 4273.5042735042734 * t20;
+    const double t133 = 1.0 - t132;
+    const double t134 = std::sqrt(t133);
+    const double t135 = 390.83984571688694 / t134;
+    const double t136 = 117.0 / t103;
+    const double t137 = t135 + t136;
+    const double t138 = p[1] * t137;
+    const double t139 = 10000.0 * t138;
+    const double t140 = 59787.0 * t23;
+    const double t141 = t140 / t26;
+    const double t142 = 59787.0 * t12;
+    const double t143 = t141 + t142;
+    const double t144 = t139 + t143;
+    const double t145 = t131 + t144;
+    const double t146 = 11801.688336744828 + t145;
+    const double t147 = 59787.0 * p[1];
+    const double t148 = t147 / t22;
+    const double t149 = t146 - t148;
+    const double t150 = 1170000.0 * p[0];
+    const double t151 = t150 / t103;
+    const double t152 = t149 - t151;
+    const double t153 = 59787.0 * t3;
+    const double t154 = t152 - t153;
+    const double t155 = p[4] * t154;
+    const double t156 = p[2] * t155;
+    const double t157 = p[0] * t156;
+    const double t158 = 1.6726044123304398e-05 * t157;
+    const double t159 = p[4] * t31;
+    const double t160 = p[0] * t159;
+    const double t161 = -t60;
+    const double t162 = p[2] * t31;
+    const double t163 = p[0] * t162;
+    const double t164 = t32 * t127;
+    const double t165 = p[1] * t164;
+    const double t166 = 1.2790504329585715e-05 * t165;
+    const double t167 = p[1] * t156;
+    const double t168 = 1.6726044123304398e-05 * t167;
+    const double t169 = t44 + t168;
+    const double t170 = p[1] * t159;
+    const double t171 = p[1] * t32;
+    const double t172 = -t171;
+    const double t173 = p[1] * t162;
+    out[0] = t130;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t158;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t160;  // static_residual_dp[q_ankle][K]
+    out[3] = t161;  // static_residual_dp[q_ankle][l_v]
+    out[4] = t163;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t166;  // static_residual_dp[q_knee][r_c]
+    out[6] = t169;  // static_residual_dp[q_knee][r_g]
+    out[7] = t170;  // static_residual_dp[q_knee][K]
+    out[8] = t172;  // static_residual_dp[q_knee][l_v]
+    out[9] = t173;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
     out[0] = 0.0;                      // joint_positions[shank][x]
     out[1] = 0.032899999999999999;     // joint_positions[shank][y]
-    out[2] = t69;                      // joint_positions[thigh][x]
-    out[3] = t71;                      // joint_positions[thigh][y]
+    out[2] = t71;                      // joint_positions[thigh][x]
+    out[3] = t73;                      // joint_positions[thigh][y]
   }
   if (double* const out = outs[13]) {  // point_positions [2 x 2]
     out[0] = -0.0030000000000000001;   // point_positions[sole_anchor][x]
     out[1] = 0.020899999999999998;     // point_positions[sole_anchor][y]
-    out[2] = t81;                      // point_positions[thigh_insert][x]
-    out[3] = t85;                      // point_positions[thigh_insert][y]
+    out[2] = t85;                      // point_positions[thigh_insert][x]
+    out[3] = t91;                      // point_positions[thigh_insert][y]
   }
   if (double* const out = outs[14]) {  // pulley_centers [2 x 3]
     out[0] = 0.0;                      // pulley_centers[ankle_pulley][x]
     out[1] = 0.032899999999999999;     // pulley_centers[ankle_pulley][y]
     out[2] = p[0];                     // pulley_centers[ankle_pulley][r]
-    out[3] = t69;                      // pulley_centers[knee_pulley][x]
-    out[4] = t71;                      // pulley_centers[knee_pulley][y]
+    out[3] = t71;                      // pulley_centers[knee_pulley][x]
+    out[4] = t73;                      // pulley_centers[knee_pulley][y]
     out[5] = p[1];                     // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
-    const double t151 = 1.3258176636680326 + t25;
-    const double t152 = std::sin(t151), t153 = std::cos(t151);
-    const double t154 = p[0] * t152;
-    const double t155 = p[0] * t153;
-    const double t156 = 0.032899999999999999 - t155;
-    const double t157 = 1.5707963267948966 + q[0];
-    const double t158 = t14 + t157;
-    const double t159 = std::sin(t158), t160 = std::cos(t158);
-    const double t161 = p[0] * t159;
-    const double t162 = p[0] * t160;
-    const double t163 = 0.032899999999999999 - t162;
-    const double t164 = p[1] * t159;
-    const double t165 = t164 - t68;
-    const double t166 = p[1] * t160;
-    const double t167 = t71 - t166;
-    const double t168 = q[0] + q[1];
-    const double t169 = t8 + t168;
-    const double t170 = 1.7681918866447774 + t169;
-    const double t171 = std::sin(t170), t172 = std::cos(t170);
-    const double t173 = p[1] * t171;
-    const double t174 = t173 - t68;
-    const double t175 = p[1] * t172;
-    const double t176 = t71 - t175;
+    const double t174 = 1.3258176636680326 + t8;
+    const double t175 = std::sin(t174), t176 = std::cos(t174);
+    const double t177 = p[0] * t175;
+    const double t178 = p[0] * t176;
+    const double t179 = 0.032899999999999999 - t178;
+    const double t180 = 1.5707963267948966 + t3;
+    const double t181 = q[0] + t180;
+    const double t182 = std::sin(t181), t183 = std::cos(t181);
+    const double t184 = p[0] * t182;
+    const double t185 = p[0] * t183;
+    const double t186 = 0.032899999999999999 - t185;
+    const double t187 = p[1] * t182;
+    const double t188 = t187 - t70;
+    const double t189 = p[1] * t183;
+    const double t190 = t73 - t189;
+    const double t191 = q[0] + q[1];
+    const double t192 = 1.7681918866447774 + t191;
+    const double t193 = t12 + t192;
+    const double t194 = std::sin(t193), t195 = std::cos(t193);
+    const double t196 = p[1] * t194;
+    const double t197 = t196 - t70;
+    const double t198 = p[1] * t195;
+    const double t199 = t73 - t198;
     out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
     out[1] = 0.020899999999999998;    // cable_segments[ligament/0][y0]
-    out[2] = t154;                    // cable_segments[ligament/0][x1]
-    out[3] = t156;                    // cable_segments[ligament/0][y1]
-    out[4] = t161;                    // cable_segments[ligament/1][x0]
-    out[5] = t163;                    // cable_segments[ligament/1][y0]
-    out[6] = t165;                    // cable_segments[ligament/1][x1]
-    out[7] = t167;                    // cable_segments[ligament/1][y1]
-    out[8] = t174;                    // cable_segments[ligament/2][x0]
-    out[9] = t176;                    // cable_segments[ligament/2][y0]
-    out[10] = t81;                    // cable_segments[ligament/2][x1]
-    out[11] = t85;                    // cable_segments[ligament/2][y1]
+    out[2] = t177;                    // cable_segments[ligament/0][x1]
+    out[3] = t179;                    // cable_segments[ligament/0][y1]
+    out[4] = t184;                    // cable_segments[ligament/1][x0]
+    out[5] = t186;                    // cable_segments[ligament/1][y0]
+    out[6] = t188;                    // cable_segments[ligament/1][x1]
+    out[7] = t190;                    // cable_segments[ligament/1][y1]
+    out[8] = t197;                    // cable_segments[ligament/2][x0]
+    out[9] = t199;                    // cable_segments[ligament/2][y0]
+    out[10] = t85;                    // cable_segments[ligament/2][x1]
+    out[11] = t91;                    // cable_segments[ligament/2][y1]
   }
 }
 

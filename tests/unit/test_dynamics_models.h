@@ -33,6 +33,7 @@ struct TestBody {
   // spatial: inertia = R diag(principal) R^T, R by principal_angle about principal_axis
   V3 principal{}, principal_axis{0, 0, 1};
   double principal_angle = 0;
+  std::vector<std::string> names;  // coordinate names; empty: named after the body
 };
 
 struct TestModel {
@@ -48,6 +49,7 @@ struct TestModel {
 
 // coordinate names a body's joint adds
 inline std::vector<std::string> coordinate_names(const TestBody& b) {
+  if (!b.names.empty()) return b.names;
   switch (b.type) {
     case JointType::Revolute:
     case JointType::Prismatic:
@@ -281,6 +283,33 @@ inline TestModel planar_biped(std::mt19937& rng) {
   return t;
 }
 
+// A planar spec's Mechanism as a TestModel, every number at the parameter defaults, so that a
+// committed spec can be written as MJCF too (revolute, fixed and planar-floating joints).
+inline TestModel from_mechanism(const Mechanism& mech) {
+  TestModel t;
+  t.name = mech.name;
+  t.dim = mech.dim;
+  t.g = -mech.value_of(mech.gravity[1]);
+  auto v = [&](const GiNaC::ex& e) { return mech.value_of(e); };
+  for (size_t i = 1; i < mech.bodies.size(); ++i) {
+    const Body& b = mech.bodies[i];
+    TestBody tb;
+    tb.name = b.name;
+    tb.parent = b.joint.parent;
+    tb.type = b.joint.type;
+    tb.at = {v(b.joint.at[0]), v(b.joint.at[1]), 0};
+    tb.axis = {0, 0, v(b.joint.axis[2])};
+    tb.offset = v(b.joint.offset);
+    tb.mass = v(b.mass);
+    tb.com = {v(b.com[0]), v(b.com[1]), 0};
+    tb.inertia[8] = v(b.inertia(0, 0));
+    for (int k = 0; k < joint_dofs(b.joint.type); ++k)
+      tb.names.push_back(mech.coords[b.joint.coord + k].name);
+    t.bodies.push_back(tb);
+  }
+  return t;
+}
+
 // ---- the same model as MJCF ------------------------------------------------------------
 
 inline std::string num(double x) {
@@ -327,10 +356,10 @@ inline void mjcf_body(const TestModel& t, int id, std::ostringstream& s) {
   const std::vector<std::string> names = coordinate_names(b);
   switch (b.type) {
     case JointType::Revolute:
-      joint(b.name, "hinge", t.dim == 2 ? V3{0, 0, b.axis[2]} : body_axis);
+      joint(names[0], "hinge", t.dim == 2 ? V3{0, 0, b.axis[2]} : body_axis);
       break;
     case JointType::Prismatic:
-      joint(b.name, "slide", body_axis);
+      joint(names[0], "slide", body_axis);
       break;
     case JointType::Fixed:
       break;

@@ -13,6 +13,8 @@
 #include <memory>
 
 #include "compiler/codegen/jit.h"
+#include "compiler/mechanism/resolve.h"
+#include "generated/registry.h"
 #include "test_dynamics_models.h"
 
 namespace sinew::testing {
@@ -52,14 +54,10 @@ std::unique_ptr<MujocoModel> load(const std::string& xml, const std::string& nam
 
 double max_abs(const Mat& a) { return a.size() ? a.cwiseAbs().maxCoeff() : 0.0; }
 
-// Compares the kernels with MuJoCo at 100 random states; returns the largest errors
-void compare(const TestModel& t, unsigned seed) {
-  const Mechanism mech = to_mechanism(t);
-  const KernelSet ks = dynamics_kernels(mech);
-  JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
-  jo.extra_flags = {"-O0"};  // the kernels are checked, not timed: compile quickly
-  const std::shared_ptr<KernelModel> sm = jit_compile(ks, jo);
+// Compares the kernels of `mech` with MuJoCo's model of t at 100 random states
+void compare_kernels(const KernelModel& kernels, const Mechanism& mech, const TestModel& t,
+                     unsigned seed) {
+  const KernelModel* sm = &kernels;
   const std::unique_ptr<MujocoModel> mj = load(to_mjcf(t), t.name);
   ASSERT_NE(mj->data, nullptr);
   const mjModel* m = mj->model;
@@ -123,6 +121,31 @@ void compare(const TestModel& t, unsigned seed) {
   EXPECT_LE(err_vcom, 1e-10);
   EXPECT_LE(err_l, 1e-10);
 }
+
+// Builds the kernels of t by the compiler (JIT) and compares them with MuJoCo
+void compare(const TestModel& t, unsigned seed) {
+  const Mechanism mech = to_mechanism(t);
+  const KernelSet ks = dynamics_kernels(mech);
+  JitOptions jo;
+  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.extra_flags = {"-O0"};  // the kernels are checked, not timed: compile quickly
+  const std::shared_ptr<KernelModel> sm = jit_compile(ks, jo);
+  compare_kernels(*sm, mech, t, seed);
+}
+
+// A committed spec: its generated kernels, linked into this test, against MuJoCo's model
+// of the same spec at the parameter defaults.
+void compare_spec(const std::string& name, unsigned seed) {
+  const Mechanism mech = load_mechanism(std::string(SINEW_SOURCE_DIR) + "/specs/" + name + ".yaml");
+  const sinew_model_info* info = linked_model(name);
+  ASSERT_NE(info, nullptr) << name;
+  const FunctionTableModel kernels(info, "linked");
+  compare_kernels(kernels, mech, from_mechanism(mech), seed);
+}
+
+TEST(DynamicsMujoco, RevoluteKneeBipedSpec) { compare_spec("revolute_knee_biped", 21); }
+
+TEST(DynamicsMujoco, HumanLegSpec) { compare_spec("human_leg", 22); }
 
 TEST(DynamicsMujoco, PlanarRevoluteChain) {
   std::mt19937 rng(1);

@@ -18,11 +18,14 @@ namespace {
 
 using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// qd: for the velocity-dependent dynamics kernels (bias, kinetic_energy, ...); the static
+// ones ignore it
 Mat eval(const KernelModel& m, const std::string& k, const std::vector<double>& q,
-         const std::vector<double>& p) {
+         const std::vector<double>& p, const std::vector<double>* qd = nullptr) {
   const int id = m.require(k);
   Mat out(m.shape(id).rows, m.shape(id).cols);
-  m.eval(id, q.data(), nullptr, p.data(), out.data());
+  std::vector<double> zero(q.size(), 0.0);
+  m.eval(id, q.data(), (qd ? *qd : zero).data(), p.data(), out.data());
   return out;
 }
 
@@ -75,6 +78,7 @@ Mat fd_q(const KernelModel& m, const std::string& f, std::vector<double> q,
 void expect_close(const Mat& a, const Mat& b, double tol, const std::string& what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
+  if (b.size() == 0) return;
   const double scale = 1 + b.cwiseAbs().maxCoeff();
   EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tol * scale) << what << "\n" << a << "\nvs\n" << b;
 }
@@ -99,7 +103,8 @@ TEST_P(Derivatives, AgreeWithCentralDifferences) {
     expect_close(eval(*gen, "com_jacobian", q, p), fd_q(*gen, "com", q, p), 1e-7, "dcom/dq" + at);
     expect_close(eval(*gen, "static_residual_jacobian", q, p),
                  fd_q(*gen, "static_residual", q, p), 1e-6, "d residual/dq" + at);
-    // d residual / dp by central differences in each parameter
+    // d residual / dp by central differences in each parameter (np > 0 only)
+    if (gen->find("static_residual_dp") < 0) continue;
     const Mat dp = eval(*gen, "static_residual_dp", q, p);
     for (int j = 0; j < gen->np(); ++j) {
       std::vector<double> pa = p, pb = p;
@@ -111,6 +116,47 @@ TEST_P(Derivatives, AgreeWithCentralDifferences) {
       expect_close(dp.col(j), d, 1e-6, "d residual/d" + gen->p_names()[j] + at);
     }
     (void)n;
+  }
+}
+
+// The dynamics kernels of the dynamic specs, against differences of the others:
+// gravity = dU/dq, constraint and contact Jacobians = d(position)/dq, T = qd^T M qd / 2 and
+// the bias from the Lagrangian, h_i = sum_jk dM_ij/dq_k qd_j qd_k - 1/2 qd^T dM/dq_i qd + G_i
+// with dM/dq by central differences.
+TEST_P(Derivatives, DynamicsKernelsAgreeWithDifferences) {
+  if (gen->find("mass_matrix") < 0) GTEST_SKIP() << "no dynamics kernels";
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  const int n = gen->nq();
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> q, p, qd(n);
+    draw(rng, q, p);
+    for (double& v : qd) v = u(rng);
+    const std::string at = " (trial " + std::to_string(trial) + ")";
+    expect_close(eval(*gen, "gravity", q, p), eval(*gen, "potential_gradient", q, p), 1e-13,
+                 "G = dU/dq" + at);
+    if (gen->find("constraints") >= 0)
+      expect_close(eval(*gen, "constraint_jacobian", q, p), fd_q(*gen, "constraints", q, p),
+                   1e-7, "dPhi/dq" + at);
+    if (gen->find("contact_positions") >= 0)
+      expect_close(eval(*gen, "contact_jacobian", q, p), fd_q(*gen, "contact_positions", q, p),
+                   1e-7, "dr/dq" + at);
+    const Mat M = eval(*gen, "mass_matrix", q, p);
+    const Eigen::Map<const Eigen::VectorXd> v(qd.data(), n);
+    expect_close(eval(*gen, "kinetic_energy", q, p, &qd),
+                 Mat::Constant(1, 1, 0.5 * v.dot(M * v)), 1e-13, "T = qd'M qd/2" + at);
+    const Mat dM = fd_q(*gen, "mass_matrix", q, p);  // row i*n + j: d M_ij / dq_k in col k
+    Eigen::VectorXd h = eval(*gen, "gravity", q, p).col(0);
+    for (int i = 0; i < n; ++i) {
+      double a = 0, b = 0;
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          a += dM(i * n + j, k) * qd[j] * qd[k];
+          b += dM(j * n + k, i) * qd[j] * qd[k];
+        }
+      h[i] += a - 0.5 * b;
+    }
+    expect_close(eval(*gen, "bias", q, p, &qd), h, 1e-6, "h from the Lagrangian" + at);
   }
 }
 
@@ -141,13 +187,15 @@ TEST_P(Derivatives, Identities) {
 
 TEST_P(Derivatives, GeneratedEqualsInterpreted) {
   std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-2, 2);
   for (int trial = 0; trial < 5; ++trial) {
-    std::vector<double> q, p;
+    std::vector<double> q, p, qd(gen->nq());
     draw(rng, q, p);
+    for (double& v : qd) v = u(rng);
     for (int k = 0; k < gen->nkernels(); ++k) {
       const std::string& name = gen->kernel_name(k);
       ASSERT_EQ(interp->kernel_name(k), name);
-      expect_close(eval(*gen, name, q, p), eval(*interp, name, q, p), 1e-12, name);
+      expect_close(eval(*gen, name, q, p, &qd), eval(*interp, name, q, p, &qd), 1e-12, name);
     }
   }
 }
@@ -155,7 +203,9 @@ TEST_P(Derivatives, GeneratedEqualsInterpreted) {
 INSTANTIATE_TEST_SUITE_P(Specs, Derivatives,
                          ::testing::Values("quail_leg", "quail_leg_finger_left",
                                            "quail_leg_3cables", "quail_leg_bio4",
-                                           "double_pendulum_plus", "double_pendulum_minus"));
+                                           "double_pendulum_plus", "double_pendulum_minus",
+                                           "four_bar_biped", "revolute_knee_biped",
+                                           "human_leg"));
 
 }  // namespace
 }  // namespace sinew

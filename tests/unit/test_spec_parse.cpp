@@ -224,7 +224,7 @@ bodies:
 )";
   const Mechanism m = parse_mechanism(spec, "arm.yaml");
   EXPECT_EQ(m.dim, 3);
-  EXPECT_EQ(m.gravity, (Vec{0, 0, GiNaC::numeric(-9.81)}));
+  EXPECT_EQ(m.gravity, (Vec{0, 0, GiNaC::numeric(-981, 100)}));
   EXPECT_EQ(m.bodies[1].joint.axis, (Vec{1, 0, 0}));
   EXPECT_EQ(m.bodies[1].inertia.rows(), 3u);
   EXPECT_DOUBLE_EQ(m.value_of(m.bodies[1].inertia(2, 2)), 0.03);

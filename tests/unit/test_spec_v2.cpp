@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "compiler/mechanism/resolve.h"
@@ -236,17 +237,21 @@ TEST(SpecV2, SummaryShowsLoopsContactsActuators) {
   EXPECT_NE(l.find("(6 equations)"), std::string::npos) << l;
 }
 
-// v1 specs are v2 specs: everything in specs/ still parses, with nothing v2-only in it
+// v1 specs are v2 specs: everything in specs/ still parses; the static (v1) ones have
+// nothing v2-only in them, the dynamic ones are the v2 models of the papers.
 TEST(SpecV2, EveryCommittedSpecStillParses) {
   namespace fs = std::filesystem;
+  const std::set<std::string> v2 = {"four_bar_biped", "revolute_knee_biped", "human_leg"};
   int n = 0;
   for (const auto& entry : fs::directory_iterator(SINEW_SOURCE_DIR "/specs")) {
     if (entry.path().extension() != ".yaml") continue;
     const Mechanism m = load_mechanism(entry.path().string());
     ++n;
+    if (v2.count(entry.path().stem().string())) continue;
+    EXPECT_TRUE(m.loops.empty() && m.contacts.empty()) << entry.path();
     for (const Body& b : m.bodies) EXPECT_LE(joint_dofs(b.joint.type), 1) << entry.path();
   }
-  EXPECT_GE(n, 1);
+  EXPECT_GE(n, 7);
 }
 
 // Like the fuzz tests of test_spec_errors.cpp, for the v2 sections: deleting any one line
