@@ -70,6 +70,23 @@ nlohmann::json rows(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
+DynamicModelInfo dynamic_model_info(const Mechanism& mech) {
+  DynamicModelInfo info;
+  info.contact_dim = mech.dim;
+  const std::vector<std::string> axes =
+      mech.dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+  for (const Contact& c : mech.contacts) info.contact_names.push_back(c.name);
+  for (const Loop& loop : mech.loops) {
+    for (const std::string& a : axes) info.constraint_names.push_back(loop.name + "/" + a);
+    if (!loop.orientation) continue;
+    if (mech.dim == 2)
+      info.constraint_names.push_back(loop.name + "/theta");
+    else
+      for (const std::string& a : axes) info.constraint_names.push_back(loop.name + "/r" + a);
+  }
+  return info;
+}
+
 nlohmann::json pose_json(const LoadedModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& p,
                          const std::string& label, const std::string& style) {
   const Mechanism& mech = *m.mech;

@@ -10,6 +10,7 @@
 
 #include "compiler/mechanism/mechanism.h"
 #include "runtime/analysis/static_model.h"
+#include "runtime/dynamics/dynamic_model.h"
 #include "runtime/kernel_model.h"
 
 namespace sinew {
@@ -27,6 +28,10 @@ struct LoadedModel {
 
 // Cable names and kinds, tension-only flags and the support interval of a mechanism.
 StaticModelInfo static_model_info(const Mechanism& mech);
+
+// Contact and loop-row names of a mechanism, in the order of its kernels' rows
+// (compiler/model/derive_constraints.cpp), for DynamicModel's messages and lookups.
+DynamicModelInfo dynamic_model_info(const Mechanism& mech);
 
 // path: a spec file. prefer_linked: use the generated kernels linked into this program when
 // a model of that name is linked (they are checked to match the spec by the test suite).

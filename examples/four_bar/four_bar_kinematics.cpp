@@ -183,7 +183,7 @@ nlohmann::json linkage_pose(const KneeSample& s, const std::vector<KneeSample>& 
 int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
   const std::string spec = std::string(SINEW_SOURCE_DIR) + "/specs/four_bar_biped.yaml";
   const LoadedModel m = load_model(spec);
-  const DynamicModel dm(*m.kernels);
+  const DynamicModel dm(*m.kernels, dynamic_model_info(*m.mech));
   const KneeSweep sweep(m, dm);
 
   // sweep alpha both ways from the extended knee, continuing each solution from the last
