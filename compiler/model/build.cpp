@@ -127,6 +127,7 @@ SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
   m.dynamics = opt.dynamics == DynamicsMode::On ||
                (opt.dynamics == DynamicsMode::Auto && wants_dynamics(mech));
   m.dynamics = m.dynamics && has_mass(mech);
+  m.nlp_derivatives = m.dynamics && opt.nlp_derivatives;
   build_kinematics(m);
   build_cables(m);
   build_energy(m);

@@ -24,6 +24,25 @@ void add_with_derivatives(const SymbolicModel& m, KernelSet& ks, const std::vect
   add_kernel(ks, bias_name,
              "d/dt(" + jac_name + ") qd: second time derivative = J qdd + this, " + units + "/s^2",
              column(bias), rows, {}, true);
+  if (!m.nlp_derivatives) return;
+  // row i*n + j, column k: d J_ij / d q_k
+  const size_t n = m.q.size();
+  matrix dj(static_cast<unsigned>(j.rows() * n), static_cast<unsigned>(n));
+  std::vector<std::string> drows;
+  for (unsigned i = 0; i < j.rows(); ++i)
+    for (size_t c = 0; c < n; ++c) {
+      drows.push_back(rows[i] + "," + ks.in.q_names[c]);
+      for (size_t k = 0; k < n; ++k)
+        dj(static_cast<unsigned>(i * n + c), static_cast<unsigned>(k)) =
+            j(i, static_cast<unsigned>(c)).diff(m.q[k]);
+    }
+  add_kernel(ks, jac_name + "_dq",
+             "d " + jac_name + " / dq: row i*n + j, column k = d J_ij / d q_k", dj, drows,
+             ks.in.q_names);
+  add_kernel(ks, bias_name + "_dq", "d " + bias_name + " / dq", jacobian(bias, m.q), rows,
+             ks.in.q_names, true);
+  add_kernel(ks, bias_name + "_dqd", "d " + bias_name + " / dqd", jacobian(bias, m.qd), rows,
+             ks.in.q_names, true);
 }
 
 Vec local_point(const SymbolicModel& m, const PointRef& p) {

@@ -159,6 +159,26 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
              "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = generalized "
              "forces, N*m",
              column(h), qn, {}, true);
+  if (m.nlp_derivatives) {
+    add_kernel(ks, "bias_dq", "d bias / dq (column j: d h / d q_j), N*m/rad",
+               jacobian(h, m.q), qn, qn, true);
+    add_kernel(ks, "bias_dqd", "d bias / dqd (column j: d h / d qd_j), N*m*s/rad",
+               jacobian(h, m.qd), qn, qn, true);
+    // row i*n + j, column k: d M_ij / d q_k (the layout of cable_length_hessian)
+    const size_t n = m.q.size();
+    matrix dm(static_cast<unsigned>(n * n), static_cast<unsigned>(n));
+    std::vector<std::string> rows;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        rows.push_back(qn[i] + "," + qn[j]);
+        for (size_t k = 0; k < n; ++k)
+          dm(static_cast<unsigned>(i * n + j), static_cast<unsigned>(k)) =
+              j < i ? dm(static_cast<unsigned>(j * n + i), static_cast<unsigned>(k))
+                    : mm(static_cast<unsigned>(i), static_cast<unsigned>(j)).diff(m.q[k]);
+      }
+    add_kernel(ks, "mass_matrix_dq", "d M / dq: row i*n + j, column k = d M_ij / d q_k", dm, rows,
+               qn);
+  }
   add_kernel(ks, "coriolis_matrix",
              "C(q, qd) from the Christoffel symbols of M (Mdot - 2C "
              "skew), N*m*s",

@@ -32,6 +32,10 @@ enum class DynamicsMode { Auto, On, Off };
 struct BuildOptions {
   ParameterMode parameters = ParameterMode::Spec;
   DynamicsMode dynamics = DynamicsMode::Auto;
+  // With dynamics: also the derivatives an optimiser of trajectories needs (bias_dq,
+  // bias_dqd, mass_matrix_dq, constraint_jacobian_dq; docs/dynamics.md). Off by default:
+  // they are several times the size of the rest.
+  bool nlp_derivatives = false;
 };
 
 // One straight piece of a cable between two consecutive path elements.
@@ -61,6 +65,7 @@ struct SymbolicModel {
   GiNaC::exmap fold;                   // folded spec parameter -> number
 
   bool dynamics = false;               // derive emits the dynamics kernels (BuildOptions)
+  bool nlp_derivatives = false;        // and their q, qd derivatives (BuildOptions)
 
   std::vector<GiNaC::ex> body_angle;   // planar: world angle of each body frame, rad
   std::vector<GiNaC::matrix> joint_rotation;  // spatial: body frame in its parent's, 3x3

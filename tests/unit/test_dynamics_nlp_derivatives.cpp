@@ -1,0 +1,121 @@
+// The optional derivative kernels for trajectory optimisation (BuildOptions::nlp_derivatives,
+// `sinew compile --nlp-derivatives`): bias_dq, bias_dqd, mass_matrix_dq, and for loops and
+// contacts <jacobian>_dq, <bias>_dq, <bias>_dqd. Checked against central differences of
+// the kernels they differentiate, on a planar floating chain with a closed loop and a
+// contact (every kind of row), generated code (JIT) and interpreted evaluation alike; and
+// off by default.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "compiler/codegen/interpret.h"
+#include "compiler/codegen/jit.h"
+#include "test_dynamics_models.h"
+
+namespace sinew::testing {
+namespace {
+
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Vecd = std::vector<double>;
+
+Mat eval(const KernelModel& m, const std::string& k, const Vecd& q, const Vecd& qd) {
+  const int id = m.require(k);
+  Mat out(m.shape(id).rows, m.shape(id).cols);
+  m.eval(id, q.data(), qd.data(), nullptr, out.data());
+  return out;
+}
+
+// column k = d vec(f) / d x_k, x = q (wrt_qd false) or qd, by central differences
+Mat fd(const KernelModel& m, const std::string& f, Vecd q, Vecd qd, bool wrt_qd) {
+  const Mat f0 = eval(m, f, q, qd);
+  Vecd& x = wrt_qd ? qd : q;
+  Mat d(f0.size(), x.size());
+  const double h = 1e-6;
+  for (size_t k = 0; k < x.size(); ++k) {
+    const double x0 = x[k];
+    x[k] = x0 + h;
+    const Mat a = eval(m, f, q, qd);
+    x[k] = x0 - h;
+    const Mat b = eval(m, f, q, qd);
+    x[k] = x0;
+    const Mat diff = (a - b) / (2 * h);
+    d.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(diff.data(), diff.size());
+  }
+  return d;
+}
+
+void expect_close(const Mat& a, const Mat& b, double tol, const std::string& what) {
+  ASSERT_EQ(a.rows(), b.rows()) << what;
+  ASSERT_EQ(a.cols(), b.cols()) << what;
+  if (b.size() == 0) return;
+  const double scale = 1 + b.cwiseAbs().maxCoeff();
+  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tol * scale) << what;
+}
+
+// a floating 3-link chain whose tip is pinned to the base body (a loop) with a foot contact
+TestModel looped_chain(std::mt19937& rng) {
+  TestModel t = planar_floating_chain(rng, 3);
+  Loop loop;
+  loop.name = "pin";
+  loop.a = point_ref(1, {0.1, 0.05, 0}, 2);
+  loop.b = point_ref(static_cast<int>(t.bodies.size()), {0.2, 0, 0}, 2);
+  t.loops.push_back(loop);
+  Contact c;
+  c.name = "foot";
+  c.point = point_ref(2, {0.1, -0.05, 0}, 2);
+  t.contacts.push_back(c);
+  return t;
+}
+
+TEST(DynamicsNlpDerivatives, AgreeWithDifferencesOfTheirKernels) {
+  std::mt19937 rng(31);
+  const Mechanism mech = to_mechanism(looped_chain(rng));
+  BuildOptions opt;
+  opt.dynamics = DynamicsMode::On;
+  opt.nlp_derivatives = true;
+  const KernelSet ks = derive_kernels(build_model(mech, opt));
+  JitOptions jo;
+  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.extra_flags = {"-O0"};
+  const std::shared_ptr<KernelModel> gen = jit_compile(ks, jo);
+  const InterpretedModel interp(ks);
+  const size_t n = mech.coords.size();
+  for (int trial = 0; trial < 10; ++trial) {
+    Vecd q(n), qd(n);
+    for (size_t i = 0; i < n; ++i) {
+      q[i] = uniform(rng, -1.2, 1.2);
+      qd[i] = uniform(rng, -1.5, 1.5);
+    }
+    const std::string at = " (trial " + std::to_string(trial) + ")";
+    expect_close(eval(*gen, "bias_dq", q, qd), fd(*gen, "bias", q, qd, false), 1e-6, "dh/dq" + at);
+    expect_close(eval(*gen, "bias_dqd", q, qd), fd(*gen, "bias", q, qd, true), 1e-6,
+                 "dh/dqd" + at);
+    expect_close(eval(*gen, "mass_matrix_dq", q, qd), fd(*gen, "mass_matrix", q, qd, false), 1e-6,
+                 "dM/dq" + at);
+    for (const std::string group : {"constraint", "contact"}) {
+      expect_close(eval(*gen, group + "_jacobian_dq", q, qd),
+                   fd(*gen, group + "_jacobian", q, qd, false), 1e-6, group + " dJ/dq" + at);
+      expect_close(eval(*gen, group + "_bias_dq", q, qd), fd(*gen, group + "_bias", q, qd, false),
+                   1e-6, group + " dbias/dq" + at);
+      expect_close(eval(*gen, group + "_bias_dqd", q, qd),
+                   fd(*gen, group + "_bias", q, qd, true), 1e-6, group + " dbias/dqd" + at);
+    }
+    for (int k = 0; k < gen->nkernels(); ++k) {
+      const std::string& name = gen->kernel_name(k);
+      expect_close(eval(*gen, name, q, qd), eval(interp, name, q, qd), 1e-12, name + at);
+    }
+  }
+}
+
+TEST(DynamicsNlpDerivatives, OffByDefault) {
+  std::mt19937 rng(32);
+  const Mechanism mech = to_mechanism(looped_chain(rng));
+  const KernelSet ks = dynamics_kernels(mech);
+  EXPECT_NE(ks.find("bias"), nullptr);
+  EXPECT_EQ(ks.find("bias_dq"), nullptr);
+  EXPECT_EQ(ks.find("constraint_jacobian_dq"), nullptr);
+}
+
+}  // namespace
+}  // namespace sinew::testing
