@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,22 @@ TEST(ReproduceFourBar, KneeRangeIcrAndTransmission) {
   EXPECT_LT(y, -392.0);
   EXPECT_GT(y, -392.0 - 19.87);
   EXPECT_GT(r["samples"].size(), 100u);
+}
+
+// the README's main job: every paper, each to OUT/<paper>.json and OUT/<paper>/
+TEST(ReproduceAll, WritesEveryPaper) {
+  const std::string out = std::string(SINEW_BINARY_DIR) + "/reproduce_all";
+  const std::string cmd = std::string(SINEW_SINEW_EXE) + " reproduce all --no-plots --out '" + out +
+                          "' > '" + out + ".log' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* paper : {"bird-leg", "four-bar-kinematics"}) {
+    nlohmann::json j;
+    std::ifstream f(out + "/" + paper + ".json");
+    ASSERT_TRUE(f.good()) << paper;
+    f >> j;
+    EXPECT_EQ(j["paper"], paper);
+    EXPECT_TRUE(std::ifstream(out + "/" + paper + "/figures.json").good()) << paper;
+  }
 }
 
 }  // namespace
