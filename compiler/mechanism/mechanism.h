@@ -132,6 +132,17 @@ struct PointRef {
   SourceLoc loc;
 };
 
+// A linear motor (actuator) between a point of one body and a point of another: length
+// L(q) = |to - from|, and a force F > 0 extends it, acting on the mechanism as the
+// generalized force tau = (dL/dq)^T F (virtual work). A motor across one joint is
+// mono-articular, across two bi-articular; its attachment coordinates may be symbolic
+// parameters (design variables).
+struct Motor {
+  std::string name;
+  PointRef from, to;  // e.g. the distal and the proximal attachment
+  SourceLoc loc;
+};
+
 // A linear spring between two points: U = 1/2 k (|b - a| - rest)^2.
 struct Spring {
   std::string name;
@@ -182,6 +193,7 @@ struct Mechanism {
   std::vector<Spring> springs;
   std::vector<Loop> loops;
   std::vector<Contact> contacts;
+  std::vector<Motor> motors;
   std::vector<GiNaC::ex> support_x; // planar: [x_min, x_max] of the ground support (e.g. the
                                     // toes), for the "CoM over the support" check; may be empty
   std::vector<double> reference_q;  // configuration used to fix branch choices (wrap

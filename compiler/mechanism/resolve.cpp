@@ -16,9 +16,10 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {
     "model",  "planar",  "gravity", "reference_q", "support", "parameters", "ground",
-    "bodies", "pulleys", "cables",  "springs",     "loops",   "contacts",   "actuators"};
+    "bodies", "pulleys", "cables",  "springs",     "loops",   "contacts",   "actuators",
+    "motors"};
 const std::vector<std::string> kParamKeys = {"value", "symbolic", "unit", "doc"};
-const std::vector<std::string> kPointRefKeys = {"point", "body", "at"};
+const std::vector<std::string> kPointRefKeys = {"point", "body", "at", "polar"};
 
 }  // namespace
 
@@ -59,6 +60,7 @@ Mechanism Resolver::run() {
   read_loops();
   read_contacts();
   read_actuators();
+  read_motors();
   read_reference_q();
   read_support();
   return std::move(m_);
@@ -219,7 +221,29 @@ PointRef Resolver::point_ref_in(const MapReader& map, const std::string& what) {
   }
   r.body = body_id(map.get("body"), element, "body");
   r.at = vec_or_origin(map, "at");
+  if (map.has("polar")) add_polar(map.get("polar"), element, r);
   return r;
+}
+
+// polar: [distance, angle] from `at` (the origin by default), the angle counter-clockwise
+// from the body's x axis: how a designer places an attachment around a joint centre
+void Resolver::add_polar(const YAML::Node& node, const std::string& element, PointRef& r) {
+  if (dim() != 2)
+    throw UserError(loc(node), element, "'polar' is only defined in planar models",
+                    "give the point in Cartesian form: at: [x, y, z]");
+  expect_sequence(node, file(), element, "'polar'", "write polar: [distance, angle]");
+  if (node.size() != 2)
+    throw UserError(loc(node), element,
+                    "'polar' has " + std::to_string(node.size()) +
+                        (node.size() == 1 ? " entry" : " entries") + "; it needs 2",
+                    "write polar: [distance, angle] (m, rad from the body's x axis)");
+  const GiNaC::ex d = expr(node[0], element, "'polar' distance");
+  const GiNaC::ex a = expr(node[1], element, "'polar' angle");
+  if (values_.value(d) < 0)
+    throw UserError(loc(node[0]), element, "negative 'polar' distance",
+                    "a distance is >= 0; turn the angle by pi instead");
+  r.at[0] += d * GiNaC::cos(a);
+  r.at[1] += d * GiNaC::sin(a);
 }
 
 bool Resolver::same_point(const PointRef& a, const PointRef& b) const {

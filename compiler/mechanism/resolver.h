@@ -82,6 +82,7 @@ class Resolver {
                           const std::string& what);
   // the same keys read from an already opened mapping (a contact entry)
   PointRef point_ref_in(const MapReader& map, const std::string& what);
+  void add_polar(const YAML::Node& node, const std::string& element, PointRef& r);
   bool same_point(const PointRef& a, const PointRef& b) const;
   std::vector<int> ancestors(int body) const;  // body, its parent, ..., 0
   std::vector<int> tree_path(int a, int b) const;
@@ -136,6 +137,9 @@ class Resolver {
   void read_loops();
   void check_loop_can_move(const Loop& l, const YAML::Node& node, const std::string& element);
   void read_contacts();
+
+  // ---- linear motors (resolve_motors.cpp) ----
+  void read_motors();
 
   const SpecDoc& doc_;
   const LoadOptions& options_;

@@ -167,6 +167,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
         {"x0", "y0", "x1", "y1"});
   }
 
+  derive_motors(m, ks);
   if (m.dynamics) derive_dynamics(m, ks);
   derive_constraints(m, ks);
 

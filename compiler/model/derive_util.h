@@ -35,6 +35,10 @@ void add_kernel(KernelSet& ks, std::string name, std::string doc, GiNaC::matrix 
 // angular momentum (derive_dynamics.cpp). Needs m.dynamics.
 void derive_dynamics(const SymbolicModel& m, KernelSet& ks);
 
+// Linear motors: lengths, lever arms, their parameter derivatives (derive_motors.cpp);
+// nothing without motors.
+void derive_motors(const SymbolicModel& m, KernelSet& ks);
+
 // Loop constraints, contacts, actuation matrix (derive_constraints.cpp); each only when
 // the mechanism has loops, contacts, actuated coordinates.
 void derive_constraints(const SymbolicModel& m, KernelSet& ks);
