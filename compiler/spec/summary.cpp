@@ -193,6 +193,12 @@ std::string summarize(const Mechanism& m) {
   print_loops(m, out);
   out << "contacts:\n";
   for (const Contact& c : m.contacts) out << "  " << c.name << "  " << place(m, c.point) << "\n";
+  if (!m.motors.empty()) {  // only then: the summaries of motor-less specs stay as they were
+    out << "motors:\n";
+    for (const Motor& mo : m.motors)
+      out << "  " << mo.name << "  " << place(m, mo.from.body, mo.from.at, mo.from.point) << " -> "
+          << place(m, mo.to.body, mo.to.at, mo.to.point) << "\n";
+  }
   return out.str();
 }
 
