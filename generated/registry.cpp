@@ -8,6 +8,7 @@
 #include "generated/double_pendulum_plus/double_pendulum_plus.h"
 #include "generated/four_bar_biped/four_bar_biped.h"
 #include "generated/human_leg/human_leg.h"
+#include "generated/human_leg_motors/human_leg_motors.h"
 #include "generated/quail_leg/quail_leg.h"
 #include "generated/quail_leg_3cables/quail_leg_3cables.h"
 #include "generated/quail_leg_bio4/quail_leg_bio4.h"
@@ -20,6 +21,7 @@ const sinew_model_info* (*const kModels[])(void) = {
     double_pendulum_plus_model_info,
     four_bar_biped_model_info,
     human_leg_model_info,
+    human_leg_motors_model_info,
     quail_leg_model_info,
     quail_leg_3cables_model_info,
     quail_leg_bio4_model_info,
