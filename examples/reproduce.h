@@ -18,4 +18,8 @@ int reproduce_bird_leg(const ReproduceOptions& opt);
 // and the actuated angle alpha_1 against the knee angle over the flexion range.
 int reproduce_four_bar_kinematics(const ReproduceOptions& opt);
 
+// Chevallereau, Wenger, Aoustin et al., leg design with linear actuation (2021): attachment
+// points of the eight three-motor architectures optimised over the desired motions.
+int reproduce_linear_motor(const ReproduceOptions& opt);
+
 }  // namespace sinew

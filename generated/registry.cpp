@@ -7,6 +7,7 @@
 #include "generated/double_pendulum_minus/double_pendulum_minus.h"
 #include "generated/double_pendulum_plus/double_pendulum_plus.h"
 #include "generated/four_bar_biped/four_bar_biped.h"
+#include "generated/human_half_body/human_half_body.h"
 #include "generated/human_leg/human_leg.h"
 #include "generated/human_leg_motors/human_leg_motors.h"
 #include "generated/quail_leg/quail_leg.h"
@@ -20,6 +21,7 @@ const sinew_model_info* (*const kModels[])(void) = {
     double_pendulum_minus_model_info,
     double_pendulum_plus_model_info,
     four_bar_biped_model_info,
+    human_half_body_model_info,
     human_leg_model_info,
     human_leg_motors_model_info,
     quail_leg_model_info,

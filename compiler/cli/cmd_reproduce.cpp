@@ -20,7 +20,7 @@ Command add_reproduce(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("reproduce", "reproduce a paper's analyses");
   sub->add_option("paper", o->paper, "which paper")
       ->required()
-      ->check(CLI::IsMember({"all", "bird-leg", "four-bar-kinematics"}));
+      ->check(CLI::IsMember({"all", "bird-leg", "four-bar-kinematics", "linear-motor"}));
   sub->add_option("--json", o->r.json, "write the results as JSON to FILE (not with all)");
   sub->add_option("--out", o->r.out,
                   "write CSV tables and figures to DIR (all: DIR/<paper>/ and DIR/<paper>.json, "
@@ -30,13 +30,15 @@ Command add_reproduce(CLI::App& app) {
             o->r.plots = !o->no_plots;
             if (o->paper == "four-bar-kinematics") return reproduce_four_bar_kinematics(o->r);
             if (o->paper == "bird-leg") return reproduce_bird_leg(o->r);
+            if (o->paper == "linear-motor") return reproduce_linear_motor(o->r);
             // all: each paper's JSON to OUT/<paper>.json, its tables and figures to OUT/<paper>/
             const std::string out = o->r.out.empty() ? "out" : o->r.out;
             int status = 0;
             for (const auto& [name, run] :
                  {std::pair<std::string, int (*)(const ReproduceOptions&)>{"bird-leg",
                                                                           reproduce_bird_leg},
-                  {"four-bar-kinematics", reproduce_four_bar_kinematics}}) {
+                  {"four-bar-kinematics", reproduce_four_bar_kinematics},
+                  {"linear-motor", reproduce_linear_motor}}) {
               ReproduceOptions r = o->r;
               r.json = out + "/" + name + ".json";
               r.out = out + "/" + name;

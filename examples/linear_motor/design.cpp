@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -106,8 +107,20 @@ Eigen::MatrixXd LegDesigner::forces(const Architecture& arch, const Eigen::Vecto
   return F;
 }
 
-void LegDesigner::evaluate(const Architecture& arch, const Eigen::VectorXd& p,
-                           MotorDesign* out) const {
+DesignResult LegDesigner::evaluate(const Architecture& arch, const Eigen::VectorXd& p) const {
+  DesignResult r;
+  r.arch = arch;
+  r.lower_bound = lower_bound(arch);
+  MotorDesign md[3];
+  evaluate_motors(arch, p, md);
+  r.motors.assign(md, md + 3);
+  r.c1 = std::max({md[0].c1, md[1].c1, md[2].c1});
+  r.c2 = md[0].c2 + md[1].c2 + md[2].c2;
+  return r;
+}
+
+void LegDesigner::evaluate_motors(const Architecture& arch, const Eigen::VectorXd& p,
+                                  MotorDesign* out) const {
   const Eigen::MatrixXd F = forces(arch, p);
   RowMat J(kMotorTypes, 3);
   const std::vector<double> qd0(3, 0.0);
@@ -358,10 +371,15 @@ DesignResult LegDesigner::optimise(const Architecture& arch) const {
     if (angle_vars.empty()) {
       candidates.push_back({0.0, x_start});
     } else {
+      // a full 8-point grid per angle for one bi-articular motor; for two, 512 points drawn
+      // from it with a fixed seed (the run stays reproducible)
       Eigen::VectorXd trial = x_start;
       const int steps = 8, total = static_cast<int>(std::pow(steps, angle_vars.size()));
-      for (int g = 0; g < total; ++g) {
-        int code = g;
+      std::mt19937 rng(12345);
+      std::uniform_int_distribution<int> pick(0, total - 1);
+      const int draws = std::min(total, 512);
+      for (int g = 0; g < draws; ++g) {
+        int code = total <= 512 ? g : pick(rng);
         for (int v : angle_vars) {
           trial[v] = -kPi + 2 * kPi * (code % steps) / steps;
           code /= steps;
@@ -400,7 +418,7 @@ DesignResult LegDesigner::optimise(const Architecture& arch) const {
       // judged on all samples (the constraints may have used a subset)
       const Eigen::VectorXd pk = pr.kernel_params(r.x.head(nv));
       MotorDesign md[3];
-      evaluate(arch, pk, md);
+      evaluate_motors(arch, pk, md);
       const double c1 = std::max({md[0].c1, md[1].c1, md[2].c1}),
                    c2 = md[0].c2 + md[1].c2 + md[2].c2;
       const double cost = mu * c1 + c2;

@@ -80,6 +80,8 @@ class LegDesigner {
   DesignResult optimise(const Architecture& arch) const;
   // Forces of every motor of arch at every sample, for the kernel parameters p (N x 3).
   Eigen::MatrixXd forces(const Architecture& arch, const Eigen::VectorXd& p) const;
+  // An architecture's criteria at kernel parameters p, on this designer's samples.
+  DesignResult evaluate(const Architecture& arch, const Eigen::VectorXd& p) const;
   // The paper's lower bound of C1 for an architecture (section 6).
   double lower_bound(const Architecture& arch) const;
   const Eigen::VectorXd& defaults() const { return p0_; }
@@ -95,7 +97,7 @@ class LegDesigner {
   int param(const std::string& name) const;
   std::vector<std::string> motor_params(int motor) const;
   Eigen::VectorXd heuristic(const Architecture& arch, const std::vector<int>& branch) const;
-  void evaluate(const Architecture& arch, const Eigen::VectorXd& p, MotorDesign* out) const;
+  void evaluate_motors(const Architecture& arch, const Eigen::VectorXd& p, MotorDesign* out) const;
 
   const KernelModel& k_;
   std::vector<DesignSample> samples_;

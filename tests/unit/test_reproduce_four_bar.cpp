@@ -42,7 +42,7 @@ TEST(ReproduceAll, WritesEveryPaper) {
   const std::string cmd = std::string(SINEW_SINEW_EXE) + " reproduce all --no-plots --out '" + out +
                           "' > '" + out + ".log' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (const char* paper : {"bird-leg", "four-bar-kinematics"}) {
+  for (const char* paper : {"bird-leg", "four-bar-kinematics", "linear-motor"}) {
     nlohmann::json j;
     std::ifstream f(out + "/" + paper + ".json");
     ASSERT_TRUE(f.good()) << paper;

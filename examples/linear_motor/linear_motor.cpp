@@ -1,0 +1,333 @@
+// sinew reproduce linear-motor: the attachment-point design of Chevallereau, Wenger, Aoustin
+// et al. (2021) for the eight three-motor architectures, from specs/human_leg_motors.yaml
+// (lever arms and their parameter derivatives: generated kernels) and the desired motions D
+// of examples/linear_motor/motions.h (joint torques from Sinew's inverse dynamics of
+// specs/human_leg.yaml). Prints the appendix-8.3-style table and writes JSON and figures.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "examples/linear_motor/design.h"
+#include "examples/linear_motor/motions.h"
+#include "examples/reproduce.h"
+#include "generated/registry.h"
+
+namespace sinew {
+namespace {
+
+using linear_motor::Architecture;
+using linear_motor::DesignResult;
+using linear_motor::DesignSample;
+using linear_motor::LegDesigner;
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// The paper's appendix 8.3: C1 (N) and C2 (1e5 N^2 s) of its eight optimal designs.
+struct PaperDesign {
+  double c1, c2;
+};
+const PaperDesign kPaper[8] = {{922.9, 4.61}, {922.9, 3.72}, {722.6, 4.9}, {922.9, 4.4},
+                               {485, 3.79},   {922.9, 4.59}, {922.9, 3.53}, {922.9, 4.18}};
+
+std::string format_params(const linear_motor::MotorDesign& m) {
+  std::ostringstream s;
+  s << std::fixed;
+  for (size_t i = 0; i < m.names.size(); ++i) {
+    const bool angle = m.names[i][0] == 'q';
+    s << (i ? ", " : "") << m.names[i] << " = " << std::setprecision(angle ? 1 : 3)
+      << (angle ? m.values[i] * kDeg : m.values[i]) << (angle ? " deg" : " m");
+  }
+  return s.str();
+}
+
+nlohmann::json series(const std::vector<double>& x, const std::vector<double>& y,
+                      const std::string& label, const std::string& style = "line") {
+  return {{"x", x}, {"y", y}, {"label", label}, {"style", style}};
+}
+
+}  // namespace
+
+int reproduce_linear_motor(const ReproduceOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::cerr << "sinew: linear-motor: desired motions and inverse dynamics...\n";
+  const std::vector<linear_motor::Motion> motions = linear_motor::desired_motions();
+  std::vector<DesignSample> all;
+  std::vector<size_t> motion_start;
+  for (const auto& m : motions) {
+    motion_start.push_back(all.size());
+    for (const auto& s : m.samples) all.push_back({s.q, s.qd, s.tau, m.dt});
+  }
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (const DesignSample& s : all) peak = peak.cwiseMax(s.tau.cwiseAbs());
+  // the optimiser works on every k-th sample (weights scaled so C2 keeps its meaning); the
+  // results are evaluated on all of D
+  const size_t stride = std::max<size_t>(1, all.size() / 250);
+  std::vector<DesignSample> sub;
+  for (size_t i = 0; i < all.size(); i += stride) {
+    sub.push_back(all[i]);
+    sub.back().weight *= static_cast<double>(stride);
+  }
+  const sinew_model_info* info = linked_model("human_leg_motors");
+  if (!info) {
+    std::cerr << "sinew: human_leg_motors is not linked into this program\n";
+    return 1;
+  }
+  const FunctionTableModel kernels(info, "linked");
+  const LegDesigner fast(kernels, sub), full(kernels, all);
+
+  std::vector<DesignResult> results;
+  for (const Architecture& a : linear_motor::architectures()) {
+    std::cerr << "sinew: linear-motor: architecture " << a.number << " (" << a.label() << ")\n";
+    const DesignResult r = fast.optimise(a);
+    if (r.motors.empty()) {
+      DesignResult failed = r;
+      results.push_back(failed);
+      continue;
+    }
+    DesignResult e = full.evaluate(a, fast.params(r));
+    e.converged = r.converged;
+    e.message = r.message;
+    e.starts = r.starts;
+    e.evaluations = r.evaluations;
+    e.heuristic_c1 = r.heuristic_c1;
+    e.heuristic_c2 = r.heuristic_c2;
+    results.push_back(e);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  int best = -1;
+  for (size_t i = 0; i < results.size(); ++i)
+    if (!results[i].motors.empty() &&
+        (best < 0 || results[i].c1 < results[static_cast<size_t>(best)].c1 - 1e-9 ||
+         (std::abs(results[i].c1 - results[static_cast<size_t>(best)].c1) < 1e-9 &&
+          results[i].c2 < results[static_cast<size_t>(best)].c2)))
+      best = static_cast<int>(i);
+
+  std::cout << "Chevallereau, Wenger, Aoustin et al., Leg design with linear actuation (2021):\n"
+            << "eight architectures, attachments optimised over D (mu C1 + C2, mu = 30000)\n\n"
+            << std::fixed << std::setprecision(1) << "peak joint torques over D: ankle "
+            << peak[0] << " N m, knee " << peak[1] << " N m, hip " << peak[2]
+            << " N m (paper: 92, 64, 47)\n"
+            << "D: " << all.size() << " samples (" << sub.size() << " in the optimisation)\n\n";
+  std::cout << std::left << std::setw(6) << "arch" << std::setw(7) << "motor" << std::setw(58)
+            << "parameters" << std::right << std::setw(9) << "C1 N" << std::setw(12)
+            << "C2 1e5N2s" << std::setw(12) << "max v m/s" << "\n";
+  for (const DesignResult& r : results) {
+    if (r.motors.empty()) {
+      std::cout << std::left << std::setw(6) << r.arch.number << "no design: " << r.message
+                << "\n";
+      continue;
+    }
+    for (const auto& m : r.motors)
+      std::cout << std::left << std::setw(6) << r.arch.number << std::setw(7)
+                << linear_motor::motor_name(m.motor) << std::setw(58) << format_params(m)
+                << std::right << std::setprecision(1) << std::setw(9) << m.c1
+                << std::setprecision(2) << std::setw(12) << m.c2 / 1e5 << std::setw(12)
+                << m.max_speed << "\n";
+    std::cout << std::left << std::setw(6) << r.arch.number << std::setw(7) << "total"
+              << std::setw(58)
+              << ("bound " + std::to_string(static_cast<int>(std::lround(r.lower_bound))) +
+                  " N, " + std::to_string(static_cast<int>(std::lround(r.above_bound()))) +
+                  "% above; paper C1 " +
+                  std::to_string(static_cast<int>(std::lround(kPaper[r.arch.number - 1].c1))) +
+                  (r.converged ? "" : "; NOT CONVERGED"))
+              << std::right << std::setprecision(1) << std::setw(9) << r.c1
+              << std::setprecision(2) << std::setw(12) << r.c2 / 1e5 << "\n";
+  }
+  if (best >= 0)
+    std::cout << "\nbest architecture: " << results[static_cast<size_t>(best)].arch.number << " ("
+              << results[static_cast<size_t>(best)].arch.label() << "), C1 = "
+              << std::setprecision(1) << results[static_cast<size_t>(best)].c1
+              << " N (paper: 5, Ma, Mak, Mkh, 485 N)\n";
+  std::cout << "design of all eight: " << std::setprecision(2) << seconds << " s\n";
+
+  // JSON
+  nlohmann::json archs = nlohmann::json::array();
+  for (const DesignResult& r : results) {
+    nlohmann::json motors = nlohmann::json::array(), params = nlohmann::json::object(),
+                   per_motor = nlohmann::json::array();
+    for (int m : r.arch.motors) motors.push_back(linear_motor::motor_name(m));
+    for (const auto& m : r.motors) {
+      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)}, {"C1", m.c1},
+                           {"C2", m.c2}, {"max_speed", m.max_speed}};
+      for (size_t i = 0; i < m.names.size(); ++i) {
+        params[m.names[i]] = m.values[i];
+        pm["params"][m.names[i]] = m.values[i];
+      }
+      per_motor.push_back(pm);
+    }
+    archs.push_back({{"number", r.arch.number},
+                     {"motors", motors},
+                     {"params", params},
+                     {"C1", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c1)},
+                     {"C2", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c2)},
+                     {"lower_bound", r.lower_bound},
+                     {"above_bound_percent", r.motors.empty() ? 0.0 : r.above_bound()},
+                     {"heuristic", {{"C1", r.heuristic_c1}, {"C2", r.heuristic_c2}}},
+                     {"paper", {{"C1", kPaper[r.arch.number - 1].c1},
+                                {"C2", kPaper[r.arch.number - 1].c2 * 1e5}}},
+                     {"converged", r.converged},
+                     {"message", r.message},
+                     {"per_motor", per_motor}});
+  }
+  nlohmann::json result = {
+      {"paper", "linear-motor"},
+      {"max_torque", {{"ankle", peak[0]}, {"knee", peak[1]}, {"hip", peak[2]}}},
+      {"architectures", archs},
+      {"seconds", seconds}};
+  if (best >= 0) {
+    nlohmann::json bm = nlohmann::json::array();
+    for (int m : results[static_cast<size_t>(best)].arch.motors)
+      bm.push_back(linear_motor::motor_name(m));
+    result["best"] = {{"number", results[static_cast<size_t>(best)].arch.number}, {"motors", bm}};
+  }
+  if (!opt.json.empty()) {
+    std::ofstream f(opt.json);
+    if (!f) {
+      std::cerr << "sinew: cannot write '" << opt.json << "'\n";
+      return 1;
+    }
+    f << result.dump(2) << '\n';
+    std::cerr << "sinew: wrote " << opt.json << '\n';
+  }
+
+  if (!opt.out.empty() && best >= 0) {
+    std::filesystem::create_directories(opt.out);
+    nlohmann::json figures = nlohmann::json::array();
+    figures.push_back(linear_motor::torque_figure(motions));
+    // Figs 17 and 18: C1 per motor and C2 per architecture, with the lower bounds
+    std::vector<double> xs, c1s[3], lbs, c2s, paper_c1, paper_c2;
+    for (const DesignResult& r : results) {
+      if (r.motors.empty()) continue;
+      xs.push_back(r.arch.number);
+      for (int i = 0; i < 3; ++i) c1s[i].push_back(r.motors[static_cast<size_t>(i)].c1);
+      lbs.push_back(r.lower_bound);
+      c2s.push_back(r.c2 / 1e5);
+      paper_c1.push_back(kPaper[r.arch.number - 1].c1);
+      paper_c2.push_back(kPaper[r.arch.number - 1].c2);
+    }
+    figures.push_back(
+        {{"id", "fig17_max_force"},
+         {"kind", "curves"},
+         {"title", "Maximal force of each motor (C1) for the eight architectures"},
+         {"xlabel", "architecture"},
+         {"panels",
+          {{{"ylabel", "max |F| (N)"},
+            {"series",
+             {series(xs, c1s[0], "motor 1", "points"), series(xs, c1s[1], "motor 2", "points"),
+              series(xs, c1s[2], "motor 3", "points"), series(xs, lbs, "lower bound", "dashed"),
+              series(xs, paper_c1, "paper C1", "points")}}}}}});
+    figures.push_back({{"id", "fig18_force_integral"},
+                       {"kind", "curves"},
+                       {"title", "Integral of the squared forces (C2)"},
+                       {"xlabel", "architecture"},
+                       {"panels",
+                        {{{"ylabel", "C2 (1e5 N^2 s)"},
+                          {"series", {series(xs, c2s, "Sinew", "points"),
+                                      series(xs, paper_c2, "paper", "points")}}}}}});
+    // Fig 8: the mono-articular design, F_M |J_jj(q_j)| against |Gamma_j| over D
+    const DesignResult& mono = results[0];
+    if (!mono.motors.empty()) {
+      const Eigen::VectorXd p = full.params(mono);
+      nlohmann::json panels = nlohmann::json::array();
+      const char* joint[3] = {"ankle", "knee", "hip"};
+      for (int j = 0; j < 3; ++j) {
+        std::vector<double> qj, tj, qs, arm;
+        for (const DesignSample& s : all) {
+          qj.push_back(s.q[j] * kDeg);
+          tj.push_back(std::abs(s.tau[j]));
+        }
+        double lo = *std::min_element(qj.begin(), qj.end()),
+               hi = *std::max_element(qj.begin(), qj.end());
+        const int id = kernels.require("motor_length_jacobian");
+        Eigen::Matrix<double, 5, 3, Eigen::RowMajor> J;
+        for (int k = 0; k <= 100; ++k) {
+          Eigen::Vector3d q = Eigen::Vector3d::Zero();
+          q[j] = (lo + (hi - lo) * k / 100.0) / kDeg;
+          const std::vector<double> qd(3, 0.0);
+          kernels.eval(id, q.data(), qd.data(), p.data(), J.data());
+          qs.push_back(q[j] * kDeg);
+          arm.push_back(mono.motors[static_cast<size_t>(j)].c1 *
+                        std::abs(J(mono.arch.motors[static_cast<size_t>(j)], j)));
+        }
+        panels.push_back({{"ylabel", std::string(joint[j]) + " (N m)"},
+                          {"series", {series(qj, tj, "|torque| over D", "points"),
+                                      series(qs, arm, "F_M |J|")}}});
+      }
+      figures.push_back({{"id", "fig08_mono_design"},
+                         {"kind", "curves"},
+                         {"title", "Mono-articular design: F_M |J_jj(q_j)| and |torque| over D"},
+                         {"xlabel", "joint angle (deg)"},
+                         {"panels", panels}});
+    }
+    // Fig 20: forces along D, best design vs all mono-articular
+    {
+      const DesignResult& b = results[static_cast<size_t>(best)];
+      const Eigen::MatrixXd Fb = full.forces(b.arch, full.params(b));
+      const Eigen::MatrixXd Fm = full.forces(mono.arch, full.params(mono));
+      std::vector<double> t;
+      for (size_t i = 0; i < all.size(); ++i) t.push_back(static_cast<double>(i) * all[0].weight);
+      nlohmann::json panels = nlohmann::json::array();
+      for (int i = 0; i < 3; ++i) {
+        std::vector<double> fb(Fb.rows()), fm(Fm.rows());
+        for (Eigen::Index k = 0; k < Fb.rows(); ++k) fb[static_cast<size_t>(k)] = Fb(k, i);
+        for (Eigen::Index k = 0; k < Fm.rows(); ++k) fm[static_cast<size_t>(k)] = Fm(k, i);
+        panels.push_back(
+            {{"ylabel", "F (N)"},
+             {"series",
+              {series(t, fb,
+                      std::string("best: ") + linear_motor::motor_name(b.arch.motors[static_cast<size_t>(i)])),
+               series(t, fm, std::string("mono: ") +
+                                 linear_motor::motor_name(mono.arch.motors[static_cast<size_t>(i)]),
+                      "dashed")}}});
+      }
+      figures.push_back({{"id", "fig20_forces_along_D"},
+                         {"kind", "curves"},
+                         {"title", "Motor forces along D (walking stance, swing, squat)"},
+                         {"xlabel", "time along D (s)"},
+                         {"panels", panels}});
+    }
+    const std::string path = opt.out + "/figures.json";
+    std::ofstream(path) << nlohmann::json{{"paper", "linear-motor"},
+                                          {"source",
+                                           "Chevallereau, Wenger, Aoustin et al., Leg design for "
+                                           "biped locomotion with mono-articular and "
+                                           "bi-articular linear actuation (2021)"},
+                                          {"figures", figures}}
+                               .dump(1)
+                        << '\n';
+    std::ofstream csv(opt.out + "/architectures.csv");
+    csv << "architecture,motors,C1_N,C2_N2s,lower_bound_N,above_bound_percent,paper_C1_N\n";
+    for (const DesignResult& r : results)
+      if (!r.motors.empty())
+        csv << r.arch.number << ",\"" << r.arch.label() << "\"," << r.c1 << ',' << r.c2 << ','
+            << r.lower_bound << ',' << r.above_bound() << ',' << kPaper[r.arch.number - 1].c1
+            << '\n';
+    std::cerr << "sinew: wrote " << opt.out << "/architectures.csv and " << path << '\n';
+    if (opt.plots) {
+      const std::string cmd = "/usr/bin/python3 '" + std::string(SINEW_SOURCE_DIR) +
+                              "/examples/plot_figures.py' '" + path + "' '" + opt.out + "'";
+      if (std::system(cmd.c_str()) != 0) {
+        std::cerr << "sinew: drawing the figures failed (needs /usr/bin/python3 with "
+                     "python3-matplotlib); the tables are written\n";
+        return 1;
+      }
+    }
+  }
+  bool all_ok = best >= 0;
+  for (const DesignResult& r : results) all_ok = all_ok && !r.motors.empty();
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace sinew
