@@ -4,28 +4,35 @@
 
 namespace sinew::cli {
 
-Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose) {
-  Session s;
-  s.spec = compile_spec(path);
-  const KernelInputs& in = s.spec.kernels.in;
+std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
+                                                 const std::map<std::string, double>& set) {
+  const KernelInputs& in = spec.kernels.in;
   auto is_input = [&](const std::string& n) {
     for (const auto& pn : in.p_names)
       if (pn == n) return true;
     return false;
   };
-  CompileOptions folded;
+  std::map<std::string, double> folded;
   for (const auto& [name, value] : set)
     if (!is_input(name)) {
-      if (s.spec.mech->find_param(name) < 0) {
+      if (spec.mech->find_param(name) < 0) {
         std::string known;
-        for (const auto& prm : s.spec.mech->params) known += (known.empty() ? "" : ", ") + prm.name;
+        for (const auto& prm : spec.mech->params) known += (known.empty() ? "" : ", ") + prm.name;
         for (const auto& pn : in.p_names) known += ", " + pn;
         throw UserError({}, "parameter '" + name + "'", "--set names an unknown parameter",
                         "known parameters: " + known);
       }
-      folded.load.set[name] = value;
+      folded[name] = value;
     }
+  return folded;
+}
+
+Session open_session(const std::string& path, const std::map<std::string, double>& set,
+                     Backend backend, bool verbose) {
+  Session s;
+  s.spec = compile_spec(path);
+  CompileOptions folded;
+  folded.load.set = folded_assignments(s.spec, set);
   if (!folded.load.set.empty()) {
     std::cerr << "sinew: recompiling " << path << " with folded parameter(s)";
     for (const auto& [name, value] : folded.load.set) std::cerr << ' ' << name << '=' << value;
@@ -39,6 +46,14 @@ Session open_session(const std::string& path, const std::map<std::string, double
     if (i >= 0) s.p[i] = value;
   }
   return s;
+}
+
+ModelLabels labels_of(const KernelSet& ks) {
+  ModelLabels l;
+  for (const Kernel& k : ks.kernels) l.kernels[k.name] = KernelLabels{k.row_names, k.col_names};
+  for (const auto& [key, values] : ks.meta)
+    if (key == "cables") l.cables = values;
+  return l;
 }
 
 }  // namespace sinew::cli

@@ -4,12 +4,18 @@
 // value (the JIT cache keeps one shared object per distinct source) and says so.
 #pragma once
 
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "compiler/pipeline.h"
+#include "runtime/checked_eval.h"
+
+namespace CLI {
+class App;
+}
 
 namespace sinew::cli {
 
@@ -21,5 +27,41 @@ struct Session {
 
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
                      Backend backend, bool verbose);
+
+// The --set assignments that name folded spec parameters (they need a recompile), checked
+// against the compiled spec: UserError "--set names an unknown parameter" for a name that
+// is neither a spec parameter nor a kernel input. Kernel inputs are left out.
+std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
+                                                 const std::map<std::string, double>& set);
+
+// Row and column names of every kernel and the cable names, for checked evaluation
+// (runtime/checked_eval.h).
+ModelLabels labels_of(const KernelSet& ks);
+
+// ---- sinew eval (cmd_eval.cpp) ----------------------------------------------------------
+// The command line of `sinew eval`, split from running it so that the argument fuzzer
+// (fuzz/fuzz_eval_args.cpp) can drive the same parsing and checks on a fixed model.
+struct EvalArgs {
+  std::string spec, kernel, q, qd;
+  std::vector<std::string> set;
+  bool json = false, interpreted = false, unchecked = false;
+};
+
+// Declares eval's positionals and options on `sub` (the `eval` subcommand, or a bare app).
+void add_eval_options(CLI::App& sub, EvalArgs& args);
+
+// The checked inputs of one evaluation: the kernel index, q and qd (nq each). UserError
+// naming the option: unknown kernel (listing the known ones), missing --q, a --q or --qd that
+// is not nq finite numbers.
+struct EvalInputs {
+  int kernel = -1;
+  std::vector<double> q, qd;
+};
+EvalInputs eval_inputs(const EvalArgs& args, const KernelModel& m);
+
+// Evaluates and prints (text or --json) to out, the backend line to err; returns the exit
+// status: 0, or 3 when the kernel has no value at q (NaN/Inf: the DomainError's message,
+// naming the entry, the cable and the configuration, goes to err) unless --unchecked.
+int run_eval(const EvalArgs& args, const Session& s, std::ostream& out, std::ostream& err);
 
 }  // namespace sinew::cli

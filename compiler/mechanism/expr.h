@@ -27,8 +27,19 @@ bool is_reserved_name(const std::string& name);
 
 // Parses `text` in `scope`. Throws UserError at `loc` for `element` on a syntax error, an
 // unknown name (named in the message), or an expression GiNaC cannot evaluate (e.g. 1/0).
+//
+// GiNaC's parser recurses per nesting level and evaluates exact numbers as it parses, so
+// before it runs, an expression is refused (UserError) when it is nested more than
+// kMaxExprNesting levels (brackets or unary signs: the parser would overflow the stack) or
+// would make exact numbers too large to compute: a power with an exponent beyond
+// kMaxExprExponent in size, a magnitude beyond 10^kMaxExprDigits anywhere in it, a factorial
+// or binomial of more than kMaxExprExponent. `defaults` (parameter symbol -> value) gives
+// the parameters' sizes for that check; without it parameters count as 1.
+inline constexpr int kMaxExprNesting = 64;
+inline constexpr double kMaxExprExponent = 1024;
+inline constexpr double kMaxExprDigits = 10000;
 GiNaC::ex parse_expr(const std::string& text, const ExprScope& scope, const SourceLoc& loc,
-                     const std::string& element);
+                     const std::string& element, const GiNaC::exmap* defaults = nullptr);
 
 // A spec number as an exact GiNaC rational: the shortest decimal that reads back as `v`
 // (0.029 -> 29/1000, integers exactly). Derivations then run in exact arithmetic: their

@@ -27,7 +27,7 @@ GiNaC::ex ValueReader::expr(const YAML::Node& node, const std::string& element,
                     "write a number (0.02) or an expression of parameters ('0.75*r_c')");
   double number = 0;
   if (as_number(node.Scalar(), &number)) return number_ex(number);
-  const GiNaC::ex e = parse_expr(node.Scalar(), scope_, loc, element);
+  const GiNaC::ex e = parse_expr(node.Scalar(), scope_, loc, element, &defaults_);
   double v = 0;
   if (!real_value(e, defaults_, &v))
     throw UserError(loc, element,

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "compiler/codegen/interpret.h"
@@ -115,6 +118,19 @@ TEST(DynamicsNlpDerivatives, OffByDefault) {
   EXPECT_NE(ks.find("bias"), nullptr);
   EXPECT_EQ(ks.find("bias_dq"), nullptr);
   EXPECT_EQ(ks.find("constraint_jacobian_dq"), nullptr);
+}
+
+// the CLI switch: sinew compile --nlp-derivatives
+TEST(DynamicsNlpDerivatives, CompileFlag) {
+  const std::string out = std::string(SINEW_BINARY_DIR) + "/nlp_flag";
+  const std::string cmd = std::string(SINEW_SINEW_EXE) + " compile " SINEW_SOURCE_DIR
+                          "/specs/double_pendulum_plus.yaml --dynamics on --nlp-derivatives -o '" +
+                          out + "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream h(out + "/double_pendulum_plus/double_pendulum_plus.h");
+  const std::string text((std::istreambuf_iterator<char>(h)), std::istreambuf_iterator<char>());
+  for (const char* k : {"bias_dq(", "bias_dqd(", "mass_matrix_dq("})
+    EXPECT_NE(text.find(std::string("double_pendulum_plus_") + k), std::string::npos) << k;
 }
 
 }  // namespace

@@ -1,0 +1,4 @@
+# expect: 4:9 'bodies' must be a sequence
+# element: 
+model: m
+bodies: {name: a}

@@ -1,0 +1,14 @@
+# expect: 13:9 a cable path must start with an attachment
+# element: cable 'c'
+model: m
+bodies:
+  - name: a
+    parent: ground
+    joint: {name: q1}
+pulleys:
+  - {name: p, body: a, radius: 0.01}
+cables:
+  - name: c
+    path:
+      - {pulley: p, side: left}
+      - {attach: a}

@@ -1,0 +1,3 @@
+# expect: 1:1 the spec is empty
+# element: 
+# nothing here

@@ -1,0 +1,4 @@
+# expect: 3:1 missing 'bodies'
+# element: 
+model: m
+parameters: {a: 1}
