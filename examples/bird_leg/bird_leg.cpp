@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "examples/bird_leg/bird_leg.h"
+#include "examples/common/report_files.h"
 #include "examples/reproduce.h"
 
 namespace sinew {
@@ -116,32 +117,12 @@ int reproduce_bird_leg(const ReproduceOptions& opt) {
 
   r.json["paper"] = "bird-leg";
   r.json["failures"] = r.failures;
-  if (!opt.json.empty()) {
-    std::ofstream f(opt.json);
-    if (!f) {
-      std::cerr << "sinew: cannot write '" << opt.json << "'\n";
-      return 1;
-    }
-    f << r.json.dump(2) << '\n';
-    std::cerr << "sinew: wrote " << opt.json << '\n';
-  }
+  if (!opt.json.empty() && !write_json_file(opt.json, r.json)) return 1;
   if (!opt.out.empty()) {
-    const nlohmann::json figs = {
-        {"paper", "bird-leg"},
-        {"source", "Chevallereau & Abourachid, Modeling of bird leg (2021)"},
-        {"figures", r.figures}};
-    const std::string path = opt.out + "/figures.json";
-    std::ofstream(path) << figs.dump(1) << '\n';
-    std::cerr << "sinew: wrote " << opt.out << "/*.csv and " << path << '\n';
-    if (opt.plots) {
-      const std::string cmd = "/usr/bin/python3 '" + std::string(SINEW_SOURCE_DIR) +
-                              "/examples/plot_figures.py' '" + path + "' '" + opt.out + "'";
-      if (std::system(cmd.c_str()) != 0) {
-        std::cerr << "sinew: drawing the figures failed (needs /usr/bin/python3 with "
-                     "python3-matplotlib); the tables are written\n";
-        return 1;
-      }
-    }
+    std::cerr << "sinew: wrote " << opt.out << "/*.csv\n";
+    if (!write_figures(opt.out, "bird-leg", "Chevallereau & Abourachid, Modeling of bird leg (2021)",
+                       r.figures, opt.plots))
+      return 1;
   }
   return r.failures.empty() ? 0 : 1;
 }

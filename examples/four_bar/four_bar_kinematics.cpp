@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "examples/common/loaded_model.h"
+#include "examples/common/report_files.h"
 #include "examples/reproduce.h"
 #include "runtime/dynamics/assembly.h"
 #include "runtime/dynamics/dynamic_model.h"
@@ -259,15 +260,7 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
       {"icr_extended_mm", {extended.icr.x() * 1000, extended.icr.y() * 1000}},
       {"icr_check_max_m", check},
       {"samples", table}};
-  if (!opt.json.empty()) {
-    std::ofstream f(opt.json);
-    if (!f) {
-      std::cerr << "sinew: cannot write '" << opt.json << "'\n";
-      return 1;
-    }
-    f << result.dump(2) << '\n';
-    std::cerr << "sinew: wrote " << opt.json << '\n';
-  }
+  if (!opt.json.empty() && !write_json_file(opt.json, result)) return 1;
   if (!opt.out.empty()) {
     std::filesystem::create_directories(opt.out);
     std::ofstream csv(opt.out + "/four_bar_knee.csv");
@@ -315,25 +308,12 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
                        {"title", "Crossed four-bar knee in the femur frame; red: bar lines to "
                                  "the ICR and its path"},
                        {"poses", poses}});
-    const std::string path = opt.out + "/figures.json";
-    std::ofstream(path) << nlohmann::json{{"paper", "four-bar-kinematics"},
-                                          {"source",
-                                           "Aoustin & Hamon, Human like trajectory generation "
-                                           "for a biped robot with a four-bar linkage for the "
-                                           "knees (2013)"},
-                                          {"figures", figures}}
-                               .dump(1)
-                        << '\n';
-    std::cerr << "sinew: wrote " << opt.out << "/four_bar_knee.csv and " << path << '\n';
-    if (opt.plots) {
-      const std::string cmd = "/usr/bin/python3 '" + std::string(SINEW_SOURCE_DIR) +
-                              "/examples/plot_figures.py' '" + path + "' '" + opt.out + "'";
-      if (std::system(cmd.c_str()) != 0) {
-        std::cerr << "sinew: drawing the figures failed (needs /usr/bin/python3 with "
-                     "python3-matplotlib); the tables are written\n";
-        return 1;
-      }
-    }
+    std::cerr << "sinew: wrote " << opt.out << "/four_bar_knee.csv\n";
+    if (!write_figures(opt.out, "four-bar-kinematics",
+                       "Aoustin & Hamon, Human like trajectory generation for a biped robot with "
+                       "a four-bar linkage for the knees (2013)",
+                       figures, opt.plots))
+      return 1;
   }
   return 0;
 }

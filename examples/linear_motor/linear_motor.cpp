@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "examples/common/report_files.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
 #include "examples/reproduce.h"
@@ -192,15 +193,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       bm.push_back(linear_motor::motor_name(m));
     result["best"] = {{"number", results[static_cast<size_t>(best)].arch.number}, {"motors", bm}};
   }
-  if (!opt.json.empty()) {
-    std::ofstream f(opt.json);
-    if (!f) {
-      std::cerr << "sinew: cannot write '" << opt.json << "'\n";
-      return 1;
-    }
-    f << result.dump(2) << '\n';
-    std::cerr << "sinew: wrote " << opt.json << '\n';
-  }
+  if (!opt.json.empty() && !write_json_file(opt.json, result)) return 1;
 
   if (!opt.out.empty() && best >= 0) {
     std::filesystem::create_directories(opt.out);
@@ -298,15 +291,6 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
                          {"xlabel", "time along D (s)"},
                          {"panels", panels}});
     }
-    const std::string path = opt.out + "/figures.json";
-    std::ofstream(path) << nlohmann::json{{"paper", "linear-motor"},
-                                          {"source",
-                                           "Chevallereau, Wenger, Aoustin et al., Leg design for "
-                                           "biped locomotion with mono-articular and "
-                                           "bi-articular linear actuation (2021)"},
-                                          {"figures", figures}}
-                               .dump(1)
-                        << '\n';
     std::ofstream csv(opt.out + "/architectures.csv");
     csv << "architecture,motors,C1_N,C2_N2s,lower_bound_N,above_bound_percent,paper_C1_N\n";
     for (const DesignResult& r : results)
@@ -314,16 +298,12 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
         csv << r.arch.number << ",\"" << r.arch.label() << "\"," << r.c1 << ',' << r.c2 << ','
             << r.lower_bound << ',' << r.above_bound() << ',' << kPaper[r.arch.number - 1].c1
             << '\n';
-    std::cerr << "sinew: wrote " << opt.out << "/architectures.csv and " << path << '\n';
-    if (opt.plots) {
-      const std::string cmd = "/usr/bin/python3 '" + std::string(SINEW_SOURCE_DIR) +
-                              "/examples/plot_figures.py' '" + path + "' '" + opt.out + "'";
-      if (std::system(cmd.c_str()) != 0) {
-        std::cerr << "sinew: drawing the figures failed (needs /usr/bin/python3 with "
-                     "python3-matplotlib); the tables are written\n";
-        return 1;
-      }
-    }
+    std::cerr << "sinew: wrote " << opt.out << "/architectures.csv\n";
+    if (!write_figures(opt.out, "linear-motor",
+                       "Chevallereau, Wenger, Aoustin et al., Leg design for biped locomotion "
+                       "with mono-articular and bi-articular linear actuation (2021)",
+                       figures, opt.plots))
+      return 1;
   }
   bool all_ok = best >= 0;
   for (const DesignResult& r : results) all_ok = all_ok && !r.motors.empty();
