@@ -82,6 +82,23 @@ add_executable(sinew ${SINEW_CLI_SRC})
 target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler CLI11::CLI11)
 
+# MuJoCo (libmujoco-dev) for the programs that check or time against it. Debian 12's
+# mujoco target names /usr/include/libqhull_r/, which only libqhull-dev provides (not a
+# dependency, not needed by the headers): keep the include directories that exist.
+function(sinew_link_mujoco target)
+  find_package(mujoco REQUIRED)
+  get_target_property(mujoco_dirs mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(mujoco_include "")
+  foreach(dir ${mujoco_dirs})
+    if(EXISTS "${dir}")
+      list(APPEND mujoco_include "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+                        "${mujoco_include}")
+  target_link_libraries(${target} PRIVATE mujoco::mujoco)
+endfunction()
+
 if(SINEW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
