@@ -177,8 +177,8 @@ codegen::LoweredModel lower_with_progress(const KernelSet& ks, Progress& progres
   const int n = static_cast<int>(ks.kernels.size());
   std::vector<int> all;
   for (int k = 0; k < n; ++k) {
-    progress.detail(std::to_string(k + 1) + "/" + std::to_string(n) + " kernels: " +
-                    ks.kernels[k].name);
+    progress.detail(std::to_string(k + 1) + "/" + std::to_string(n) +
+                    " kernels: " + ks.kernels[k].name);
     lm.kernels.push_back(lower_and_schedule({k}));
     SINEW_ASSERT(ks.kernels[k].uses_qd || !reads(lm.kernels.back(), InputKind::Qd),
                  "model '" + ks.model + "': kernel '" + ks.kernels[k].name +
@@ -196,6 +196,7 @@ Command add_compile(CLI::App& app) {
   struct Opts {
     std::string spec, out = "generated", params = "spec", dynamics = "auto";
     bool progress = false, nlp_derivatives = false;
+    std::vector<std::string> kernels;
     double max_memory = default_memory_limit_mib();
   };
   auto o = std::make_shared<Opts>();
@@ -213,6 +214,10 @@ Command add_compile(CLI::App& app) {
   sub->add_flag("--nlp-derivatives", o->nlp_derivatives,
                 "with dynamics, also bias_dq, bias_dqd, mass_matrix_dq and the q, qd derivatives "
                 "of the constraint and contact kernels (docs/dynamics.md)");
+  sub->add_option("--kernels", o->kernels,
+                  "only these kernels, comma-separated (e.g. mass_matrix,gravity,bias); "
+                  "default: all")
+      ->delimiter(',');
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
                 "stderr is a terminal)");
@@ -220,57 +225,56 @@ Command add_compile(CLI::App& app) {
                   "stop with an error when the compile uses more than this many MiB of "
                   "resident memory; 0: no limit (default: 3/4 of the physical memory)")
       ->check(CLI::NonNegativeNumber);
-  return {sub, [o] {
-            const auto t0 = Clock::now();
-            const bool terminal = isatty(STDERR_FILENO) != 0;
-            Progress progress(o->progress || terminal, terminal, o->max_memory, o->spec);
-            CompileOptions opt;
-            opt.build.parameters = o->params == "symbolic" ? ParameterMode::Symbolic
-                                   : o->params == "folded" ? ParameterMode::Folded
-                                                           : ParameterMode::Spec;
-            opt.build.dynamics = o->dynamics == "on"    ? DynamicsMode::On
-                                 : o->dynamics == "off" ? DynamicsMode::Off
-                                                        : DynamicsMode::Auto;
-            opt.build.nlp_derivatives = o->nlp_derivatives;
-            // compile_spec (compiler/pipeline.cpp), stage by stage
-            progress.begin("reading and checking " + o->spec);
-            const Mechanism mech = load_mechanism(o->spec, opt.load);
-            progress.done("checked " + o->spec + ": " + std::to_string(mech.bodies.size() - 1) +
-                          " bodies, " + std::to_string(mech.coords.size()) + " coordinates, " +
-                          std::to_string(mech.cables.size()) + " cables, " +
-                          std::to_string(mech.loops.size()) + " loops");
-            progress.begin("building the symbolic model");
-            const SymbolicModel model = build_model(mech, opt.build);
-            progress.done("built the symbolic model");
-            progress.begin("deriving kernels");
-            const KernelSet ks = derive_kernels(model);
-            progress.done("derived " + std::to_string(ks.kernels.size()) + " kernels");
-            // write_model (compiler/codegen/codegen.cpp), with the lowering one kernel at a time
-            progress.begin("lowering (CSE)");
-            const codegen::LoweredModel lm = lower_with_progress(ks, progress);
-            progress.done("lowered " + std::to_string(ks.kernels.size()) +
-                          " kernels and evaluate_all");
-            progress.begin("emitting C++");
-            GeneratedFiles files;
-            files.header = codegen::clang_format(codegen::emit_header(ks), ks.model + ".h");
-            files.source = codegen::clang_format(codegen::emit_source(ks, lm), ks.model + ".cpp");
-            files.json = codegen::emit_json(ks, lm);
-            const std::filesystem::path dir = std::filesystem::path(o->out) / ks.model;
-            std::error_code ec;
-            std::filesystem::create_directories(dir, ec);
-            if (ec)
-              throw std::runtime_error("cannot create directory " + dir.string() + ": " +
-                                       ec.message());
-            codegen::write_if_changed((dir / (ks.model + ".h")).string(), files.header);
-            codegen::write_if_changed((dir / (ks.model + ".cpp")).string(), files.source);
-            codegen::write_if_changed((dir / (ks.model + ".json")).string(), files.json);
-            progress.done("emitted " + std::to_string(files.source.size() / 1024) +
-                          " KiB of C++");
-            const double s = seconds_since(t0);
-            std::cerr << "sinew: wrote " << o->out << "/" << ks.model << "/ ("
-                      << ks.kernels.size() << " kernels, " << s << " s)\n";
-            return 0;
-          }};
+  return {
+      sub, [o] {
+        const auto t0 = Clock::now();
+        const bool terminal = isatty(STDERR_FILENO) != 0;
+        Progress progress(o->progress || terminal, terminal, o->max_memory, o->spec);
+        CompileOptions opt;
+        opt.build.parameters = o->params == "symbolic" ? ParameterMode::Symbolic
+                               : o->params == "folded" ? ParameterMode::Folded
+                                                       : ParameterMode::Spec;
+        opt.build.dynamics = o->dynamics == "on"    ? DynamicsMode::On
+                             : o->dynamics == "off" ? DynamicsMode::Off
+                                                    : DynamicsMode::Auto;
+        opt.build.nlp_derivatives = o->nlp_derivatives;
+        opt.build.kernels = o->kernels;
+        // compile_spec (compiler/pipeline.cpp), stage by stage
+        progress.begin("reading and checking " + o->spec);
+        const Mechanism mech = load_mechanism(o->spec, opt.load);
+        progress.done("checked " + o->spec + ": " + std::to_string(mech.bodies.size() - 1) +
+                      " bodies, " + std::to_string(mech.coords.size()) + " coordinates, " +
+                      std::to_string(mech.cables.size()) + " cables, " +
+                      std::to_string(mech.loops.size()) + " loops");
+        progress.begin("building the symbolic model");
+        const SymbolicModel model = build_model(mech, opt.build);
+        progress.done("built the symbolic model");
+        progress.begin("deriving kernels");
+        const KernelSet ks = derive_kernels(model);
+        progress.done("derived " + std::to_string(ks.kernels.size()) + " kernels");
+        // write_model (compiler/codegen/codegen.cpp), with the lowering one kernel at a time
+        progress.begin("lowering (CSE)");
+        const codegen::LoweredModel lm = lower_with_progress(ks, progress);
+        progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
+        progress.begin("emitting C++");
+        GeneratedFiles files;
+        files.header = codegen::clang_format(codegen::emit_header(ks), ks.model + ".h");
+        files.source = codegen::clang_format(codegen::emit_source(ks, lm), ks.model + ".cpp");
+        files.json = codegen::emit_json(ks, lm);
+        const std::filesystem::path dir = std::filesystem::path(o->out) / ks.model;
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec)
+          throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
+        codegen::write_if_changed((dir / (ks.model + ".h")).string(), files.header);
+        codegen::write_if_changed((dir / (ks.model + ".cpp")).string(), files.source);
+        codegen::write_if_changed((dir / (ks.model + ".json")).string(), files.json);
+        progress.done("emitted " + std::to_string(files.source.size() / 1024) + " KiB of C++");
+        const double s = seconds_since(t0);
+        std::cerr << "sinew: wrote " << o->out << "/" << ks.model << "/ (" << ks.kernels.size()
+                  << " kernels, " << s << " s)\n";
+        return 0;
+      }};
 }
 
 }  // namespace sinew::cli

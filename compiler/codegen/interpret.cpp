@@ -25,6 +25,8 @@ void InterpretedModel::eval(int k, const double* q, const double* qd, const doub
   if (qd)
     for (size_t i = 0; i < ks_.in.qd.size(); ++i) values[ks_.in.qd[i]] = GiNaC::numeric(qd[i]);
   for (size_t i = 0; i < ks_.in.p.size(); ++i) values[ks_.in.p[i]] = GiNaC::numeric(p[i]);
+  // temporaries in definition order: each refers only to inputs and earlier ones
+  for (const auto& [sym, def] : ks_.temporaries) values[sym] = def.subs(values).evalf();
   for (int r = 0, e = 0; r < kn.rows(); ++r)
     for (int c = 0; c < kn.cols(); ++c, ++e) {
       GiNaC::ex v = kn.value(r, c).subs(values).evalf();

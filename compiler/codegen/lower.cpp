@@ -66,6 +66,7 @@ class Lowerer {
     add_inputs(ks.in.q, InputKind::Q);
     add_inputs(ks.in.qd, InputKind::Qd);
     add_inputs(ks.in.p, InputKind::P);
+    for (const auto& [sym, def] : ks.temporaries) temporaries_.emplace(sym, def);
   }
 
   void set_kernel(const std::string& name) { kernel_ = name; }
@@ -98,7 +99,9 @@ class Lowerer {
     auto it = canon_.find(e);
     if (it != canon_.end()) return it->second;
     Canon c{0, 1};
-    if (is_a<GiNaC::symbol>(e)) {
+    if (is_a<GiNaC::symbol>(e) && temporaries_.count(e)) {
+      c = canon(temporaries_.at(e));  // a temporary is its definition
+    } else if (is_a<GiNaC::symbol>(e)) {
       auto in = inputs_.find(e);
       c.h = in != inputs_.end()
                 ? mix(mix(1, static_cast<std::uint64_t>(in->second.kind)), in->second.index)
@@ -110,12 +113,16 @@ class Lowerer {
                     hash_double(n.imag().to_double())),
                 n.is_rational());
     } else if (is_a<GiNaC::add>(e)) {
-      // the sign that makes the term with the smallest key positive
+      // the sign that makes the term with the smallest key positive. Two terms can share a
+      // key with opposite signs (t - u with temporaries t, u of equal value): then the
+      // positive one decides, so that the choice does not follow GiNaC's term order.
       std::vector<Canon> terms;
       for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
       size_t first = 0;
       for (size_t i = 1; i < terms.size(); ++i)
-        if (terms[i].h < terms[first].h) first = i;
+        if (terms[i].h < terms[first].h || (terms[i].h == terms[first].h && terms[i].s > 0))
+          first = i;
+
       c.s = terms[first].s;
       std::vector<std::uint64_t> keys;
       for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
@@ -191,6 +198,7 @@ class Lowerer {
   int lower_c_uncached(const ex& e) {
     if (is_a<numeric>(e)) return b_.constant(std::fabs(to_double(ex_to<numeric>(e))));
     if (is_a<GiNaC::constant>(e)) return b_.constant(to_double(ex_to<numeric>(e.evalf())));
+    if (is_a<GiNaC::symbol>(e) && temporaries_.count(e)) return lower_c(temporaries_.at(e));
     if (is_a<GiNaC::symbol>(e)) {
       auto in = inputs_.find(e);
       SINEW_ASSERT(in != inputs_.end(), "symbol '" + ex_to<GiNaC::symbol>(e).get_name() +
@@ -210,6 +218,18 @@ class Lowerer {
     const int s = canon(e).s;
     std::vector<int> pos, neg;
     for (const ex& t : sorted_ops(e)) (s * canon(t).s > 0 ? pos : neg).push_back(lower_c(t));
+    // x - x: two terms that lowered to the same value with opposite signs (GiNaC cannot
+    // see it when one of them is a temporary holding the other) cancel
+    for (auto n_it = neg.begin(); n_it != neg.end();) {
+      auto p_it = std::find(pos.begin(), pos.end(), *n_it);
+      if (p_it == pos.end()) {
+        ++n_it;
+        continue;
+      }
+      pos.erase(p_it);
+      n_it = neg.erase(n_it);
+    }
+    if (pos.empty() && neg.empty()) return b_.constant(0.0);
     int v;
     size_t n = 0;
     if (!pos.empty()) {
@@ -232,7 +252,7 @@ class Lowerer {
   // no kernel input in e: a number, or an exact constant such as sqrt(3) or cos(1/5)
   bool is_constant(const ex& e) {
     if (is_a<numeric>(e) || is_a<GiNaC::constant>(e)) return true;
-    if (is_a<GiNaC::symbol>(e)) return false;
+    if (is_a<GiNaC::symbol>(e)) return false;  // inputs; temporaries are never constant
     auto it = constant_.find(e);
     if (it != constant_.end()) return it->second;
     bool c = true;
@@ -331,6 +351,7 @@ class Lowerer {
   Builder b_;
   std::string kernel_;
   GiNaC::exhashmap<InputRef> inputs_;
+  GiNaC::exhashmap<ex> temporaries_;  // KernelSet::temporaries
   GiNaC::exhashmap<int> memo_;
   GiNaC::exhashmap<Canon> canon_;
   GiNaC::exhashmap<bool> constant_;

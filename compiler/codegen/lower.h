@@ -16,6 +16,8 @@
 // expression and the positions of the input symbols. The same KernelSet, and the same
 // KernelSet rebuilt in another process, lower to the same Program.
 //
+// KernelSet::temporaries are lowered as their definitions (once each: memoised).
+//
 // Supported: add, mul, power, numeric (real), the input symbols, sin, cos, tan, asin, acos,
 // atan, atan2, exp, log, abs, and GiNaC constants. Anything else, or a symbol that is not
 // an input, is an internal error (SINEW_ASSERT) naming it and the kernel.

@@ -1,5 +1,6 @@
 // build: Mechanism -> SymbolicModel (kernel inputs, kinematics, cables, energy).
 // Planar and spatial; cables and pulleys are planar only.
+#include <algorithm>
 #include <set>
 
 #include "compiler/model/cable_geometry.h"
@@ -128,10 +129,16 @@ SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
                (opt.dynamics == DynamicsMode::Auto && wants_dynamics(mech));
   m.dynamics = m.dynamics && has_mass(mech);
   m.nlp_derivatives = m.dynamics && opt.nlp_derivatives;
+  m.recursive_dynamics = opt.formulation == DynamicsFormulation::Recursive;
+  m.kernels = opt.kernels;
   build_kinematics(m);
   build_cables(m);
   build_energy(m);
   return m;
+}
+
+bool SymbolicModel::wants(const std::string& name) const {
+  return kernels.empty() || std::find(kernels.begin(), kernels.end(), name) != kernels.end();
 }
 
 }  // namespace sinew

@@ -132,15 +132,14 @@ CableGeometry build_cable(const SymbolicModel& m, const Cable& cable) {
     const double d2_ref = at_reference(m, d2, cable_element(cable));
     const double drho_ref = a.rho_ref - b.rho_ref;
     if (d2_ref <= drho_ref * drho_ref * (1 + 1e-12))
-      throw UserError(cable.loc, cable_element(cable),
-                      "no tangent from " + a.what + " to " + b.what +
-                          " at the reference configuration: the distance " +
-                          std::to_string(std::sqrt(d2_ref)) +
-                          " m is not larger than the radius difference " +
-                          std::to_string(std::fabs(drho_ref)) +
-                          " m (a point inside a pulley, or overlapping pulleys)",
-                      "move the pulleys or attachment apart, change a winding side, or set "
-                      "reference_q to a configuration where the cable is feasible");
+      throw UserError(
+          cable.loc, cable_element(cable),
+          "no tangent from " + a.what + " to " + b.what +
+              " at the reference configuration: the distance " + std::to_string(std::sqrt(d2_ref)) +
+              " m is not larger than the radius difference " + std::to_string(std::fabs(drho_ref)) +
+              " m (a point inside a pulley, or overlapping pulleys)",
+          "move the pulleys or attachment apart, change a winding side, or set "
+          "reference_q to a configuration where the cable is feasible");
 
     // direction of D in a's frame: psi0 + atan2(u0 x D, u0 . D), exact for any u0
     const double dx = at_reference(m, d_vec[0]), dy = at_reference(m, d_vec[1]);

@@ -3,7 +3,10 @@
 // they are exactly symmetric and share their entries.
 #include "compiler/model/derive.h"
 
+#include <algorithm>
+
 #include "compiler/model/derive_util.h"
+#include "compiler/model/differentiate.h"
 #include "compiler/model/kinematics.h"
 
 namespace sinew {
@@ -18,7 +21,7 @@ matrix hessian(const std::vector<ex>& grad, const std::vector<GiNaC::symbol>& q)
   const size_t n = q.size();
   matrix h(n, n);
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j) h(i, j) = h(j, i) = grad[i].diff(q[j]);
+    for (size_t j = i; j < n; ++j) h(i, j) = h(j, i) = differentiate(grad[i], q[j]);
   return h;
 }
 
@@ -35,6 +38,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   const size_t n = m.q.size(), nc = mech.cables.size(), np = m.p.size();
   KernelSet ks;
   ks.model = mech.name;
+  ks.requested = m.kernels;
   // the file name only: the generated text must not depend on where the spec was read from
   ks.source = mech.file.substr(mech.file.find_last_of('/') + 1);
   ks.in.q = m.q;
@@ -68,7 +72,9 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   add("potential", "potential energy U(q): gravity + elastic cables + springs, J",
       column({m.potential}));
   add("potential_gradient", "dU/dq, N*m (or N for prismatic coordinates)", column(grad_u), qn);
-  const matrix hess_u = hessian(grad_u, m.q);
+  const bool hessians = m.wants("potential_hessian") || m.wants("static_residual_jacobian") ||
+                        m.wants("cable_length_hessian");
+  const matrix hess_u = hessians ? hessian(grad_u, m.q) : matrix(n, n);
   add("potential_hessian", "d2U/dq2 (stiffness matrix), N*m/rad^2", hess_u, qn, qn);
 
   // cable lengths, moment arms, curvature
@@ -81,7 +87,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   for (size_t i = 0; i < nc; ++i) {
     grad_l[i] = gradient(lengths[i], m.q);
     for (size_t j = 0; j < n; ++j) jac(i, j) = grad_l[i][j];
-    const matrix h = hessian(grad_l[i], m.q);
+    const matrix h = hessians ? hessian(grad_l[i], m.q) : matrix(n, n);
     for (size_t r = 0; r < n; ++r) {
       hess_rows.push_back(cable_names[i] + "/" + qn[r]);
       for (size_t c = 0; c < n; ++c) hess_l(i * n + r, c) = h(r, c);
@@ -104,7 +110,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   for (size_t i = 0; i < nc; ++i) {
     if (mech.cables[i].model != CableModel::Inextensible) continue;
     const ex& f = m.cable_force[i];
-    const matrix h = hessian(grad_l[i], m.q);
+    const matrix h = hessians ? hessian(grad_l[i], m.q) : matrix(n, n);
     for (size_t r = 0; r < n; ++r) {
       residual[r] += f * grad_l[i][r];
       for (size_t c = 0; c < n; ++c) residual_jac(r, c) += f * h(r, c);
@@ -116,7 +122,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   if (np > 0) {
     matrix dp(n, np);
     for (size_t r = 0; r < n; ++r)
-      for (size_t j = 0; j < np; ++j) dp(r, j) = residual[r].diff(m.p[j]);
+      for (size_t j = 0; j < np; ++j) dp(r, j) = differentiate(residual[r], m.p[j]);
     add("static_residual_dp", "d static_residual / dp", dp, qn, ks.in.p_names);
   }
 
@@ -171,11 +177,22 @@ KernelSet derive_kernels(const SymbolicModel& m) {
   if (m.dynamics) derive_dynamics(m, ks);
   derive_constraints(m, ks);
 
+  for (const std::string& name : ks.requested)
+    if (std::find(ks.available.begin(), ks.available.end(), name) == ks.available.end()) {
+      std::string list;
+      for (const std::string& a : ks.available) list += (list.empty() ? "" : ", ") + a;
+      throw UserError(
+          mech.loc, "kernel '" + name + "'", "this model has no kernel of that name",
+          "request one of: " + list + " (dynamics kernels need --dynamics on or a dynamic spec)");
+    }
+  ks.requested.clear();
+  ks.available.clear();
   ks.meta.push_back({"cables", cable_names});
   ks.meta.push_back({"cable_models", cable_kinds});
   ks.meta.push_back({"tension_only", tension_only});
   std::vector<std::string> support;
-  for (const ex& e : mech.support_x) support.push_back(std::to_string(at_reference(m, e.subs(m.fold))));
+  for (const ex& e : mech.support_x)
+    support.push_back(std::to_string(at_reference(m, e.subs(m.fold))));
   ks.meta.push_back({"support_x", support});
   std::vector<std::string> wraps;
   for (size_t i = 0; i < nc; ++i)

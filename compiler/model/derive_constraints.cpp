@@ -2,6 +2,7 @@
 // Each constraint comes with its Jacobian and the bias Jdot qd = d/dt(J) qd, so that the
 // second time derivative is J qdd + Jdot qd.
 #include "compiler/model/derive_util.h"
+#include "compiler/model/differentiate.h"
 #include "compiler/model/kinematics.h"
 #include "compiler/model/rotation.h"
 
@@ -34,7 +35,7 @@ void add_with_derivatives(const SymbolicModel& m, KernelSet& ks, const std::vect
       drows.push_back(rows[i] + "," + ks.in.q_names[c]);
       for (size_t k = 0; k < n; ++k)
         dj(static_cast<unsigned>(i * n + c), static_cast<unsigned>(k)) =
-            j(i, static_cast<unsigned>(c)).diff(m.q[k]);
+            differentiate(j(i, static_cast<unsigned>(c)), m.q[k]);
     }
   add_kernel(ks, jac_name + "_dq",
              "d " + jac_name + " / dq: row i*n + j, column k = d J_ij / d q_k", dj, drows,

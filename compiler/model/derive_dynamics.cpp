@@ -1,5 +1,7 @@
-// Lagrangian dynamics kernels (conventions: docs/dynamics.md). Everything is GiNaC's diff
-// of the kinematics; nothing is typed in:
+// Dynamics kernels (conventions: docs/dynamics.md). M, G, h, T and C come from the
+// recursive derivation (derive_recursive.cpp) by default; DynamicsFormulation::Lagrangian
+// gives the route below instead, which is also what the NLP derivatives differentiate.
+// The Lagrangian route is GiNaC's diff of the kinematics; nothing is typed in:
 //   - M from body Jacobians, M = sum_b m_b Jv_b^T Jv_b + Jw_b^T I_b Jw_b (Jv: world CoM
 //     velocity, Jw: angular velocity in the body frame, I_b about the CoM in that frame),
 //     upper triangle mirrored so it is exactly symmetric;
@@ -8,7 +10,9 @@
 //   - h = d/dt(dT/dqd) - dT/dq + dU/dq from T and U, without qdd;
 //   - C from the Christoffel symbols of M, an independent route to h = C qd + G + dU_e/dq.
 // Nothing is expanded: the products keep the relative-frame structure for CSE.
+#include "compiler/model/derive_recursive.h"
 #include "compiler/model/derive_util.h"
+#include "compiler/model/differentiate.h"
 #include "compiler/model/kinematics.h"
 #include "compiler/model/rotation.h"
 
@@ -99,7 +103,7 @@ matrix coriolis(const SymbolicModel& m, const matrix& mm) {
   std::vector<matrix> dm(n, matrix(n, n));  // dm[k](i, j) = dM_ij/dq_k
   for (size_t k = 0; k < n; ++k)
     for (unsigned i = 0; i < n; ++i)
-      for (unsigned j = i; j < n; ++j) dm[k](i, j) = dm[k](j, i) = mm(i, j).diff(m.q[k]);
+      for (unsigned j = i; j < n; ++j) dm[k](i, j) = dm[k](j, i) = differentiate(mm(i, j), m.q[k]);
   matrix c(n, n);
   for (unsigned i = 0; i < n; ++i)
     for (unsigned j = 0; j < n; ++j) {
@@ -138,30 +142,49 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
   const std::vector<std::string> axes = axis_names(dim);
   const std::vector<std::string> rot_axes =
       dim == 2 ? std::vector<std::string>{"z"} : std::vector<std::string>{"x", "y", "z"};
-  const std::vector<BodyMotion> bodies = body_motions(m);
+  const bool momentum = m.wants("com_velocity") || m.wants("com_bias") ||
+                        m.wants("angular_momentum") || m.wants("angular_momentum_jacobian") ||
+                        m.wants("centroidal_angular_momentum") ||
+                        m.wants("centroidal_angular_momentum_jacobian");
 
-  const ex t = kinetic_energy(bodies);
-  add_kernel(ks, "kinetic_energy", "kinetic energy T(q, qd) = 1/2 qd^T M qd, J", column({t}), {},
-             {}, true);
-  const matrix mm = mass_matrix(m, bodies);
+  // The Lagrangian route: the kernels themselves under DynamicsFormulation::Lagrangian, and
+  // whatever has to be differentiated further (GiNaC cannot differentiate the recursive
+  // kernels: they are made of Let temporaries).
+  const bool lagrangian = !m.recursive_dynamics;
+  const bool need_lagrangian = lagrangian || m.nlp_derivatives;
+  ex t_lagrange;
+  matrix mm_lagrange;
+  std::vector<ex> h_lagrange(m.q.size());
+  const std::vector<BodyMotion> bodies =
+      need_lagrangian || momentum ? body_motions(m) : std::vector<BodyMotion>();
+  if (need_lagrangian) {
+    t_lagrange = kinetic_energy(bodies);
+    mm_lagrange = mass_matrix(m, bodies);
+    // h_i = d/dt(dT/dqd_i) - dT/dq_i + dU/dq_i (U: gravity, springs, elastic cables)
+    for (size_t i = 0; i < m.q.size(); ++i)
+      h_lagrange[i] = time_derivative(differentiate(t_lagrange, m.qd[i]), m) -
+                      differentiate(t_lagrange, m.q[i]) + differentiate(m.potential, m.q[i]);
+  }
+  RecursiveDynamics rd;
+  if (!lagrangian) rd = derive_recursive_dynamics(m, ks, m.wants("coriolis_matrix"));
+
+  add_kernel(ks, "kinetic_energy", "kinetic energy T(q, qd) = 1/2 qd^T M qd, J",
+             column({lagrangian ? t_lagrange : rd.kinetic_energy}), {}, {}, true);
   add_kernel(ks, "mass_matrix",
              "mass matrix M(q), symmetric positive definite, kg m^2 (kg for "
              "prismatic rows/columns)",
-             mm, qn, qn);
+             lagrangian ? mm_lagrange : rd.mass_matrix, qn, qn);
   add_kernel(ks, "gravity", "G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m",
-             column(gradient(m.gravity_potential, m.q)), qn);
-
-  // h_i = d/dt(dT/dqd_i) - dT/dq_i + dU/dq_i (U: gravity, springs, elastic cables)
-  std::vector<ex> h(m.q.size());
-  for (size_t i = 0; i < m.q.size(); ++i)
-    h[i] = time_derivative(t.diff(m.qd[i]), m) - t.diff(m.q[i]) + m.potential.diff(m.q[i]);
+             column(lagrangian ? gradient(m.gravity_potential, m.q) : rd.gravity), qn);
   add_kernel(ks, "bias",
              "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = generalized "
              "forces, N*m",
-             column(h), qn, {}, true);
+             column(lagrangian ? h_lagrange : rd.bias), qn, {}, true);
   if (m.nlp_derivatives) {
-    add_kernel(ks, "bias_dq", "d bias / dq (column j: d h / d q_j), N*m/rad",
-               jacobian(h, m.q), qn, qn, true);
+    const std::vector<ex>& h = h_lagrange;
+    const matrix& mm = mm_lagrange;
+    add_kernel(ks, "bias_dq", "d bias / dq (column j: d h / d q_j), N*m/rad", jacobian(h, m.q), qn,
+               qn, true);
     add_kernel(ks, "bias_dqd", "d bias / dqd (column j: d h / d qd_j), N*m*s/rad",
                jacobian(h, m.qd), qn, qn, true);
     // row i*n + j, column k: d M_ij / d q_k (the layout of cable_length_hessian)
@@ -174,7 +197,7 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
         for (size_t k = 0; k < n; ++k)
           dm(static_cast<unsigned>(i * n + j), static_cast<unsigned>(k)) =
               j < i ? dm(static_cast<unsigned>(j * n + i), static_cast<unsigned>(k))
-                    : mm(static_cast<unsigned>(i), static_cast<unsigned>(j)).diff(m.q[k]);
+                    : differentiate(mm(static_cast<unsigned>(i), static_cast<unsigned>(j)), m.q[k]);
       }
     add_kernel(ks, "mass_matrix_dq", "d M / dq: row i*n + j, column k = d M_ij / d q_k", dm, rows,
                qn);
@@ -182,8 +205,18 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
   add_kernel(ks, "coriolis_matrix",
              "C(q, qd) from the Christoffel symbols of M (Mdot - 2C "
              "skew), N*m*s",
-             coriolis(m, mm), qn, qn, true);
+             !lagrangian                  ? rd.coriolis
+             : m.wants("coriolis_matrix") ? coriolis(m, mm_lagrange)
+                                          : matrix(),
+             qn, qn, true);
 
+  if (!momentum) {  // not requested (BuildOptions::kernels): known, not derived
+    for (const char* name :
+         {"com_velocity", "com_bias", "angular_momentum", "angular_momentum_jacobian",
+          "centroidal_angular_momentum", "centroidal_angular_momentum_jacobian"})
+      ks.available.push_back(name);
+    return;
+  }
   const matrix com_jac = jacobian(m.com, m.q);
   const std::vector<ex> com_vel = times_qd(com_jac, m);
   std::vector<ex> com_bias;

@@ -3,6 +3,7 @@
 // derivatives in the kernel parameters p, so an attachment-point optimiser gets exact
 // gradients (docs/dynamics.md, "Linear motors").
 #include "compiler/model/derive_util.h"
+#include "compiler/model/differentiate.h"
 #include "compiler/model/kinematics.h"
 
 namespace sinew {
@@ -56,12 +57,12 @@ void derive_motors(const SymbolicModel& m, KernelSet& ks) {
   std::vector<std::string> jrows;
   for (size_t i = 0; i < nm; ++i) {
     for (size_t k = 0; k < np; ++k)
-      ldp(static_cast<unsigned>(i), static_cast<unsigned>(k)) = length[i].diff(m.p[k]);
+      ldp(static_cast<unsigned>(i), static_cast<unsigned>(k)) = differentiate(length[i], m.p[k]);
     for (size_t j = 0; j < n; ++j) {
       jrows.push_back(names[i] + "," + qn[j]);
       for (size_t k = 0; k < np; ++k)
         jdp(static_cast<unsigned>(i * n + j), static_cast<unsigned>(k)) =
-            jac(static_cast<unsigned>(i), static_cast<unsigned>(j)).diff(m.p[k]);
+            differentiate(jac(static_cast<unsigned>(i), static_cast<unsigned>(j)), m.p[k]);
     }
   }
   add_kernel(ks, "motor_length_dp", "d motor_lengths / dp", ldp, names, ks.in.p_names);

@@ -1,5 +1,9 @@
 #include "compiler/model/derive_util.h"
 
+#include <algorithm>
+
+#include "compiler/model/differentiate.h"
+
 namespace sinew {
 
 using GiNaC::ex;
@@ -13,21 +17,21 @@ matrix column(const std::vector<ex>& v) {
 
 std::vector<ex> gradient(const ex& f, const std::vector<GiNaC::symbol>& q) {
   std::vector<ex> g;
-  for (const auto& s : q) g.push_back(f.diff(s));
+  for (const auto& s : q) g.push_back(differentiate(f, s));
   return g;
 }
 
 matrix jacobian(const std::vector<ex>& v, const std::vector<GiNaC::symbol>& x) {
   matrix j(v.size(), x.size());
   for (size_t r = 0; r < v.size(); ++r)
-    for (size_t c = 0; c < x.size(); ++c) j(r, c) = v[r].diff(x[c]);
+    for (size_t c = 0; c < x.size(); ++c) j(r, c) = differentiate(v[r], x[c]);
   return j;
 }
 
 ex time_derivative(const ex& f, const SymbolicModel& m) {
   ex d = 0;
   for (size_t k = 0; k < m.q.size(); ++k) {
-    const ex dk = f.diff(m.q[k]);
+    const ex dk = differentiate(f, m.q[k]);
     if (!dk.is_zero()) d += dk * m.qd[k];
   }
   return d;
@@ -51,6 +55,10 @@ std::vector<std::string> axis_names(int dim) {
 
 void add_kernel(KernelSet& ks, std::string name, std::string doc, matrix value,
                 std::vector<std::string> rows, std::vector<std::string> cols, bool uses_qd) {
+  ks.available.push_back(name);
+  if (!ks.requested.empty() &&
+      std::find(ks.requested.begin(), ks.requested.end(), name) == ks.requested.end())
+    return;
   Kernel k;
   k.name = std::move(name);
   k.doc = std::move(doc);

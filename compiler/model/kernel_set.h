@@ -13,6 +13,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sinew {
@@ -21,25 +22,37 @@ struct KernelInputs {
   std::vector<GiNaC::symbol> q, qd, p;
   std::vector<std::string> q_names, p_names;
   std::vector<std::string> q_units, p_units;
-  std::vector<double> p_defaults;     // numeric default of each p
+  std::vector<double> p_defaults;  // numeric default of each p
 };
 
 struct Kernel {
-  std::string name;                   // C identifier, e.g. "potential_hessian"
-  std::string doc;                    // one line: what it is, with units
-  GiNaC::matrix value;                // rows x cols
-  std::vector<std::string> row_names; // optional, size rows (e.g. cable names)
-  std::vector<std::string> col_names; // optional, size cols (e.g. coordinate names)
+  std::string name;                    // C identifier, e.g. "potential_hessian"
+  std::string doc;                     // one line: what it is, with units
+  GiNaC::matrix value;                 // rows x cols
+  std::vector<std::string> row_names;  // optional, size rows (e.g. cable names)
+  std::vector<std::string> col_names;  // optional, size cols (e.g. coordinate names)
   bool uses_qd = false;
   int rows() const { return static_cast<int>(value.rows()); }
   int cols() const { return static_cast<int>(value.cols()); }
 };
 
 struct KernelSet {
-  std::string model;                  // C identifier of the model (spec `model:`)
-  std::string source;                 // spec file name (as given, for the header comment)
+  std::string model;   // C identifier of the model (spec `model:`)
+  std::string source;  // spec file name (as given, for the header comment)
   KernelInputs in;
-  std::vector<Kernel> kernels;        // emitted in this order
+  std::vector<Kernel> kernels;  // emitted in this order
+  // Intermediate values of the recursive derivations (compiler/model/derive_recursive.cpp),
+  // "let" bindings in definition order: temporaries[i].first is a symbol that kernel values
+  // and later definitions may contain, temporaries[i].second its value, a function of the
+  // inputs and of earlier temporaries only. They keep recursive expressions small (a
+  // composite inertia is a few symbols, not the expanded subtree) and let GiNaC traverse
+  // them in linear time. Lowering and the interpreter expand them; a kernel value that
+  // contains one must not be differentiated with GiNaC (diff would treat it as a constant):
+  // derive what needs derivatives from the un-recursive expressions.
+  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> temporaries;
+  // BuildOptions::kernels while deriving: add_kernel keeps only these (empty: all) and
+  // records every name in `available`, so that an unknown request can be reported.
+  std::vector<std::string> requested, available;
   // free-form metadata copied into the JSON sidecar (cable names, kinds, ...): key -> list
   std::vector<std::pair<std::string, std::vector<std::string>>> meta;
 

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compiler/model/differentiate.h"
 #include "compiler/model/rotation.h"
 
 namespace sinew {
@@ -62,20 +63,6 @@ Vec folded(const SymbolicModel& m, const Vec& v, size_t n) {
   Vec r(n);
   for (size_t i = 0; i < n; ++i) r[i] = v[i].subs(m.fold);
   return r;
-}
-
-// Origin of `body` in its parent's frame, m.
-Vec joint_origin(const SymbolicModel& m, int body) {
-  const Joint& j = m.mech->bodies[body].joint;
-  const size_t dim = static_cast<size_t>(m.mech->dim);
-  Vec o = folded(m, j.at, dim);
-  if (j.type == JointType::Prismatic) {
-    const ex offset = j.offset.subs(m.fold);
-    o = add(o, scale(offset + m.q[j.coord], folded(m, j.axis, dim)));
-  } else if (j.type == JointType::PlanarFloating || j.type == JointType::Free) {
-    for (size_t i = 0; i < dim; ++i) o[i] += m.q[j.coord + i];
-  }
-  return o;
 }
 
 bool is_identity(const matrix& r) {
@@ -152,6 +139,22 @@ Vec lift(const SymbolicModel& m, int body, Vec p, int up, ex* angle, matrix* rot
   return p;
 }
 
+}  // namespace
+
+// Origin of `body` in its parent's frame, m.
+Vec joint_origin(const SymbolicModel& m, int body) {
+  const Joint& j = m.mech->bodies[body].joint;
+  const size_t dim = static_cast<size_t>(m.mech->dim);
+  Vec o = folded(m, j.at, dim);
+  if (j.type == JointType::Prismatic) {
+    const ex offset = j.offset.subs(m.fold);
+    o = add(o, scale(offset + m.q[j.coord], folded(m, j.axis, dim)));
+  } else if (j.type == JointType::PlanarFloating || j.type == JointType::Free) {
+    for (size_t i = 0; i < dim; ++i) o[i] += m.q[j.coord + i];
+  }
+  return o;
+}
+
 // Spatial angular velocity Jacobian of a joint alone, in the body's own frame, 3 x n:
 // omega_body = vee(R^T dR/dt) with R the joint rotation. A revolute axis is fixed under its
 // rotation, so with R = Rot(axis, .) R0 it is R0^T axis in the body frame; for
@@ -175,8 +178,6 @@ matrix joint_omega_jacobian(const SymbolicModel& m, int body) {
   }
   return jw;
 }
-
-}  // namespace
 
 ex relative_angle(const SymbolicModel& m, int body) {
   const Joint& j = m.mech->bodies[body].joint;
@@ -248,7 +249,8 @@ void build_kinematics(SymbolicModel& m) {
     SINEW_ASSERT(parent < id, "bodies must be topologically sorted");
     if (planar) {
       m.body_angle[b] = m.body_angle[parent] + relative_angle(m, id);
-      for (size_t j = 0; j < n; ++j) m.omega_jacobian[b](0, j) = m.body_angle[b].diff(m.q[j]);
+      for (size_t j = 0; j < n; ++j)
+        m.omega_jacobian[b](0, j) = differentiate(m.body_angle[b], m.q[j]);
     } else {
       m.joint_rotation[b] = joint_rotation(m, id);
       m.body_rotation[b] =

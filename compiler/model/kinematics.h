@@ -21,6 +21,13 @@ GiNaC::ex simplify_trig(const GiNaC::ex& e);
 
 // Planar: angle of `body` relative to its parent, rad: offset + sign * q (revolute),
 // offset + theta (planar_floating), offset (fixed), 0 (prismatic: its offset is a position).
+// Origin of `body`'s frame in its parent's frame (folded), m: depends on the body's own
+// prismatic or floating coordinates only.
+Vec joint_origin(const SymbolicModel& m, int body);
+
+// Spatial: angular velocity Jacobian of `body`'s joint alone, in the body's own frame, 3 x n.
+GiNaC::matrix joint_omega_jacobian(const SymbolicModel& m, int body);
+
 GiNaC::ex relative_angle(const SymbolicModel& m, int body);
 
 // Deepest body that is an ancestor of (or equal to) both a and b; 0 = ground.

@@ -29,6 +29,12 @@ enum class ParameterMode {
 // joints), so the static v1 specs keep exactly their kernels.
 enum class DynamicsMode { Auto, On, Off };
 
+// How derive obtains M, G, h, T and C (docs/dynamics.md). Recursive: composite-rigid-body
+// and Newton-Euler recursions (O(n^2) and O(n) operations for a chain; the default).
+// Lagrangian: Jacobians of the world positions and derivatives of T (O(n^3) and more), kept
+// as the independent check of the recursive kernels.
+enum class DynamicsFormulation { Recursive, Lagrangian };
+
 struct BuildOptions {
   ParameterMode parameters = ParameterMode::Spec;
   DynamicsMode dynamics = DynamicsMode::Auto;
@@ -36,14 +42,18 @@ struct BuildOptions {
   // bias_dqd, mass_matrix_dq, constraint_jacobian_dq; docs/dynamics.md). Off by default:
   // they are several times the size of the rest.
   bool nlp_derivatives = false;
+  DynamicsFormulation formulation = DynamicsFormulation::Recursive;
+  // Only these kernels (by name; empty: all). Derive skips the work of the others where it
+  // is separable (the Hessians, the momentum kernels); an unknown name is a UserError.
+  std::vector<std::string> kernels;
 };
 
 // One straight piece of a cable between two consecutive path elements.
 struct CableSegment {
-  GiNaC::ex length;      // tangent length sqrt(d^2 - (rho_a - rho_b)^2), m
-  GiNaC::ex direction;   // world angle of the segment (continuous in q, no atan2 cut near
-                         // the reference configuration), rad
-  Vec start, end;        // world tangent points, m (for drawing)
+  GiNaC::ex length;     // tangent length sqrt(d^2 - (rho_a - rho_b)^2), m
+  GiNaC::ex direction;  // world angle of the segment (continuous in q, no atan2 cut near
+                        // the reference configuration), rad
+  Vec start, end;       // world tangent points, m (for drawing)
 };
 
 struct CableGeometry {
@@ -54,36 +64,41 @@ struct CableGeometry {
 };
 
 struct SymbolicModel {
-  const Mechanism* mech = nullptr;     // not owned; outlives the model
-  std::vector<GiNaC::symbol> q;        // one per Mechanism::coords
+  const Mechanism* mech = nullptr;  // not owned; outlives the model
+  std::vector<GiNaC::symbol> q;     // one per Mechanism::coords
   std::vector<GiNaC::symbol> qd;
   // kernel parameter vector: symbolic spec parameters (spec order), then F_<cable> of each
   // inextensible cable, then active_<cable> of each elastic cable
   std::vector<GiNaC::symbol> p;
   std::vector<std::string> p_names, p_units;
   std::vector<double> p_defaults;
-  GiNaC::exmap fold;                   // folded spec parameter -> number
+  GiNaC::exmap fold;  // folded spec parameter -> number
 
-  bool dynamics = false;               // derive emits the dynamics kernels (BuildOptions)
-  bool nlp_derivatives = false;        // and their q, qd derivatives (BuildOptions)
+  bool dynamics = false;           // derive emits the dynamics kernels (BuildOptions)
+  bool nlp_derivatives = false;    // and their q, qd derivatives (BuildOptions)
+  bool recursive_dynamics = true;  // DynamicsFormulation::Recursive
+  std::vector<std::string> kernels;  // BuildOptions::kernels
 
-  std::vector<GiNaC::ex> body_angle;   // planar: world angle of each body frame, rad
+  // whether derive should compute kernel `name` (BuildOptions::kernels)
+  bool wants(const std::string& name) const;
+
+  std::vector<GiNaC::ex> body_angle;          // planar: world angle of each body frame, rad
   std::vector<GiNaC::matrix> joint_rotation;  // spatial: body frame in its parent's, 3x3
   std::vector<GiNaC::matrix> body_rotation;   // spatial: body frame in the world, 3x3
-  std::vector<Vec> body_origin;        // world origin of each body frame, m
-  std::vector<Vec> body_com;           // world centre of mass of each body, m
+  std::vector<Vec> body_origin;               // world origin of each body frame, m
+  std::vector<Vec> body_com;                  // world centre of mass of each body, m
   // angular velocity Jacobian of each body, omega = J qd: planar 1 x n (rad/s per unit
   // qd); spatial 3 x n with omega in the body's own frame (where its inertia is constant)
   std::vector<GiNaC::matrix> omega_jacobian;
-  std::vector<Vec> point_world;        // Mechanism::points in the world, m
-  std::vector<Vec> pulley_world;       // pulley centres in the world, m
-  std::vector<CableGeometry> cables;   // Mechanism::cables order
-  std::vector<GiNaC::ex> cable_tension;  // N: elastic active*K*(l-l_v); inextensible F_<cable>
+  std::vector<Vec> point_world;            // Mechanism::points in the world, m
+  std::vector<Vec> pulley_world;           // pulley centres in the world, m
+  std::vector<CableGeometry> cables;       // Mechanism::cables order
+  std::vector<GiNaC::ex> cable_tension;    // N: elastic active*K*(l-l_v); inextensible F_<cable>
   std::vector<GiNaC::symbol> cable_force;  // F_<cable> (inextensible) or active_<cable>
-  Vec com;                             // total centre of mass, world, m
+  Vec com;                                 // total centre of mass, world, m
   GiNaC::ex total_mass;
-  GiNaC::ex potential;                 // gravity + elastic cables + springs, J
-  GiNaC::ex gravity_potential;         // the gravity part of potential, J
+  GiNaC::ex potential;          // gravity + elastic cables + springs, J
+  GiNaC::ex gravity_potential;  // the gravity part of potential, J
 };
 
 // Mechanism -> SymbolicModel. Throws UserError for specs the builder cannot model (e.g.

@@ -145,6 +145,22 @@ void LegDesigner::evaluate_motors(const Architecture& arch, const Eigen::VectorX
   }
 }
 
+void LegDesigner::region(int motor, int branch, std::vector<double>& lo,
+                         std::vector<double>& hi) const {
+  if (is_mono(motor)) {
+    const int j = spanned_joints(motor)[0];
+    const double s = branch;
+    lo.insert(lo.end(), {0.01, s > 0 ? opt_.margin - q_min_[j] : -kPi + opt_.margin - q_min_[j],
+                         0.01});
+    hi.insert(hi.end(), {opt_.r_distal,
+                         s > 0 ? kPi - opt_.margin - q_max_[j] : -opt_.margin - q_max_[j],
+                         opt_.max_proximal});
+  } else {
+    lo.insert(lo.end(), {0.01, -2 * kPi, 0.0, -2 * kPi});
+    hi.insert(hi.end(), {opt_.r_distal, 2 * kPi, opt_.r_distal, 2 * kPi});
+  }
+}
+
 Eigen::VectorXd LegDesigner::params(const DesignResult& r) const {
   Eigen::VectorXd p = p0_;
   for (const MotorDesign& m : r.motors)
@@ -299,18 +315,7 @@ DesignResult LegDesigner::optimise(const Architecture& arch) const {
         pr.var_param.push_back(param(n[v]));
         pr.var_motor.push_back(i);
       }
-      if (is_mono(m)) {
-        const int j = spanned_joints(m)[0];
-        const double s = branch[mono++];
-        lo.insert(lo.end(), {0.01, s > 0 ? opt_.margin - q_min_[j] : -kPi + opt_.margin - q_min_[j],
-                             0.01});
-        hi.insert(hi.end(), {opt_.r_distal,
-                             s > 0 ? kPi - opt_.margin - q_max_[j] : -opt_.margin - q_max_[j],
-                             opt_.max_proximal});
-      } else {
-        lo.insert(lo.end(), {0.01, -2 * kPi, 0.0, -2 * kPi});
-        hi.insert(hi.end(), {opt_.r_distal, 2 * kPi, opt_.r_distal, 2 * kPi});
-      }
+      region(m, is_mono(m) ? branch[mono++] : 0, lo, hi);
     }
     bool feasible = true;
     for (size_t v = 0; v < lo.size(); ++v) feasible = feasible && lo[v] <= hi[v];

@@ -92,10 +92,18 @@ class LegDesigner {
   // every force) and central differences, at kernel parameters p: a self-check for tests.
   double gradient_error(const Architecture& arch, const Eigen::VectorXd& p) const;
 
- private:
-  struct Problem;
+  // Shared with the four-motor designs (redundancy.h): a kernel parameter's index, a motor's
+  // design parameters (names), and the box of its attachment region (section 6; branch +-1
+  // picks the singularity-free side of a mono-articular motor, ignored for bi-articular
+  // ones), appended to lo/hi; lo > hi where the joint's range leaves no such side.
   int param(const std::string& name) const;
   std::vector<std::string> motor_params(int motor) const;
+  void region(int motor, int branch, std::vector<double>& lo, std::vector<double>& hi) const;
+  const KernelModel& kernels() const { return k_; }
+  const DesignOptions& options() const { return opt_; }
+
+ private:
+  struct Problem;
   Eigen::VectorXd heuristic(const Architecture& arch, const std::vector<int>& branch) const;
   void evaluate_motors(const Architecture& arch, const Eigen::VectorXd& p, MotorDesign* out) const;
 

@@ -2,7 +2,8 @@
 // et al. (2021) for the eight three-motor architectures, from specs/human_leg_motors.yaml
 // (lever arms and their parameter derivatives: generated kernels) and the desired motions D
 // of examples/linear_motor/motions.h (joint torques from Sinew's inverse dynamics of
-// specs/human_leg.yaml). Prints the appendix-8.3-style table and writes JSON and figures.
+// specs/human_leg.yaml). Prints the appendix-8.3-style table and writes JSON and figures;
+// then the same for the four-motor sets of actuation redundancy (redundancy.h).
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "examples/common/report_files.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
+#include "examples/linear_motor/redundancy.h"
 #include "examples/reproduce.h"
 #include "generated/registry.h"
 
@@ -30,6 +32,7 @@ using linear_motor::Architecture;
 using linear_motor::DesignResult;
 using linear_motor::DesignSample;
 using linear_motor::LegDesigner;
+using linear_motor::RedundantResult;
 
 constexpr double kDeg = 180.0 / M_PI;
 
@@ -54,6 +57,152 @@ std::string format_params(const linear_motor::MotorDesign& m) {
 nlohmann::json series(const std::vector<double>& x, const std::vector<double>& y,
                       const std::string& label, const std::string& style = "line") {
   return {{"x", x}, {"y", y}, {"label", label}, {"style", style}};
+}
+
+// Actuation redundancy (examples/linear_motor/redundancy.h): every four-motor set, its
+// attachments optimised for each force distribution from the three-motor designs, the
+// minimax run also from the least-squares optimum; evaluated on all of D.
+struct RedundantRun {
+  std::vector<RedundantResult> results;  // per set: least squares, then minimax
+  std::vector<double> minimax_c1_of_ls;  // the least-squares design's C1 with minimax forces
+  int best = -1;                         // smallest C1
+  double seconds = 0;
+};
+
+RedundantRun design_redundant(const LegDesigner& fast, const LegDesigner& full,
+                              const std::vector<DesignResult>& three) {
+  using linear_motor::Distribution;
+  const auto t0 = std::chrono::steady_clock::now();
+  const linear_motor::RedundantDesigner red_fast(fast), red_full(full);
+  RedundantRun run;
+  for (const auto& a : linear_motor::redundant_architectures()) {
+    std::cerr << "sinew: linear-motor: four motors R" << a.number << " (" << a.label() << ")\n";
+    const RedundantResult ls = red_fast.optimise(a, Distribution::kLeastSquares, three);
+    std::vector<Eigen::VectorXd> extra;
+    if (!ls.motors.empty()) extra.push_back(red_fast.params(ls));
+    const RedundantResult mm = red_fast.optimise(a, Distribution::kMinimax, three, extra);
+    for (const RedundantResult& r : {ls, mm}) {
+      if (r.motors.empty()) {
+        run.results.push_back(r);
+        run.minimax_c1_of_ls.push_back(0);
+        continue;
+      }
+      const Eigen::VectorXd p = red_fast.params(r);
+      RedundantResult e = red_full.evaluate(a, p, r.distribution);
+      e.start_c1 = r.start_c1;  // on the optimiser's samples
+      e.start_c2 = r.start_c2;
+      e.start_from = r.start_from;
+      e.converged = r.converged;
+      e.message = r.message;
+      e.starts = r.starts;
+      e.evaluations = r.evaluations;
+      run.results.push_back(e);
+      run.minimax_c1_of_ls.push_back(red_full.evaluate(a, p, Distribution::kMinimax).c1);
+    }
+  }
+  for (size_t i = 0; i < run.results.size(); ++i)
+    if (!run.results[i].motors.empty() &&
+        (run.best < 0 || run.results[i].c1 < run.results[static_cast<size_t>(run.best)].c1))
+      run.best = static_cast<int>(i);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+void print_redundant(const RedundantRun& run, const DesignResult& best3) {
+  std::cout << "\nActuation redundancy (the paper's section 7): four motors, forces split by least "
+               "squares (LS: min sum F^2 at each instant) or minimax (MM: min max |F|), "
+               "attachments optimised for each\n\n"
+            << std::left << std::setw(6) << "arch" << std::setw(5) << "F" << std::setw(7)
+            << "motor" << std::setw(58) << "parameters" << std::right << std::setw(9) << "C1 N"
+            << std::setw(12) << "C2 1e5N2s" << std::setw(12) << "max v m/s" << "\n";
+  for (size_t k = 0; k < run.results.size(); ++k) {
+    const RedundantResult& r = run.results[k];
+    const std::string arch = "R" + std::to_string(r.arch.number);
+    const std::string dist = r.distribution == linear_motor::Distribution::kMinimax ? "MM" : "LS";
+    if (r.motors.empty()) {
+      std::cout << std::left << std::setw(6) << arch << std::setw(5) << dist
+                << "no design: " << r.message << "\n";
+      continue;
+    }
+    for (const auto& m : r.motors)
+      std::cout << std::left << std::setw(6) << arch << std::setw(5) << dist << std::setw(7)
+                << linear_motor::motor_name(m.motor) << std::setw(58) << format_params(m)
+                << std::right << std::setprecision(1) << std::setw(9) << m.c1
+                << std::setprecision(2) << std::setw(12) << m.c2 / 1e5 << std::setw(12)
+                << m.max_speed << "\n";
+    std::ostringstream note;
+    note << std::fixed << std::setprecision(0) << "bound " << r.lower_bound << " N, "
+         << r.above_bound() << "% above; from " << r.start_from;
+    if (r.distribution == linear_motor::Distribution::kLeastSquares)
+      note << "; MM forces: C1 " << run.minimax_c1_of_ls[k];
+    if (!r.converged) note << "; NOT CONVERGED";
+    std::cout << std::left << std::setw(6) << arch << std::setw(5) << dist << std::setw(7)
+              << "total" << std::setw(58) << note.str() << std::right << std::setprecision(1)
+              << std::setw(9) << r.c1 << std::setprecision(2) << std::setw(12) << r.c2 / 1e5
+              << "\n";
+  }
+  if (run.best >= 0) {
+    const RedundantResult& b = run.results[static_cast<size_t>(run.best)];
+    std::cout << "\nbest four-motor design: R" << b.arch.number << " (" << b.arch.label() << "), "
+              << linear_motor::distribution_name(b.distribution) << ", C1 = "
+              << std::setprecision(1) << b.c1 << " N, C2 = " << std::setprecision(2)
+              << b.c2 / 1e5 << "e5 N^2 s; best three-motor: " << best3.arch.number << " ("
+              << best3.arch.label() << "), C1 = " << std::setprecision(1) << best3.c1 << " N ("
+              << std::setprecision(0) << 100 * (b.c1 / best3.c1 - 1) << "%)\n";
+  }
+  std::cout << "design of the four-motor sets: " << std::setprecision(2) << run.seconds
+            << " s\n";
+}
+
+nlohmann::json redundant_json(const RedundantRun& run, const DesignResult& best3) {
+  nlohmann::json archs = nlohmann::json::array();
+  for (size_t k = 0; k < run.results.size(); ++k) {
+    const RedundantResult& r = run.results[k];
+    nlohmann::json motors = nlohmann::json::array(), params = nlohmann::json::object(),
+                   per_motor = nlohmann::json::array();
+    for (int m : r.arch.motors) motors.push_back(linear_motor::motor_name(m));
+    for (const auto& m : r.motors) {
+      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)}, {"C1", m.c1},
+                           {"C2", m.c2}, {"max_speed", m.max_speed}};
+      for (size_t i = 0; i < m.names.size(); ++i) {
+        params[m.names[i]] = m.values[i];
+        pm["params"][m.names[i]] = m.values[i];
+      }
+      per_motor.push_back(pm);
+    }
+    const bool ok = !r.motors.empty();
+    nlohmann::json a = {
+        {"number", r.arch.number},
+        {"motors", motors},
+        {"distribution", linear_motor::distribution_name(r.distribution)},
+        {"params", params},
+        {"C1", ok ? nlohmann::json(r.c1) : nlohmann::json(nullptr)},
+        {"C2", ok ? nlohmann::json(r.c2) : nlohmann::json(nullptr)},
+        {"lower_bound", r.lower_bound},
+        {"above_bound_percent", ok ? r.above_bound() : 0.0},
+        {"start", {{"C1", r.start_c1}, {"C2", r.start_c2}, {"from_architecture", r.start_from}}},
+        {"min_sigma3", r.min_rank_margin},
+        {"converged", r.converged},
+        {"message", r.message},
+        {"per_motor", per_motor}};
+    if (ok && r.distribution == linear_motor::Distribution::kLeastSquares)
+      a["minimax_C1_same_design"] = run.minimax_c1_of_ls[k];
+    archs.push_back(a);
+  }
+  nlohmann::json out = {{"architectures", archs}, {"seconds", run.seconds}};
+  if (run.best >= 0) {
+    const RedundantResult& b = run.results[static_cast<size_t>(run.best)];
+    nlohmann::json bm = nlohmann::json::array();
+    for (int m : b.arch.motors) bm.push_back(linear_motor::motor_name(m));
+    out["best"] = {{"number", b.arch.number},
+                   {"motors", bm},
+                   {"distribution", linear_motor::distribution_name(b.distribution)},
+                   {"C1", b.c1},
+                   {"C2", b.c2},
+                   {"three_motor", {{"number", best3.arch.number}, {"C1", best3.c1}, {"C2", best3.c2}}},
+                   {"C1_change_percent", 100 * (b.c1 / best3.c1 - 1)}};
+  }
+  return out;
 }
 
 }  // namespace
@@ -152,6 +301,11 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
               << std::setprecision(1) << results[static_cast<size_t>(best)].c1
               << " N (paper: 5, Ma, Mak, Mkh, 485 N)\n";
   std::cout << "design of all eight: " << std::setprecision(2) << seconds << " s\n";
+  RedundantRun redundant;
+  if (best >= 0) {
+    redundant = design_redundant(fast, full, results);
+    print_redundant(redundant, results[static_cast<size_t>(best)]);
+  }
 
   // JSON
   nlohmann::json archs = nlohmann::json::array();
@@ -192,6 +346,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
     for (int m : results[static_cast<size_t>(best)].arch.motors)
       bm.push_back(linear_motor::motor_name(m));
     result["best"] = {{"number", results[static_cast<size_t>(best)].arch.number}, {"motors", bm}};
+    result["redundant"] = redundant_json(redundant, results[static_cast<size_t>(best)]);
   }
   if (!opt.json.empty() && !write_json_file(opt.json, result)) return 1;
 
@@ -291,6 +446,41 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
                          {"xlabel", "time along D (s)"},
                          {"panels", panels}});
     }
+    // forces along D: the best four-motor design against the best three-motor one
+    if (redundant.best >= 0) {
+      const RedundantResult& r = redundant.results[static_cast<size_t>(redundant.best)];
+      const DesignResult& b = results[static_cast<size_t>(best)];
+      const linear_motor::RedundantDesigner red_full(full);
+      const Eigen::MatrixXd Fr = red_full.forces(r.arch, red_full.params(r), r.distribution);
+      const Eigen::MatrixXd Fb = full.forces(b.arch, full.params(b));
+      std::vector<double> t;
+      for (size_t i = 0; i < all.size(); ++i) t.push_back(static_cast<double>(i) * all[0].weight);
+      auto column = [](const Eigen::MatrixXd& F, Eigen::Index i) {
+        return std::vector<double>(F.col(i).data(), F.col(i).data() + F.rows());
+      };
+      nlohmann::json panels = nlohmann::json::array();
+      for (int i = 0; i < 4; ++i) {
+        const int motor = r.arch.motors[static_cast<size_t>(i)];
+        nlohmann::json ss = {series(t, column(Fr, i),
+                                    std::string("four motors: ") + linear_motor::motor_name(motor))};
+        for (int k = 0; k < 3; ++k)
+          if (b.arch.motors[static_cast<size_t>(k)] == motor)
+            ss.push_back(series(t, column(Fb, k),
+                                std::string("three motors: ") + linear_motor::motor_name(motor),
+                                "dashed"));
+        panels.push_back({{"ylabel", std::string("F ") + linear_motor::motor_name(motor) + " (N)"},
+                          {"series", ss}});
+      }
+      figures.push_back(
+          {{"id", "fig_redundant_forces_along_D"},
+           {"kind", "curves"},
+           {"title", "Motor forces along D: best four-motor design (R" +
+                         std::to_string(r.arch.number) + ", " +
+                         linear_motor::distribution_name(r.distribution) +
+                         ") vs best three-motor design (" + std::to_string(b.arch.number) + ")"},
+           {"xlabel", "time along D (s)"},
+           {"panels", panels}});
+    }
     std::ofstream csv(opt.out + "/architectures.csv");
     csv << "architecture,motors,C1_N,C2_N2s,lower_bound_N,above_bound_percent,paper_C1_N\n";
     for (const DesignResult& r : results)
@@ -299,6 +489,14 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
             << r.lower_bound << ',' << r.above_bound() << ',' << kPaper[r.arch.number - 1].c1
             << '\n';
     std::cerr << "sinew: wrote " << opt.out << "/architectures.csv\n";
+    std::ofstream rcsv(opt.out + "/redundant.csv");
+    rcsv << "set,motors,distribution,C1_N,C2_N2s,lower_bound_N,above_bound_percent\n";
+    for (const RedundantResult& r : redundant.results)
+      if (!r.motors.empty())
+        rcsv << 'R' << r.arch.number << ",\"" << r.arch.label() << "\","
+             << linear_motor::distribution_name(r.distribution) << ',' << r.c1 << ',' << r.c2
+             << ',' << r.lower_bound << ',' << r.above_bound() << '\n';
+    std::cerr << "sinew: wrote " << opt.out << "/redundant.csv\n";
     if (!write_figures(opt.out, "linear-motor",
                        "Chevallereau, Wenger, Aoustin et al., Leg design for biped locomotion "
                        "with mono-articular and bi-articular linear actuation (2021)",
