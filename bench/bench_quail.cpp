@@ -127,8 +127,7 @@ void BM_ReproduceBirdLeg(benchmark::State& state) {
 int main(int argc, char** argv) {
   // Registered here rather than with BENCHMARK() to list them in pipeline order, and to have
   // one BM_Kernel/<name> per kernel of the linked model, so a new kernel is measured too.
-  // Wall time: emit_model runs clang-format as a child process, whose CPU time the
-  // benchmark's CPU clock does not see.
+  // Wall time, as for the other compile benchmarks.
   benchmark::RegisterBenchmark("BM_CompileQuail", BM_CompileQuail)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();

@@ -23,7 +23,7 @@
 #include <thread>
 
 #include "compiler/cli/commands.h"
-#include "compiler/codegen/clang_format.h"
+#include "compiler/codegen/layout.h"
 #include "compiler/codegen/emit_cpp.h"
 #include "compiler/codegen/emit_json.h"
 #include "compiler/codegen/lower.h"
@@ -258,8 +258,8 @@ Command add_compile(CLI::App& app) {
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
         GeneratedFiles files;
-        files.header = codegen::clang_format(codegen::emit_header(ks), ks.model + ".h");
-        files.source = codegen::clang_format(codegen::emit_source(ks, lm), ks.model + ".cpp");
+        files.header = codegen::layout(codegen::emit_header(ks));
+        files.source = codegen::layout(codegen::emit_source(ks, lm));
         files.json = codegen::emit_json(ks, lm);
         const std::filesystem::path dir = std::filesystem::path(o->out) / ks.model;
         std::error_code ec;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "compiler/codegen/clang_format.h"
+#include "compiler/codegen/layout.h"
 #include "compiler/codegen/emit_cpp.h"
 #include "compiler/codegen/emit_json.h"
 #include "compiler/codegen/pipeline.h"
@@ -19,8 +19,8 @@ using codegen::write_if_changed;
 GeneratedFiles emit_model(const KernelSet& ks) {
   codegen::LoweredModel lm = codegen::lower_model(ks);
   GeneratedFiles files;
-  files.header = codegen::clang_format(codegen::emit_header(ks), ks.model + ".h");
-  files.source = codegen::clang_format(codegen::emit_source(ks, lm), ks.model + ".cpp");
+  files.header = codegen::layout(codegen::emit_header(ks));
+  files.source = codegen::layout(codegen::emit_source(ks, lm));
   files.json = codegen::emit_json(ks, lm);
   return files;
 }

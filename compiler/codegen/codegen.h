@@ -15,8 +15,7 @@ struct GeneratedFiles {
 };
 
 // The three files of a model. Deterministic: the same KernelSet gives byte-identical text.
-// header and source are formatted with clang-format (compiler/codegen/clang_format.h) when
-// it is on PATH. Internal error (SINEW_ASSERT) on expressions code generation cannot lower.
+// header and source are laid out by compiler/codegen/layout.h (no formatter is run). Internal error (SINEW_ASSERT) on expressions code generation cannot lower.
 GeneratedFiles emit_model(const KernelSet& ks);
 
 // Writes out_dir/<model>/<model>.{h,cpp,json}, creating directories; a file whose content

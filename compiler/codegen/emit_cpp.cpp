@@ -31,6 +31,21 @@ std::string c_string(const std::string& s) {
   return out + "\"";
 }
 
+// A long text as adjacent literals ("... " "..."), split after spaces, none much longer
+// than `width`: the layout (layout.h) breaks lines between them.
+std::string c_string_split(const std::string& s, size_t width = 60) {
+  std::string out;
+  size_t start = 0;
+  while (s.size() - start > width) {
+    size_t cut = s.rfind(' ', start + width);
+    if (cut == std::string::npos || cut <= start) cut = s.find(' ', start + width);
+    if (cut == std::string::npos) break;
+    out += c_string(s.substr(start, cut + 1 - start)) + " ";
+    start = cut + 1;
+  }
+  return out + c_string(s.substr(start));
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
@@ -270,7 +285,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
     s << "static const sinew_kernel_info k_kernels[] = {\n";
     for (const Kernel& kn : ks.kernels)
       s << "{" << c_string(kn.name) << ", " << kn.rows() << ", " << kn.cols() << ", " << m << "_"
-        << kn.name << ", " << c_string(kn.doc) << "},\n";
+        << kn.name << ", " << c_string_split(kn.doc) << "},\n";
     s << "};\n";
   }
   s << "static const sinew_model_info k_model_info = {" << c_string(m) << ", " << in.q.size()

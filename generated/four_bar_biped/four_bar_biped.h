@@ -40,8 +40,9 @@
 //   2: potential_hessian [13 x 13]
 //        d2U/dq2 (stiffness matrix), N*m/rad^2
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
-//        bar_2, ankle_2 cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2,
-//        alpha_2, tibia_2, bar_2, ankle_2
+//        bar_2, ankle_2
+//        cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
+//        bar_2, ankle_2
 //   3: cable_lengths [0 x 1]
 //        cable lengths l(q), m
 //   4: cable_length_jacobian [0 x 13]
@@ -69,23 +70,27 @@
 //   10: static_residual_jacobian [13 x 13]
 //        d static_residual / dq, N*m/rad
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
-//        bar_2, ankle_2 cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2,
-//        alpha_2, tibia_2, bar_2, ankle_2
+//        bar_2, ankle_2
+//        cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
+//        bar_2, ankle_2
 //   11: joint_positions [11 x 2]
 //        world origin of each body frame (its joint), m
 //        rows: trunk, thigh_1, bar_ad_1, shin_1, bar_bc_1, foot_1, thigh_2, bar_ad_2, shin_2,
-//        bar_bc_2, foot_2 cols: x, y
+//        bar_bc_2, foot_2
+//        cols: x, y
 //   12: point_positions [15 x 2]
 //        world position of each named point, m
 //        rows: head, C_1, D_1, A_1, B_1, ankle_1, heel_1, toe_1, C_2, D_2, A_2, B_2, ankle_2,
-//        heel_2, toe_2 cols: x, y
+//        heel_2, toe_2
+//        cols: x, y
 //   13: kinetic_energy [1 x 1], uses qd
 //        kinetic energy T(q, qd) = 1/2 qd^T M qd, J
 //   14: mass_matrix [13 x 13]
 //        mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic rows/columns)
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
-//        bar_2, ankle_2 cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2,
-//        alpha_2, tibia_2, bar_2, ankle_2
+//        bar_2, ankle_2
+//        cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
+//        bar_2, ankle_2
 //   15: gravity [13 x 1]
 //        G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
@@ -97,8 +102,9 @@
 //   17: coriolis_matrix [13 x 13], uses qd
 //        C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), N*m*s
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
-//        bar_2, ankle_2 cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2,
-//        alpha_2, tibia_2, bar_2, ankle_2
+//        bar_2, ankle_2
+//        cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
+//        bar_2, ankle_2
 //   18: com_velocity [2 x 1], uses qd
 //        total centre of mass velocity com_jacobian qd, m/s
 //        rows: x, y
@@ -118,12 +124,14 @@
 //        rows: z
 //   23: centroidal_angular_momentum_jacobian [1 x 13]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
-//        m^2 rows: z cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2,
-//        alpha_2, tibia_2, bar_2, ankle_2
+//        m^2
+//        rows: z
+//        cols: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
+//        bar_2, ankle_2
 //   24: constraints [4 x 1]
 //        loop closures Phi(q) = 0: point b - point a in the common ancestor's frame, m; orientation
-//        rows, rad (planar) or sin(angle) axis (spatial) rows: knee_1/x, knee_1/y, knee_2/x,
-//        knee_2/y
+//        rows, rad (planar) or sin(angle) axis (spatial)
+//        rows: knee_1/x, knee_1/y, knee_2/x, knee_2/y
 //   25: constraint_jacobian [4 x 13]
 //        d/dq of the rows above, m per unit q
 //        rows: knee_1/x, knee_1/y, knee_2/x, knee_2/y
@@ -147,7 +155,8 @@
 //   30: actuation_matrix [13 x 6]
 //        B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1
 //        rows: x_h, y_h, q_trunk, hip_1, alpha_1, tibia_1, bar_1, ankle_1, hip_2, alpha_2, tibia_2,
-//        bar_2, ankle_2 cols: hip_1, alpha_1, ankle_1, hip_2, alpha_2, ankle_2
+//        bar_2, ankle_2
+//        cols: hip_1, alpha_1, ankle_1, hip_2, alpha_2, ankle_2
 #pragma once
 
 // clang-format off

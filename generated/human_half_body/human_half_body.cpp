@@ -506,12 +506,12 @@ extern "C" void human_half_body_joint_positions(const double* q, const double* q
   const double t19 = t0 * t6;
   const double t20 = 0.42399999999999999 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;                   // joint_positions[calf][x]
+  out[0] = 0.0;  // joint_positions[calf][x]
   out[1] = 0.070000000000000007;  // joint_positions[calf][y]
-  out[2] = t3;                    // joint_positions[thigh][x]
-  out[3] = t5;                    // joint_positions[thigh][y]
-  out[4] = t15;                   // joint_positions[half_trunk][x]
-  out[5] = t21;                   // joint_positions[half_trunk][y]
+  out[2] = t3;  // joint_positions[thigh][x]
+  out[3] = t5;  // joint_positions[thigh][y]
+  out[4] = t15;  // joint_positions[half_trunk][x]
+  out[5] = t21;  // joint_positions[half_trunk][y]
 }
 
 // point_positions [6 x 2]: world position of each named point, m
@@ -563,18 +563,18 @@ extern "C" void human_half_body_point_positions(const double* q, const double* q
   const double t43 = 0.002 * t42;
   const double t44 = t41 + t43;
   const double t45 = 0.070000000000000007 - t44;
-  out[0] = 0.0;                    // point_positions[ankle][x]
-  out[1] = 0.070000000000000007;   // point_positions[ankle][y]
+  out[0] = 0.0;  // point_positions[ankle][x]
+  out[1] = 0.070000000000000007;  // point_positions[ankle][y]
   out[2] = -0.050000000000000003;  // point_positions[heel][x]
-  out[3] = 0.0;                    // point_positions[heel][y]
-  out[4] = 0.14999999999999999;    // point_positions[toe][x]
-  out[5] = 0.0;                    // point_positions[toe][y]
-  out[6] = t3;                     // point_positions[knee][x]
-  out[7] = t5;                     // point_positions[knee][y]
-  out[8] = t15;                    // point_positions[hip][x]
-  out[9] = t21;                    // point_positions[hip][y]
-  out[10] = t39;                   // point_positions[head][x]
-  out[11] = t45;                   // point_positions[head][y]
+  out[3] = 0.0;  // point_positions[heel][y]
+  out[4] = 0.14999999999999999;  // point_positions[toe][x]
+  out[5] = 0.0;  // point_positions[toe][y]
+  out[6] = t3;  // point_positions[knee][x]
+  out[7] = t5;  // point_positions[knee][y]
+  out[8] = t15;  // point_positions[hip][x]
+  out[9] = t21;  // point_positions[hip][y]
+  out[10] = t39;  // point_positions[head][x]
+  out[11] = t45;  // point_positions[head][y]
 }
 
 // kinetic_energy [1 x 1]: kinetic energy T(q, qd) = 1/2 qd^T M qd, J
@@ -637,7 +637,8 @@ extern "C" void human_half_body_kinetic_energy(const double* q, const double* qd
 }
 
 // mass_matrix [3 x 3]: mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic
-// rows/columns) ops: 10 add, 12 mul, 0 div, 2 sincos
+// rows/columns)
+// ops: 10 add, 12 mul, 0 div, 2 sincos
 extern "C" void human_half_body_mass_matrix(const double* q, const double* qd, const double* p,
                                             double* out) noexcept {
   (void)qd;
@@ -666,14 +667,14 @@ extern "C" void human_half_body_mass_matrix(const double* q, const double* qd, c
   const double t23 = 0.42599999999999999 * t22;
   const double t24 = t21 + t23;
   const double t25 = t24 - t18;
-  out[0] = t15;                 // mass_matrix[q_a][q_a]
-  out[1] = t19;                 // mass_matrix[q_a][q_k]
-  out[2] = t25;                 // mass_matrix[q_a][q_h]
-  out[3] = t19;                 // mass_matrix[q_k][q_a]
-  out[4] = t12;                 // mass_matrix[q_k][q_k]
-  out[5] = t21;                 // mass_matrix[q_k][q_h]
-  out[6] = t25;                 // mass_matrix[q_h][q_a]
-  out[7] = t21;                 // mass_matrix[q_h][q_k]
+  out[0] = t15;  // mass_matrix[q_a][q_a]
+  out[1] = t19;  // mass_matrix[q_a][q_k]
+  out[2] = t25;  // mass_matrix[q_a][q_h]
+  out[3] = t19;  // mass_matrix[q_k][q_a]
+  out[4] = t12;  // mass_matrix[q_k][q_k]
+  out[5] = t21;  // mass_matrix[q_k][q_h]
+  out[6] = t25;  // mass_matrix[q_h][q_a]
+  out[7] = t21;  // mass_matrix[q_h][q_k]
   out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
 }
 
@@ -1022,7 +1023,7 @@ extern "C" void human_half_body_coriolis_matrix(const double* q, const double* q
   out[5] = t181;  // coriolis_matrix[q_k][q_h]
   out[6] = t182;  // coriolis_matrix[q_h][q_a]
   out[7] = t184;  // coriolis_matrix[q_h][q_k]
-  out[8] = 0.0;   // coriolis_matrix[q_h][q_h]
+  out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
 }
 
 // com_velocity [2 x 1]: total centre of mass velocity com_jacobian qd, m/s
@@ -1247,7 +1248,7 @@ extern "C" void human_half_body_com_bias(const double* q, const double* qd, cons
   const double t119 = 0.21648944680851065 * t118;
   const double t120 = t113 + t119;
   const double t121 = t95 + t120;
-  out[0] = t73;   // com_bias[x]
+  out[0] = t73;  // com_bias[x]
   out[1] = t121;  // com_bias[y]
 }
 
@@ -1474,7 +1475,8 @@ extern "C" void human_half_body_angular_momentum_jacobian(const double* q, const
 }
 
 // centroidal_angular_momentum [1 x 1]: angular momentum about the centre of mass, world frame, kg
-// m^2/s ops: 61 add, 103 mul, 0 div, 3 sincos
+// m^2/s
+// ops: 61 add, 103 mul, 0 div, 3 sincos
 extern "C" void human_half_body_centroidal_angular_momentum(const double* q, const double* qd,
                                                             const double* p, double* out) noexcept {
   (void)p;
@@ -1649,7 +1651,8 @@ extern "C" void human_half_body_centroidal_angular_momentum(const double* q, con
 }
 
 // centroidal_angular_momentum_jacobian [1 x 3]: d centroidal_angular_momentum / d qd (angular part
-// of the centroidal momentum matrix), kg m^2 ops: 59 add, 94 mul, 0 div, 3 sincos
+// of the centroidal momentum matrix), kg m^2
+// ops: 59 add, 94 mul, 0 div, 3 sincos
 extern "C" void human_half_body_centroidal_angular_momentum_jacobian(const double* q,
                                                                      const double* qd,
                                                                      const double* p,
@@ -1812,13 +1815,14 @@ extern "C" void human_half_body_centroidal_angular_momentum_jacobian(const doubl
   const double t156 = 2.0782986893617022e-07 * t155;
   const double t157 = t154 - t156;
   const double t158 = 1.2849999999999999 - t157;
-  out[0] = t94;   // centroidal_angular_momentum_jacobian[q_a]
+  out[0] = t94;  // centroidal_angular_momentum_jacobian[q_a]
   out[1] = t136;  // centroidal_angular_momentum_jacobian[q_k]
   out[2] = t158;  // centroidal_angular_momentum_jacobian[q_h]
 }
 
 // actuation_matrix [3 x 3]: B: generalized force = B tau, tau the joint actuator efforts (N*m or
-// N), 1 ops: 0 add, 0 mul, 0 div
+// N), 1
+// ops: 0 add, 0 mul, 0 div
 extern "C" void human_half_body_actuation_matrix(const double* q, const double* qd, const double* p,
                                                  double* out) noexcept {
   (void)q;
@@ -2139,20 +2143,20 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[0] = t296;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [3 x 1]
-    out[0] = t45;                     // potential_gradient[q_a]
-    out[1] = t55;                     // potential_gradient[q_k]
-    out[2] = t64;                     // potential_gradient[q_h]
+    out[0] = t45;  // potential_gradient[q_a]
+    out[1] = t55;  // potential_gradient[q_k]
+    out[2] = t64;  // potential_gradient[q_h]
   }
   if (double* const out = outs[2]) {  // potential_hessian [3 x 3]
-    out[0] = t65;                     // potential_hessian[q_a][q_a]
-    out[1] = t71;                     // potential_hessian[q_a][q_k]
-    out[2] = t76;                     // potential_hessian[q_a][q_h]
-    out[3] = t71;                     // potential_hessian[q_k][q_a]
-    out[4] = t71;                     // potential_hessian[q_k][q_k]
-    out[5] = t76;                     // potential_hessian[q_k][q_h]
-    out[6] = t76;                     // potential_hessian[q_h][q_a]
-    out[7] = t76;                     // potential_hessian[q_h][q_k]
-    out[8] = t76;                     // potential_hessian[q_h][q_h]
+    out[0] = t65;  // potential_hessian[q_a][q_a]
+    out[1] = t71;  // potential_hessian[q_a][q_k]
+    out[2] = t76;  // potential_hessian[q_a][q_h]
+    out[3] = t71;  // potential_hessian[q_k][q_a]
+    out[4] = t71;  // potential_hessian[q_k][q_k]
+    out[5] = t76;  // potential_hessian[q_k][q_h]
+    out[6] = t76;  // potential_hessian[q_h][q_a]
+    out[7] = t76;  // potential_hessian[q_h][q_k]
+    out[8] = t76;  // potential_hessian[q_h][q_h]
   }
   if (double* const out = outs[3]) {  // cable_lengths [0 x 1]
   }
@@ -2168,7 +2172,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t299 = t87 + t298;
     const double t300 = t299 - t90;
     const double t301 = t300 - t91;
-    out[0] = t86;   // com[x]
+    out[0] = t86;  // com[x]
     out[1] = t301;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 3]
@@ -2196,33 +2200,33 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[0] = t305;  // com_jacobian[x][q_a]
     out[1] = t310;  // com_jacobian[x][q_k]
     out[2] = t313;  // com_jacobian[x][q_h]
-    out[3] = t86;   // com_jacobian[y][q_a]
+    out[3] = t86;  // com_jacobian[y][q_a]
     out[4] = t319;  // com_jacobian[y][q_k]
     out[5] = t322;  // com_jacobian[y][q_h]
   }
   if (double* const out = outs[9]) {  // static_residual [3 x 1]
-    out[0] = t45;                     // static_residual[q_a]
-    out[1] = t55;                     // static_residual[q_k]
-    out[2] = t64;                     // static_residual[q_h]
+    out[0] = t45;  // static_residual[q_a]
+    out[1] = t55;  // static_residual[q_k]
+    out[2] = t64;  // static_residual[q_h]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [3 x 3]
-    out[0] = t65;                      // static_residual_jacobian[q_a][q_a]
-    out[1] = t71;                      // static_residual_jacobian[q_a][q_k]
-    out[2] = t76;                      // static_residual_jacobian[q_a][q_h]
-    out[3] = t71;                      // static_residual_jacobian[q_k][q_a]
-    out[4] = t71;                      // static_residual_jacobian[q_k][q_k]
-    out[5] = t76;                      // static_residual_jacobian[q_k][q_h]
-    out[6] = t76;                      // static_residual_jacobian[q_h][q_a]
-    out[7] = t76;                      // static_residual_jacobian[q_h][q_k]
-    out[8] = t76;                      // static_residual_jacobian[q_h][q_h]
+    out[0] = t65;  // static_residual_jacobian[q_a][q_a]
+    out[1] = t71;  // static_residual_jacobian[q_a][q_k]
+    out[2] = t76;  // static_residual_jacobian[q_a][q_h]
+    out[3] = t71;  // static_residual_jacobian[q_k][q_a]
+    out[4] = t71;  // static_residual_jacobian[q_k][q_k]
+    out[5] = t76;  // static_residual_jacobian[q_k][q_h]
+    out[6] = t76;  // static_residual_jacobian[q_h][q_a]
+    out[7] = t76;  // static_residual_jacobian[q_h][q_k]
+    out[8] = t76;  // static_residual_jacobian[q_h][q_h]
   }
   if (double* const out = outs[11]) {  // joint_positions [3 x 2]
-    out[0] = 0.0;                      // joint_positions[calf][x]
-    out[1] = 0.070000000000000007;     // joint_positions[calf][y]
-    out[2] = t93;                      // joint_positions[thigh][x]
-    out[3] = t95;                      // joint_positions[thigh][y]
-    out[4] = t102;                     // joint_positions[half_trunk][x]
-    out[5] = t107;                     // joint_positions[half_trunk][y]
+    out[0] = 0.0;  // joint_positions[calf][x]
+    out[1] = 0.070000000000000007;  // joint_positions[calf][y]
+    out[2] = t93;  // joint_positions[thigh][x]
+    out[3] = t95;  // joint_positions[thigh][y]
+    out[4] = t102;  // joint_positions[half_trunk][x]
+    out[5] = t107;  // joint_positions[half_trunk][y]
   }
   if (double* const out = outs[12]) {  // point_positions [6 x 2]
     const double t323 = 405.0 * t11;
@@ -2245,18 +2249,18 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t340 = 0.002 * t339;
     const double t341 = t338 + t340;
     const double t342 = 0.070000000000000007 - t341;
-    out[0] = 0.0;                    // point_positions[ankle][x]
-    out[1] = 0.070000000000000007;   // point_positions[ankle][y]
+    out[0] = 0.0;  // point_positions[ankle][x]
+    out[1] = 0.070000000000000007;  // point_positions[ankle][y]
     out[2] = -0.050000000000000003;  // point_positions[heel][x]
-    out[3] = 0.0;                    // point_positions[heel][y]
-    out[4] = 0.14999999999999999;    // point_positions[toe][x]
-    out[5] = 0.0;                    // point_positions[toe][y]
-    out[6] = t93;                    // point_positions[knee][x]
-    out[7] = t95;                    // point_positions[knee][y]
-    out[8] = t102;                   // point_positions[hip][x]
-    out[9] = t107;                   // point_positions[hip][y]
-    out[10] = t336;                  // point_positions[head][x]
-    out[11] = t342;                  // point_positions[head][y]
+    out[3] = 0.0;  // point_positions[heel][y]
+    out[4] = 0.14999999999999999;  // point_positions[toe][x]
+    out[5] = 0.0;  // point_positions[toe][y]
+    out[6] = t93;  // point_positions[knee][x]
+    out[7] = t95;  // point_positions[knee][y]
+    out[8] = t102;  // point_positions[hip][x]
+    out[9] = t107;  // point_positions[hip][y]
+    out[10] = t336;  // point_positions[head][x]
+    out[11] = t342;  // point_positions[head][y]
   }
   if (double* const out = outs[13]) {  // kinetic_energy [1 x 1]
     const double t343 = t109 * t113;
@@ -2305,14 +2309,14 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t383 = 0.42599999999999999 * t382;
     const double t384 = t381 + t383;
     const double t385 = t384 - t378;
-    out[0] = t375;                // mass_matrix[q_a][q_a]
-    out[1] = t379;                // mass_matrix[q_a][q_k]
-    out[2] = t385;                // mass_matrix[q_a][q_h]
-    out[3] = t379;                // mass_matrix[q_k][q_a]
-    out[4] = t372;                // mass_matrix[q_k][q_k]
-    out[5] = t381;                // mass_matrix[q_k][q_h]
-    out[6] = t385;                // mass_matrix[q_h][q_a]
-    out[7] = t381;                // mass_matrix[q_h][q_k]
+    out[0] = t375;  // mass_matrix[q_a][q_a]
+    out[1] = t379;  // mass_matrix[q_a][q_k]
+    out[2] = t385;  // mass_matrix[q_a][q_h]
+    out[3] = t379;  // mass_matrix[q_k][q_a]
+    out[4] = t372;  // mass_matrix[q_k][q_k]
+    out[5] = t381;  // mass_matrix[q_k][q_h]
+    out[6] = t385;  // mass_matrix[q_h][q_a]
+    out[7] = t381;  // mass_matrix[q_h][q_k]
     out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
   }
   if (double* const out = outs[15]) {  // gravity [3 x 1]
@@ -2574,7 +2578,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[5] = t622;  // coriolis_matrix[q_k][q_h]
     out[6] = t623;  // coriolis_matrix[q_h][q_a]
     out[7] = t625;  // coriolis_matrix[q_h][q_k]
-    out[8] = 0.0;   // coriolis_matrix[q_h][q_h]
+    out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
   }
   if (double* const out = outs[18]) {  // com_velocity [2 x 1]
     const double t626 = 0.21648944680851065 * t143;
@@ -2627,7 +2631,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[1] = t667;  // com_bias[y]
   }
   if (double* const out = outs[20]) {  // angular_momentum [1 x 1]
-    out[0] = t253;                     // angular_momentum[z]
+    out[0] = t253;  // angular_momentum[z]
   }
   if (double* const out = outs[21]) {  // angular_momentum_jacobian [1 x 3]
     const double t668 = t255 + t268;
@@ -2675,72 +2679,71 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[2] = t699;  // centroidal_angular_momentum_jacobian[q_h]
   }
   if (double* const out = outs[24]) {  // actuation_matrix [3 x 3]
-    out[0] = 1.0;                      // actuation_matrix[q_a][q_a]
-    out[1] = 0.0;                      // actuation_matrix[q_a][q_k]
-    out[2] = 0.0;                      // actuation_matrix[q_a][q_h]
-    out[3] = 0.0;                      // actuation_matrix[q_k][q_a]
-    out[4] = 1.0;                      // actuation_matrix[q_k][q_k]
-    out[5] = 0.0;                      // actuation_matrix[q_k][q_h]
-    out[6] = 0.0;                      // actuation_matrix[q_h][q_a]
-    out[7] = 0.0;                      // actuation_matrix[q_h][q_k]
-    out[8] = 1.0;                      // actuation_matrix[q_h][q_h]
+    out[0] = 1.0;  // actuation_matrix[q_a][q_a]
+    out[1] = 0.0;  // actuation_matrix[q_a][q_k]
+    out[2] = 0.0;  // actuation_matrix[q_a][q_h]
+    out[3] = 0.0;  // actuation_matrix[q_k][q_a]
+    out[4] = 1.0;  // actuation_matrix[q_k][q_k]
+    out[5] = 0.0;  // actuation_matrix[q_k][q_h]
+    out[6] = 0.0;  // actuation_matrix[q_h][q_a]
+    out[7] = 0.0;  // actuation_matrix[q_h][q_k]
+    out[8] = 1.0;  // actuation_matrix[q_h][q_h]
   }
 }
 
 static const char* const k_q_names[] = {"q_a", "q_k", "q_h"};
 static const sinew_kernel_info k_kernels[] = {
-    {"potential", 1, 1, human_half_body_potential,
-     "potential energy U(q): gravity + elastic cables + springs, J"},
-    {"potential_gradient", 3, 1, human_half_body_potential_gradient,
-     "dU/dq, N*m (or N for prismatic coordinates)"},
-    {"potential_hessian", 3, 3, human_half_body_potential_hessian,
-     "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-    {"cable_lengths", 0, 1, human_half_body_cable_lengths, "cable lengths l(q), m"},
-    {"cable_length_jacobian", 0, 3, human_half_body_cable_length_jacobian,
-     "dl/dq (moment arms), m/rad"},
-    {"cable_length_hessian", 0, 3, human_half_body_cable_length_hessian,
-     "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
-    {"cable_tensions", 0, 1, human_half_body_cable_tensions,
-     "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>"},
-    {"com", 2, 1, human_half_body_com, "total centre of mass (x, y), m"},
-    {"com_jacobian", 2, 3, human_half_body_com_jacobian, "d com / dq, m/rad"},
-    {"static_residual", 3, 1, human_half_body_static_residual,
-     "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
-    {"static_residual_jacobian", 3, 3, human_half_body_static_residual_jacobian,
-     "d static_residual / dq, N*m/rad"},
-    {"joint_positions", 3, 2, human_half_body_joint_positions,
-     "world origin of each body frame (its joint), m"},
-    {"point_positions", 6, 2, human_half_body_point_positions,
-     "world position of each named point, m"},
-    {"kinetic_energy", 1, 1, human_half_body_kinetic_energy,
-     "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
-    {"mass_matrix", 3, 3, human_half_body_mass_matrix,
-     "mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic rows/columns)"},
-    {"gravity", 3, 1, human_half_body_gravity,
-     "G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m"},
-    {"bias", 3, 1, human_half_body_bias,
-     "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = generalized forces, N*m"},
-    {"coriolis_matrix", 3, 3, human_half_body_coriolis_matrix,
-     "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), N*m*s"},
-    {"com_velocity", 2, 1, human_half_body_com_velocity,
-     "total centre of mass velocity com_jacobian qd, m/s"},
-    {"com_bias", 2, 1, human_half_body_com_bias,
-     "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + com_bias, m/s^2"},
-    {"angular_momentum", 1, 1, human_half_body_angular_momentum,
-     "angular momentum about the world origin, world frame, kg m^2/s"},
-    {"angular_momentum_jacobian", 1, 3, human_half_body_angular_momentum_jacobian,
-     "d angular_momentum / d qd, kg m^2 (per unit qd)"},
-    {"centroidal_angular_momentum", 1, 1, human_half_body_centroidal_angular_momentum,
-     "angular momentum about the centre of mass, world frame, kg m^2/s"},
-    {"centroidal_angular_momentum_jacobian", 1, 3,
-     human_half_body_centroidal_angular_momentum_jacobian,
-     "d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg "
-     "m^2"},
-    {"actuation_matrix", 3, 3, human_half_body_actuation_matrix,
-     "B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1"},
+  {"potential", 1, 1, human_half_body_potential,
+   "potential energy U(q): gravity + elastic cables + springs, J"},
+  {"potential_gradient", 3, 1, human_half_body_potential_gradient,
+   "dU/dq, N*m (or N for prismatic coordinates)"},
+  {"potential_hessian", 3, 3, human_half_body_potential_hessian,
+   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
+  {"cable_lengths", 0, 1, human_half_body_cable_lengths, "cable lengths l(q), m"},
+  {"cable_length_jacobian", 0, 3, human_half_body_cable_length_jacobian,
+   "dl/dq (moment arms), m/rad"},
+  {"cable_length_hessian", 0, 3, human_half_body_cable_length_hessian,
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+  {"cable_tensions", 0, 1, human_half_body_cable_tensions,
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
+  {"com", 2, 1, human_half_body_com, "total centre of mass (x, y), m"},
+  {"com_jacobian", 2, 3, human_half_body_com_jacobian, "d com / dq, m/rad"},
+  {"static_residual", 3, 1, human_half_body_static_residual,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+  {"static_residual_jacobian", 3, 3, human_half_body_static_residual_jacobian,
+   "d static_residual / dq, N*m/rad"},
+  {"joint_positions", 3, 2, human_half_body_joint_positions,
+   "world origin of each body frame (its joint), m"},
+  {"point_positions", 6, 2, human_half_body_point_positions,
+   "world position of each named point, m"},
+  {"kinetic_energy", 1, 1, human_half_body_kinetic_energy,
+   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+  {"mass_matrix", 3, 3, human_half_body_mass_matrix,
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+  {"gravity", 3, 1, human_half_body_gravity, "G(q) = dU_gravity/dq, gravity part of the potential "
+   "gradient, N*m"},
+  {"bias", 3, 1, human_half_body_bias, "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = "
+   "generalized forces, N*m"},
+  {"coriolis_matrix", 3, 3, human_half_body_coriolis_matrix,
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+  {"com_velocity", 2, 1, human_half_body_com_velocity,
+   "total centre of mass velocity com_jacobian qd, m/s"},
+  {"com_bias", 2, 1, human_half_body_com_bias,
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+  {"angular_momentum", 1, 1, human_half_body_angular_momentum,
+   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+  {"angular_momentum_jacobian", 1, 3, human_half_body_angular_momentum_jacobian,
+   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+  {"centroidal_angular_momentum", 1, 1, human_half_body_centroidal_angular_momentum,
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+  {"centroidal_angular_momentum_jacobian", 1, 3,
+   human_half_body_centroidal_angular_momentum_jacobian,
+   "d centroidal_angular_momentum / d qd (angular part of the "
+   "centroidal momentum matrix), kg m^2"},
+  {"actuation_matrix", 3, 3, human_half_body_actuation_matrix,
+   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1"},
 };
-static const sinew_model_info k_model_info = {
-    "human_half_body",           3, 0, k_q_names, nullptr, nullptr, 25, k_kernels,
-    human_half_body_evaluate_all};
+static const sinew_model_info k_model_info = {"human_half_body", 3, 0, k_q_names, nullptr, nullptr,
+                                              25, k_kernels, human_half_body_evaluate_all};
 
 extern "C" const sinew_model_info* human_half_body_model_info(void) { return &k_model_info; }

@@ -96,7 +96,9 @@
 //        rows: z
 //   23: centroidal_angular_momentum_jacobian [1 x 3]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
-//        m^2 rows: z cols: q_a, q_k, q_h
+//        m^2
+//        rows: z
+//        cols: q_a, q_k, q_h
 //   24: actuation_matrix [3 x 3]
 //        B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1
 //        rows: q_a, q_k, q_h

@@ -715,16 +715,16 @@ extern "C" void human_leg_potential_hessian(const double* q, const double* qd, c
   const double t278 = 0.044144999999999997 * t277;
   const double t279 = t273 + t278;
   const double t280 = -t279;
-  out[0] = t135;   // potential_hessian[q_a][q_a]
-  out[1] = t159;   // potential_hessian[q_a][q_k]
-  out[2] = t200;   // potential_hessian[q_a][q_h]
-  out[3] = t205;   // potential_hessian[q_a][hip_2]
-  out[4] = t249;   // potential_hessian[q_a][knee_2]
-  out[5] = t280;   // potential_hessian[q_a][ankle_2]
-  out[6] = t159;   // potential_hessian[q_k][q_a]
-  out[7] = t159;   // potential_hessian[q_k][q_k]
-  out[8] = t200;   // potential_hessian[q_k][q_h]
-  out[9] = t205;   // potential_hessian[q_k][hip_2]
+  out[0] = t135;  // potential_hessian[q_a][q_a]
+  out[1] = t159;  // potential_hessian[q_a][q_k]
+  out[2] = t200;  // potential_hessian[q_a][q_h]
+  out[3] = t205;  // potential_hessian[q_a][hip_2]
+  out[4] = t249;  // potential_hessian[q_a][knee_2]
+  out[5] = t280;  // potential_hessian[q_a][ankle_2]
+  out[6] = t159;  // potential_hessian[q_k][q_a]
+  out[7] = t159;  // potential_hessian[q_k][q_k]
+  out[8] = t200;  // potential_hessian[q_k][q_h]
+  out[9] = t205;  // potential_hessian[q_k][hip_2]
   out[10] = t249;  // potential_hessian[q_k][knee_2]
   out[11] = t280;  // potential_hessian[q_k][ankle_2]
   out[12] = t200;  // potential_hessian[q_h][q_a]
@@ -1334,16 +1334,16 @@ extern "C" void human_leg_com_jacobian(const double* q, const double* qd, const 
   const double t366 = t0 * t267;
   const double t367 = 7.3698001965280055e-05 * t366;
   const double t368 = t365 - t367;
-  out[0] = t135;   // com_jacobian[x][q_a]
-  out[1] = t155;   // com_jacobian[x][q_k]
-  out[2] = t196;   // com_jacobian[x][q_h]
-  out[3] = t201;   // com_jacobian[x][hip_2]
-  out[4] = t245;   // com_jacobian[x][knee_2]
-  out[5] = t276;   // com_jacobian[x][ankle_2]
-  out[6] = t307;   // com_jacobian[y][q_a]
-  out[7] = t326;   // com_jacobian[y][q_k]
-  out[8] = t349;   // com_jacobian[y][q_h]
-  out[9] = t352;   // com_jacobian[y][hip_2]
+  out[0] = t135;  // com_jacobian[x][q_a]
+  out[1] = t155;  // com_jacobian[x][q_k]
+  out[2] = t196;  // com_jacobian[x][q_h]
+  out[3] = t201;  // com_jacobian[x][hip_2]
+  out[4] = t245;  // com_jacobian[x][knee_2]
+  out[5] = t276;  // com_jacobian[x][ankle_2]
+  out[6] = t307;  // com_jacobian[y][q_a]
+  out[7] = t326;  // com_jacobian[y][q_k]
+  out[8] = t349;  // com_jacobian[y][q_h]
+  out[9] = t352;  // com_jacobian[y][hip_2]
   out[10] = t363;  // com_jacobian[y][knee_2]
   out[11] = t368;  // com_jacobian[y][ankle_2]
 }
@@ -1917,16 +1917,16 @@ extern "C" void human_leg_static_residual_jacobian(const double* q, const double
   const double t278 = 0.044144999999999997 * t277;
   const double t279 = t273 + t278;
   const double t280 = -t279;
-  out[0] = t135;   // static_residual_jacobian[q_a][q_a]
-  out[1] = t159;   // static_residual_jacobian[q_a][q_k]
-  out[2] = t200;   // static_residual_jacobian[q_a][q_h]
-  out[3] = t205;   // static_residual_jacobian[q_a][hip_2]
-  out[4] = t249;   // static_residual_jacobian[q_a][knee_2]
-  out[5] = t280;   // static_residual_jacobian[q_a][ankle_2]
-  out[6] = t159;   // static_residual_jacobian[q_k][q_a]
-  out[7] = t159;   // static_residual_jacobian[q_k][q_k]
-  out[8] = t200;   // static_residual_jacobian[q_k][q_h]
-  out[9] = t205;   // static_residual_jacobian[q_k][hip_2]
+  out[0] = t135;  // static_residual_jacobian[q_a][q_a]
+  out[1] = t159;  // static_residual_jacobian[q_a][q_k]
+  out[2] = t200;  // static_residual_jacobian[q_a][q_h]
+  out[3] = t205;  // static_residual_jacobian[q_a][hip_2]
+  out[4] = t249;  // static_residual_jacobian[q_a][knee_2]
+  out[5] = t280;  // static_residual_jacobian[q_a][ankle_2]
+  out[6] = t159;  // static_residual_jacobian[q_k][q_a]
+  out[7] = t159;  // static_residual_jacobian[q_k][q_k]
+  out[8] = t200;  // static_residual_jacobian[q_k][q_h]
+  out[9] = t205;  // static_residual_jacobian[q_k][hip_2]
   out[10] = t249;  // static_residual_jacobian[q_k][knee_2]
   out[11] = t280;  // static_residual_jacobian[q_k][ankle_2]
   out[12] = t200;  // static_residual_jacobian[q_h][q_a]
@@ -2047,18 +2047,18 @@ extern "C" void human_leg_joint_positions(const double* q, const double* qd, con
   const double t88 = 0.002 * t87;
   const double t89 = t86 - t88;
   const double t90 = 0.070000000000000007 - t89;
-  out[0] = 0.0;                   // joint_positions[calf_1][x]
+  out[0] = 0.0;  // joint_positions[calf_1][x]
   out[1] = 0.070000000000000007;  // joint_positions[calf_1][y]
-  out[2] = t3;                    // joint_positions[thigh_1][x]
-  out[3] = t5;                    // joint_positions[thigh_1][y]
-  out[4] = t15;                   // joint_positions[trunk][x]
-  out[5] = t21;                   // joint_positions[trunk][y]
-  out[6] = t15;                   // joint_positions[thigh_2][x]
-  out[7] = t21;                   // joint_positions[thigh_2][y]
-  out[8] = t46;                   // joint_positions[calf_2][x]
-  out[9] = t52;                   // joint_positions[calf_2][y]
-  out[10] = t84;                  // joint_positions[foot_2][x]
-  out[11] = t90;                  // joint_positions[foot_2][y]
+  out[2] = t3;  // joint_positions[thigh_1][x]
+  out[3] = t5;  // joint_positions[thigh_1][y]
+  out[4] = t15;  // joint_positions[trunk][x]
+  out[5] = t21;  // joint_positions[trunk][y]
+  out[6] = t15;  // joint_positions[thigh_2][x]
+  out[7] = t21;  // joint_positions[thigh_2][y]
+  out[8] = t46;  // joint_positions[calf_2][x]
+  out[9] = t52;  // joint_positions[calf_2][y]
+  out[10] = t84;  // joint_positions[foot_2][x]
+  out[11] = t90;  // joint_positions[foot_2][y]
 }
 
 // point_positions [10 x 2]: world position of each named point, m
@@ -2268,26 +2268,26 @@ extern "C" void human_leg_point_positions(const double* q, const double* qd, con
   const double t204 = 0.002 * t203;
   const double t205 = t202 + t204;
   const double t206 = 0.070000000000000007 - t205;
-  out[0] = 0.0;                    // point_positions[ankle_1][x]
-  out[1] = 0.070000000000000007;   // point_positions[ankle_1][y]
+  out[0] = 0.0;  // point_positions[ankle_1][x]
+  out[1] = 0.070000000000000007;  // point_positions[ankle_1][y]
   out[2] = -0.050000000000000003;  // point_positions[heel_1][x]
-  out[3] = 0.0;                    // point_positions[heel_1][y]
-  out[4] = 0.14999999999999999;    // point_positions[toe_1][x]
-  out[5] = 0.0;                    // point_positions[toe_1][y]
-  out[6] = t3;                     // point_positions[knee_1][x]
-  out[7] = t5;                     // point_positions[knee_1][y]
-  out[8] = t15;                    // point_positions[hip_1][x]
-  out[9] = t21;                    // point_positions[hip_1][y]
-  out[10] = t39;                   // point_positions[head][x]
-  out[11] = t45;                   // point_positions[head][y]
-  out[12] = t68;                   // point_positions[knee_2][x]
-  out[13] = t74;                   // point_positions[knee_2][y]
-  out[14] = t106;                  // point_positions[ankle_2][x]
-  out[15] = t112;                  // point_positions[ankle_2][y]
-  out[16] = t155;                  // point_positions[heel_2][x]
-  out[17] = t161;                  // point_positions[heel_2][y]
-  out[18] = t200;                  // point_positions[toe_2][x]
-  out[19] = t206;                  // point_positions[toe_2][y]
+  out[3] = 0.0;  // point_positions[heel_1][y]
+  out[4] = 0.14999999999999999;  // point_positions[toe_1][x]
+  out[5] = 0.0;  // point_positions[toe_1][y]
+  out[6] = t3;  // point_positions[knee_1][x]
+  out[7] = t5;  // point_positions[knee_1][y]
+  out[8] = t15;  // point_positions[hip_1][x]
+  out[9] = t21;  // point_positions[hip_1][y]
+  out[10] = t39;  // point_positions[head][x]
+  out[11] = t45;  // point_positions[head][y]
+  out[12] = t68;  // point_positions[knee_2][x]
+  out[13] = t74;  // point_positions[knee_2][y]
+  out[14] = t106;  // point_positions[ankle_2][x]
+  out[15] = t112;  // point_positions[ankle_2][y]
+  out[16] = t155;  // point_positions[heel_2][x]
+  out[17] = t161;  // point_positions[heel_2][y]
+  out[18] = t200;  // point_positions[toe_2][x]
+  out[19] = t206;  // point_positions[toe_2][y]
 }
 
 // kinetic_energy [1 x 1]: kinetic energy T(q, qd) = 1/2 qd^T M qd, J
@@ -2434,7 +2434,8 @@ extern "C" void human_leg_kinetic_energy(const double* q, const double* qd, cons
 }
 
 // mass_matrix [6 x 6]: mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic
-// rows/columns) ops: 69 add, 72 mul, 0 div, 5 sincos
+// rows/columns)
+// ops: 69 add, 72 mul, 0 div, 5 sincos
 extern "C" void human_leg_mass_matrix(const double* q, const double* qd, const double* p,
                                       double* out) noexcept {
   (void)qd;
@@ -2585,41 +2586,41 @@ extern "C" void human_leg_mass_matrix(const double* q, const double* qd, const d
   const double t148 = t136 - t135;
   const double t149 = t41 - t40;
   const double t150 = t133 - t132;
-  out[0] = t59;                    // mass_matrix[q_a][q_a]
-  out[1] = t63;                    // mass_matrix[q_a][q_k]
-  out[2] = t72;                    // mass_matrix[q_a][q_h]
-  out[3] = t86;                    // mass_matrix[q_a][hip_2]
-  out[4] = t111;                   // mass_matrix[q_a][knee_2]
-  out[5] = t145;                   // mass_matrix[q_a][ankle_2]
-  out[6] = t63;                    // mass_matrix[q_k][q_a]
-  out[7] = t51;                    // mass_matrix[q_k][q_k]
-  out[8] = t67;                    // mass_matrix[q_k][q_h]
-  out[9] = t80;                    // mass_matrix[q_k][hip_2]
-  out[10] = t109;                  // mass_matrix[q_k][knee_2]
-  out[11] = t138;                  // mass_matrix[q_k][ankle_2]
-  out[12] = t72;                   // mass_matrix[q_h][q_a]
-  out[13] = t67;                   // mass_matrix[q_h][q_k]
-  out[14] = t47;                   // mass_matrix[q_h][q_h]
-  out[15] = t146;                  // mass_matrix[q_h][hip_2]
-  out[16] = t147;                  // mass_matrix[q_h][knee_2]
-  out[17] = t148;                  // mass_matrix[q_h][ankle_2]
-  out[18] = t86;                   // mass_matrix[hip_2][q_a]
-  out[19] = t80;                   // mass_matrix[hip_2][q_k]
-  out[20] = t146;                  // mass_matrix[hip_2][q_h]
-  out[21] = t146;                  // mass_matrix[hip_2][hip_2]
-  out[22] = t147;                  // mass_matrix[hip_2][knee_2]
-  out[23] = t148;                  // mass_matrix[hip_2][ankle_2]
-  out[24] = t111;                  // mass_matrix[knee_2][q_a]
-  out[25] = t109;                  // mass_matrix[knee_2][q_k]
-  out[26] = t147;                  // mass_matrix[knee_2][q_h]
-  out[27] = t147;                  // mass_matrix[knee_2][hip_2]
-  out[28] = t149;                  // mass_matrix[knee_2][knee_2]
-  out[29] = t150;                  // mass_matrix[knee_2][ankle_2]
-  out[30] = t145;                  // mass_matrix[ankle_2][q_a]
-  out[31] = t138;                  // mass_matrix[ankle_2][q_k]
-  out[32] = t148;                  // mass_matrix[ankle_2][q_h]
-  out[33] = t148;                  // mass_matrix[ankle_2][hip_2]
-  out[34] = t150;                  // mass_matrix[ankle_2][knee_2]
+  out[0] = t59;  // mass_matrix[q_a][q_a]
+  out[1] = t63;  // mass_matrix[q_a][q_k]
+  out[2] = t72;  // mass_matrix[q_a][q_h]
+  out[3] = t86;  // mass_matrix[q_a][hip_2]
+  out[4] = t111;  // mass_matrix[q_a][knee_2]
+  out[5] = t145;  // mass_matrix[q_a][ankle_2]
+  out[6] = t63;  // mass_matrix[q_k][q_a]
+  out[7] = t51;  // mass_matrix[q_k][q_k]
+  out[8] = t67;  // mass_matrix[q_k][q_h]
+  out[9] = t80;  // mass_matrix[q_k][hip_2]
+  out[10] = t109;  // mass_matrix[q_k][knee_2]
+  out[11] = t138;  // mass_matrix[q_k][ankle_2]
+  out[12] = t72;  // mass_matrix[q_h][q_a]
+  out[13] = t67;  // mass_matrix[q_h][q_k]
+  out[14] = t47;  // mass_matrix[q_h][q_h]
+  out[15] = t146;  // mass_matrix[q_h][hip_2]
+  out[16] = t147;  // mass_matrix[q_h][knee_2]
+  out[17] = t148;  // mass_matrix[q_h][ankle_2]
+  out[18] = t86;  // mass_matrix[hip_2][q_a]
+  out[19] = t80;  // mass_matrix[hip_2][q_k]
+  out[20] = t146;  // mass_matrix[hip_2][q_h]
+  out[21] = t146;  // mass_matrix[hip_2][hip_2]
+  out[22] = t147;  // mass_matrix[hip_2][knee_2]
+  out[23] = t148;  // mass_matrix[hip_2][ankle_2]
+  out[24] = t111;  // mass_matrix[knee_2][q_a]
+  out[25] = t109;  // mass_matrix[knee_2][q_k]
+  out[26] = t147;  // mass_matrix[knee_2][q_h]
+  out[27] = t147;  // mass_matrix[knee_2][hip_2]
+  out[28] = t149;  // mass_matrix[knee_2][knee_2]
+  out[29] = t150;  // mass_matrix[knee_2][ankle_2]
+  out[30] = t145;  // mass_matrix[ankle_2][q_a]
+  out[31] = t138;  // mass_matrix[ankle_2][q_k]
+  out[32] = t148;  // mass_matrix[ankle_2][q_h]
+  out[33] = t148;  // mass_matrix[ankle_2][hip_2]
+  out[34] = t150;  // mass_matrix[ankle_2][knee_2]
   out[35] = 0.012352500000000001;  // mass_matrix[ankle_2][ankle_2]
 }
 
@@ -3812,16 +3813,16 @@ extern "C" void human_leg_coriolis_matrix(const double* q, const double* qd, con
   const double t816 = -t815;
   const double t817 = 0.5 * t719;
   const double t818 = -t817;
-  out[0] = t326;   // coriolis_matrix[q_a][q_a]
-  out[1] = t523;   // coriolis_matrix[q_a][q_k]
-  out[2] = t645;   // coriolis_matrix[q_a][q_h]
-  out[3] = t659;   // coriolis_matrix[q_a][hip_2]
-  out[4] = t736;   // coriolis_matrix[q_a][knee_2]
-  out[5] = t783;   // coriolis_matrix[q_a][ankle_2]
-  out[6] = t785;   // coriolis_matrix[q_k][q_a]
-  out[7] = t787;   // coriolis_matrix[q_k][q_k]
-  out[8] = t788;   // coriolis_matrix[q_k][q_h]
-  out[9] = t789;   // coriolis_matrix[q_k][hip_2]
+  out[0] = t326;  // coriolis_matrix[q_a][q_a]
+  out[1] = t523;  // coriolis_matrix[q_a][q_k]
+  out[2] = t645;  // coriolis_matrix[q_a][q_h]
+  out[3] = t659;  // coriolis_matrix[q_a][hip_2]
+  out[4] = t736;  // coriolis_matrix[q_a][knee_2]
+  out[5] = t783;  // coriolis_matrix[q_a][ankle_2]
+  out[6] = t785;  // coriolis_matrix[q_k][q_a]
+  out[7] = t787;  // coriolis_matrix[q_k][q_k]
+  out[8] = t788;  // coriolis_matrix[q_k][q_h]
+  out[9] = t789;  // coriolis_matrix[q_k][hip_2]
   out[10] = t790;  // coriolis_matrix[q_k][knee_2]
   out[11] = t791;  // coriolis_matrix[q_k][ankle_2]
   out[12] = t792;  // coriolis_matrix[q_h][q_a]
@@ -3847,7 +3848,7 @@ extern "C" void human_leg_coriolis_matrix(const double* q, const double* qd, con
   out[32] = t816;  // coriolis_matrix[ankle_2][q_h]
   out[33] = t816;  // coriolis_matrix[ankle_2][hip_2]
   out[34] = t818;  // coriolis_matrix[ankle_2][knee_2]
-  out[35] = 0.0;   // coriolis_matrix[ankle_2][ankle_2]
+  out[35] = 0.0;  // coriolis_matrix[ankle_2][ankle_2]
 }
 
 // com_velocity [2 x 1]: total centre of mass velocity com_jacobian qd, m/s
@@ -5620,7 +5621,8 @@ extern "C" void human_leg_angular_momentum_jacobian(const double* q, const doubl
 }
 
 // centroidal_angular_momentum [1 x 1]: angular momentum about the centre of mass, world frame, kg
-// m^2/s ops: 245 add, 334 mul, 0 div, 6 sincos
+// m^2/s
+// ops: 245 add, 334 mul, 0 div, 6 sincos
 extern "C" void human_leg_centroidal_angular_momentum(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept {
   (void)p;
@@ -6213,7 +6215,8 @@ extern "C" void human_leg_centroidal_angular_momentum(const double* q, const dou
 }
 
 // centroidal_angular_momentum_jacobian [1 x 6]: d centroidal_angular_momentum / d qd (angular part
-// of the centroidal momentum matrix), kg m^2 ops: 240 add, 324 mul, 0 div, 6 sincos
+// of the centroidal momentum matrix), kg m^2
+// ops: 240 add, 324 mul, 0 div, 6 sincos
 extern "C" void human_leg_centroidal_angular_momentum_jacobian(const double* q, const double* qd,
                                                                const double* p,
                                                                double* out) noexcept {
@@ -6901,9 +6904,9 @@ extern "C" void human_leg_contact_positions(const double* q, const double* qd, c
   const double t101 = 0.002 * t100;
   const double t102 = t99 + t101;
   const double t103 = 0.070000000000000007 - t102;
-  out[0] = t52;   // contact_positions[heel_2][x]
-  out[1] = t58;   // contact_positions[heel_2][y]
-  out[2] = t97;   // contact_positions[toe_2][x]
+  out[0] = t52;  // contact_positions[heel_2][x]
+  out[1] = t58;  // contact_positions[heel_2][y]
+  out[2] = t97;  // contact_positions[toe_2][x]
   out[3] = t103;  // contact_positions[toe_2][y]
 }
 
@@ -7180,16 +7183,16 @@ extern "C" void human_leg_contact_jacobian(const double* q, const double* qd, co
   const double t270 = t1 * t246;
   const double t271 = 0.01 * t270;
   const double t272 = t269 - t271;
-  out[0] = t53;    // contact_jacobian[heel_2/x][q_a]
-  out[1] = t58;    // contact_jacobian[heel_2/x][q_k]
-  out[2] = t69;    // contact_jacobian[heel_2/x][q_h]
-  out[3] = t69;    // contact_jacobian[heel_2/x][hip_2]
-  out[4] = t91;    // contact_jacobian[heel_2/x][knee_2]
-  out[5] = t122;   // contact_jacobian[heel_2/x][ankle_2]
-  out[6] = t127;   // contact_jacobian[heel_2/y][q_a]
-  out[7] = t130;   // contact_jacobian[heel_2/y][q_k]
-  out[8] = t135;   // contact_jacobian[heel_2/y][q_h]
-  out[9] = t135;   // contact_jacobian[heel_2/y][hip_2]
+  out[0] = t53;  // contact_jacobian[heel_2/x][q_a]
+  out[1] = t58;  // contact_jacobian[heel_2/x][q_k]
+  out[2] = t69;  // contact_jacobian[heel_2/x][q_h]
+  out[3] = t69;  // contact_jacobian[heel_2/x][hip_2]
+  out[4] = t91;  // contact_jacobian[heel_2/x][knee_2]
+  out[5] = t122;  // contact_jacobian[heel_2/x][ankle_2]
+  out[6] = t127;  // contact_jacobian[heel_2/y][q_a]
+  out[7] = t130;  // contact_jacobian[heel_2/y][q_k]
+  out[8] = t135;  // contact_jacobian[heel_2/y][q_h]
+  out[9] = t135;  // contact_jacobian[heel_2/y][hip_2]
   out[10] = t141;  // contact_jacobian[heel_2/y][knee_2]
   out[11] = t146;  // contact_jacobian[heel_2/y][ankle_2]
   out[12] = t185;  // contact_jacobian[toe_2/x][q_a]
@@ -7678,22 +7681,23 @@ extern "C" void human_leg_contact_bias(const double* q, const double* qd, const 
 }
 
 // actuation_matrix [6 x 6]: B: generalized force = B tau, tau the joint actuator efforts (N*m or
-// N), 1 ops: 0 add, 0 mul, 0 div
+// N), 1
+// ops: 0 add, 0 mul, 0 div
 extern "C" void human_leg_actuation_matrix(const double* q, const double* qd, const double* p,
                                            double* out) noexcept {
   (void)q;
   (void)qd;
   (void)p;
-  out[0] = 1.0;   // actuation_matrix[q_a][q_a]
-  out[1] = 0.0;   // actuation_matrix[q_a][q_k]
-  out[2] = 0.0;   // actuation_matrix[q_a][q_h]
-  out[3] = 0.0;   // actuation_matrix[q_a][hip_2]
-  out[4] = 0.0;   // actuation_matrix[q_a][knee_2]
-  out[5] = 0.0;   // actuation_matrix[q_a][ankle_2]
-  out[6] = 0.0;   // actuation_matrix[q_k][q_a]
-  out[7] = 1.0;   // actuation_matrix[q_k][q_k]
-  out[8] = 0.0;   // actuation_matrix[q_k][q_h]
-  out[9] = 0.0;   // actuation_matrix[q_k][hip_2]
+  out[0] = 1.0;  // actuation_matrix[q_a][q_a]
+  out[1] = 0.0;  // actuation_matrix[q_a][q_k]
+  out[2] = 0.0;  // actuation_matrix[q_a][q_h]
+  out[3] = 0.0;  // actuation_matrix[q_a][hip_2]
+  out[4] = 0.0;  // actuation_matrix[q_a][knee_2]
+  out[5] = 0.0;  // actuation_matrix[q_a][ankle_2]
+  out[6] = 0.0;  // actuation_matrix[q_k][q_a]
+  out[7] = 1.0;  // actuation_matrix[q_k][q_k]
+  out[8] = 0.0;  // actuation_matrix[q_k][q_h]
+  out[9] = 0.0;  // actuation_matrix[q_k][hip_2]
   out[10] = 0.0;  // actuation_matrix[q_k][knee_2]
   out[11] = 0.0;  // actuation_matrix[q_k][ankle_2]
   out[12] = 0.0;  // actuation_matrix[q_h][q_a]
@@ -8962,50 +8966,50 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     out[0] = t1235;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [6 x 1]
-    out[0] = t156;                    // potential_gradient[q_a]
-    out[1] = t180;                    // potential_gradient[q_k]
-    out[2] = t221;                    // potential_gradient[q_h]
-    out[3] = t226;                    // potential_gradient[hip_2]
-    out[4] = t270;                    // potential_gradient[knee_2]
-    out[5] = t300;                    // potential_gradient[ankle_2]
+    out[0] = t156;  // potential_gradient[q_a]
+    out[1] = t180;  // potential_gradient[q_k]
+    out[2] = t221;  // potential_gradient[q_h]
+    out[3] = t226;  // potential_gradient[hip_2]
+    out[4] = t270;  // potential_gradient[knee_2]
+    out[5] = t300;  // potential_gradient[ankle_2]
   }
   if (double* const out = outs[2]) {  // potential_hessian [6 x 6]
-    out[0] = t310;                    // potential_hessian[q_a][q_a]
-    out[1] = t329;                    // potential_hessian[q_a][q_k]
-    out[2] = t352;                    // potential_hessian[q_a][q_h]
-    out[3] = t357;                    // potential_hessian[q_a][hip_2]
-    out[4] = t368;                    // potential_hessian[q_a][knee_2]
-    out[5] = t374;                    // potential_hessian[q_a][ankle_2]
-    out[6] = t329;                    // potential_hessian[q_k][q_a]
-    out[7] = t329;                    // potential_hessian[q_k][q_k]
-    out[8] = t352;                    // potential_hessian[q_k][q_h]
-    out[9] = t357;                    // potential_hessian[q_k][hip_2]
-    out[10] = t368;                   // potential_hessian[q_k][knee_2]
-    out[11] = t374;                   // potential_hessian[q_k][ankle_2]
-    out[12] = t352;                   // potential_hessian[q_h][q_a]
-    out[13] = t352;                   // potential_hessian[q_h][q_k]
-    out[14] = t352;                   // potential_hessian[q_h][q_h]
-    out[15] = t357;                   // potential_hessian[q_h][hip_2]
-    out[16] = t368;                   // potential_hessian[q_h][knee_2]
-    out[17] = t374;                   // potential_hessian[q_h][ankle_2]
-    out[18] = t357;                   // potential_hessian[hip_2][q_a]
-    out[19] = t357;                   // potential_hessian[hip_2][q_k]
-    out[20] = t357;                   // potential_hessian[hip_2][q_h]
-    out[21] = t357;                   // potential_hessian[hip_2][hip_2]
-    out[22] = t368;                   // potential_hessian[hip_2][knee_2]
-    out[23] = t374;                   // potential_hessian[hip_2][ankle_2]
-    out[24] = t368;                   // potential_hessian[knee_2][q_a]
-    out[25] = t368;                   // potential_hessian[knee_2][q_k]
-    out[26] = t368;                   // potential_hessian[knee_2][q_h]
-    out[27] = t368;                   // potential_hessian[knee_2][hip_2]
-    out[28] = t368;                   // potential_hessian[knee_2][knee_2]
-    out[29] = t374;                   // potential_hessian[knee_2][ankle_2]
-    out[30] = t374;                   // potential_hessian[ankle_2][q_a]
-    out[31] = t374;                   // potential_hessian[ankle_2][q_k]
-    out[32] = t374;                   // potential_hessian[ankle_2][q_h]
-    out[33] = t374;                   // potential_hessian[ankle_2][hip_2]
-    out[34] = t374;                   // potential_hessian[ankle_2][knee_2]
-    out[35] = t374;                   // potential_hessian[ankle_2][ankle_2]
+    out[0] = t310;  // potential_hessian[q_a][q_a]
+    out[1] = t329;  // potential_hessian[q_a][q_k]
+    out[2] = t352;  // potential_hessian[q_a][q_h]
+    out[3] = t357;  // potential_hessian[q_a][hip_2]
+    out[4] = t368;  // potential_hessian[q_a][knee_2]
+    out[5] = t374;  // potential_hessian[q_a][ankle_2]
+    out[6] = t329;  // potential_hessian[q_k][q_a]
+    out[7] = t329;  // potential_hessian[q_k][q_k]
+    out[8] = t352;  // potential_hessian[q_k][q_h]
+    out[9] = t357;  // potential_hessian[q_k][hip_2]
+    out[10] = t368;  // potential_hessian[q_k][knee_2]
+    out[11] = t374;  // potential_hessian[q_k][ankle_2]
+    out[12] = t352;  // potential_hessian[q_h][q_a]
+    out[13] = t352;  // potential_hessian[q_h][q_k]
+    out[14] = t352;  // potential_hessian[q_h][q_h]
+    out[15] = t357;  // potential_hessian[q_h][hip_2]
+    out[16] = t368;  // potential_hessian[q_h][knee_2]
+    out[17] = t374;  // potential_hessian[q_h][ankle_2]
+    out[18] = t357;  // potential_hessian[hip_2][q_a]
+    out[19] = t357;  // potential_hessian[hip_2][q_k]
+    out[20] = t357;  // potential_hessian[hip_2][q_h]
+    out[21] = t357;  // potential_hessian[hip_2][hip_2]
+    out[22] = t368;  // potential_hessian[hip_2][knee_2]
+    out[23] = t374;  // potential_hessian[hip_2][ankle_2]
+    out[24] = t368;  // potential_hessian[knee_2][q_a]
+    out[25] = t368;  // potential_hessian[knee_2][q_k]
+    out[26] = t368;  // potential_hessian[knee_2][q_h]
+    out[27] = t368;  // potential_hessian[knee_2][hip_2]
+    out[28] = t368;  // potential_hessian[knee_2][knee_2]
+    out[29] = t374;  // potential_hessian[knee_2][ankle_2]
+    out[30] = t374;  // potential_hessian[ankle_2][q_a]
+    out[31] = t374;  // potential_hessian[ankle_2][q_k]
+    out[32] = t374;  // potential_hessian[ankle_2][q_h]
+    out[33] = t374;  // potential_hessian[ankle_2][hip_2]
+    out[34] = t374;  // potential_hessian[ankle_2][knee_2]
+    out[35] = t374;  // potential_hessian[ankle_2][ankle_2]
   }
   if (double* const out = outs[3]) {  // cable_lengths [0 x 1]
   }
@@ -9019,7 +9023,7 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t1236 = t413 - 0.070000000000000007;
     const double t1237 = t1236 - t414;
     const double t1238 = t396 - t1237;
-    out[0] = t395;   // com[x]
+    out[0] = t395;  // com[x]
     out[1] = t1238;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 6]
@@ -9108,78 +9112,78 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t1321 = 7.3698001965280055e-05 * t293;
     const double t1322 = 7.3698001965280055e-05 * t298;
     const double t1323 = t1321 - t1322;
-    out[0] = t1240;   // com_jacobian[x][q_a]
-    out[1] = t1250;   // com_jacobian[x][q_k]
-    out[2] = t1265;   // com_jacobian[x][q_h]
-    out[3] = t1270;   // com_jacobian[x][hip_2]
-    out[4] = t1277;   // com_jacobian[x][knee_2]
-    out[5] = t1281;   // com_jacobian[x][ankle_2]
-    out[6] = t395;    // com_jacobian[y][q_a]
-    out[7] = t1295;   // com_jacobian[y][q_k]
-    out[8] = t1310;   // com_jacobian[y][q_h]
-    out[9] = t1313;   // com_jacobian[y][hip_2]
+    out[0] = t1240;  // com_jacobian[x][q_a]
+    out[1] = t1250;  // com_jacobian[x][q_k]
+    out[2] = t1265;  // com_jacobian[x][q_h]
+    out[3] = t1270;  // com_jacobian[x][hip_2]
+    out[4] = t1277;  // com_jacobian[x][knee_2]
+    out[5] = t1281;  // com_jacobian[x][ankle_2]
+    out[6] = t395;  // com_jacobian[y][q_a]
+    out[7] = t1295;  // com_jacobian[y][q_k]
+    out[8] = t1310;  // com_jacobian[y][q_h]
+    out[9] = t1313;  // com_jacobian[y][hip_2]
     out[10] = t1320;  // com_jacobian[y][knee_2]
     out[11] = t1323;  // com_jacobian[y][ankle_2]
   }
   if (double* const out = outs[9]) {  // static_residual [6 x 1]
-    out[0] = t156;                    // static_residual[q_a]
-    out[1] = t180;                    // static_residual[q_k]
-    out[2] = t221;                    // static_residual[q_h]
-    out[3] = t226;                    // static_residual[hip_2]
-    out[4] = t270;                    // static_residual[knee_2]
-    out[5] = t300;                    // static_residual[ankle_2]
+    out[0] = t156;  // static_residual[q_a]
+    out[1] = t180;  // static_residual[q_k]
+    out[2] = t221;  // static_residual[q_h]
+    out[3] = t226;  // static_residual[hip_2]
+    out[4] = t270;  // static_residual[knee_2]
+    out[5] = t300;  // static_residual[ankle_2]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [6 x 6]
-    out[0] = t310;                     // static_residual_jacobian[q_a][q_a]
-    out[1] = t329;                     // static_residual_jacobian[q_a][q_k]
-    out[2] = t352;                     // static_residual_jacobian[q_a][q_h]
-    out[3] = t357;                     // static_residual_jacobian[q_a][hip_2]
-    out[4] = t368;                     // static_residual_jacobian[q_a][knee_2]
-    out[5] = t374;                     // static_residual_jacobian[q_a][ankle_2]
-    out[6] = t329;                     // static_residual_jacobian[q_k][q_a]
-    out[7] = t329;                     // static_residual_jacobian[q_k][q_k]
-    out[8] = t352;                     // static_residual_jacobian[q_k][q_h]
-    out[9] = t357;                     // static_residual_jacobian[q_k][hip_2]
-    out[10] = t368;                    // static_residual_jacobian[q_k][knee_2]
-    out[11] = t374;                    // static_residual_jacobian[q_k][ankle_2]
-    out[12] = t352;                    // static_residual_jacobian[q_h][q_a]
-    out[13] = t352;                    // static_residual_jacobian[q_h][q_k]
-    out[14] = t352;                    // static_residual_jacobian[q_h][q_h]
-    out[15] = t357;                    // static_residual_jacobian[q_h][hip_2]
-    out[16] = t368;                    // static_residual_jacobian[q_h][knee_2]
-    out[17] = t374;                    // static_residual_jacobian[q_h][ankle_2]
-    out[18] = t357;                    // static_residual_jacobian[hip_2][q_a]
-    out[19] = t357;                    // static_residual_jacobian[hip_2][q_k]
-    out[20] = t357;                    // static_residual_jacobian[hip_2][q_h]
-    out[21] = t357;                    // static_residual_jacobian[hip_2][hip_2]
-    out[22] = t368;                    // static_residual_jacobian[hip_2][knee_2]
-    out[23] = t374;                    // static_residual_jacobian[hip_2][ankle_2]
-    out[24] = t368;                    // static_residual_jacobian[knee_2][q_a]
-    out[25] = t368;                    // static_residual_jacobian[knee_2][q_k]
-    out[26] = t368;                    // static_residual_jacobian[knee_2][q_h]
-    out[27] = t368;                    // static_residual_jacobian[knee_2][hip_2]
-    out[28] = t368;                    // static_residual_jacobian[knee_2][knee_2]
-    out[29] = t374;                    // static_residual_jacobian[knee_2][ankle_2]
-    out[30] = t374;                    // static_residual_jacobian[ankle_2][q_a]
-    out[31] = t374;                    // static_residual_jacobian[ankle_2][q_k]
-    out[32] = t374;                    // static_residual_jacobian[ankle_2][q_h]
-    out[33] = t374;                    // static_residual_jacobian[ankle_2][hip_2]
-    out[34] = t374;                    // static_residual_jacobian[ankle_2][knee_2]
-    out[35] = t374;                    // static_residual_jacobian[ankle_2][ankle_2]
+    out[0] = t310;  // static_residual_jacobian[q_a][q_a]
+    out[1] = t329;  // static_residual_jacobian[q_a][q_k]
+    out[2] = t352;  // static_residual_jacobian[q_a][q_h]
+    out[3] = t357;  // static_residual_jacobian[q_a][hip_2]
+    out[4] = t368;  // static_residual_jacobian[q_a][knee_2]
+    out[5] = t374;  // static_residual_jacobian[q_a][ankle_2]
+    out[6] = t329;  // static_residual_jacobian[q_k][q_a]
+    out[7] = t329;  // static_residual_jacobian[q_k][q_k]
+    out[8] = t352;  // static_residual_jacobian[q_k][q_h]
+    out[9] = t357;  // static_residual_jacobian[q_k][hip_2]
+    out[10] = t368;  // static_residual_jacobian[q_k][knee_2]
+    out[11] = t374;  // static_residual_jacobian[q_k][ankle_2]
+    out[12] = t352;  // static_residual_jacobian[q_h][q_a]
+    out[13] = t352;  // static_residual_jacobian[q_h][q_k]
+    out[14] = t352;  // static_residual_jacobian[q_h][q_h]
+    out[15] = t357;  // static_residual_jacobian[q_h][hip_2]
+    out[16] = t368;  // static_residual_jacobian[q_h][knee_2]
+    out[17] = t374;  // static_residual_jacobian[q_h][ankle_2]
+    out[18] = t357;  // static_residual_jacobian[hip_2][q_a]
+    out[19] = t357;  // static_residual_jacobian[hip_2][q_k]
+    out[20] = t357;  // static_residual_jacobian[hip_2][q_h]
+    out[21] = t357;  // static_residual_jacobian[hip_2][hip_2]
+    out[22] = t368;  // static_residual_jacobian[hip_2][knee_2]
+    out[23] = t374;  // static_residual_jacobian[hip_2][ankle_2]
+    out[24] = t368;  // static_residual_jacobian[knee_2][q_a]
+    out[25] = t368;  // static_residual_jacobian[knee_2][q_k]
+    out[26] = t368;  // static_residual_jacobian[knee_2][q_h]
+    out[27] = t368;  // static_residual_jacobian[knee_2][hip_2]
+    out[28] = t368;  // static_residual_jacobian[knee_2][knee_2]
+    out[29] = t374;  // static_residual_jacobian[knee_2][ankle_2]
+    out[30] = t374;  // static_residual_jacobian[ankle_2][q_a]
+    out[31] = t374;  // static_residual_jacobian[ankle_2][q_k]
+    out[32] = t374;  // static_residual_jacobian[ankle_2][q_h]
+    out[33] = t374;  // static_residual_jacobian[ankle_2][hip_2]
+    out[34] = t374;  // static_residual_jacobian[ankle_2][knee_2]
+    out[35] = t374;  // static_residual_jacobian[ankle_2][ankle_2]
   }
   if (double* const out = outs[11]) {  // joint_positions [6 x 2]
-    out[0] = 0.0;                      // joint_positions[calf_1][x]
-    out[1] = 0.070000000000000007;     // joint_positions[calf_1][y]
-    out[2] = t416;                     // joint_positions[thigh_1][x]
-    out[3] = t418;                     // joint_positions[thigh_1][y]
-    out[4] = t425;                     // joint_positions[trunk][x]
-    out[5] = t430;                     // joint_positions[trunk][y]
-    out[6] = t425;                     // joint_positions[thigh_2][x]
-    out[7] = t430;                     // joint_positions[thigh_2][y]
-    out[8] = t444;                     // joint_positions[calf_2][x]
-    out[9] = t450;                     // joint_positions[calf_2][y]
-    out[10] = t478;                    // joint_positions[foot_2][x]
-    out[11] = t484;                    // joint_positions[foot_2][y]
+    out[0] = 0.0;  // joint_positions[calf_1][x]
+    out[1] = 0.070000000000000007;  // joint_positions[calf_1][y]
+    out[2] = t416;  // joint_positions[thigh_1][x]
+    out[3] = t418;  // joint_positions[thigh_1][y]
+    out[4] = t425;  // joint_positions[trunk][x]
+    out[5] = t430;  // joint_positions[trunk][y]
+    out[6] = t425;  // joint_positions[thigh_2][x]
+    out[7] = t430;  // joint_positions[thigh_2][y]
+    out[8] = t444;  // joint_positions[calf_2][x]
+    out[9] = t450;  // joint_positions[calf_2][y]
+    out[10] = t478;  // joint_positions[foot_2][x]
+    out[11] = t484;  // joint_positions[foot_2][y]
   }
   if (double* const out = outs[12]) {  // point_positions [10 x 2]
     const double t1324 = 405.0 * t66;
@@ -9202,26 +9206,26 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t1341 = 0.002 * t1340;
     const double t1342 = t1339 + t1341;
     const double t1343 = 0.070000000000000007 - t1342;
-    out[0] = 0.0;                    // point_positions[ankle_1][x]
-    out[1] = 0.070000000000000007;   // point_positions[ankle_1][y]
+    out[0] = 0.0;  // point_positions[ankle_1][x]
+    out[1] = 0.070000000000000007;  // point_positions[ankle_1][y]
     out[2] = -0.050000000000000003;  // point_positions[heel_1][x]
-    out[3] = 0.0;                    // point_positions[heel_1][y]
-    out[4] = 0.14999999999999999;    // point_positions[toe_1][x]
-    out[5] = 0.0;                    // point_positions[toe_1][y]
-    out[6] = t416;                   // point_positions[knee_1][x]
-    out[7] = t418;                   // point_positions[knee_1][y]
-    out[8] = t425;                   // point_positions[hip_1][x]
-    out[9] = t430;                   // point_positions[hip_1][y]
-    out[10] = t1337;                 // point_positions[head][x]
-    out[11] = t1343;                 // point_positions[head][y]
-    out[12] = t444;                  // point_positions[knee_2][x]
-    out[13] = t450;                  // point_positions[knee_2][y]
-    out[14] = t478;                  // point_positions[ankle_2][x]
-    out[15] = t484;                  // point_positions[ankle_2][y]
-    out[16] = t523;                  // point_positions[heel_2][x]
-    out[17] = t529;                  // point_positions[heel_2][y]
-    out[18] = t568;                  // point_positions[toe_2][x]
-    out[19] = t574;                  // point_positions[toe_2][y]
+    out[3] = 0.0;  // point_positions[heel_1][y]
+    out[4] = 0.14999999999999999;  // point_positions[toe_1][x]
+    out[5] = 0.0;  // point_positions[toe_1][y]
+    out[6] = t416;  // point_positions[knee_1][x]
+    out[7] = t418;  // point_positions[knee_1][y]
+    out[8] = t425;  // point_positions[hip_1][x]
+    out[9] = t430;  // point_positions[hip_1][y]
+    out[10] = t1337;  // point_positions[head][x]
+    out[11] = t1343;  // point_positions[head][y]
+    out[12] = t444;  // point_positions[knee_2][x]
+    out[13] = t450;  // point_positions[knee_2][y]
+    out[14] = t478;  // point_positions[ankle_2][x]
+    out[15] = t484;  // point_positions[ankle_2][y]
+    out[16] = t523;  // point_positions[heel_2][x]
+    out[17] = t529;  // point_positions[heel_2][y]
+    out[18] = t568;  // point_positions[toe_2][x]
+    out[19] = t574;  // point_positions[toe_2][y]
   }
   if (double* const out = outs[13]) {  // kinetic_energy [1 x 1]
     const double t1344 = t586 * t586;
@@ -9402,41 +9406,41 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t1516 = t1504 - t1503;
     const double t1517 = t1413 - t1412;
     const double t1518 = t1501 - t1500;
-    out[0] = t1427;                  // mass_matrix[q_a][q_a]
-    out[1] = t1431;                  // mass_matrix[q_a][q_k]
-    out[2] = t1440;                  // mass_matrix[q_a][q_h]
-    out[3] = t1454;                  // mass_matrix[q_a][hip_2]
-    out[4] = t1479;                  // mass_matrix[q_a][knee_2]
-    out[5] = t1513;                  // mass_matrix[q_a][ankle_2]
-    out[6] = t1431;                  // mass_matrix[q_k][q_a]
-    out[7] = t1423;                  // mass_matrix[q_k][q_k]
-    out[8] = t1435;                  // mass_matrix[q_k][q_h]
-    out[9] = t1448;                  // mass_matrix[q_k][hip_2]
-    out[10] = t1477;                 // mass_matrix[q_k][knee_2]
-    out[11] = t1506;                 // mass_matrix[q_k][ankle_2]
-    out[12] = t1440;                 // mass_matrix[q_h][q_a]
-    out[13] = t1435;                 // mass_matrix[q_h][q_k]
-    out[14] = t1419;                 // mass_matrix[q_h][q_h]
-    out[15] = t1514;                 // mass_matrix[q_h][hip_2]
-    out[16] = t1515;                 // mass_matrix[q_h][knee_2]
-    out[17] = t1516;                 // mass_matrix[q_h][ankle_2]
-    out[18] = t1454;                 // mass_matrix[hip_2][q_a]
-    out[19] = t1448;                 // mass_matrix[hip_2][q_k]
-    out[20] = t1514;                 // mass_matrix[hip_2][q_h]
-    out[21] = t1514;                 // mass_matrix[hip_2][hip_2]
-    out[22] = t1515;                 // mass_matrix[hip_2][knee_2]
-    out[23] = t1516;                 // mass_matrix[hip_2][ankle_2]
-    out[24] = t1479;                 // mass_matrix[knee_2][q_a]
-    out[25] = t1477;                 // mass_matrix[knee_2][q_k]
-    out[26] = t1515;                 // mass_matrix[knee_2][q_h]
-    out[27] = t1515;                 // mass_matrix[knee_2][hip_2]
-    out[28] = t1517;                 // mass_matrix[knee_2][knee_2]
-    out[29] = t1518;                 // mass_matrix[knee_2][ankle_2]
-    out[30] = t1513;                 // mass_matrix[ankle_2][q_a]
-    out[31] = t1506;                 // mass_matrix[ankle_2][q_k]
-    out[32] = t1516;                 // mass_matrix[ankle_2][q_h]
-    out[33] = t1516;                 // mass_matrix[ankle_2][hip_2]
-    out[34] = t1518;                 // mass_matrix[ankle_2][knee_2]
+    out[0] = t1427;  // mass_matrix[q_a][q_a]
+    out[1] = t1431;  // mass_matrix[q_a][q_k]
+    out[2] = t1440;  // mass_matrix[q_a][q_h]
+    out[3] = t1454;  // mass_matrix[q_a][hip_2]
+    out[4] = t1479;  // mass_matrix[q_a][knee_2]
+    out[5] = t1513;  // mass_matrix[q_a][ankle_2]
+    out[6] = t1431;  // mass_matrix[q_k][q_a]
+    out[7] = t1423;  // mass_matrix[q_k][q_k]
+    out[8] = t1435;  // mass_matrix[q_k][q_h]
+    out[9] = t1448;  // mass_matrix[q_k][hip_2]
+    out[10] = t1477;  // mass_matrix[q_k][knee_2]
+    out[11] = t1506;  // mass_matrix[q_k][ankle_2]
+    out[12] = t1440;  // mass_matrix[q_h][q_a]
+    out[13] = t1435;  // mass_matrix[q_h][q_k]
+    out[14] = t1419;  // mass_matrix[q_h][q_h]
+    out[15] = t1514;  // mass_matrix[q_h][hip_2]
+    out[16] = t1515;  // mass_matrix[q_h][knee_2]
+    out[17] = t1516;  // mass_matrix[q_h][ankle_2]
+    out[18] = t1454;  // mass_matrix[hip_2][q_a]
+    out[19] = t1448;  // mass_matrix[hip_2][q_k]
+    out[20] = t1514;  // mass_matrix[hip_2][q_h]
+    out[21] = t1514;  // mass_matrix[hip_2][hip_2]
+    out[22] = t1515;  // mass_matrix[hip_2][knee_2]
+    out[23] = t1516;  // mass_matrix[hip_2][ankle_2]
+    out[24] = t1479;  // mass_matrix[knee_2][q_a]
+    out[25] = t1477;  // mass_matrix[knee_2][q_k]
+    out[26] = t1515;  // mass_matrix[knee_2][q_h]
+    out[27] = t1515;  // mass_matrix[knee_2][hip_2]
+    out[28] = t1517;  // mass_matrix[knee_2][knee_2]
+    out[29] = t1518;  // mass_matrix[knee_2][ankle_2]
+    out[30] = t1513;  // mass_matrix[ankle_2][q_a]
+    out[31] = t1506;  // mass_matrix[ankle_2][q_k]
+    out[32] = t1516;  // mass_matrix[ankle_2][q_h]
+    out[33] = t1516;  // mass_matrix[ankle_2][hip_2]
+    out[34] = t1518;  // mass_matrix[ankle_2][knee_2]
     out[35] = 0.012352500000000001;  // mass_matrix[ankle_2][ankle_2]
   }
   if (double* const out = outs[15]) {  // gravity [6 x 1]
@@ -10422,16 +10426,16 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t2482 = -t2481;
     const double t2483 = 0.5 * t2385;
     const double t2484 = -t2483;
-    out[0] = t1992;   // coriolis_matrix[q_a][q_a]
-    out[1] = t2189;   // coriolis_matrix[q_a][q_k]
-    out[2] = t2311;   // coriolis_matrix[q_a][q_h]
-    out[3] = t2325;   // coriolis_matrix[q_a][hip_2]
-    out[4] = t2402;   // coriolis_matrix[q_a][knee_2]
-    out[5] = t2449;   // coriolis_matrix[q_a][ankle_2]
-    out[6] = t2451;   // coriolis_matrix[q_k][q_a]
-    out[7] = t2453;   // coriolis_matrix[q_k][q_k]
-    out[8] = t2454;   // coriolis_matrix[q_k][q_h]
-    out[9] = t2455;   // coriolis_matrix[q_k][hip_2]
+    out[0] = t1992;  // coriolis_matrix[q_a][q_a]
+    out[1] = t2189;  // coriolis_matrix[q_a][q_k]
+    out[2] = t2311;  // coriolis_matrix[q_a][q_h]
+    out[3] = t2325;  // coriolis_matrix[q_a][hip_2]
+    out[4] = t2402;  // coriolis_matrix[q_a][knee_2]
+    out[5] = t2449;  // coriolis_matrix[q_a][ankle_2]
+    out[6] = t2451;  // coriolis_matrix[q_k][q_a]
+    out[7] = t2453;  // coriolis_matrix[q_k][q_k]
+    out[8] = t2454;  // coriolis_matrix[q_k][q_h]
+    out[9] = t2455;  // coriolis_matrix[q_k][hip_2]
     out[10] = t2456;  // coriolis_matrix[q_k][knee_2]
     out[11] = t2457;  // coriolis_matrix[q_k][ankle_2]
     out[12] = t2458;  // coriolis_matrix[q_h][q_a]
@@ -10457,7 +10461,7 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     out[32] = t2482;  // coriolis_matrix[ankle_2][q_h]
     out[33] = t2482;  // coriolis_matrix[ankle_2][hip_2]
     out[34] = t2484;  // coriolis_matrix[ankle_2][knee_2]
-    out[35] = 0.0;    // coriolis_matrix[ankle_2][ankle_2]
+    out[35] = 0.0;  // coriolis_matrix[ankle_2][ankle_2]
   }
   if (double* const out = outs[18]) {  // com_velocity [2 x 1]
     const double t2485 = 2.6203734032099575e-09 * t692;
@@ -10722,10 +10726,10 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     out[5] = t2716;  // centroidal_angular_momentum_jacobian[ankle_2]
   }
   if (double* const out = outs[24]) {  // contact_positions [2 x 2]
-    out[0] = t523;                     // contact_positions[heel_2][x]
-    out[1] = t529;                     // contact_positions[heel_2][y]
-    out[2] = t568;                     // contact_positions[toe_2][x]
-    out[3] = t574;                     // contact_positions[toe_2][y]
+    out[0] = t523;  // contact_positions[heel_2][x]
+    out[1] = t529;  // contact_positions[heel_2][y]
+    out[2] = t568;  // contact_positions[toe_2][x]
+    out[3] = t574;  // contact_positions[toe_2][y]
   }
   if (double* const out = outs[25]) {  // contact_jacobian [4 x 6]
     const double t2717 = t527 + t525;
@@ -10778,25 +10782,25 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     const double t2764 = 0.01 * t1223;
     const double t2765 = 0.01 * t1224;
     const double t2766 = t2764 - t2765;
-    out[0] = t2718;   // contact_jacobian[heel_2/x][q_a]
-    out[1] = t2721;   // contact_jacobian[heel_2/x][q_k]
-    out[2] = t2725;   // contact_jacobian[heel_2/x][q_h]
-    out[3] = t2725;   // contact_jacobian[heel_2/x][hip_2]
-    out[4] = t2728;   // contact_jacobian[heel_2/x][knee_2]
-    out[5] = t2732;   // contact_jacobian[heel_2/x][ankle_2]
-    out[6] = t523;    // contact_jacobian[heel_2/y][q_a]
-    out[7] = t2734;   // contact_jacobian[heel_2/y][q_k]
-    out[8] = t2737;   // contact_jacobian[heel_2/y][q_h]
-    out[9] = t2737;   // contact_jacobian[heel_2/y][hip_2]
+    out[0] = t2718;  // contact_jacobian[heel_2/x][q_a]
+    out[1] = t2721;  // contact_jacobian[heel_2/x][q_k]
+    out[2] = t2725;  // contact_jacobian[heel_2/x][q_h]
+    out[3] = t2725;  // contact_jacobian[heel_2/x][hip_2]
+    out[4] = t2728;  // contact_jacobian[heel_2/x][knee_2]
+    out[5] = t2732;  // contact_jacobian[heel_2/x][ankle_2]
+    out[6] = t523;  // contact_jacobian[heel_2/y][q_a]
+    out[7] = t2734;  // contact_jacobian[heel_2/y][q_k]
+    out[8] = t2737;  // contact_jacobian[heel_2/y][q_h]
+    out[9] = t2737;  // contact_jacobian[heel_2/y][hip_2]
     out[10] = t2741;  // contact_jacobian[heel_2/y][knee_2]
     out[11] = t2744;  // contact_jacobian[heel_2/y][ankle_2]
-    out[12] = t573;   // contact_jacobian[toe_2/x][q_a]
+    out[12] = t573;  // contact_jacobian[toe_2/x][q_a]
     out[13] = t2746;  // contact_jacobian[toe_2/x][q_k]
     out[14] = t2749;  // contact_jacobian[toe_2/x][q_h]
     out[15] = t2749;  // contact_jacobian[toe_2/x][hip_2]
     out[16] = t2752;  // contact_jacobian[toe_2/x][knee_2]
     out[17] = t2755;  // contact_jacobian[toe_2/x][ankle_2]
-    out[18] = t568;   // contact_jacobian[toe_2/y][q_a]
+    out[18] = t568;  // contact_jacobian[toe_2/y][q_a]
     out[19] = t2757;  // contact_jacobian[toe_2/y][q_k]
     out[20] = t2760;  // contact_jacobian[toe_2/y][q_h]
     out[21] = t2760;  // contact_jacobian[toe_2/y][hip_2]
@@ -11064,100 +11068,98 @@ extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const 
     out[3] = t3020;  // contact_bias[toe_2/y]
   }
   if (double* const out = outs[27]) {  // actuation_matrix [6 x 6]
-    out[0] = 1.0;                      // actuation_matrix[q_a][q_a]
-    out[1] = 0.0;                      // actuation_matrix[q_a][q_k]
-    out[2] = 0.0;                      // actuation_matrix[q_a][q_h]
-    out[3] = 0.0;                      // actuation_matrix[q_a][hip_2]
-    out[4] = 0.0;                      // actuation_matrix[q_a][knee_2]
-    out[5] = 0.0;                      // actuation_matrix[q_a][ankle_2]
-    out[6] = 0.0;                      // actuation_matrix[q_k][q_a]
-    out[7] = 1.0;                      // actuation_matrix[q_k][q_k]
-    out[8] = 0.0;                      // actuation_matrix[q_k][q_h]
-    out[9] = 0.0;                      // actuation_matrix[q_k][hip_2]
-    out[10] = 0.0;                     // actuation_matrix[q_k][knee_2]
-    out[11] = 0.0;                     // actuation_matrix[q_k][ankle_2]
-    out[12] = 0.0;                     // actuation_matrix[q_h][q_a]
-    out[13] = 0.0;                     // actuation_matrix[q_h][q_k]
-    out[14] = 1.0;                     // actuation_matrix[q_h][q_h]
-    out[15] = 0.0;                     // actuation_matrix[q_h][hip_2]
-    out[16] = 0.0;                     // actuation_matrix[q_h][knee_2]
-    out[17] = 0.0;                     // actuation_matrix[q_h][ankle_2]
-    out[18] = 0.0;                     // actuation_matrix[hip_2][q_a]
-    out[19] = 0.0;                     // actuation_matrix[hip_2][q_k]
-    out[20] = 0.0;                     // actuation_matrix[hip_2][q_h]
-    out[21] = 1.0;                     // actuation_matrix[hip_2][hip_2]
-    out[22] = 0.0;                     // actuation_matrix[hip_2][knee_2]
-    out[23] = 0.0;                     // actuation_matrix[hip_2][ankle_2]
-    out[24] = 0.0;                     // actuation_matrix[knee_2][q_a]
-    out[25] = 0.0;                     // actuation_matrix[knee_2][q_k]
-    out[26] = 0.0;                     // actuation_matrix[knee_2][q_h]
-    out[27] = 0.0;                     // actuation_matrix[knee_2][hip_2]
-    out[28] = 1.0;                     // actuation_matrix[knee_2][knee_2]
-    out[29] = 0.0;                     // actuation_matrix[knee_2][ankle_2]
-    out[30] = 0.0;                     // actuation_matrix[ankle_2][q_a]
-    out[31] = 0.0;                     // actuation_matrix[ankle_2][q_k]
-    out[32] = 0.0;                     // actuation_matrix[ankle_2][q_h]
-    out[33] = 0.0;                     // actuation_matrix[ankle_2][hip_2]
-    out[34] = 0.0;                     // actuation_matrix[ankle_2][knee_2]
-    out[35] = 1.0;                     // actuation_matrix[ankle_2][ankle_2]
+    out[0] = 1.0;  // actuation_matrix[q_a][q_a]
+    out[1] = 0.0;  // actuation_matrix[q_a][q_k]
+    out[2] = 0.0;  // actuation_matrix[q_a][q_h]
+    out[3] = 0.0;  // actuation_matrix[q_a][hip_2]
+    out[4] = 0.0;  // actuation_matrix[q_a][knee_2]
+    out[5] = 0.0;  // actuation_matrix[q_a][ankle_2]
+    out[6] = 0.0;  // actuation_matrix[q_k][q_a]
+    out[7] = 1.0;  // actuation_matrix[q_k][q_k]
+    out[8] = 0.0;  // actuation_matrix[q_k][q_h]
+    out[9] = 0.0;  // actuation_matrix[q_k][hip_2]
+    out[10] = 0.0;  // actuation_matrix[q_k][knee_2]
+    out[11] = 0.0;  // actuation_matrix[q_k][ankle_2]
+    out[12] = 0.0;  // actuation_matrix[q_h][q_a]
+    out[13] = 0.0;  // actuation_matrix[q_h][q_k]
+    out[14] = 1.0;  // actuation_matrix[q_h][q_h]
+    out[15] = 0.0;  // actuation_matrix[q_h][hip_2]
+    out[16] = 0.0;  // actuation_matrix[q_h][knee_2]
+    out[17] = 0.0;  // actuation_matrix[q_h][ankle_2]
+    out[18] = 0.0;  // actuation_matrix[hip_2][q_a]
+    out[19] = 0.0;  // actuation_matrix[hip_2][q_k]
+    out[20] = 0.0;  // actuation_matrix[hip_2][q_h]
+    out[21] = 1.0;  // actuation_matrix[hip_2][hip_2]
+    out[22] = 0.0;  // actuation_matrix[hip_2][knee_2]
+    out[23] = 0.0;  // actuation_matrix[hip_2][ankle_2]
+    out[24] = 0.0;  // actuation_matrix[knee_2][q_a]
+    out[25] = 0.0;  // actuation_matrix[knee_2][q_k]
+    out[26] = 0.0;  // actuation_matrix[knee_2][q_h]
+    out[27] = 0.0;  // actuation_matrix[knee_2][hip_2]
+    out[28] = 1.0;  // actuation_matrix[knee_2][knee_2]
+    out[29] = 0.0;  // actuation_matrix[knee_2][ankle_2]
+    out[30] = 0.0;  // actuation_matrix[ankle_2][q_a]
+    out[31] = 0.0;  // actuation_matrix[ankle_2][q_k]
+    out[32] = 0.0;  // actuation_matrix[ankle_2][q_h]
+    out[33] = 0.0;  // actuation_matrix[ankle_2][hip_2]
+    out[34] = 0.0;  // actuation_matrix[ankle_2][knee_2]
+    out[35] = 1.0;  // actuation_matrix[ankle_2][ankle_2]
   }
 }
 
 static const char* const k_q_names[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
 static const sinew_kernel_info k_kernels[] = {
-    {"potential", 1, 1, human_leg_potential,
-     "potential energy U(q): gravity + elastic cables + springs, J"},
-    {"potential_gradient", 6, 1, human_leg_potential_gradient,
-     "dU/dq, N*m (or N for prismatic coordinates)"},
-    {"potential_hessian", 6, 6, human_leg_potential_hessian,
-     "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-    {"cable_lengths", 0, 1, human_leg_cable_lengths, "cable lengths l(q), m"},
-    {"cable_length_jacobian", 0, 6, human_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
-    {"cable_length_hessian", 0, 6, human_leg_cable_length_hessian,
-     "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
-    {"cable_tensions", 0, 1, human_leg_cable_tensions,
-     "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>"},
-    {"com", 2, 1, human_leg_com, "total centre of mass (x, y), m"},
-    {"com_jacobian", 2, 6, human_leg_com_jacobian, "d com / dq, m/rad"},
-    {"static_residual", 6, 1, human_leg_static_residual,
-     "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
-    {"static_residual_jacobian", 6, 6, human_leg_static_residual_jacobian,
-     "d static_residual / dq, N*m/rad"},
-    {"joint_positions", 6, 2, human_leg_joint_positions,
-     "world origin of each body frame (its joint), m"},
-    {"point_positions", 10, 2, human_leg_point_positions, "world position of each named point, m"},
-    {"kinetic_energy", 1, 1, human_leg_kinetic_energy,
-     "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
-    {"mass_matrix", 6, 6, human_leg_mass_matrix,
-     "mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic rows/columns)"},
-    {"gravity", 6, 1, human_leg_gravity,
-     "G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m"},
-    {"bias", 6, 1, human_leg_bias,
-     "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = generalized forces, N*m"},
-    {"coriolis_matrix", 6, 6, human_leg_coriolis_matrix,
-     "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), N*m*s"},
-    {"com_velocity", 2, 1, human_leg_com_velocity,
-     "total centre of mass velocity com_jacobian qd, m/s"},
-    {"com_bias", 2, 1, human_leg_com_bias,
-     "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + com_bias, m/s^2"},
-    {"angular_momentum", 1, 1, human_leg_angular_momentum,
-     "angular momentum about the world origin, world frame, kg m^2/s"},
-    {"angular_momentum_jacobian", 1, 6, human_leg_angular_momentum_jacobian,
-     "d angular_momentum / d qd, kg m^2 (per unit qd)"},
-    {"centroidal_angular_momentum", 1, 1, human_leg_centroidal_angular_momentum,
-     "angular momentum about the centre of mass, world frame, kg m^2/s"},
-    {"centroidal_angular_momentum_jacobian", 1, 6, human_leg_centroidal_angular_momentum_jacobian,
-     "d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg "
-     "m^2"},
-    {"contact_positions", 2, 2, human_leg_contact_positions,
-     "world position of each contact point, m"},
-    {"contact_jacobian", 4, 6, human_leg_contact_jacobian, "d/dq of the rows above, m per unit q"},
-    {"contact_bias", 4, 1, human_leg_contact_bias,
-     "d/dt(contact_jacobian) qd: second time derivative = J qdd + this, m/s^2"},
-    {"actuation_matrix", 6, 6, human_leg_actuation_matrix,
-     "B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1"},
+  {"potential", 1, 1, human_leg_potential,
+   "potential energy U(q): gravity + elastic cables + springs, J"},
+  {"potential_gradient", 6, 1, human_leg_potential_gradient,
+   "dU/dq, N*m (or N for prismatic coordinates)"},
+  {"potential_hessian", 6, 6, human_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2"},
+  {"cable_lengths", 0, 1, human_leg_cable_lengths, "cable lengths l(q), m"},
+  {"cable_length_jacobian", 0, 6, human_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
+  {"cable_length_hessian", 0, 6, human_leg_cable_length_hessian,
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+  {"cable_tensions", 0, 1, human_leg_cable_tensions,
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
+  {"com", 2, 1, human_leg_com, "total centre of mass (x, y), m"},
+  {"com_jacobian", 2, 6, human_leg_com_jacobian, "d com / dq, m/rad"},
+  {"static_residual", 6, 1, human_leg_static_residual,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+  {"static_residual_jacobian", 6, 6, human_leg_static_residual_jacobian,
+   "d static_residual / dq, N*m/rad"},
+  {"joint_positions", 6, 2, human_leg_joint_positions,
+   "world origin of each body frame (its joint), m"},
+  {"point_positions", 10, 2, human_leg_point_positions, "world position of each named point, m"},
+  {"kinetic_energy", 1, 1, human_leg_kinetic_energy, "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+  {"mass_matrix", 6, 6, human_leg_mass_matrix,
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+  {"gravity", 6, 1, human_leg_gravity, "G(q) = dU_gravity/dq, gravity part of the potential "
+   "gradient, N*m"},
+  {"bias", 6, 1, human_leg_bias, "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = "
+   "generalized forces, N*m"},
+  {"coriolis_matrix", 6, 6, human_leg_coriolis_matrix,
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+  {"com_velocity", 2, 1, human_leg_com_velocity,
+   "total centre of mass velocity com_jacobian qd, m/s"},
+  {"com_bias", 2, 1, human_leg_com_bias,
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+  {"angular_momentum", 1, 1, human_leg_angular_momentum,
+   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+  {"angular_momentum_jacobian", 1, 6, human_leg_angular_momentum_jacobian,
+   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+  {"centroidal_angular_momentum", 1, 1, human_leg_centroidal_angular_momentum,
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+  {"centroidal_angular_momentum_jacobian", 1, 6, human_leg_centroidal_angular_momentum_jacobian,
+   "d centroidal_angular_momentum / d qd (angular part of the "
+   "centroidal momentum matrix), kg m^2"},
+  {"contact_positions", 2, 2, human_leg_contact_positions,
+   "world position of each contact point, m"},
+  {"contact_jacobian", 4, 6, human_leg_contact_jacobian, "d/dq of the rows above, m per unit q"},
+  {"contact_bias", 4, 1, human_leg_contact_bias,
+   "d/dt(contact_jacobian) qd: second time derivative = J qdd + " "this, m/s^2"},
+  {"actuation_matrix", 6, 6, human_leg_actuation_matrix,
+   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1"},
 };
-static const sinew_model_info k_model_info = {
-    "human_leg", 6, 0, k_q_names, nullptr, nullptr, 28, k_kernels, human_leg_evaluate_all};
+static const sinew_model_info k_model_info = {"human_leg", 6, 0, k_q_names, nullptr, nullptr, 28,
+                                              k_kernels, human_leg_evaluate_all};
 
 extern "C" const sinew_model_info* human_leg_model_info(void) { return &k_model_info; }

@@ -99,7 +99,9 @@
 //        rows: z
 //   23: centroidal_angular_momentum_jacobian [1 x 6]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
-//        m^2 rows: z cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
+//        m^2
+//        rows: z
+//        cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
 //   24: contact_positions [2 x 2]
 //        world position of each contact point, m
 //        rows: heel_2, toe_2

@@ -102,8 +102,9 @@
 //   18: motor_length_jacobian_dp [15 x 17]
 //        d motor_length_jacobian / dp: row i*n + j, column k = d J_ij / d p_k
 //        rows: Ma,q_a, Ma,q_k, Ma,q_h, Mak,q_a, Mak,q_k, Mak,q_h, Mk,q_a, Mk,q_k, Mk,q_h, Mkh,q_a,
-//        Mkh,q_k, Mkh,q_h, Mh,q_a, Mh,q_k, Mh,q_h cols: dA_a, qAB_a, dB_a, dA_k, qAB_k, dB_k, dA_h,
-//        qAB_h, dB_h, dA_ak, qA_ak, dB_ak, qB_ak, dA_kh, qA_kh, dB_kh, qB_kh
+//        Mkh,q_k, Mkh,q_h, Mh,q_a, Mh,q_k, Mh,q_h
+//        cols: dA_a, qAB_a, dB_a, dA_k, qAB_k, dB_k, dA_h, qAB_h, dB_h, dA_ak, qA_ak, dB_ak, qB_ak,
+//        dA_kh, qA_kh, dB_kh, qB_kh
 #pragma once
 
 // clang-format off

@@ -187,16 +187,16 @@ extern "C" void quail_leg_potential_hessian(const double* q, const double* qd, c
   const double t61 = t1 * t60;
   const double t62 = 0.0001 * t61;
   const double t63 = t57 - t62;
-  out[0] = t33;   // potential_hessian[q1][q1]
-  out[1] = t37;   // potential_hessian[q1][q2]
-  out[2] = t47;   // potential_hessian[q1][q3]
-  out[3] = t63;   // potential_hessian[q1][q4]
-  out[4] = t37;   // potential_hessian[q2][q1]
-  out[5] = t37;   // potential_hessian[q2][q2]
-  out[6] = t47;   // potential_hessian[q2][q3]
-  out[7] = t63;   // potential_hessian[q2][q4]
-  out[8] = t47;   // potential_hessian[q3][q1]
-  out[9] = t47;   // potential_hessian[q3][q2]
+  out[0] = t33;  // potential_hessian[q1][q1]
+  out[1] = t37;  // potential_hessian[q1][q2]
+  out[2] = t47;  // potential_hessian[q1][q3]
+  out[3] = t63;  // potential_hessian[q1][q4]
+  out[4] = t37;  // potential_hessian[q2][q1]
+  out[5] = t37;  // potential_hessian[q2][q2]
+  out[6] = t47;  // potential_hessian[q2][q3]
+  out[7] = t63;  // potential_hessian[q2][q4]
+  out[8] = t47;  // potential_hessian[q3][q1]
+  out[9] = t47;  // potential_hessian[q3][q2]
   out[10] = t47;  // potential_hessian[q3][q3]
   out[11] = t63;  // potential_hessian[q3][q4]
   out[12] = t63;  // potential_hessian[q4][q1]
@@ -316,10 +316,10 @@ extern "C" void quail_leg_cable_length_jacobian(const double* q, const double* q
   const double t42 = t38 / t41;
   const double t43 = t37 - t42;
   const double t44 = t18 - t43;
-  out[0] = p[0];                    // cable_length_jacobian[q1]
+  out[0] = p[0];  // cable_length_jacobian[q1]
   out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
-  out[2] = 0.0074000000000000003;   // cable_length_jacobian[q3]
-  out[3] = t44;                     // cable_length_jacobian[q4]
+  out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
+  out[3] = t44;  // cable_length_jacobian[q4]
 }
 
 // cable_length_hessian [4 x 4]: d2l/dq2 stacked per cable (row cable/q_i), m/rad^2
@@ -412,16 +412,16 @@ extern "C" void quail_leg_cable_length_hessian(const double* q, const double* qd
   const double t82 = t59 * t59;
   const double t83 = t81 / t82;
   const double t84 = t65 - t83;
-  out[0] = 0.0;   // cable_length_hessian[long/q1][q1]
-  out[1] = 0.0;   // cable_length_hessian[long/q1][q2]
-  out[2] = 0.0;   // cable_length_hessian[long/q1][q3]
-  out[3] = 0.0;   // cable_length_hessian[long/q1][q4]
-  out[4] = 0.0;   // cable_length_hessian[long/q2][q1]
-  out[5] = 0.0;   // cable_length_hessian[long/q2][q2]
-  out[6] = 0.0;   // cable_length_hessian[long/q2][q3]
-  out[7] = 0.0;   // cable_length_hessian[long/q2][q4]
-  out[8] = 0.0;   // cable_length_hessian[long/q3][q1]
-  out[9] = 0.0;   // cable_length_hessian[long/q3][q2]
+  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
   out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
   out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
   out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
@@ -701,9 +701,9 @@ extern "C" void quail_leg_static_residual(const double* q, const double* qd, con
   const double t114 = t2 * t113;
   const double t115 = 0.0001 * t114;
   const double t116 = t110 - t115;
-  out[0] = t35;   // static_residual[q1]
-  out[1] = t42;   // static_residual[q2]
-  out[2] = t54;   // static_residual[q3]
+  out[0] = t35;  // static_residual[q1]
+  out[1] = t42;  // static_residual[q2]
+  out[2] = t54;  // static_residual[q3]
   out[3] = t116;  // static_residual[q4]
 }
 
@@ -859,21 +859,21 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
   const double t148 = 6.3999999999999996e-19 * t147;
   const double t149 = t62 + t148;
   const double t150 = t57 - t149;
-  out[0] = t33;    // static_residual_jacobian[q1][q1]
-  out[1] = t37;    // static_residual_jacobian[q1][q2]
-  out[2] = t47;    // static_residual_jacobian[q1][q3]
-  out[3] = t63;    // static_residual_jacobian[q1][q4]
-  out[4] = t37;    // static_residual_jacobian[q2][q1]
-  out[5] = t37;    // static_residual_jacobian[q2][q2]
-  out[6] = t47;    // static_residual_jacobian[q2][q3]
-  out[7] = t63;    // static_residual_jacobian[q2][q4]
-  out[8] = t47;    // static_residual_jacobian[q3][q1]
-  out[9] = t47;    // static_residual_jacobian[q3][q2]
-  out[10] = t47;   // static_residual_jacobian[q3][q3]
-  out[11] = t63;   // static_residual_jacobian[q3][q4]
-  out[12] = t63;   // static_residual_jacobian[q4][q1]
-  out[13] = t63;   // static_residual_jacobian[q4][q2]
-  out[14] = t63;   // static_residual_jacobian[q4][q3]
+  out[0] = t33;  // static_residual_jacobian[q1][q1]
+  out[1] = t37;  // static_residual_jacobian[q1][q2]
+  out[2] = t47;  // static_residual_jacobian[q1][q3]
+  out[3] = t63;  // static_residual_jacobian[q1][q4]
+  out[4] = t37;  // static_residual_jacobian[q2][q1]
+  out[5] = t37;  // static_residual_jacobian[q2][q2]
+  out[6] = t47;  // static_residual_jacobian[q2][q3]
+  out[7] = t63;  // static_residual_jacobian[q2][q4]
+  out[8] = t47;  // static_residual_jacobian[q3][q1]
+  out[9] = t47;  // static_residual_jacobian[q3][q2]
+  out[10] = t47;  // static_residual_jacobian[q3][q3]
+  out[11] = t63;  // static_residual_jacobian[q3][q4]
+  out[12] = t63;  // static_residual_jacobian[q4][q1]
+  out[13] = t63;  // static_residual_jacobian[q4][q2]
+  out[14] = t63;  // static_residual_jacobian[q4][q3]
   out[15] = t150;  // static_residual_jacobian[q4][q4]
 }
 
@@ -926,14 +926,14 @@ extern "C" void quail_leg_static_residual_dp(const double* q, const double* qd, 
   const double t42 = t38 / t41;
   const double t43 = t37 - t42;
   const double t44 = t18 - t43;
-  out[0] = p[1];                    // static_residual_dp[q1][r_d]
-  out[1] = p[0];                    // static_residual_dp[q1][F_long]
-  out[2] = 0.0;                     // static_residual_dp[q2][r_d]
+  out[0] = p[1];  // static_residual_dp[q1][r_d]
+  out[1] = p[0];  // static_residual_dp[q1][F_long]
+  out[2] = 0.0;  // static_residual_dp[q2][r_d]
   out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
-  out[4] = 0.0;                     // static_residual_dp[q3][r_d]
-  out[5] = 0.0074000000000000003;   // static_residual_dp[q3][F_long]
-  out[6] = 0.0;                     // static_residual_dp[q4][r_d]
-  out[7] = t44;                     // static_residual_dp[q4][F_long]
+  out[4] = 0.0;  // static_residual_dp[q3][r_d]
+  out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
+  out[6] = 0.0;  // static_residual_dp[q4][r_d]
+  out[7] = t44;  // static_residual_dp[q4][F_long]
 }
 
 // joint_positions [4 x 2]: world origin of each body frame (its joint), m
@@ -985,14 +985,14 @@ extern "C" void quail_leg_joint_positions(const double* q, const double* qd, con
   const double t44 = t0 * t29;
   const double t45 = 0.0001 * t44;
   const double t46 = t43 - t45;
-  out[0] = 0.0;   // joint_positions[tarsus][x]
+  out[0] = 0.0;  // joint_positions[tarsus][x]
   out[1] = p[0];  // joint_positions[tarsus][y]
-  out[2] = t3;    // joint_positions[tibia][x]
-  out[3] = t5;    // joint_positions[tibia][y]
-  out[4] = t15;   // joint_positions[femur][x]
-  out[5] = t21;   // joint_positions[femur][y]
-  out[6] = t40;   // joint_positions[trunk][x]
-  out[7] = t46;   // joint_positions[trunk][y]
+  out[2] = t3;  // joint_positions[tibia][x]
+  out[3] = t5;  // joint_positions[tibia][y]
+  out[4] = t15;  // joint_positions[femur][x]
+  out[5] = t21;  // joint_positions[femur][y]
+  out[6] = t40;  // joint_positions[trunk][x]
+  out[7] = t46;  // joint_positions[trunk][y]
 }
 
 // point_positions [6 x 2]: world position of each named point, m
@@ -1078,18 +1078,18 @@ extern "C" void quail_leg_point_positions(const double* q, const double* qd, con
   const double t79 = 0.0001 * t78;
   const double t80 = t77 - t79;
   const double t81 = p[0] - t80;
-  out[0] = -0.02;                 // point_positions[toe_rear][x]
-  out[1] = 0.0;                   // point_positions[toe_rear][y]
+  out[0] = -0.02;  // point_positions[toe_rear][x]
+  out[1] = 0.0;  // point_positions[toe_rear][y]
   out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
-  out[3] = 0.0;                   // point_positions[toe_front][y]
-  out[4] = t3;                    // point_positions[ankle][x]
-  out[5] = t5;                    // point_positions[ankle][y]
-  out[6] = t15;                   // point_positions[knee][x]
-  out[7] = t21;                   // point_positions[knee][y]
-  out[8] = t40;                   // point_positions[hip][x]
-  out[9] = t46;                   // point_positions[hip][y]
-  out[10] = t75;                  // point_positions[attach_S32][x]
-  out[11] = t81;                  // point_positions[attach_S32][y]
+  out[3] = 0.0;  // point_positions[toe_front][y]
+  out[4] = t3;  // point_positions[ankle][x]
+  out[5] = t5;  // point_positions[ankle][y]
+  out[6] = t15;  // point_positions[knee][x]
+  out[7] = t21;  // point_positions[knee][y]
+  out[8] = t40;  // point_positions[hip][x]
+  out[9] = t46;  // point_positions[hip][y]
+  out[10] = t75;  // point_positions[attach_S32][x]
+  out[11] = t81;  // point_positions[attach_S32][y]
 }
 
 // pulley_centers [3 x 3]: world centre (x, y) and radius of each pulley, m
@@ -1117,14 +1117,14 @@ extern "C" void quail_leg_pulley_centers(const double* q, const double* qd, cons
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;                    // pulley_centers[toe_pulley][x]
-  out[1] = p[0];                   // pulley_centers[toe_pulley][y]
-  out[2] = p[0];                   // pulley_centers[toe_pulley][r]
-  out[3] = t3;                     // pulley_centers[ankle_pulley][x]
-  out[4] = t5;                     // pulley_centers[ankle_pulley][y]
+  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
+  out[1] = p[0];  // pulley_centers[toe_pulley][y]
+  out[2] = p[0];  // pulley_centers[toe_pulley][r]
+  out[3] = t3;  // pulley_centers[ankle_pulley][x]
+  out[4] = t5;  // pulley_centers[ankle_pulley][y]
   out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
-  out[6] = t15;                    // pulley_centers[knee_pulley][x]
-  out[7] = t21;                    // pulley_centers[knee_pulley][y]
+  out[6] = t15;  // pulley_centers[knee_pulley][x]
+  out[7] = t21;  // pulley_centers[knee_pulley][y]
   out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
 }
 
@@ -1253,19 +1253,19 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t125 = t122 - t124;
   const double t126 = p[0] - t125;
   out[0] = -0.02;  // cable_segments[long/0][x0]
-  out[1] = 0.0;    // cable_segments[long/0][y0]
-  out[2] = t9;     // cable_segments[long/0][x1]
-  out[3] = t11;    // cable_segments[long/0][y1]
-  out[4] = t19;    // cable_segments[long/1][x0]
-  out[5] = t21;    // cable_segments[long/1][y0]
-  out[6] = t27;    // cable_segments[long/1][x1]
-  out[7] = t31;    // cable_segments[long/1][y1]
-  out[8] = t39;    // cable_segments[long/2][x0]
-  out[9] = t41;    // cable_segments[long/2][y0]
-  out[10] = t52;   // cable_segments[long/2][x1]
-  out[11] = t60;   // cable_segments[long/2][y1]
-  out[12] = t87;   // cable_segments[long/3][x0]
-  out[13] = t91;   // cable_segments[long/3][y0]
+  out[1] = 0.0;  // cable_segments[long/0][y0]
+  out[2] = t9;  // cable_segments[long/0][x1]
+  out[3] = t11;  // cable_segments[long/0][y1]
+  out[4] = t19;  // cable_segments[long/1][x0]
+  out[5] = t21;  // cable_segments[long/1][y0]
+  out[6] = t27;  // cable_segments[long/1][x1]
+  out[7] = t31;  // cable_segments[long/1][y1]
+  out[8] = t39;  // cable_segments[long/2][x0]
+  out[9] = t41;  // cable_segments[long/2][y0]
+  out[10] = t52;  // cable_segments[long/2][x1]
+  out[11] = t60;  // cable_segments[long/2][y1]
+  out[12] = t87;  // cable_segments[long/3][x0]
+  out[13] = t91;  // cable_segments[long/3][y0]
   out[14] = t120;  // cable_segments[long/3][x1]
   out[15] = t126;  // cable_segments[long/3][y1]
 }
@@ -1513,31 +1513,31 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
   const double t239 = t236 - t238;
   const double t240 = p[0] - t239;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    out[0] = t34;                     // potential
+    out[0] = t34;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [4 x 1]
-    out[0] = t40;                     // potential_gradient[q1]
-    out[1] = t45;                     // potential_gradient[q2]
-    out[2] = t56;                     // potential_gradient[q3]
-    out[3] = t73;                     // potential_gradient[q4]
+    out[0] = t40;  // potential_gradient[q1]
+    out[1] = t45;  // potential_gradient[q2]
+    out[2] = t56;  // potential_gradient[q3]
+    out[3] = t73;  // potential_gradient[q4]
   }
   if (double* const out = outs[2]) {  // potential_hessian [4 x 4]
-    out[0] = t74;                     // potential_hessian[q1][q1]
-    out[1] = t77;                     // potential_hessian[q1][q2]
-    out[2] = t82;                     // potential_hessian[q1][q3]
-    out[3] = t87;                     // potential_hessian[q1][q4]
-    out[4] = t77;                     // potential_hessian[q2][q1]
-    out[5] = t77;                     // potential_hessian[q2][q2]
-    out[6] = t82;                     // potential_hessian[q2][q3]
-    out[7] = t87;                     // potential_hessian[q2][q4]
-    out[8] = t82;                     // potential_hessian[q3][q1]
-    out[9] = t82;                     // potential_hessian[q3][q2]
-    out[10] = t82;                    // potential_hessian[q3][q3]
-    out[11] = t87;                    // potential_hessian[q3][q4]
-    out[12] = t87;                    // potential_hessian[q4][q1]
-    out[13] = t87;                    // potential_hessian[q4][q2]
-    out[14] = t87;                    // potential_hessian[q4][q3]
-    out[15] = t87;                    // potential_hessian[q4][q4]
+    out[0] = t74;  // potential_hessian[q1][q1]
+    out[1] = t77;  // potential_hessian[q1][q2]
+    out[2] = t82;  // potential_hessian[q1][q3]
+    out[3] = t87;  // potential_hessian[q1][q4]
+    out[4] = t77;  // potential_hessian[q2][q1]
+    out[5] = t77;  // potential_hessian[q2][q2]
+    out[6] = t82;  // potential_hessian[q2][q3]
+    out[7] = t87;  // potential_hessian[q2][q4]
+    out[8] = t82;  // potential_hessian[q3][q1]
+    out[9] = t82;  // potential_hessian[q3][q2]
+    out[10] = t82;  // potential_hessian[q3][q3]
+    out[11] = t87;  // potential_hessian[q3][q4]
+    out[12] = t87;  // potential_hessian[q4][q1]
+    out[13] = t87;  // potential_hessian[q4][q2]
+    out[14] = t87;  // potential_hessian[q4][q3]
+    out[15] = t87;  // potential_hessian[q4][q4]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     const double t241 = 0.0074000000000000003 * t96;
@@ -1568,10 +1568,10 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[0] = t265;  // cable_lengths[long]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 4]
-    out[0] = p[0];                    // cable_length_jacobian[q1]
+    out[0] = p[0];  // cable_length_jacobian[q1]
     out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
-    out[2] = 0.0074000000000000003;   // cable_length_jacobian[q3]
-    out[3] = t144;                    // cable_length_jacobian[q4]
+    out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
+    out[3] = t144;  // cable_length_jacobian[q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [4 x 4]
     const double t266 = 0.000119946304 * t145;
@@ -1594,39 +1594,39 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t283 = 0.0074000000000000003 * t171;
     const double t284 = t283 / t172;
     const double t285 = t282 - t284;
-    out[0] = 0.0;    // cable_length_hessian[long/q1][q1]
-    out[1] = 0.0;    // cable_length_hessian[long/q1][q2]
-    out[2] = 0.0;    // cable_length_hessian[long/q1][q3]
-    out[3] = 0.0;    // cable_length_hessian[long/q1][q4]
-    out[4] = 0.0;    // cable_length_hessian[long/q2][q1]
-    out[5] = 0.0;    // cable_length_hessian[long/q2][q2]
-    out[6] = 0.0;    // cable_length_hessian[long/q2][q3]
-    out[7] = 0.0;    // cable_length_hessian[long/q2][q4]
-    out[8] = 0.0;    // cable_length_hessian[long/q3][q1]
-    out[9] = 0.0;    // cable_length_hessian[long/q3][q2]
-    out[10] = 0.0;   // cable_length_hessian[long/q3][q3]
-    out[11] = 0.0;   // cable_length_hessian[long/q3][q4]
-    out[12] = 0.0;   // cable_length_hessian[long/q4][q1]
-    out[13] = 0.0;   // cable_length_hessian[long/q4][q2]
-    out[14] = 0.0;   // cable_length_hessian[long/q4][q3]
+    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     out[15] = t285;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = p[1];                    // cable_tensions[long]
+    out[0] = p[1];  // cable_tensions[long]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    out[0] = t40;                     // com[x]
-    out[1] = t34;                     // com[y]
+    out[0] = t40;  // com[x]
+    out[1] = t34;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 4]
-    out[0] = t74;                     // com_jacobian[x][q1]
-    out[1] = t77;                     // com_jacobian[x][q2]
-    out[2] = t82;                     // com_jacobian[x][q3]
-    out[3] = t87;                     // com_jacobian[x][q4]
-    out[4] = t40;                     // com_jacobian[y][q1]
-    out[5] = t45;                     // com_jacobian[y][q2]
-    out[6] = t56;                     // com_jacobian[y][q3]
-    out[7] = t73;                     // com_jacobian[y][q4]
+    out[0] = t74;  // com_jacobian[x][q1]
+    out[1] = t77;  // com_jacobian[x][q2]
+    out[2] = t82;  // com_jacobian[x][q3]
+    out[3] = t87;  // com_jacobian[x][q4]
+    out[4] = t40;  // com_jacobian[y][q1]
+    out[5] = t45;  // com_jacobian[y][q2]
+    out[6] = t56;  // com_jacobian[y][q3]
+    out[7] = t73;  // com_jacobian[y][q4]
   }
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
     const double t286 = p[0] * p[1];
@@ -1680,67 +1680,67 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t328 = 6.3999999999999996e-19 * t327;
     const double t329 = t86 + t328;
     const double t330 = t84 - t329;
-    out[0] = t74;    // static_residual_jacobian[q1][q1]
-    out[1] = t77;    // static_residual_jacobian[q1][q2]
-    out[2] = t82;    // static_residual_jacobian[q1][q3]
-    out[3] = t87;    // static_residual_jacobian[q1][q4]
-    out[4] = t77;    // static_residual_jacobian[q2][q1]
-    out[5] = t77;    // static_residual_jacobian[q2][q2]
-    out[6] = t82;    // static_residual_jacobian[q2][q3]
-    out[7] = t87;    // static_residual_jacobian[q2][q4]
-    out[8] = t82;    // static_residual_jacobian[q3][q1]
-    out[9] = t82;    // static_residual_jacobian[q3][q2]
-    out[10] = t82;   // static_residual_jacobian[q3][q3]
-    out[11] = t87;   // static_residual_jacobian[q3][q4]
-    out[12] = t87;   // static_residual_jacobian[q4][q1]
-    out[13] = t87;   // static_residual_jacobian[q4][q2]
-    out[14] = t87;   // static_residual_jacobian[q4][q3]
+    out[0] = t74;  // static_residual_jacobian[q1][q1]
+    out[1] = t77;  // static_residual_jacobian[q1][q2]
+    out[2] = t82;  // static_residual_jacobian[q1][q3]
+    out[3] = t87;  // static_residual_jacobian[q1][q4]
+    out[4] = t77;  // static_residual_jacobian[q2][q1]
+    out[5] = t77;  // static_residual_jacobian[q2][q2]
+    out[6] = t82;  // static_residual_jacobian[q2][q3]
+    out[7] = t87;  // static_residual_jacobian[q2][q4]
+    out[8] = t82;  // static_residual_jacobian[q3][q1]
+    out[9] = t82;  // static_residual_jacobian[q3][q2]
+    out[10] = t82;  // static_residual_jacobian[q3][q3]
+    out[11] = t87;  // static_residual_jacobian[q3][q4]
+    out[12] = t87;  // static_residual_jacobian[q4][q1]
+    out[13] = t87;  // static_residual_jacobian[q4][q2]
+    out[14] = t87;  // static_residual_jacobian[q4][q3]
     out[15] = t330;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
-    out[0] = p[1];                     // static_residual_dp[q1][r_d]
-    out[1] = p[0];                     // static_residual_dp[q1][F_long]
-    out[2] = 0.0;                      // static_residual_dp[q2][r_d]
-    out[3] = -0.0047000000000000002;   // static_residual_dp[q2][F_long]
-    out[4] = 0.0;                      // static_residual_dp[q3][r_d]
-    out[5] = 0.0074000000000000003;    // static_residual_dp[q3][F_long]
-    out[6] = 0.0;                      // static_residual_dp[q4][r_d]
-    out[7] = t144;                     // static_residual_dp[q4][F_long]
+    out[0] = p[1];  // static_residual_dp[q1][r_d]
+    out[1] = p[0];  // static_residual_dp[q1][F_long]
+    out[2] = 0.0;  // static_residual_dp[q2][r_d]
+    out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
+    out[4] = 0.0;  // static_residual_dp[q3][r_d]
+    out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
+    out[6] = 0.0;  // static_residual_dp[q4][r_d]
+    out[7] = t144;  // static_residual_dp[q4][F_long]
   }
   if (double* const out = outs[12]) {  // joint_positions [4 x 2]
-    out[0] = 0.0;                      // joint_positions[tarsus][x]
-    out[1] = p[0];                     // joint_positions[tarsus][y]
-    out[2] = t174;                     // joint_positions[tibia][x]
-    out[3] = t176;                     // joint_positions[tibia][y]
-    out[4] = t184;                     // joint_positions[femur][x]
-    out[5] = t190;                     // joint_positions[femur][y]
-    out[6] = t207;                     // joint_positions[trunk][x]
-    out[7] = t213;                     // joint_positions[trunk][y]
+    out[0] = 0.0;  // joint_positions[tarsus][x]
+    out[1] = p[0];  // joint_positions[tarsus][y]
+    out[2] = t174;  // joint_positions[tibia][x]
+    out[3] = t176;  // joint_positions[tibia][y]
+    out[4] = t184;  // joint_positions[femur][x]
+    out[5] = t190;  // joint_positions[femur][y]
+    out[6] = t207;  // joint_positions[trunk][x]
+    out[7] = t213;  // joint_positions[trunk][y]
   }
   if (double* const out = outs[13]) {  // point_positions [6 x 2]
-    out[0] = -0.02;                    // point_positions[toe_rear][x]
-    out[1] = 0.0;                      // point_positions[toe_rear][y]
-    out[2] = 0.040000000000000001;     // point_positions[toe_front][x]
-    out[3] = 0.0;                      // point_positions[toe_front][y]
-    out[4] = t174;                     // point_positions[ankle][x]
-    out[5] = t176;                     // point_positions[ankle][y]
-    out[6] = t184;                     // point_positions[knee][x]
-    out[7] = t190;                     // point_positions[knee][y]
-    out[8] = t207;                     // point_positions[hip][x]
-    out[9] = t213;                     // point_positions[hip][y]
-    out[10] = t234;                    // point_positions[attach_S32][x]
-    out[11] = t240;                    // point_positions[attach_S32][y]
+    out[0] = -0.02;  // point_positions[toe_rear][x]
+    out[1] = 0.0;  // point_positions[toe_rear][y]
+    out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
+    out[3] = 0.0;  // point_positions[toe_front][y]
+    out[4] = t174;  // point_positions[ankle][x]
+    out[5] = t176;  // point_positions[ankle][y]
+    out[6] = t184;  // point_positions[knee][x]
+    out[7] = t190;  // point_positions[knee][y]
+    out[8] = t207;  // point_positions[hip][x]
+    out[9] = t213;  // point_positions[hip][y]
+    out[10] = t234;  // point_positions[attach_S32][x]
+    out[11] = t240;  // point_positions[attach_S32][y]
   }
   if (double* const out = outs[14]) {  // pulley_centers [3 x 3]
-    out[0] = 0.0;                      // pulley_centers[toe_pulley][x]
-    out[1] = p[0];                     // pulley_centers[toe_pulley][y]
-    out[2] = p[0];                     // pulley_centers[toe_pulley][r]
-    out[3] = t174;                     // pulley_centers[ankle_pulley][x]
-    out[4] = t176;                     // pulley_centers[ankle_pulley][y]
-    out[5] = 0.0047000000000000002;    // pulley_centers[ankle_pulley][r]
-    out[6] = t184;                     // pulley_centers[knee_pulley][x]
-    out[7] = t190;                     // pulley_centers[knee_pulley][y]
-    out[8] = 0.0074000000000000003;    // pulley_centers[knee_pulley][r]
+    out[0] = 0.0;  // pulley_centers[toe_pulley][x]
+    out[1] = p[0];  // pulley_centers[toe_pulley][y]
+    out[2] = p[0];  // pulley_centers[toe_pulley][r]
+    out[3] = t174;  // pulley_centers[ankle_pulley][x]
+    out[4] = t176;  // pulley_centers[ankle_pulley][y]
+    out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
+    out[6] = t184;  // pulley_centers[knee_pulley][x]
+    out[7] = t190;  // pulley_centers[knee_pulley][y]
+    out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
     const double t331 = 0.099668652491162024 + t105;
@@ -1787,15 +1787,15 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t376 = t375 - p[0];
     const double t377 = t186 - t376;
     out[0] = -0.02;  // cable_segments[long/0][x0]
-    out[1] = 0.0;    // cable_segments[long/0][y0]
-    out[2] = t334;   // cable_segments[long/0][x1]
-    out[3] = t336;   // cable_segments[long/0][y1]
-    out[4] = t341;   // cable_segments[long/1][x0]
-    out[5] = t343;   // cable_segments[long/1][y0]
-    out[6] = t346;   // cable_segments[long/1][x1]
-    out[7] = t348;   // cable_segments[long/1][y1]
-    out[8] = t356;   // cable_segments[long/2][x0]
-    out[9] = t358;   // cable_segments[long/2][y0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[2] = t334;  // cable_segments[long/0][x1]
+    out[3] = t336;  // cable_segments[long/0][y1]
+    out[4] = t341;  // cable_segments[long/1][x0]
+    out[5] = t343;  // cable_segments[long/1][y0]
+    out[6] = t346;  // cable_segments[long/1][x1]
+    out[7] = t348;  // cable_segments[long/1][y1]
+    out[8] = t356;  // cable_segments[long/2][x0]
+    out[9] = t358;  // cable_segments[long/2][y0]
     out[10] = t360;  // cable_segments[long/2][x1]
     out[11] = t364;  // cable_segments[long/2][y1]
     out[12] = t373;  // cable_segments[long/3][x0]
@@ -1809,34 +1809,33 @@ static const char* const k_q_names[] = {"q1", "q2", "q3", "q4"};
 static const char* const k_p_names[] = {"r_d", "F_long"};
 static const double k_p_defaults[] = {0.002, 0.0};
 static const sinew_kernel_info k_kernels[] = {
-    {"potential", 1, 1, quail_leg_potential,
-     "potential energy U(q): gravity + elastic cables + springs, J"},
-    {"potential_gradient", 4, 1, quail_leg_potential_gradient,
-     "dU/dq, N*m (or N for prismatic coordinates)"},
-    {"potential_hessian", 4, 4, quail_leg_potential_hessian,
-     "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-    {"cable_lengths", 1, 1, quail_leg_cable_lengths, "cable lengths l(q), m"},
-    {"cable_length_jacobian", 1, 4, quail_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
-    {"cable_length_hessian", 4, 4, quail_leg_cable_length_hessian,
-     "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
-    {"cable_tensions", 1, 1, quail_leg_cable_tensions,
-     "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>"},
-    {"com", 2, 1, quail_leg_com, "total centre of mass (x, y), m"},
-    {"com_jacobian", 2, 4, quail_leg_com_jacobian, "d com / dq, m/rad"},
-    {"static_residual", 4, 1, quail_leg_static_residual,
-     "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
-    {"static_residual_jacobian", 4, 4, quail_leg_static_residual_jacobian,
-     "d static_residual / dq, N*m/rad"},
-    {"static_residual_dp", 4, 2, quail_leg_static_residual_dp, "d static_residual / dp"},
-    {"joint_positions", 4, 2, quail_leg_joint_positions,
-     "world origin of each body frame (its joint), m"},
-    {"point_positions", 6, 2, quail_leg_point_positions, "world position of each named point, m"},
-    {"pulley_centers", 3, 3, quail_leg_pulley_centers,
-     "world centre (x, y) and radius of each pulley, m"},
-    {"cable_segments", 4, 4, quail_leg_cable_segments,
-     "straight cable pieces (x0, y0, x1, y1) in the world, m"},
+  {"potential", 1, 1, quail_leg_potential,
+   "potential energy U(q): gravity + elastic cables + springs, J"},
+  {"potential_gradient", 4, 1, quail_leg_potential_gradient,
+   "dU/dq, N*m (or N for prismatic coordinates)"},
+  {"potential_hessian", 4, 4, quail_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2"},
+  {"cable_lengths", 1, 1, quail_leg_cable_lengths, "cable lengths l(q), m"},
+  {"cable_length_jacobian", 1, 4, quail_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
+  {"cable_length_hessian", 4, 4, quail_leg_cable_length_hessian,
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+  {"cable_tensions", 1, 1, quail_leg_cable_tensions,
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
+  {"com", 2, 1, quail_leg_com, "total centre of mass (x, y), m"},
+  {"com_jacobian", 2, 4, quail_leg_com_jacobian, "d com / dq, m/rad"},
+  {"static_residual", 4, 1, quail_leg_static_residual,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+  {"static_residual_jacobian", 4, 4, quail_leg_static_residual_jacobian,
+   "d static_residual / dq, N*m/rad"},
+  {"static_residual_dp", 4, 2, quail_leg_static_residual_dp, "d static_residual / dp"},
+  {"joint_positions", 4, 2, quail_leg_joint_positions,
+   "world origin of each body frame (its joint), m"},
+  {"point_positions", 6, 2, quail_leg_point_positions, "world position of each named point, m"},
+  {"pulley_centers", 3, 3, quail_leg_pulley_centers,
+   "world centre (x, y) and radius of each pulley, m"},
+  {"cable_segments", 4, 4, quail_leg_cable_segments,
+   "straight cable pieces (x0, y0, x1, y1) in the world, m"},
 };
-static const sinew_model_info k_model_info = {
-    "quail_leg", 4, 2, k_q_names, k_p_names, k_p_defaults, 16, k_kernels, quail_leg_evaluate_all};
+static const sinew_model_info k_model_info = {"quail_leg", 4, 2, k_q_names, k_p_names, k_p_defaults,
+                                              16, k_kernels, quail_leg_evaluate_all};
 
 extern "C" const sinew_model_info* quail_leg_model_info(void) { return &k_model_info; }

@@ -52,7 +52,8 @@
 //   5: cable_length_hessian [12 x 4]
 //        d2l/dq2 stacked per cable (row cable/q_i), m/rad^2
 //        rows: long/q1, long/q2, long/q3, long/q4, finger/q1, finger/q2, finger/q3, finger/q4,
-//        ankle/q1, ankle/q2, ankle/q3, ankle/q4 cols: q1, q2, q3, q4
+//        ankle/q1, ankle/q2, ankle/q3, ankle/q4
+//        cols: q1, q2, q3, q4
 //   6: cable_tensions [3 x 1]
 //        cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>
 //        rows: long, finger, ankle
@@ -82,7 +83,8 @@
 //   13: point_positions [10 x 2]
 //        world position of each named point, m
 //        rows: toe_rear, toe_front, finger_lig_anchor, ankle, finger_lig_insert, ankle_lig_anchor,
-//        knee, ankle_lig_insert, hip, attach_S32 cols: x, y
+//        knee, ankle_lig_insert, hip, attach_S32
+//        cols: x, y
 //   14: pulley_centers [5 x 3]
 //        world centre (x, y) and radius of each pulley, m
 //        rows: toe_pulley, ankle_pulley, knee_pulley, finger_lig_pulley, ankle_lig_pulley

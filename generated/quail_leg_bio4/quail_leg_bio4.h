@@ -53,7 +53,8 @@
 //   5: cable_length_hessian [16 x 4]
 //        d2l/dq2 stacked per cable (row cable/q_i), m/rad^2
 //        rows: da/q1, da/q2, da/q3, da/q4, ak/q1, ak/q2, ak/q3, ak/q4, kh/q1, kh/q2, kh/q3, kh/q4,
-//        kh2/q1, kh2/q2, kh2/q3, kh2/q4 cols: q1, q2, q3, q4
+//        kh2/q1, kh2/q2, kh2/q3, kh2/q4
+//        cols: q1, q2, q3, q4
 //   6: cable_tensions [4 x 1]
 //        cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>
 //        rows: da, ak, kh, kh2
@@ -83,7 +84,8 @@
 //   13: point_positions [11 x 2]
 //        world position of each named point, m
 //        rows: toe_rear, toe_front, ankle, ak_anchor, knee, da_insert, kh_anchor, kh2_anchor, hip,
-//        ak_insert, attach_S32 cols: x, y
+//        ak_insert, attach_S32
+//        cols: x, y
 //   14: pulley_centers [4 x 3]
 //        world centre (x, y) and radius of each pulley, m
 //        rows: toe_pulley, ankle_pulley, knee_pulley, knee_pulley_ak

@@ -102,7 +102,9 @@
 //        rows: z
 //   23: centroidal_angular_momentum_jacobian [1 x 9]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
-//        m^2 rows: z cols: x_h, y_h, q_trunk, hip_1, knee_1, ankle_1, hip_2, knee_2, ankle_2
+//        m^2
+//        rows: z
+//        cols: x_h, y_h, q_trunk, hip_1, knee_1, ankle_1, hip_2, knee_2, ankle_2
 //   24: contact_positions [4 x 2]
 //        world position of each contact point, m
 //        rows: heel_1, toe_1, heel_2, toe_2

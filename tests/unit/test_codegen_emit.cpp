@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "compiler/codegen/abi_block.h"
-#include "compiler/codegen/clang_format.h"
 #include "compiler/codegen/codegen.h"
+#include "compiler/codegen/layout.h"
 #include "tests/unit/test_codegen_fixtures.h"
 
 namespace sinew {
@@ -229,7 +229,6 @@ TEST(CodegenEmit, SameKernelSetGivesIdenticalBytesInOneProcess) {
 // Two fresh processes give the same bytes, and those are the committed golden files
 // (regenerate with SINEW_UPDATE_GOLDEN=1 after a deliberate change of the output).
 TEST(CodegenEmit, SeparateProcessesAndGoldenFilesAgree) {
-  if (codegen::find_clang_format().empty()) GTEST_SKIP() << "golden files are clang-formatted";
   // GiNaC's hashes change with the address layout of each process: three of them
   TempDir a, b, c;
   ASSERT_EQ(run_child(a.path), 0);
@@ -253,25 +252,45 @@ TEST(CodegenEmit, SeparateProcessesAndGoldenFilesAgree) {
   }
 }
 
-TEST(CodegenEmit, WithoutClangFormatWarnsOnceAndStillEmitsValidCode) {
-  TempDir dir;
-  std::string out;
-  // PATH without clang-format; the child is started by absolute path
-  ASSERT_EQ(run_child(dir.path, "PATH=/nonexistent", &out), 0) << out;
-  const std::string warning = "sinew: warning: clang-format not found on PATH";
-  size_t first = out.find(warning);
-  ASSERT_NE(first, std::string::npos) << out;
-  EXPECT_EQ(out.find(warning, first + warning.size()), std::string::npos) << "warned twice";
-  std::string src = read(dir.path / "shared" / "shared.cpp");
-  EXPECT_NE(src.find("extern \"C\" void shared_k1("), std::string::npos);
-  if (on_path("g++")) {
-    std::string log;
-    EXPECT_EQ(run("g++ -std=c++17 -Wall -Wextra -Werror -pedantic -fsyntax-only '" +
-                      (dir.path / "shared" / "shared.cpp").string() + "'",
-                  &log),
-              0)
-        << log;
+// The layout (compiler/codegen/layout.h) keeps every line within 100 columns and indents
+// blocks, so the files read well with no formatter installed.
+TEST(CodegenEmit, EveryLineFitsAndBlocksAreIndented) {
+  for (const KernelSet& ks : fixtures()) {
+    const GeneratedFiles g = emit_model(ks);
+    for (const std::string* text : {&g.header, &g.source}) {
+      std::istringstream lines(*text);
+      std::string line;
+      int n = 0;
+      while (std::getline(lines, line)) {
+        ++n;
+        EXPECT_LE(static_cast<int>(line.size()), codegen::kColumnLimit)
+            << ks.model << " line " << n << ": " << line;
+      }
+    }
+    EXPECT_NE(g.source.find("\n  const double t0 = "), std::string::npos) << ks.model;
   }
+}
+
+TEST(CodegenLayout, WrapsLongCommentsDeclarationsAndTrailingComments) {
+  const std::string args(60, 'a');
+  const std::string text = "// " + std::string(70, 'w') + " " + std::string(40, 'v') + "\n" +
+                           "void f(int " + args + ", int " + args + ") {\n" + "out[0] = t1;  // " +
+                           std::string(95, 'c') + "\n" + "}\n";
+  const std::string out = codegen::layout(text);
+  std::istringstream lines(out);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(lines, l);) v.push_back(l);
+  ASSERT_EQ(v.size(), 7u) << out;
+  EXPECT_EQ(v[0], "// " + std::string(70, 'w'));
+  EXPECT_EQ(v[1], "// " + std::string(40, 'v'));
+  EXPECT_EQ(v[2], "void f(int " + args + ",");
+  EXPECT_EQ(v[3], "       int " + args + ") {");    // under the "("
+  EXPECT_EQ(v[4], "  // " + std::string(95, 'c'));  // a comment too long to trail
+  EXPECT_EQ(v[5], "  out[0] = t1;");
+  EXPECT_EQ(v[6], "}");
+  // verbatim between the markers
+  const std::string raw = "// clang-format off\n{\nx;\n// clang-format on\n";
+  EXPECT_EQ(codegen::layout(raw), raw);
 }
 
 TEST(CodegenEmit, WriteModelOnlyRewritesChangedFiles) {

@@ -284,7 +284,7 @@ extern "C" void cable_arm_cable_hessian(const double* q, const double* qd, const
   const double t176 = t174 + t175;
   const double t177 = t143 / t70;
   const double t178 = t176 - t177;
-  out[0] = t72;   // cable_hessian[shoulder][shoulder]
+  out[0] = t72;  // cable_hessian[shoulder][shoulder]
   out[1] = t123;  // cable_hessian[shoulder][elbow]
   out[2] = t142;  // cable_hessian[elbow][shoulder]
   out[3] = t178;  // cable_hessian[elbow][elbow]
@@ -447,7 +447,7 @@ extern "C" void cable_arm_functions(const double* q, const double* qd, const dou
   const double t47 = t36 + t46;
   const double t48 = t33 + t47;
   const double t49 = t32 + t48;
-  out[0] = t6;   // functions[0]
+  out[0] = t6;  // functions[0]
   out[1] = t11;  // functions[1]
   out[2] = t16;  // functions[2]
   out[3] = t22;  // functions[3]
@@ -521,7 +521,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
   const double t59 = t56 - t58;
   const double t60 = p[2] * t59;
   if (double* const out = outs[0]) {  // cable_length [1 x 1]
-    out[0] = t26;                     // cable_length[cable]
+    out[0] = t26;  // cable_length[cable]
   }
   if (double* const out = outs[1]) {  // cable_jacobian [1 x 2]
     const double t61 = t31 - t45;
@@ -752,18 +752,17 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
 
 static const char* const k_q_names[] = {"shoulder", "elbow"};
 static const char* const k_p_names[] = {"ax", "ay", "r", "l1", "l2", "k", "l0"};
-static const double k_p_defaults[] = {
-    -1.0,   0.050000000000000003, 0.050000000000000003, 0.5, 0.20000000000000001,
-    2000.0, 0.90000000000000002};
+static const double k_p_defaults[] = {-1.0, 0.050000000000000003, 0.050000000000000003, 0.5,
+                                      0.20000000000000001, 2000.0, 0.90000000000000002};
 static const sinew_kernel_info k_kernels[] = {
-    {"cable_length", 1, 1, cable_arm_cable_length, "cable length (m)"},
-    {"cable_jacobian", 1, 2, cable_arm_cable_jacobian, "dL/dq (m/rad)"},
-    {"cable_hessian", 2, 2, cable_arm_cable_hessian, "d2L/dq2 (m/rad^2)"},
-    {"elastic_energy", 1, 1, cable_arm_elastic_energy, "k/2 (L - l0)^2 (J)"},
-    {"cable_speed", 1, 1, cable_arm_cable_speed, "dL/dt (m/s)"},
-    {"functions", 6, 1, cable_arm_functions, "one of every supported function"},
+  {"cable_length", 1, 1, cable_arm_cable_length, "cable length (m)"},
+  {"cable_jacobian", 1, 2, cable_arm_cable_jacobian, "dL/dq (m/rad)"},
+  {"cable_hessian", 2, 2, cable_arm_cable_hessian, "d2L/dq2 (m/rad^2)"},
+  {"elastic_energy", 1, 1, cable_arm_elastic_energy, "k/2 (L - l0)^2 (J)"},
+  {"cable_speed", 1, 1, cable_arm_cable_speed, "dL/dt (m/s)"},
+  {"functions", 6, 1, cable_arm_functions, "one of every supported function"},
 };
-static const sinew_model_info k_model_info = {
-    "cable_arm", 2, 7, k_q_names, k_p_names, k_p_defaults, 6, k_kernels, cable_arm_evaluate_all};
+static const sinew_model_info k_model_info = {"cable_arm", 2, 7, k_q_names, k_p_names, k_p_defaults,
+                                              6, k_kernels, cable_arm_evaluate_all};
 
 extern "C" const sinew_model_info* cable_arm_model_info(void) { return &k_model_info; }

@@ -66,7 +66,7 @@ extern "C" void pendulum2_potential_hessian(const double* q, const double* qd, c
   const double t10 = p[3] * p[4];
   const double t11 = p[1] * t10;
   const double t12 = t4 * t11;
-  out[0] = t9;   // potential_hessian[q1][q1]
+  out[0] = t9;  // potential_hessian[q1][q1]
   out[1] = t12;  // potential_hessian[q1][q2]
   out[2] = t12;  // potential_hessian[q2][q1]
   out[3] = t12;  // potential_hessian[q2][q2]
@@ -88,9 +88,9 @@ extern "C" void pendulum2_positions(const double* q, const double* qd, const dou
   const double t10 = p[3] * t7;
   const double t11 = t3 + t10;
   const double t12 = -t11;
-  out[0] = t2;   // positions[link1][x]
-  out[1] = t4;   // positions[link1][y]
-  out[2] = t9;   // positions[link2][x]
+  out[0] = t2;  // positions[link1][x]
+  out[1] = t4;  // positions[link1][y]
+  out[2] = t9;  // positions[link2][x]
   out[3] = t12;  // positions[link2][y]
 }
 
@@ -196,10 +196,10 @@ extern "C" void pendulum2_structure(const double* q, const double* qd, const dou
   (void)qd;
   const double t0 = p[2] * p[2];
   const double t1 = p[4] * t0;
-  out[0] = 0.0;                  // structure[0][0]
+  out[0] = 0.0;  // structure[0][0]
   out[1] = 0.33333333333333331;  // structure[0][1]
-  out[2] = t1;                   // structure[1][0]
-  out[3] = 0.0;                  // structure[1][1]
+  out[2] = t1;  // structure[1][0]
+  out[3] = 0.0;  // structure[1][1]
 }
 
 // all kernels with shared subexpressions; ops: 24 add, 60 mul, 0 div, 2 sincos
@@ -322,10 +322,10 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
     const double t87 = p[4] * t15;
-    out[0] = 0.0;                  // structure[0][0]
+    out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = t87;                  // structure[1][0]
-    out[3] = 0.0;                  // structure[1][1]
+    out[2] = t87;  // structure[1][0]
+    out[3] = 0.0;  // structure[1][1]
   }
 }
 
@@ -333,15 +333,15 @@ static const char* const k_q_names[] = {"q1", "q2"};
 static const char* const k_p_names[] = {"m1", "m2", "l1", "l2", "g"};
 static const double k_p_defaults[] = {1.0, 0.5, 0.29999999999999999, 0.25, 9.8100000000000005};
 static const sinew_kernel_info k_kernels[] = {
-    {"potential", 1, 1, pendulum2_potential, "gravitational potential energy U (J)"},
-    {"potential_gradient", 2, 1, pendulum2_potential_gradient, "dU/dq (J/rad)"},
-    {"potential_hessian", 2, 2, pendulum2_potential_hessian, "d2U/dq2 (J/rad^2)"},
-    {"positions", 2, 2, pendulum2_positions, "link end positions (m)"},
-    {"mass_matrix", 2, 2, pendulum2_mass_matrix, "M(q) = d2T/dqd2 (kg m^2)"},
-    {"kinetic_energy", 1, 1, pendulum2_kinetic_energy, "T(q, qd) (J)"},
-    {"structure", 2, 2, pendulum2_structure, "zeros, a constant and l1^2 g"},
+  {"potential", 1, 1, pendulum2_potential, "gravitational potential energy U (J)"},
+  {"potential_gradient", 2, 1, pendulum2_potential_gradient, "dU/dq (J/rad)"},
+  {"potential_hessian", 2, 2, pendulum2_potential_hessian, "d2U/dq2 (J/rad^2)"},
+  {"positions", 2, 2, pendulum2_positions, "link end positions (m)"},
+  {"mass_matrix", 2, 2, pendulum2_mass_matrix, "M(q) = d2T/dqd2 (kg m^2)"},
+  {"kinetic_energy", 1, 1, pendulum2_kinetic_energy, "T(q, qd) (J)"},
+  {"structure", 2, 2, pendulum2_structure, "zeros, a constant and l1^2 g"},
 };
-static const sinew_model_info k_model_info = {
-    "pendulum2", 2, 5, k_q_names, k_p_names, k_p_defaults, 7, k_kernels, pendulum2_evaluate_all};
+static const sinew_model_info k_model_info = {"pendulum2", 2, 5, k_q_names, k_p_names, k_p_defaults,
+                                              7, k_kernels, pendulum2_evaluate_all};
 
 extern "C" const sinew_model_info* pendulum2_model_info(void) { return &k_model_info; }

@@ -69,11 +69,11 @@ static const char* const k_q_names[] = {"q1", "q2"};
 static const char* const k_p_names[] = {"a"};
 static const double k_p_defaults[] = {2.0};
 static const sinew_kernel_info k_kernels[] = {
-    {"k1", 1, 1, shared_k1, "a sin(q1 + q2)"},
-    {"k2", 1, 1, shared_k2, "sin(q1 + q2) + q1"},
-    {"k3", 1, 2, shared_k3, "sin(q1 + q2)^2 and q2^2"},
+  {"k1", 1, 1, shared_k1, "a sin(q1 + q2)"},
+  {"k2", 1, 1, shared_k2, "sin(q1 + q2) + q1"},
+  {"k3", 1, 2, shared_k3, "sin(q1 + q2)^2 and q2^2"},
 };
-static const sinew_model_info k_model_info = {
-    "shared", 2, 1, k_q_names, k_p_names, k_p_defaults, 3, k_kernels, shared_evaluate_all};
+static const sinew_model_info k_model_info = {"shared", 2, 1, k_q_names, k_p_names, k_p_defaults, 3,
+                                              k_kernels, shared_evaluate_all};
 
 extern "C" const sinew_model_info* shared_model_info(void) { return &k_model_info; }
