@@ -5,7 +5,6 @@
 // specs/human_leg.yaml). Prints the appendix-8.3-style table and writes JSON and figures;
 // then the same for the four-motor sets of actuation redundancy (redundancy.h).
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,7 +39,7 @@ constexpr double kDeg = 180.0 / M_PI;
 struct PaperDesign {
   double c1, c2;
 };
-const PaperDesign kPaper[8] = {{922.9, 4.61}, {922.9, 3.72}, {722.6, 4.9}, {922.9, 4.4},
+const PaperDesign kPaper[8] = {{922.9, 4.61}, {922.9, 3.72}, {722.6, 4.9},  {922.9, 4.4},
                                {485, 3.79},   {922.9, 4.59}, {922.9, 3.53}, {922.9, 4.18}};
 
 std::string format_params(const linear_motor::MotorDesign& m) {
@@ -112,9 +111,10 @@ void print_redundant(const RedundantRun& run, const DesignResult& best3) {
   std::cout << "\nActuation redundancy (the paper's section 7): four motors, forces split by least "
                "squares (LS: min sum F^2 at each instant) or minimax (MM: min max |F|), "
                "attachments optimised for each\n\n"
-            << std::left << std::setw(6) << "arch" << std::setw(5) << "F" << std::setw(7)
-            << "motor" << std::setw(58) << "parameters" << std::right << std::setw(9) << "C1 N"
-            << std::setw(12) << "C2 1e5N2s" << std::setw(12) << "max v m/s" << "\n";
+            << std::left << std::setw(6) << "arch" << std::setw(5) << "F" << std::setw(7) << "motor"
+            << std::setw(58) << "parameters" << std::right << std::setw(9) << "C1 N"
+            << std::setw(12) << "C2 1e5N2s" << std::setw(12) << "max v m/s"
+            << "\n";
   for (size_t k = 0; k < run.results.size(); ++k) {
     const RedundantResult& r = run.results[k];
     const std::string arch = "R" + std::to_string(r.arch.number);
@@ -144,14 +144,13 @@ void print_redundant(const RedundantRun& run, const DesignResult& best3) {
   if (run.best >= 0) {
     const RedundantResult& b = run.results[static_cast<size_t>(run.best)];
     std::cout << "\nbest four-motor design: R" << b.arch.number << " (" << b.arch.label() << "), "
-              << linear_motor::distribution_name(b.distribution) << ", C1 = "
-              << std::setprecision(1) << b.c1 << " N, C2 = " << std::setprecision(2)
+              << linear_motor::distribution_name(b.distribution)
+              << ", C1 = " << std::setprecision(1) << b.c1 << " N, C2 = " << std::setprecision(2)
               << b.c2 / 1e5 << "e5 N^2 s; best three-motor: " << best3.arch.number << " ("
               << best3.arch.label() << "), C1 = " << std::setprecision(1) << best3.c1 << " N ("
               << std::setprecision(0) << 100 * (b.c1 / best3.c1 - 1) << "%)\n";
   }
-  std::cout << "design of the four-motor sets: " << std::setprecision(2) << run.seconds
-            << " s\n";
+  std::cout << "design of the four-motor sets: " << std::setprecision(2) << run.seconds << " s\n";
 }
 
 nlohmann::json redundant_json(const RedundantRun& run, const DesignResult& best3) {
@@ -162,8 +161,10 @@ nlohmann::json redundant_json(const RedundantRun& run, const DesignResult& best3
                    per_motor = nlohmann::json::array();
     for (int m : r.arch.motors) motors.push_back(linear_motor::motor_name(m));
     for (const auto& m : r.motors) {
-      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)}, {"C1", m.c1},
-                           {"C2", m.c2}, {"max_speed", m.max_speed}};
+      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)},
+                           {"C1", m.c1},
+                           {"C2", m.c2},
+                           {"max_speed", m.max_speed}};
       for (size_t i = 0; i < m.names.size(); ++i) {
         params[m.names[i]] = m.values[i];
         pm["params"][m.names[i]] = m.values[i];
@@ -194,13 +195,14 @@ nlohmann::json redundant_json(const RedundantRun& run, const DesignResult& best3
     const RedundantResult& b = run.results[static_cast<size_t>(run.best)];
     nlohmann::json bm = nlohmann::json::array();
     for (int m : b.arch.motors) bm.push_back(linear_motor::motor_name(m));
-    out["best"] = {{"number", b.arch.number},
-                   {"motors", bm},
-                   {"distribution", linear_motor::distribution_name(b.distribution)},
-                   {"C1", b.c1},
-                   {"C2", b.c2},
-                   {"three_motor", {{"number", best3.arch.number}, {"C1", best3.c1}, {"C2", best3.c2}}},
-                   {"C1_change_percent", 100 * (b.c1 / best3.c1 - 1)}};
+    out["best"] = {
+        {"number", b.arch.number},
+        {"motors", bm},
+        {"distribution", linear_motor::distribution_name(b.distribution)},
+        {"C1", b.c1},
+        {"C2", b.c2},
+        {"three_motor", {{"number", best3.arch.number}, {"C1", best3.c1}, {"C2", best3.c2}}},
+        {"C1_change_percent", 100 * (b.c1 / best3.c1 - 1)}};
   }
   return out;
 }
@@ -266,17 +268,16 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
 
   std::cout << "Chevallereau, Wenger, Aoustin et al., Leg design with linear actuation (2021):\n"
             << "eight architectures, attachments optimised over D (mu C1 + C2, mu = 30000)\n\n"
-            << std::fixed << std::setprecision(1) << "peak joint torques over D: ankle "
-            << peak[0] << " N m, knee " << peak[1] << " N m, hip " << peak[2]
-            << " N m (paper: 92, 64, 47)\n"
+            << std::fixed << std::setprecision(1) << "peak joint torques over D: ankle " << peak[0]
+            << " N m, knee " << peak[1] << " N m, hip " << peak[2] << " N m (paper: 92, 64, 47)\n"
             << "D: " << all.size() << " samples (" << sub.size() << " in the optimisation)\n\n";
   std::cout << std::left << std::setw(6) << "arch" << std::setw(7) << "motor" << std::setw(58)
-            << "parameters" << std::right << std::setw(9) << "C1 N" << std::setw(12)
-            << "C2 1e5N2s" << std::setw(12) << "max v m/s" << "\n";
+            << "parameters" << std::right << std::setw(9) << "C1 N" << std::setw(12) << "C2 1e5N2s"
+            << std::setw(12) << "max v m/s"
+            << "\n";
   for (const DesignResult& r : results) {
     if (r.motors.empty()) {
-      std::cout << std::left << std::setw(6) << r.arch.number << "no design: " << r.message
-                << "\n";
+      std::cout << std::left << std::setw(6) << r.arch.number << "no design: " << r.message << "\n";
       continue;
     }
     for (const auto& m : r.motors)
@@ -287,18 +288,18 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
                 << m.max_speed << "\n";
     std::cout << std::left << std::setw(6) << r.arch.number << std::setw(7) << "total"
               << std::setw(58)
-              << ("bound " + std::to_string(static_cast<int>(std::lround(r.lower_bound))) +
-                  " N, " + std::to_string(static_cast<int>(std::lround(r.above_bound()))) +
+              << ("bound " + std::to_string(static_cast<int>(std::lround(r.lower_bound))) + " N, " +
+                  std::to_string(static_cast<int>(std::lround(r.above_bound()))) +
                   "% above; paper C1 " +
                   std::to_string(static_cast<int>(std::lround(kPaper[r.arch.number - 1].c1))) +
                   (r.converged ? "" : "; NOT CONVERGED"))
-              << std::right << std::setprecision(1) << std::setw(9) << r.c1
-              << std::setprecision(2) << std::setw(12) << r.c2 / 1e5 << "\n";
+              << std::right << std::setprecision(1) << std::setw(9) << r.c1 << std::setprecision(2)
+              << std::setw(12) << r.c2 / 1e5 << "\n";
   }
   if (best >= 0)
     std::cout << "\nbest architecture: " << results[static_cast<size_t>(best)].arch.number << " ("
-              << results[static_cast<size_t>(best)].arch.label() << "), C1 = "
-              << std::setprecision(1) << results[static_cast<size_t>(best)].c1
+              << results[static_cast<size_t>(best)].arch.label()
+              << "), C1 = " << std::setprecision(1) << results[static_cast<size_t>(best)].c1
               << " N (paper: 5, Ma, Mak, Mkh, 485 N)\n";
   std::cout << "design of all eight: " << std::setprecision(2) << seconds << " s\n";
   RedundantRun redundant;
@@ -314,27 +315,30 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
                    per_motor = nlohmann::json::array();
     for (int m : r.arch.motors) motors.push_back(linear_motor::motor_name(m));
     for (const auto& m : r.motors) {
-      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)}, {"C1", m.c1},
-                           {"C2", m.c2}, {"max_speed", m.max_speed}};
+      nlohmann::json pm = {{"motor", linear_motor::motor_name(m.motor)},
+                           {"C1", m.c1},
+                           {"C2", m.c2},
+                           {"max_speed", m.max_speed}};
       for (size_t i = 0; i < m.names.size(); ++i) {
         params[m.names[i]] = m.values[i];
         pm["params"][m.names[i]] = m.values[i];
       }
       per_motor.push_back(pm);
     }
-    archs.push_back({{"number", r.arch.number},
-                     {"motors", motors},
-                     {"params", params},
-                     {"C1", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c1)},
-                     {"C2", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c2)},
-                     {"lower_bound", r.lower_bound},
-                     {"above_bound_percent", r.motors.empty() ? 0.0 : r.above_bound()},
-                     {"heuristic", {{"C1", r.heuristic_c1}, {"C2", r.heuristic_c2}}},
-                     {"paper", {{"C1", kPaper[r.arch.number - 1].c1},
-                                {"C2", kPaper[r.arch.number - 1].c2 * 1e5}}},
-                     {"converged", r.converged},
-                     {"message", r.message},
-                     {"per_motor", per_motor}});
+    archs.push_back(
+        {{"number", r.arch.number},
+         {"motors", motors},
+         {"params", params},
+         {"C1", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c1)},
+         {"C2", r.motors.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.c2)},
+         {"lower_bound", r.lower_bound},
+         {"above_bound_percent", r.motors.empty() ? 0.0 : r.above_bound()},
+         {"heuristic", {{"C1", r.heuristic_c1}, {"C2", r.heuristic_c2}}},
+         {"paper",
+          {{"C1", kPaper[r.arch.number - 1].c1}, {"C2", kPaper[r.arch.number - 1].c2 * 1e5}}},
+         {"converged", r.converged},
+         {"message", r.message},
+         {"per_motor", per_motor}});
   }
   nlohmann::json result = {
       {"paper", "linear-motor"},
@@ -376,14 +380,15 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
              {series(xs, c1s[0], "motor 1", "points"), series(xs, c1s[1], "motor 2", "points"),
               series(xs, c1s[2], "motor 3", "points"), series(xs, lbs, "lower bound", "dashed"),
               series(xs, paper_c1, "paper C1", "points")}}}}}});
-    figures.push_back({{"id", "fig18_force_integral"},
-                       {"kind", "curves"},
-                       {"title", "Integral of the squared forces (C2)"},
-                       {"xlabel", "architecture"},
-                       {"panels",
-                        {{{"ylabel", "C2 (1e5 N^2 s)"},
-                          {"series", {series(xs, c2s, "Sinew", "points"),
-                                      series(xs, paper_c2, "paper", "points")}}}}}});
+    figures.push_back(
+        {{"id", "fig18_force_integral"},
+         {"kind", "curves"},
+         {"title", "Integral of the squared forces (C2)"},
+         {"xlabel", "architecture"},
+         {"panels",
+          {{{"ylabel", "C2 (1e5 N^2 s)"},
+            {"series",
+             {series(xs, c2s, "Sinew", "points"), series(xs, paper_c2, "paper", "points")}}}}}});
     // Fig 8: the mono-articular design, F_M |J_jj(q_j)| against |Gamma_j| over D
     const DesignResult& mono = results[0];
     if (!mono.motors.empty()) {
@@ -409,15 +414,55 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
           arm.push_back(mono.motors[static_cast<size_t>(j)].c1 *
                         std::abs(J(mono.arch.motors[static_cast<size_t>(j)], j)));
         }
-        panels.push_back({{"ylabel", std::string(joint[j]) + " (N m)"},
-                          {"series", {series(qj, tj, "|torque| over D", "points"),
-                                      series(qs, arm, "F_M |J|")}}});
+        panels.push_back(
+            {{"ylabel", std::string(joint[j]) + " (N m)"},
+             {"series",
+              {series(qj, tj, "|torque| over D", "points"), series(qs, arm, "F_M |J|")}}});
       }
       figures.push_back({{"id", "fig08_mono_design"},
                          {"kind", "curves"},
                          {"title", "Mono-articular design: F_M |J_jj(q_j)| and |torque| over D"},
                          {"xlabel", "joint angle (deg)"},
                          {"panels", panels}});
+    }
+    // Fig 19: the best design drawn on the leg (standing, q = 0): segments ankle -> knee ->
+    // hip -> trunk, the motors between their attachment points
+    {
+      const DesignResult& b = results[static_cast<size_t>(best)];
+      const Eigen::VectorXd p = full.params(b);
+      const double q[3] = {0, 0, 0}, qd[3] = {0, 0, 0};
+      Eigen::Matrix<double, 3, 2, Eigen::RowMajor> joints;
+      Eigen::Matrix<double, 1, 2, Eigen::RowMajor> head;
+      Eigen::Matrix<double, 5, 4, Eigen::RowMajor> ends;
+      kernels.eval(kernels.require("joint_positions"), q, qd, p.data(), joints.data());
+      kernels.eval(kernels.require("point_positions"), q, qd, p.data(), head.data());
+      kernels.eval(kernels.require("motor_attachments"), q, qd, p.data(), ends.data());
+      nlohmann::json lines = nlohmann::json::array(), motors = nlohmann::json::array(),
+                     dots = nlohmann::json::array();
+      // the trunk only as a 0.25 m stub towards the head, so the leg fills the figure
+      const Eigen::Vector2d hip(joints(2, 0), joints(2, 1)), up(head(0, 0), head(0, 1));
+      const Eigen::Vector2d stub = hip + 0.25 * (up - hip).normalized();
+      for (int i = 0; i < 3; ++i) {
+        const double x1 = i < 2 ? joints(i + 1, 0) : stub.x();
+        const double y1 = i < 2 ? joints(i + 1, 1) : stub.y();
+        lines.push_back({joints(i, 0), joints(i, 1), x1, y1});
+        dots.push_back({joints(i, 0), joints(i, 1)});
+      }
+      std::string names;
+      for (int m : b.arch.motors) {
+        motors.push_back({ends(m, 0), ends(m, 1), ends(m, 2), ends(m, 3)});
+        names += (names.empty() ? "" : ", ") + std::string(linear_motor::motor_name(m));
+      }
+      figures.push_back({{"id", "fig19_best_design"},
+                         {"kind", "poses"},
+                         {"layout", "overlay"},
+                         {"ground", false},
+                         {"title", "Best design (" + names + "), standing; motors as thin lines"},
+                         {"poses",
+                          {{{"label", "architecture " + std::to_string(best + 1)},
+                            {"lines", lines},
+                            {"joints", dots},
+                            {"cable_segments", motors}}}}});
     }
     // Fig 20: forces along D, best design vs all mono-articular
     {
@@ -435,9 +480,11 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
             {{"ylabel", "F (N)"},
              {"series",
               {series(t, fb,
-                      std::string("best: ") + linear_motor::motor_name(b.arch.motors[static_cast<size_t>(i)])),
-               series(t, fm, std::string("mono: ") +
-                                 linear_motor::motor_name(mono.arch.motors[static_cast<size_t>(i)]),
+                      std::string("best: ") +
+                          linear_motor::motor_name(b.arch.motors[static_cast<size_t>(i)])),
+               series(t, fm,
+                      std::string("mono: ") +
+                          linear_motor::motor_name(mono.arch.motors[static_cast<size_t>(i)]),
                       "dashed")}}});
       }
       figures.push_back({{"id", "fig20_forces_along_D"},
@@ -461,8 +508,8 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       nlohmann::json panels = nlohmann::json::array();
       for (int i = 0; i < 4; ++i) {
         const int motor = r.arch.motors[static_cast<size_t>(i)];
-        nlohmann::json ss = {series(t, column(Fr, i),
-                                    std::string("four motors: ") + linear_motor::motor_name(motor))};
+        nlohmann::json ss = {series(
+            t, column(Fr, i), std::string("four motors: ") + linear_motor::motor_name(motor))};
         for (int k = 0; k < 3; ++k)
           if (b.arch.motors[static_cast<size_t>(k)] == motor)
             ss.push_back(series(t, column(Fb, k),
@@ -494,8 +541,8 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
     for (const RedundantResult& r : redundant.results)
       if (!r.motors.empty())
         rcsv << 'R' << r.arch.number << ",\"" << r.arch.label() << "\","
-             << linear_motor::distribution_name(r.distribution) << ',' << r.c1 << ',' << r.c2
-             << ',' << r.lower_bound << ',' << r.above_bound() << '\n';
+             << linear_motor::distribution_name(r.distribution) << ',' << r.c1 << ',' << r.c2 << ','
+             << r.lower_bound << ',' << r.above_bound() << '\n';
     std::cerr << "sinew: wrote " << opt.out << "/redundant.csv\n";
     if (!write_figures(opt.out, "linear-motor",
                        "Chevallereau, Wenger, Aoustin et al., Leg design for biped locomotion "
