@@ -202,6 +202,27 @@ TEST_F(Cli, CompileDynamicsOnAddsTheDynamicsKernels) {
   EXPECT_NE(bad.status, 0);
 }
 
+// --kernels emits only the kernels named; a name the model does not have is a located error
+// that lists the ones it has
+TEST_F(Cli, CompileKernelsEmitsOnlyThoseNamed) {
+  const fs::path dir = tmp_ / "some";
+  ASSERT_EQ(sinew("compile " + std::string(kQuail) +
+                  " --dynamics on --kernels mass_matrix,gravity -o " + quote(dir.string()))
+                .status,
+            0);
+  const std::string h = read_file(dir / "quail_leg" / "quail_leg.h");
+  EXPECT_NE(h.find("quail_leg_mass_matrix("), std::string::npos);
+  EXPECT_NE(h.find("quail_leg_gravity("), std::string::npos);
+  for (const char* k : {"quail_leg_bias(", "quail_leg_potential(", "quail_leg_coriolis_matrix("})
+    EXPECT_EQ(h.find(k), std::string::npos) << k;
+  const Outcome bad = sinew("compile " + std::string(kQuail) + " --kernels mass_matrix -o " +
+                            quote(dir.string()));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("kernel 'mass_matrix'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("quail_leg.yaml:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("potential_hessian"), std::string::npos) << bad.err;  // the list
+}
+
 // ---- eval ---------------------------------------------------------------------------------
 
 TEST_F(Cli, EvalPrintsOneJsonDocumentForAVectorKernel) {
