@@ -207,8 +207,17 @@ int main(int argc, char** argv) {
   const sinew_model_info* info = nullptr;
   sinew_kernel_fn kM = nullptr, kG = nullptr, kH = nullptr;
   int iM = -1, iG = -1, iH = -1;
+  // evaluate_all split by hoisting (compiler/codegen/hoist.h); absent in older output
+  using prepare_fn = void (*)(const double*, double*);
+  using prepared_fn = void (*)(const double*, const double*, const double*, const double*,
+                               double* const*);
+  prepare_fn prepare = nullptr;
+  prepared_fn prepared = nullptr;
   if (!sinew_lib.empty()) {
     void* hs = open_lib(sinew_lib);
+    prepare = reinterpret_cast<prepare_fn>(dlsym(hs, (sinew_model + "_prepare").c_str()));
+    prepared = reinterpret_cast<prepared_fn>(
+        dlsym(hs, (sinew_model + "_evaluate_all_prepared").c_str()));
     using info_fn = const sinew_model_info* (*)();
     auto info_f = reinterpret_cast<info_fn>(dlsym(hs, (sinew_model + "_model_info").c_str()));
     if (!info_f) {
@@ -293,6 +302,19 @@ int main(int argc, char** argv) {
       ev(qk(i), qdk(i), pp, outs_mh);
       clobber(M), clobber(H);
     });
+    if (prepare && prepared) {
+      static std::vector<double> pc(1 << 16);  // prepare once: the parameters do not change
+      prepare(pp, pc.data());
+      const double* pcp = pc.data();
+      bench.add("sinew prepared(M,G)", [=, &outs_mg](long i) {
+        prepared(qk(i), nullptr, pp, pcp, outs_mg);
+        clobber(M), clobber(G);
+      });
+      bench.add("sinew prepared(M,h)", [=, &outs_mh](long i) {
+        prepared(qk(i), qdk(i), pp, pcp, outs_mh);
+        clobber(M), clobber(H);
+      });
+    }
   }
 
   // ---- SymPy

@@ -258,7 +258,7 @@ Command add_compile(CLI::App& app) {
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
         GeneratedFiles files;
-        files.header = codegen::layout(codegen::emit_header(ks));
+        files.header = codegen::layout(codegen::emit_header(ks, lm));
         files.source = codegen::layout(codegen::emit_source(ks, lm));
         files.json = codegen::emit_json(ks, lm);
         const std::filesystem::path dir = std::filesystem::path(o->out) / ks.model;

@@ -19,7 +19,7 @@ using codegen::write_if_changed;
 GeneratedFiles emit_model(const KernelSet& ks) {
   codegen::LoweredModel lm = codegen::lower_model(ks);
   GeneratedFiles files;
-  files.header = codegen::layout(codegen::emit_header(ks));
+  files.header = codegen::layout(codegen::emit_header(ks, lm));
   files.source = codegen::layout(codegen::emit_source(ks, lm));
   files.json = codegen::emit_json(ks, lm);
   return files;

@@ -4,6 +4,7 @@
 
 #include "compiler/codegen/abi_block.h"
 #include "compiler/codegen/codegen.h"
+#include "compiler/codegen/hoist.h"
 #include "compiler/diagnostics.h"
 
 namespace sinew::codegen {
@@ -80,6 +81,16 @@ std::string evaluate_all_signature(const std::string& model) {
          "double* const* outs) noexcept";
 }
 
+std::string prepare_signature(const std::string& model) {
+  return "extern \"C\" void " + model + "_prepare(const double* p, double* pc) noexcept";
+}
+
+std::string evaluate_all_prepared_signature(const std::string& model) {
+  return "extern \"C\" void " + model +
+         "_evaluate_all_prepared(const double* q, const double* qd, const double* p, "
+         "const double* pc, double* const* outs) noexcept";
+}
+
 std::string ops_summary(const OpCounts& c) {
   std::string s = std::to_string(c.add) + " add, " + std::to_string(c.mul) + " mul, " +
                   std::to_string(c.div) + " div";
@@ -90,7 +101,11 @@ std::string ops_summary(const OpCounts& c) {
 // Prints the straight-line code of one Function; temporaries are numbered in code order.
 class Printer {
  public:
-  explicit Printer(const Function& f) : f_(f), temp_(f.code.size(), -1) {
+  // With h: Part::PerCall leaves the hoisted values out and reads them from pc[];
+  // Part::Prepare prints only them.
+  enum class Part { All, PerCall, Prepare };
+  explicit Printer(const Function& f, const Hoisting* h = nullptr, Part part = Part::All)
+      : f_(f), temp_(f.code.size(), -1), h_(h), part_(part) {
     int n = 0;
     for (size_t i = 0; i < f.code.size(); ++i)
       if (!f.code[i].leaf()) temp_[i] = n++;
@@ -98,6 +113,7 @@ class Printer {
 
   std::string operand(int i) const {
     const Instr& in = f_.code[i];
+    if (part_ == Part::PerCall && h_->hoisted[i]) return "pc[" + std::to_string(h_->slot[i]) + "]";
     if (in.op == Op::Const) return format_double(in.value);
     if (in.op == Op::Input) {
       const char* arr = in.input == InputKind::Q ? "q" : in.input == InputKind::Qd ? "qd" : "p";
@@ -111,6 +127,7 @@ class Printer {
     for (int i = begin; i < end; ++i) {
       const Instr& in = f_.code[i];
       if (in.leaf()) continue;
+      if (part_ != Part::All && h_->hoisted[i] != (part_ == Part::Prepare)) continue;
       if (in.partner >= 0) {
         if (in.partner < i) continue;  // printed with its first member
         s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
@@ -155,6 +172,8 @@ class Printer {
 
   const Function& f_;
   std::vector<int> temp_;
+  const Hoisting* h_;
+  Part part_;
 };
 
 void unused_inputs(std::ostream& s, const Function& f, bool out_used, const char* out_name) {
@@ -166,7 +185,7 @@ void unused_inputs(std::ostream& s, const Function& f, bool out_used, const char
 
 }  // namespace
 
-std::string emit_header(const KernelSet& ks) {
+std::string emit_header(const KernelSet& ks, const LoweredModel& lm) {
   const std::string& m = ks.model;
   const KernelInputs& in = ks.in;
   std::ostringstream s;
@@ -211,12 +230,16 @@ std::string emit_header(const KernelSet& ks) {
     << "// clang-format off\n"
     << abi_block() << "// clang-format on\n\n"
     << "constexpr int " << m << "_nq = " << in.q.size() << ", " << m << "_np = " << in.p.size()
-    << ";\n\n";
+    << ", " << m << "_npc = " << hoist(lm.all).slots << ";\n\n";
   for (const Kernel& kn : ks.kernels)
     s << "// " << shape(kn) << " " << comment_text(kn.doc) << "\n"
       << signature(m, kn.name) << ";\n";
   s << "// all kernels; outs[k] may be null (skipped)\n"
     << evaluate_all_signature(m) << ";\n"
+    << "// evaluate_all in two parts: prepare once per parameter set (pc: " << m << "_npc\n"
+    << "// doubles, the values that depend on p alone), then evaluate_all_prepared per call\n"
+    << prepare_signature(m) << ";\n"
+    << evaluate_all_prepared_signature(m) << ";\n"
     << "extern \"C\" const sinew_model_info* " << m << "_model_info(void);\n";
   return s.str();
 }
@@ -264,6 +287,52 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
     s << "}\n";
   }
   s << "}\n\n";
+
+  // the same in two parts (hoist.h)
+  const Hoisting h = hoist(all);
+  {
+    Printer pre(all, &h, Printer::Part::Prepare);
+    s << "// parameter-only values of evaluate_all; ops: " << ops_summary(count_ops(all, h, true))
+      << "\n"
+      << prepare_signature(m) << " {\n";
+    if (h.slots == 0) s << "(void)p;\n(void)pc;\n";
+    pre.code(s, 0, static_cast<int>(all.code.size()));
+    for (size_t i = 0; i < all.code.size(); ++i)
+      if (h.slot[i] >= 0)
+        s << "pc[" << h.slot[i] << "] = " << pre.operand(static_cast<int>(i)) << ";\n";
+    s << "}\n\n";
+    Printer per(all, &h, Printer::Part::PerCall);
+    s << "// evaluate_all after prepare; ops per call: " << ops_summary(count_ops(all, h, false))
+      << "\n";
+    s << evaluate_all_prepared_signature(m) << " {\n";
+    bool reads_p = false;
+    for (size_t i = 0; i < all.code.size(); ++i) {
+      const Instr& in = all.code[i];
+      if (in.leaf() || h.hoisted[i]) continue;
+      for (int o : {in.a, in.b})
+        if (o >= 0 && all.code[o].op == Op::Input && all.code[o].input == InputKind::P)
+          reads_p = true;
+    }
+    for (const std::vector<int>& out : all.outputs)
+      for (int v : out)
+        if (all.code[v].op == Op::Input && all.code[v].input == InputKind::P) reads_p = true;
+    if (!reads(all, InputKind::Q)) s << "(void)q;\n";
+    if (!reads(all, InputKind::Qd)) s << "(void)qd;\n";
+    if (!reads_p) s << "(void)p;\n";
+    if (h.slots == 0) s << "(void)pc;\n";
+    if (nk == 0) s << "(void)outs;\n";
+    if (zero_qd) s << "if (!qd) qd = k_zero_qd;\n";
+    per.code(s, 0, all.sections.empty() ? static_cast<int>(all.code.size()) : all.sections[0]);
+    for (size_t k = 0; k < nk; ++k) {
+      const Kernel& kn = ks.kernels[k];
+      s << "if (double* const out = outs[" << k << "]) {  // " << kn.name << " " << shape(kn)
+        << "\n";
+      per.code(s, all.sections[k], all.section_end(static_cast<int>(k)));
+      per.stores(s, kn, all.outputs[k]);
+      s << "}\n";
+    }
+    s << "}\n\n";
+  }
 
   // read-only tables of the model; no zero-sized arrays (ill-formed C++), null instead
   const KernelInputs& in = ks.in;

@@ -1,6 +1,7 @@
 #include "compiler/codegen/emit_json.h"
 
 #include "compiler/codegen/codegen.h"
+#include "compiler/codegen/hoist.h"
 
 namespace sinew::codegen {
 
@@ -15,14 +16,17 @@ std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
   json kernels = json::array();
   for (size_t k = 0; k < ks.kernels.size(); ++k) {
     const Kernel& kn = ks.kernels[k];
-    kernels.push_back({{"name", kn.name},
-                       {"rows", kn.rows()},
-                       {"cols", kn.cols()},
-                       {"doc", kn.doc},
-                       {"row_names", kn.row_names},
-                       {"col_names", kn.col_names},
-                       {"uses_qd", kn.uses_qd},
-                       {"ops", ops_json(count_ops(lm.kernels[k]))}});
+    kernels.push_back(
+        {{"name", kn.name},
+         {"rows", kn.rows()},
+         {"cols", kn.cols()},
+         {"doc", kn.doc},
+         {"row_names", kn.row_names},
+         {"col_names", kn.col_names},
+         {"uses_qd", kn.uses_qd},
+         {"ops", ops_json(count_ops(lm.kernels[k]))},
+         {"ops_per_call", ops_json(count_ops(lm.kernels[k], hoist(lm.kernels[k]), false))},
+         {"ops_prepare", ops_json(count_ops(lm.kernels[k], hoist(lm.kernels[k]), true))}});
   }
   json meta = json::object();
   for (const auto& [key, values] : ks.meta) meta[key] = values;
@@ -36,7 +40,11 @@ std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
             {"p_units", ks.in.p_units},
             {"p_defaults", ks.in.p_defaults},
             {"kernels", kernels},
-            {"evaluate_all", {{"ops", ops_json(count_ops(lm.all))}}},
+            {"evaluate_all",
+             {{"ops", ops_json(count_ops(lm.all))},
+              {"ops_per_call", ops_json(count_ops(lm.all, hoist(lm.all), false))},
+              {"ops_prepare", ops_json(count_ops(lm.all, hoist(lm.all), true))},
+              {"npc", hoist(lm.all).slots}}},
             {"meta", meta},
             {"sinew_version", kSinewVersion}};
   return j.dump(2) + "\n";

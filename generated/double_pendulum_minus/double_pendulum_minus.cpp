@@ -986,6 +986,340 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
   }
 }
 
+// parameter-only values of evaluate_all; ops: 20 add, 32 mul, 10 div, 3 asin, 1 sincos, 6 sqrt
+extern "C" void double_pendulum_minus_prepare(const double* p, double* pc) noexcept {
+  const double t0 = p[0] * p[0];
+  const double t1 = 0.00015300000000000001 - t0;
+  const double t2 = std::sqrt(t1);
+  const double t3 = p[0] + p[1];
+  const double t4 = t3 * t3;
+  const double t5 = 0.0026112100000000001 - t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 65.372045046061345 * p[1];
+  const double t8 = std::asin(t7);
+  const double t11 = 19.569471624266146 * p[1];
+  const double t12 = 19.569471624266146 * p[0];
+  const double t13 = t11 + t12;
+  const double t14 = -t13;
+  const double t15 = std::asin(t14);
+  const double t18 = 80.84520834544432 * p[0];
+  const double t19 = std::asin(t18);
+  const double t20 = 0.24497866312686423 + t19;
+  const double t21 = t20 - t15;
+  const double t24 = p[1] * p[1];
+  const double t25 = 0.000234 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t43 = p[2] * p[4];
+  const double t58 = t0 * t43;
+  const double t64 = p[0] * t43;
+  const double t65 = p[1] * t64;
+  const double t67 = t24 * t43;
+  const double t99 = -p[0];
+  const double t103 = 78183.0 * p[0];
+  const double t104 = t103 / t2;
+  const double t105 = 78183.0 * t3;
+  const double t106 = t105 / t6;
+  const double t108 = 78183.0 * t15;
+  const double t112 = 382.96421965295781 * t4;
+  const double t113 = 1.0 - t112;
+  const double t114 = std::sqrt(t113);
+  const double t115 = 1530.0 / t114;
+  const double t116 = 6535.9477124183004 * t0;
+  const double t117 = 1.0 - t116;
+  const double t118 = std::sqrt(t117);
+  const double t119 = 6320.720924071873 / t118;
+  const double t120 = t115 + t119;
+  const double t121 = p[0] * t120;
+  const double t122 = 1000.0 * t121;
+  const double t124 = 1530000.0 * p[1];
+  const double t125 = t124 / t114;
+  const double t127 = 78183.0 * t19;
+  const double t133 = 4273.5042735042734 * t24;
+  const double t134 = 1.0 - t133;
+  const double t135 = std::sqrt(t134);
+  const double t136 = 390.83984571688694 / t135;
+  const double t137 = 117.0 / t114;
+  const double t138 = t136 + t137;
+  const double t139 = p[1] * t138;
+  const double t140 = 10000.0 * t139;
+  const double t142 = 1170000.0 * p[0];
+  const double t143 = t142 / t114;
+  const double t144 = 59787.0 * t8;
+  const double t145 = t143 + t144;
+  const double t149 = 59787.0 * p[1];
+  const double t150 = t149 / t26;
+  const double t152 = 59787.0 * t3;
+  const double t153 = t152 / t6;
+  const double t155 = 59787.0 * t15;
+  const double t166 = p[1] * t43;
+  const double t175 = -t166;
+  const double t177 = 1.8157749899217608 + t19;
+  const double t178 = std::sin(t177), t179 = std::cos(t177);
+  const double t180 = p[0] * t178;
+  const double t181 = -t180;
+  const double t182 = p[0] * t179;
+  const double t183 = 0.032899999999999999 + t182;
+  const double t184 = 1.5707963267948966 + t15;
+  pc[5] = t2;
+  pc[4] = t6;
+  pc[0] = t8;
+  pc[1] = t15;
+  pc[2] = t21;
+  pc[3] = t26;
+  pc[6] = t43;
+  pc[7] = t58;
+  pc[16] = t64;
+  pc[8] = t65;
+  pc[9] = t67;
+  pc[24] = t99;
+  pc[12] = t104;
+  pc[11] = t106;
+  pc[10] = t108;
+  pc[13] = t122;
+  pc[14] = t125;
+  pc[15] = t127;
+  pc[18] = t140;
+  pc[17] = t145;
+  pc[19] = t150;
+  pc[20] = t153;
+  pc[21] = t155;
+  pc[22] = t166;
+  pc[25] = t175;
+  pc[26] = t181;
+  pc[27] = t183;
+  pc[23] = t184;
+}
+
+// evaluate_all after prepare; ops per call: 66 add, 58 mul, 0 div, 4 sincos
+extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, const double* qd,
+                                                            const double* p, const double* pc,
+                                                            double* const* outs) noexcept {
+  (void)qd;
+  const double t9 = 0.19739555984988089 + q[1];
+  const double t10 = pc[0] + t9;
+  const double t16 = t10 - pc[1];
+  const double t17 = p[1] * t16;
+  const double t22 = pc[2] - q[0];
+  const double t23 = p[0] * t22;
+  const double t27 = t23 + pc[3];
+  const double t28 = t17 + t27;
+  const double t29 = pc[4] + t28;
+  const double t30 = pc[5] + t29;
+  const double t31 = t30 - p[3];
+  const double t32 = std::sin(q[1]), t33 = std::cos(q[1]);
+  const double t34 = 400.0 * t33;
+  const double t35 = 511.0 + t34;
+  const double t36 = std::sin(q[0]), t37 = std::cos(q[0]);
+  const double t38 = t35 * t37;
+  const double t39 = 0.0001 * t38;
+  const double t40 = 0.032899999999999999 + t39;
+  const double t41 = t36 * t32;
+  const double t42 = 0.040000000000000001 * t41;
+  const double t44 = t31 * pc[6];
+  const double t45 = p[0] * t44;
+  const double t46 = t37 * t32;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t35 * t36;
+  const double t49 = 0.0001 * t48;
+  const double t50 = t47 + t49;
+  const double t51 = t45 + t50;
+  const double t52 = -t51;
+  const double t53 = p[1] * t44;
+  const double t54 = t33 * t36;
+  const double t55 = 0.040000000000000001 * t54;
+  const double t56 = t47 + t55;
+  const double t57 = t53 - t56;
+  const double t59 = t39 - t42;
+  const double t60 = pc[7] - t59;
+  const double t61 = t33 * t37;
+  const double t62 = 0.040000000000000001 * t61;
+  const double t63 = t42 - t62;
+  const double t66 = t63 - pc[8];
+  const double t68 = t42 + pc[9];
+  const double t69 = t68 - t62;
+  const double t70 = -t50;
+  const double t71 = 0.0511 * t36;
+  const double t72 = -t71;
+  const double t73 = 0.0511 * t37;
+  const double t74 = 0.032899999999999999 + t73;
+  const double t75 = 5.0 * t32;
+  const double t76 = t33 + t75;
+  const double t77 = t37 * t76;
+  const double t78 = 0.0030000000000000001 * t77;
+  const double t79 = 150.0 * t33;
+  const double t80 = 511.0 + t79;
+  const double t81 = 30.0 * t32;
+  const double t82 = t80 - t81;
+  const double t83 = t36 * t82;
+  const double t84 = 0.0001 * t83;
+  const double t85 = t78 + t84;
+  const double t86 = -t85;
+  const double t87 = t36 * t76;
+  const double t88 = 0.0030000000000000001 * t87;
+  const double t89 = t37 * t82;
+  const double t90 = 0.0001 * t89;
+  const double t91 = t88 - t90;
+  const double t92 = 0.032899999999999999 - t91;
+  if (double* const out = outs[0]) {  // potential [1 x 1]
+    const double t93 = t31 * t31;
+    const double t94 = p[4] * t93;
+    const double t95 = p[2] * t94;
+    const double t96 = 0.5 * t95;
+    const double t97 = t96 + t40;
+    const double t98 = t97 - t42;
+    out[0] = t98;  // potential
+  }
+  if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
+    out[0] = t52;  // potential_gradient[q_ankle]
+    out[1] = t57;  // potential_gradient[q_knee]
+  }
+  if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
+    out[0] = t60;  // potential_hessian[q_ankle][q_ankle]
+    out[1] = t66;  // potential_hessian[q_ankle][q_knee]
+    out[2] = t66;  // potential_hessian[q_knee][q_ankle]
+    out[3] = t69;  // potential_hessian[q_knee][q_knee]
+  }
+  if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
+    out[0] = t30;  // cable_lengths[ligament]
+  }
+  if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 2]
+    out[0] = pc[24];  // cable_length_jacobian[q_ankle]
+    out[1] = p[1];  // cable_length_jacobian[q_knee]
+  }
+  if (double* const out = outs[5]) {  // cable_length_hessian [2 x 2]
+    out[0] = 0.0;  // cable_length_hessian[ligament/q_ankle][q_ankle]
+    out[1] = 0.0;  // cable_length_hessian[ligament/q_ankle][q_knee]
+    out[2] = 0.0;  // cable_length_hessian[ligament/q_knee][q_ankle]
+    out[3] = 0.0;  // cable_length_hessian[ligament/q_knee][q_knee]
+  }
+  if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
+    out[0] = t44;  // cable_tensions[ligament]
+  }
+  if (double* const out = outs[7]) {  // com [2 x 1]
+    const double t100 = t40 - t42;
+    out[0] = t70;  // com[x]
+    out[1] = t100;  // com[y]
+  }
+  if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
+    const double t101 = t42 - t39;
+    const double t102 = -t56;
+    out[0] = t101;  // com_jacobian[x][q_ankle]
+    out[1] = t63;  // com_jacobian[x][q_knee]
+    out[2] = t70;  // com_jacobian[y][q_ankle]
+    out[3] = t102;  // com_jacobian[y][q_knee]
+  }
+  if (double* const out = outs[9]) {  // static_residual [2 x 1]
+    out[0] = t52;  // static_residual[q_ankle]
+    out[1] = t57;  // static_residual[q_knee]
+  }
+  if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
+    out[0] = t60;  // static_residual_jacobian[q_ankle][q_ankle]
+    out[1] = t66;  // static_residual_jacobian[q_ankle][q_knee]
+    out[2] = t66;  // static_residual_jacobian[q_knee][q_ankle]
+    out[3] = t69;  // static_residual_jacobian[q_knee][q_knee]
+  }
+  if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
+    const double t107 = 78183.0 * q[0];
+    const double t109 = t107 + pc[10];
+    const double t110 = pc[11] + t109;
+    const double t111 = pc[12] + t110;
+    const double t123 = t111 - pc[13];
+    const double t126 = t123 - pc[14];
+    const double t128 = t126 - pc[15];
+    const double t129 = t128 - 19153.166819247625;
+    const double t130 = pc[16] * t129;
+    const double t131 = 1.2790504329585715e-05 * t130;
+    const double t132 = t131 - t44;
+    const double t141 = 59787.0 * q[1];
+    const double t146 = t141 + pc[17];
+    const double t147 = pc[18] + t146;
+    const double t148 = 11801.688336744828 + t147;
+    const double t151 = t148 - pc[19];
+    const double t154 = t151 - pc[20];
+    const double t156 = t154 - pc[21];
+    const double t157 = pc[16] * t156;
+    const double t158 = 1.6726044123304398e-05 * t157;
+    const double t159 = -t158;
+    const double t160 = p[4] * t31;
+    const double t161 = p[0] * t160;
+    const double t162 = -t161;
+    const double t163 = p[2] * t31;
+    const double t164 = p[0] * t163;
+    const double t165 = -t164;
+    const double t167 = t129 * pc[22];
+    const double t168 = 1.2790504329585715e-05 * t167;
+    const double t169 = -t168;
+    const double t170 = pc[6] * t156;
+    const double t171 = p[1] * t170;
+    const double t172 = 1.6726044123304398e-05 * t171;
+    const double t173 = t44 + t172;
+    const double t174 = p[1] * t160;
+    const double t176 = p[1] * t163;
+    out[0] = t132;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t159;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t162;  // static_residual_dp[q_ankle][K]
+    out[3] = pc[16];  // static_residual_dp[q_ankle][l_v]
+    out[4] = t165;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t169;  // static_residual_dp[q_knee][r_c]
+    out[6] = t173;  // static_residual_dp[q_knee][r_g]
+    out[7] = t174;  // static_residual_dp[q_knee][K]
+    out[8] = pc[25];  // static_residual_dp[q_knee][l_v]
+    out[9] = t176;  // static_residual_dp[q_knee][active_ligament]
+  }
+  if (double* const out = outs[12]) {  // joint_positions [2 x 2]
+    out[0] = 0.0;  // joint_positions[shank][x]
+    out[1] = 0.032899999999999999;  // joint_positions[shank][y]
+    out[2] = t72;  // joint_positions[thigh][x]
+    out[3] = t74;  // joint_positions[thigh][y]
+  }
+  if (double* const out = outs[13]) {  // point_positions [2 x 2]
+    out[0] = 0.0030000000000000001;  // point_positions[sole_anchor][x]
+    out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
+    out[2] = t86;  // point_positions[thigh_insert][x]
+    out[3] = t92;  // point_positions[thigh_insert][y]
+  }
+  if (double* const out = outs[14]) {  // pulley_centers [2 x 3]
+    out[0] = 0.0;  // pulley_centers[ankle_pulley][x]
+    out[1] = 0.032899999999999999;  // pulley_centers[ankle_pulley][y]
+    out[2] = p[0];  // pulley_centers[ankle_pulley][r]
+    out[3] = t72;  // pulley_centers[knee_pulley][x]
+    out[4] = t74;  // pulley_centers[knee_pulley][y]
+    out[5] = p[1];  // pulley_centers[knee_pulley][r]
+  }
+  if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    const double t185 = q[0] + pc[23];
+    const double t186 = std::sin(t185), t187 = std::cos(t185);
+    const double t188 = p[0] * t186;
+    const double t189 = -t188;
+    const double t190 = p[0] * t187;
+    const double t191 = 0.032899999999999999 + t190;
+    const double t192 = p[1] * t186;
+    const double t193 = t192 - t71;
+    const double t194 = p[1] * t187;
+    const double t195 = t74 - t194;
+    const double t196 = q[0] + q[1];
+    const double t197 = 1.7681918866447774 + t196;
+    const double t198 = pc[0] + t197;
+    const double t199 = std::sin(t198), t200 = std::cos(t198);
+    const double t201 = p[1] * t199;
+    const double t202 = t201 - t71;
+    const double t203 = p[1] * t200;
+    const double t204 = t74 - t203;
+    out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[2] = pc[26];  // cable_segments[ligament/0][x1]
+    out[3] = pc[27];  // cable_segments[ligament/0][y1]
+    out[4] = t189;  // cable_segments[ligament/1][x0]
+    out[5] = t191;  // cable_segments[ligament/1][y0]
+    out[6] = t193;  // cable_segments[ligament/1][x1]
+    out[7] = t195;  // cable_segments[ligament/1][y1]
+    out[8] = t202;  // cable_segments[ligament/2][x0]
+    out[9] = t204;  // cable_segments[ligament/2][y0]
+    out[10] = t86;  // cable_segments[ligament/2][x1]
+    out[11] = t92;  // cable_segments[ligament/2][y1]
+  }
+}
+
 static const char* const k_q_names[] = {"q_ankle", "q_knee"};
 static const char* const k_p_names[] = {"r_c", "r_g", "K", "l_v", "active_ligament"};
 static const double k_p_defaults[] = {0.0047000000000000002, 0.0074000000000000003, 20000.0,

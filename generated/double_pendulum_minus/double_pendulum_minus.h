@@ -110,7 +110,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int double_pendulum_minus_nq = 2, double_pendulum_minus_np = 5;
+constexpr int double_pendulum_minus_nq = 2, double_pendulum_minus_np = 5, double_pendulum_minus_npc = 28;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void double_pendulum_minus_potential(const double* q, const double* qd, const double* p,
@@ -164,4 +164,10 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
 // all kernels; outs[k] may be null (skipped)
 extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double* qd,
                                                    const double* p, double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: double_pendulum_minus_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void double_pendulum_minus_prepare(const double* p, double* pc) noexcept;
+extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, const double* qd,
+                                                            const double* p, const double* pc,
+                                                            double* const* outs) noexcept;
 extern "C" const sinew_model_info* double_pendulum_minus_model_info(void);

@@ -975,6 +975,332 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
   }
 }
 
+// parameter-only values of evaluate_all; ops: 21 add, 32 mul, 10 div, 3 asin, 1 sincos, 6 sqrt
+extern "C" void double_pendulum_plus_prepare(const double* p, double* pc) noexcept {
+  const double t0 = 19.569471624266146 * p[0];
+  const double t1 = 19.569471624266146 * p[1];
+  const double t2 = t0 - t1;
+  const double t3 = std::asin(t2);
+  const double t4 = 0.244978663126864 + t3;
+  const double t6 = 80.84520834544432 * p[0];
+  const double t7 = -t6;
+  const double t8 = std::asin(t7);
+  const double t11 = 65.372045046061345 * p[1];
+  const double t12 = std::asin(t11);
+  const double t17 = p[0] * p[0];
+  const double t18 = 0.00015300000000000001 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = p[1] * p[1];
+  const double t21 = 0.000234 - t20;
+  const double t22 = std::sqrt(t21);
+  const double t23 = p[0] - p[1];
+  const double t24 = t23 * t23;
+  const double t25 = 0.0026112100000000001 - t24;
+  const double t26 = std::sqrt(t25);
+  const double t27 = t22 + t26;
+  const double t28 = t19 + t27;
+  const double t32 = p[2] * p[4];
+  const double t57 = t17 * t32;
+  const double t60 = p[0] * t32;
+  const double t61 = p[1] * t60;
+  const double t66 = t20 * t32;
+  const double t101 = 382.96421965295781 * t24;
+  const double t102 = 1.0 - t101;
+  const double t103 = std::sqrt(t102);
+  const double t104 = 1530.0 / t103;
+  const double t105 = 6535.9477124183004 * t17;
+  const double t106 = 1.0 - t105;
+  const double t107 = std::sqrt(t106);
+  const double t108 = 6320.720924071873 / t107;
+  const double t109 = t104 + t108;
+  const double t110 = p[0] * t109;
+  const double t111 = 1000.0 * t110;
+  const double t112 = 78183.0 * t3;
+  const double t117 = 78183.0 * t8;
+  const double t119 = 78183.0 * t23;
+  const double t120 = t119 / t26;
+  const double t122 = 78183.0 * p[0];
+  const double t123 = t122 / t19;
+  const double t125 = 1530000.0 * p[1];
+  const double t126 = t125 / t103;
+  const double t132 = 4273.5042735042734 * t20;
+  const double t133 = 1.0 - t132;
+  const double t134 = std::sqrt(t133);
+  const double t135 = 390.83984571688694 / t134;
+  const double t136 = 117.0 / t103;
+  const double t137 = t135 + t136;
+  const double t138 = p[1] * t137;
+  const double t139 = 10000.0 * t138;
+  const double t140 = 59787.0 * t23;
+  const double t141 = t140 / t26;
+  const double t142 = 59787.0 * t12;
+  const double t143 = t141 + t142;
+  const double t144 = t139 + t143;
+  const double t147 = 59787.0 * p[1];
+  const double t148 = t147 / t22;
+  const double t150 = 1170000.0 * p[0];
+  const double t151 = t150 / t103;
+  const double t153 = 59787.0 * t3;
+  const double t161 = -t60;
+  const double t171 = p[1] * t32;
+  const double t172 = -t171;
+  const double t174 = 1.3258176636680326 + t8;
+  const double t175 = std::sin(t174), t176 = std::cos(t174);
+  const double t177 = p[0] * t175;
+  const double t178 = p[0] * t176;
+  const double t179 = 0.032899999999999999 - t178;
+  const double t180 = 1.5707963267948966 + t3;
+  pc[3] = t3;
+  pc[0] = t4;
+  pc[1] = t8;
+  pc[2] = t12;
+  pc[4] = t28;
+  pc[5] = t32;
+  pc[6] = t57;
+  pc[15] = t60;
+  pc[7] = t61;
+  pc[8] = t66;
+  pc[10] = t111;
+  pc[9] = t112;
+  pc[11] = t117;
+  pc[12] = t120;
+  pc[13] = t123;
+  pc[14] = t126;
+  pc[16] = t144;
+  pc[17] = t148;
+  pc[18] = t151;
+  pc[19] = t153;
+  pc[21] = t161;
+  pc[22] = t172;
+  pc[23] = t177;
+  pc[24] = t179;
+  pc[20] = t180;
+}
+
+// evaluate_all after prepare; ops per call: 59 add, 59 mul, 0 div, 4 sincos
+extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, const double* qd,
+                                                           const double* p, const double* pc,
+                                                           double* const* outs) noexcept {
+  (void)qd;
+  const double t5 = q[0] + pc[0];
+  const double t9 = t5 - pc[1];
+  const double t10 = p[0] * t9;
+  const double t13 = 0.19739555984988089 + q[1];
+  const double t14 = pc[2] + t13;
+  const double t15 = t14 - pc[3];
+  const double t16 = p[1] * t15;
+  const double t29 = t16 + pc[4];
+  const double t30 = t10 + t29;
+  const double t31 = t30 - p[3];
+  const double t33 = std::sin(q[1]), t34 = std::cos(q[1]);
+  const double t35 = 400.0 * t34;
+  const double t36 = 511.0 + t35;
+  const double t37 = std::sin(q[0]), t38 = std::cos(q[0]);
+  const double t39 = t36 * t38;
+  const double t40 = 0.0001 * t39;
+  const double t41 = 0.032899999999999999 + t40;
+  const double t42 = t37 * t33;
+  const double t43 = 0.040000000000000001 * t42;
+  const double t44 = t31 * pc[5];
+  const double t45 = p[0] * t44;
+  const double t46 = t38 * t33;
+  const double t47 = 0.040000000000000001 * t46;
+  const double t48 = t36 * t37;
+  const double t49 = 0.0001 * t48;
+  const double t50 = t47 + t49;
+  const double t51 = t45 - t50;
+  const double t52 = p[1] * t44;
+  const double t53 = t34 * t37;
+  const double t54 = 0.040000000000000001 * t53;
+  const double t55 = t47 + t54;
+  const double t56 = t52 - t55;
+  const double t58 = t40 - t43;
+  const double t59 = pc[6] - t58;
+  const double t62 = t43 + pc[7];
+  const double t63 = t34 * t38;
+  const double t64 = 0.040000000000000001 * t63;
+  const double t65 = t62 - t64;
+  const double t67 = t43 + pc[8];
+  const double t68 = t67 - t64;
+  const double t69 = -t50;
+  const double t70 = 0.0511 * t37;
+  const double t71 = -t70;
+  const double t72 = 0.0511 * t38;
+  const double t73 = 0.032899999999999999 + t72;
+  const double t74 = 5.0 * t33;
+  const double t75 = t34 + t74;
+  const double t76 = t38 * t75;
+  const double t77 = 0.0030000000000000001 * t76;
+  const double t78 = 150.0 * t34;
+  const double t79 = 511.0 + t78;
+  const double t80 = 30.0 * t33;
+  const double t81 = t79 - t80;
+  const double t82 = t37 * t81;
+  const double t83 = 0.0001 * t82;
+  const double t84 = t77 + t83;
+  const double t85 = -t84;
+  const double t86 = t37 * t75;
+  const double t87 = 0.0030000000000000001 * t86;
+  const double t88 = t38 * t81;
+  const double t89 = 0.0001 * t88;
+  const double t90 = t87 - t89;
+  const double t91 = 0.032899999999999999 - t90;
+  if (double* const out = outs[0]) {  // potential [1 x 1]
+    const double t92 = t31 * t31;
+    const double t93 = t92 * pc[5];
+    const double t94 = 0.5 * t93;
+    const double t95 = t94 + t41;
+    const double t96 = t95 - t43;
+    out[0] = t96;  // potential
+  }
+  if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
+    out[0] = t51;  // potential_gradient[q_ankle]
+    out[1] = t56;  // potential_gradient[q_knee]
+  }
+  if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
+    out[0] = t59;  // potential_hessian[q_ankle][q_ankle]
+    out[1] = t65;  // potential_hessian[q_ankle][q_knee]
+    out[2] = t65;  // potential_hessian[q_knee][q_ankle]
+    out[3] = t68;  // potential_hessian[q_knee][q_knee]
+  }
+  if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
+    out[0] = t30;  // cable_lengths[ligament]
+  }
+  if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 2]
+    out[0] = p[0];  // cable_length_jacobian[q_ankle]
+    out[1] = p[1];  // cable_length_jacobian[q_knee]
+  }
+  if (double* const out = outs[5]) {  // cable_length_hessian [2 x 2]
+    out[0] = 0.0;  // cable_length_hessian[ligament/q_ankle][q_ankle]
+    out[1] = 0.0;  // cable_length_hessian[ligament/q_ankle][q_knee]
+    out[2] = 0.0;  // cable_length_hessian[ligament/q_knee][q_ankle]
+    out[3] = 0.0;  // cable_length_hessian[ligament/q_knee][q_knee]
+  }
+  if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
+    out[0] = t44;  // cable_tensions[ligament]
+  }
+  if (double* const out = outs[7]) {  // com [2 x 1]
+    const double t97 = t41 - t43;
+    out[0] = t69;  // com[x]
+    out[1] = t97;  // com[y]
+  }
+  if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
+    const double t98 = t43 - t40;
+    const double t99 = t43 - t64;
+    const double t100 = -t55;
+    out[0] = t98;  // com_jacobian[x][q_ankle]
+    out[1] = t99;  // com_jacobian[x][q_knee]
+    out[2] = t69;  // com_jacobian[y][q_ankle]
+    out[3] = t100;  // com_jacobian[y][q_knee]
+  }
+  if (double* const out = outs[9]) {  // static_residual [2 x 1]
+    out[0] = t51;  // static_residual[q_ankle]
+    out[1] = t56;  // static_residual[q_knee]
+  }
+  if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
+    out[0] = t59;  // static_residual_jacobian[q_ankle][q_ankle]
+    out[1] = t65;  // static_residual_jacobian[q_ankle][q_knee]
+    out[2] = t65;  // static_residual_jacobian[q_knee][q_ankle]
+    out[3] = t68;  // static_residual_jacobian[q_knee][q_knee]
+  }
+  if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
+    const double t113 = 78183.0 * q[0];
+    const double t114 = 19153.16681924761 + t113;
+    const double t115 = pc[9] + t114;
+    const double t116 = pc[10] + t115;
+    const double t118 = t116 - pc[11];
+    const double t121 = t118 - pc[12];
+    const double t124 = t121 - pc[13];
+    const double t127 = t124 - pc[14];
+    const double t128 = pc[15] * t127;
+    const double t129 = 1.2790504329585715e-05 * t128;
+    const double t130 = t44 + t129;
+    const double t131 = 59787.0 * q[1];
+    const double t145 = t131 + pc[16];
+    const double t146 = 11801.688336744828 + t145;
+    const double t149 = t146 - pc[17];
+    const double t152 = t149 - pc[18];
+    const double t154 = t152 - pc[19];
+    const double t155 = p[4] * t154;
+    const double t156 = p[2] * t155;
+    const double t157 = p[0] * t156;
+    const double t158 = 1.6726044123304398e-05 * t157;
+    const double t159 = p[4] * t31;
+    const double t160 = p[0] * t159;
+    const double t162 = p[2] * t31;
+    const double t163 = p[0] * t162;
+    const double t164 = pc[5] * t127;
+    const double t165 = p[1] * t164;
+    const double t166 = 1.2790504329585715e-05 * t165;
+    const double t167 = p[1] * t156;
+    const double t168 = 1.6726044123304398e-05 * t167;
+    const double t169 = t44 + t168;
+    const double t170 = p[1] * t159;
+    const double t173 = p[1] * t162;
+    out[0] = t130;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t158;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t160;  // static_residual_dp[q_ankle][K]
+    out[3] = pc[21];  // static_residual_dp[q_ankle][l_v]
+    out[4] = t163;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t166;  // static_residual_dp[q_knee][r_c]
+    out[6] = t169;  // static_residual_dp[q_knee][r_g]
+    out[7] = t170;  // static_residual_dp[q_knee][K]
+    out[8] = pc[22];  // static_residual_dp[q_knee][l_v]
+    out[9] = t173;  // static_residual_dp[q_knee][active_ligament]
+  }
+  if (double* const out = outs[12]) {  // joint_positions [2 x 2]
+    out[0] = 0.0;  // joint_positions[shank][x]
+    out[1] = 0.032899999999999999;  // joint_positions[shank][y]
+    out[2] = t71;  // joint_positions[thigh][x]
+    out[3] = t73;  // joint_positions[thigh][y]
+  }
+  if (double* const out = outs[13]) {  // point_positions [2 x 2]
+    out[0] = -0.0030000000000000001;  // point_positions[sole_anchor][x]
+    out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
+    out[2] = t85;  // point_positions[thigh_insert][x]
+    out[3] = t91;  // point_positions[thigh_insert][y]
+  }
+  if (double* const out = outs[14]) {  // pulley_centers [2 x 3]
+    out[0] = 0.0;  // pulley_centers[ankle_pulley][x]
+    out[1] = 0.032899999999999999;  // pulley_centers[ankle_pulley][y]
+    out[2] = p[0];  // pulley_centers[ankle_pulley][r]
+    out[3] = t71;  // pulley_centers[knee_pulley][x]
+    out[4] = t73;  // pulley_centers[knee_pulley][y]
+    out[5] = p[1];  // pulley_centers[knee_pulley][r]
+  }
+  if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    const double t181 = q[0] + pc[20];
+    const double t182 = std::sin(t181), t183 = std::cos(t181);
+    const double t184 = p[0] * t182;
+    const double t185 = p[0] * t183;
+    const double t186 = 0.032899999999999999 - t185;
+    const double t187 = p[1] * t182;
+    const double t188 = t187 - t70;
+    const double t189 = p[1] * t183;
+    const double t190 = t73 - t189;
+    const double t191 = q[0] + q[1];
+    const double t192 = 1.7681918866447774 + t191;
+    const double t193 = pc[2] + t192;
+    const double t194 = std::sin(t193), t195 = std::cos(t193);
+    const double t196 = p[1] * t194;
+    const double t197 = t196 - t70;
+    const double t198 = p[1] * t195;
+    const double t199 = t73 - t198;
+    out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[2] = pc[23];  // cable_segments[ligament/0][x1]
+    out[3] = pc[24];  // cable_segments[ligament/0][y1]
+    out[4] = t184;  // cable_segments[ligament/1][x0]
+    out[5] = t186;  // cable_segments[ligament/1][y0]
+    out[6] = t188;  // cable_segments[ligament/1][x1]
+    out[7] = t190;  // cable_segments[ligament/1][y1]
+    out[8] = t197;  // cable_segments[ligament/2][x0]
+    out[9] = t199;  // cable_segments[ligament/2][y0]
+    out[10] = t85;  // cable_segments[ligament/2][x1]
+    out[11] = t91;  // cable_segments[ligament/2][y1]
+  }
+}
+
 static const char* const k_q_names[] = {"q_ankle", "q_knee"};
 static const char* const k_p_names[] = {"r_c", "r_g", "K", "l_v", "active_ligament"};
 static const double k_p_defaults[] = {0.0047000000000000002, 0.0074000000000000003, 20000.0,

@@ -185,7 +185,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int four_bar_biped_nq = 13, four_bar_biped_np = 0;
+constexpr int four_bar_biped_nq = 13, four_bar_biped_np = 0, four_bar_biped_npc = 0;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void four_bar_biped_potential(const double* q, const double* qd, const double* p,
@@ -287,4 +287,10 @@ extern "C" void four_bar_biped_actuation_matrix(const double* q, const double* q
 // all kernels; outs[k] may be null (skipped)
 extern "C" void four_bar_biped_evaluate_all(const double* q, const double* qd, const double* p,
                                             double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: four_bar_biped_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void four_bar_biped_prepare(const double* p, double* pc) noexcept;
+extern "C" void four_bar_biped_evaluate_all_prepared(const double* q, const double* qd,
+                                                     const double* p, const double* pc,
+                                                     double* const* outs) noexcept;
 extern "C" const sinew_model_info* four_bar_biped_model_info(void);

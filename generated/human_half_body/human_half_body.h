@@ -131,7 +131,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int human_half_body_nq = 3, human_half_body_np = 0;
+constexpr int human_half_body_nq = 3, human_half_body_np = 0, human_half_body_npc = 0;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void human_half_body_potential(const double* q, const double* qd, const double* p,
@@ -214,4 +214,10 @@ extern "C" void human_half_body_actuation_matrix(const double* q, const double* 
 // all kernels; outs[k] may be null (skipped)
 extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, const double* p,
                                              double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: human_half_body_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void human_half_body_prepare(const double* p, double* pc) noexcept;
+extern "C" void human_half_body_evaluate_all_prepared(const double* q, const double* qd,
+                                                      const double* p, const double* pc,
+                                                      double* const* outs) noexcept;
 extern "C" const sinew_model_info* human_half_body_model_info(void);

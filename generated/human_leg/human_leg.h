@@ -145,7 +145,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int human_leg_nq = 6, human_leg_np = 0;
+constexpr int human_leg_nq = 6, human_leg_np = 0, human_leg_npc = 0;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void human_leg_potential(const double* q, const double* qd, const double* p,
@@ -236,4 +236,9 @@ extern "C" void human_leg_actuation_matrix(const double* q, const double* qd, co
 // all kernels; outs[k] may be null (skipped)
 extern "C" void human_leg_evaluate_all(const double* q, const double* qd, const double* p,
                                        double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: human_leg_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void human_leg_prepare(const double* p, double* pc) noexcept;
+extern "C" void human_leg_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                                const double* pc, double* const* outs) noexcept;
 extern "C" const sinew_model_info* human_leg_model_info(void);

@@ -133,7 +133,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int human_leg_motors_nq = 3, human_leg_motors_np = 17;
+constexpr int human_leg_motors_nq = 3, human_leg_motors_np = 17, human_leg_motors_npc = 55;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void human_leg_motors_potential(const double* q, const double* qd, const double* p,
@@ -195,4 +195,10 @@ extern "C" void human_leg_motors_motor_length_jacobian_dp(const double* q, const
 // all kernels; outs[k] may be null (skipped)
 extern "C" void human_leg_motors_evaluate_all(const double* q, const double* qd, const double* p,
                                               double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: human_leg_motors_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void human_leg_motors_prepare(const double* p, double* pc) noexcept;
+extern "C" void human_leg_motors_evaluate_all_prepared(const double* q, const double* qd,
+                                                       const double* p, const double* pc,
+                                                       double* const* outs) noexcept;
 extern "C" const sinew_model_info* human_leg_motors_model_info(void);

@@ -122,7 +122,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_bio4_nq = 4, quail_leg_bio4_np = 13;
+constexpr int quail_leg_bio4_nq = 4, quail_leg_bio4_np = 13, quail_leg_bio4_npc = 48;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_bio4_potential(const double* q, const double* qd, const double* p,
@@ -175,4 +175,10 @@ extern "C" void quail_leg_bio4_cable_segments(const double* q, const double* qd,
 // all kernels; outs[k] may be null (skipped)
 extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, const double* p,
                                             double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: quail_leg_bio4_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void quail_leg_bio4_prepare(const double* p, double* pc) noexcept;
+extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const double* qd,
+                                                     const double* p, const double* pc,
+                                                     double* const* outs) noexcept;
 extern "C" const sinew_model_info* quail_leg_bio4_model_info(void);

@@ -109,7 +109,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_finger_left_nq = 4, quail_leg_finger_left_np = 2;
+constexpr int quail_leg_finger_left_nq = 4, quail_leg_finger_left_np = 2, quail_leg_finger_left_npc = 12;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_finger_left_potential(const double* q, const double* qd, const double* p,
@@ -163,4 +163,10 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
 // all kernels; outs[k] may be null (skipped)
 extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double* qd,
                                                    const double* p, double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: quail_leg_finger_left_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void quail_leg_finger_left_prepare(const double* p, double* pc) noexcept;
+extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, const double* qd,
+                                                            const double* p, const double* pc,
+                                                            double* const* outs) noexcept;
 extern "C" const sinew_model_info* quail_leg_finger_left_model_info(void);

@@ -71,7 +71,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int cable_arm_nq = 2, cable_arm_np = 7;
+constexpr int cable_arm_nq = 2, cable_arm_np = 7, cable_arm_npc = 3;
 
 // [1 x 1] cable length (m)
 extern "C" void cable_arm_cable_length(const double* q, const double* qd, const double* p,
@@ -94,4 +94,9 @@ extern "C" void cable_arm_functions(const double* q, const double* qd, const dou
 // all kernels; outs[k] may be null (skipped)
 extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const double* p,
                                        double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: cable_arm_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void cable_arm_prepare(const double* p, double* pc) noexcept;
+extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                                const double* pc, double* const* outs) noexcept;
 extern "C" const sinew_model_info* cable_arm_model_info(void);

@@ -329,6 +329,142 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
   }
 }
 
+// parameter-only values of evaluate_all; ops: 0 add, 7 mul, 0 div
+extern "C" void pendulum2_prepare(const double* p, double* pc) noexcept {
+  const double t15 = p[2] * p[2];
+  const double t21 = p[0] * p[2];
+  const double t29 = p[3] * p[4];
+  const double t30 = p[1] * t29;
+  const double t36 = p[3] * p[3];
+  const double t45 = p[0] * t15;
+  const double t87 = p[4] * t15;
+  pc[0] = t15;
+  pc[1] = t21;
+  pc[2] = t30;
+  pc[3] = t36;
+  pc[4] = t45;
+  pc[5] = t87;
+}
+
+// evaluate_all after prepare; ops per call: 24 add, 53 mul, 0 div, 2 sincos
+extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                                const double* pc, double* const* outs) noexcept {
+  if (!qd) qd = k_zero_qd;
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = p[2] * t1;
+  const double t3 = p[0] * t2;
+  const double t4 = q[0] + q[1];
+  const double t5 = std::sin(t4), t6 = std::cos(t4);
+  const double t7 = p[3] * t6;
+  const double t8 = t2 + t7;
+  const double t9 = p[1] * t8;
+  const double t10 = t3 + t9;
+  const double t11 = p[4] * t10;
+  const double t12 = p[3] * t5;
+  const double t13 = p[2] * t0;
+  const double t14 = t12 + t13;
+  const double t16 = t0 * t0;
+  const double t17 = t1 * t1;
+  const double t18 = pc[0] * t17;
+  const double t19 = t16 * pc[0];
+  if (double* const out = outs[0]) {  // potential [1 x 1]
+    const double t20 = -t11;
+    out[0] = t20;  // potential
+  }
+  if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
+    const double t22 = t0 * pc[1];
+    const double t23 = p[1] * t14;
+    const double t24 = t22 + t23;
+    const double t25 = p[4] * t24;
+    const double t26 = p[4] * t5;
+    const double t27 = p[3] * t26;
+    const double t28 = p[1] * t27;
+    out[0] = t25;  // potential_gradient[q1]
+    out[1] = t28;  // potential_gradient[q2]
+  }
+  if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
+    const double t31 = t6 * pc[2];
+    out[0] = t11;  // potential_hessian[q1][q1]
+    out[1] = t31;  // potential_hessian[q1][q2]
+    out[2] = t31;  // potential_hessian[q2][q1]
+    out[3] = t31;  // potential_hessian[q2][q2]
+  }
+  if (double* const out = outs[3]) {  // positions [2 x 2]
+    const double t32 = -t2;
+    const double t33 = -t8;
+    out[0] = t13;  // positions[link1][x]
+    out[1] = t32;  // positions[link1][y]
+    out[2] = t14;  // positions[link2][x]
+    out[3] = t33;  // positions[link2][y]
+  }
+  if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
+    const double t34 = p[0] * t16;
+    const double t35 = pc[0] * t34;
+    const double t37 = t6 * t6;
+    const double t38 = pc[3] * t37;
+    const double t39 = p[1] * t38;
+    const double t40 = p[3] * t2;
+    const double t41 = p[1] * t40;
+    const double t42 = t6 * t41;
+    const double t43 = 2.0 * t42;
+    const double t44 = p[1] * t18;
+    const double t46 = t17 * pc[4];
+    const double t47 = t5 * t5;
+    const double t48 = pc[3] * t47;
+    const double t49 = p[1] * t48;
+    const double t50 = p[1] * t19;
+    const double t51 = p[2] * t5;
+    const double t52 = t0 * t51;
+    const double t53 = p[3] * t52;
+    const double t54 = p[1] * t53;
+    const double t55 = 2.0 * t54;
+    const double t56 = t50 + t55;
+    const double t57 = t49 + t56;
+    const double t58 = t46 + t57;
+    const double t59 = t44 + t58;
+    const double t60 = t43 + t59;
+    const double t61 = t39 + t60;
+    const double t62 = t35 + t61;
+    const double t63 = t54 + t42;
+    const double t64 = t49 + t63;
+    const double t65 = t39 + t64;
+    const double t66 = t49 + t39;
+    out[0] = t62;  // mass_matrix[q1][q1]
+    out[1] = t65;  // mass_matrix[q1][q2]
+    out[2] = t65;  // mass_matrix[q2][q1]
+    out[3] = t66;  // mass_matrix[q2][q2]
+  }
+  if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
+    const double t67 = qd[0] * qd[0];
+    const double t68 = t19 * t67;
+    const double t69 = t18 * t67;
+    const double t70 = t68 + t69;
+    const double t71 = p[0] * t70;
+    const double t72 = 0.5 * t71;
+    const double t73 = qd[0] * t14;
+    const double t74 = qd[1] * t5;
+    const double t75 = p[3] * t74;
+    const double t76 = t73 + t75;
+    const double t77 = t76 * t76;
+    const double t78 = qd[1] * p[3];
+    const double t79 = t6 * t78;
+    const double t80 = qd[0] * t8;
+    const double t81 = t79 + t80;
+    const double t82 = t81 * t81;
+    const double t83 = t77 + t82;
+    const double t84 = p[1] * t83;
+    const double t85 = 0.5 * t84;
+    const double t86 = t72 + t85;
+    out[0] = t86;  // kinetic_energy
+  }
+  if (double* const out = outs[6]) {  // structure [2 x 2]
+    out[0] = 0.0;  // structure[0][0]
+    out[1] = 0.33333333333333331;  // structure[0][1]
+    out[2] = pc[5];  // structure[1][0]
+    out[3] = 0.0;  // structure[1][1]
+  }
+}
+
 static const char* const k_q_names[] = {"q1", "q2"};
 static const char* const k_p_names[] = {"m1", "m2", "l1", "l2", "g"};
 static const double k_p_defaults[] = {1.0, 0.5, 0.29999999999999999, 0.25, 9.8100000000000005};

@@ -73,7 +73,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int pendulum2_nq = 2, pendulum2_np = 5;
+constexpr int pendulum2_nq = 2, pendulum2_np = 5, pendulum2_npc = 6;
 
 // [1 x 1] gravitational potential energy U (J)
 extern "C" void pendulum2_potential(const double* q, const double* qd, const double* p,
@@ -99,4 +99,9 @@ extern "C" void pendulum2_structure(const double* q, const double* qd, const dou
 // all kernels; outs[k] may be null (skipped)
 extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const double* p,
                                        double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: pendulum2_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void pendulum2_prepare(const double* p, double* pc) noexcept;
+extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                                const double* pc, double* const* outs) noexcept;
 extern "C" const sinew_model_info* pendulum2_model_info(void);

@@ -65,6 +65,35 @@ extern "C" void shared_evaluate_all(const double* q, const double* qd, const dou
   }
 }
 
+// parameter-only values of evaluate_all; ops: 0 add, 0 mul, 0 div
+extern "C" void shared_prepare(const double* p, double* pc) noexcept {
+  (void)p;
+  (void)pc;
+}
+
+// evaluate_all after prepare; ops per call: 2 add, 3 mul, 0 div, 1 sin
+extern "C" void shared_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                             const double* pc, double* const* outs) noexcept {
+  (void)qd;
+  (void)pc;
+  const double t0 = q[0] + q[1];
+  const double t1 = std::sin(t0);
+  if (double* const out = outs[0]) {  // k1 [1 x 1]
+    const double t2 = p[0] * t1;
+    out[0] = t2;  // k1
+  }
+  if (double* const out = outs[1]) {  // k2 [1 x 1]
+    const double t3 = q[0] + t1;
+    out[0] = t3;  // k2
+  }
+  if (double* const out = outs[2]) {  // k3 [1 x 2]
+    const double t4 = t1 * t1;
+    const double t5 = q[1] * q[1];
+    out[0] = t4;  // k3[0]
+    out[1] = t5;  // k3[1]
+  }
+}
+
 static const char* const k_q_names[] = {"q1", "q2"};
 static const char* const k_p_names[] = {"a"};
 static const double k_p_defaults[] = {2.0};

@@ -54,7 +54,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int shared_nq = 2, shared_np = 1;
+constexpr int shared_nq = 2, shared_np = 1, shared_npc = 0;
 
 // [1 x 1] a sin(q1 + q2)
 extern "C" void shared_k1(const double* q, const double* qd, const double* p, double* out) noexcept;
@@ -65,4 +65,9 @@ extern "C" void shared_k3(const double* q, const double* qd, const double* p, do
 // all kernels; outs[k] may be null (skipped)
 extern "C" void shared_evaluate_all(const double* q, const double* qd, const double* p,
                                     double* const* outs) noexcept;
+// evaluate_all in two parts: prepare once per parameter set (pc: shared_npc
+// doubles, the values that depend on p alone), then evaluate_all_prepared per call
+extern "C" void shared_prepare(const double* p, double* pc) noexcept;
+extern "C" void shared_evaluate_all_prepared(const double* q, const double* qd, const double* p,
+                                             const double* pc, double* const* outs) noexcept;
 extern "C" const sinew_model_info* shared_model_info(void);
