@@ -62,7 +62,7 @@ struct Canon {
 
 class Lowerer {
  public:
-  Lowerer(const KernelSet& ks, Program& prog) : ks_(ks), b_(prog) {
+  Lowerer(const KernelSet& ks, Program& prog) : ks_(ks), prog_(prog), b_(prog) {
     add_inputs(ks.in.q, InputKind::Q);
     add_inputs(ks.in.qd, InputKind::Qd);
     add_inputs(ks.in.p, InputKind::P);
@@ -230,17 +230,66 @@ class Lowerer {
       n_it = neg.erase(n_it);
     }
     if (pos.empty() && neg.empty()) return b_.constant(0.0);
-    int v;
+    // parameter-only terms first and summed on their own, so that their sum is one value
+    // hoisting can move out of the call (hoist.h): p1 + (p2 + x) would keep two additions
+    // per call, (p1 + p2) + x keeps one
+    std::vector<int> pos_p, neg_p;
+    split_parameter_only(pos, pos_p, true);
+    split_parameter_only(neg, neg_p, true);
+    int v = -1;
+    if (!pos_p.empty()) v = sum(pos_p);
+    if (!neg_p.empty()) {
+      const int n_p = sum(neg_p);
+      if (v >= 0)
+        v = b_.sub(v, n_p);
+      else
+        neg.insert(neg.begin(), n_p);  // subtracted below, after a per-call term
+    }
     size_t n = 0;
-    if (!pos.empty()) {
-      v = pos[0];
-      for (size_t i = 1; i < pos.size(); ++i) v = b_.add(v, pos[i]);
-    } else {
+    for (int t : pos) v = v < 0 ? t : b_.add(v, t);
+    if (v < 0) {
       v = b_.neg(neg[0]);  // only on a key collision: the first term is positive
       n = 1;
     }
     for (; n < neg.size(); ++n) v = b_.sub(v, neg[n]);
     return v;
+  }
+
+  int sum(const std::vector<int>& terms) {
+    int v = terms[0];
+    for (size_t i = 1; i < terms.size(); ++i) v = b_.add(v, terms[i]);
+    return v;
+  }
+
+  // whether value v reads a parameter and otherwise only constants (values are created in
+  // dependency order, so the table is filled up to v on demand). Constants alone do not
+  // count: moving them would only change which partial sums CSE can share.
+  bool parameter_only(int v, bool constants = false) {
+    const std::vector<Instr>& values = prog_.values;
+    while (p_only_.size() < values.size()) {
+      const Instr& in = values[p_only_.size()];
+      // 0: reads q or qd; 1: constants only; 2: parameters and constants, at least one p
+      char k;
+      if (in.op == Op::Const) {
+        k = 1;
+      } else if (in.op == Op::Input) {
+        k = in.input == InputKind::P ? 2 : 0;
+      } else {
+        const char a = in.a < 0 ? 1 : p_only_[static_cast<size_t>(in.a)];
+        const char b = in.b < 0 ? 1 : p_only_[static_cast<size_t>(in.b)];
+        k = a == 0 || b == 0 ? 0 : std::max(a, b);
+      }
+      p_only_.push_back(k);
+    }
+    return p_only_[static_cast<size_t>(v)] >= (constants ? 1 : 2);
+  }
+
+  // moves the parameter-only values of `values` (order kept) into `p_part`
+  void split_parameter_only(std::vector<int>& values, std::vector<int>& p_part,
+                            bool constants = false) {
+    std::vector<int> rest;
+    for (int v : values) (parameter_only(v, constants) ? p_part : rest).push_back(v);
+    values = std::move(rest);
   }
 
   int product(const std::vector<int>& factors) {
@@ -283,11 +332,21 @@ class Lowerer {
       else
         num.push_back(lower_c(f));
     }
-    int v = num.empty() ? -1 : product(num);
-    if (coeff == -1.0 && v >= 0)
-      v = b_.neg(v);
-    else if (coeff != 1.0 || v < 0)
-      v = v < 0 ? b_.constant(coeff) : b_.mul(b_.constant(coeff), v);
+    // the coefficient and the parameter-only factors multiply first, into one value that
+    // hoisting can move out of the call: 2 * p1 * x is (2 * p1) * x. Without parameter
+    // factors the coefficient comes last, so that x * y is shared with 2 * x * y.
+    std::vector<int> num_p;
+    split_parameter_only(num, num_p);
+    const bool scaled = coeff != 1.0 && coeff != -1.0;
+    int v = -1;
+    if (!num_p.empty()) {
+      v = product(num_p);
+      if (scaled) v = b_.mul(b_.constant(coeff), v);
+    }
+    for (int f : num) v = v < 0 ? f : b_.mul(v, f);
+    if (num_p.empty() && scaled) v = v < 0 ? b_.constant(coeff) : b_.mul(b_.constant(coeff), v);
+    if (v < 0) v = b_.constant(1.0);
+    if (coeff == -1.0) v = b_.neg(v);
     if (!den.empty()) v = b_.div(v, product(den));
     return v;
   }
@@ -348,10 +407,12 @@ class Lowerer {
   }
 
   const KernelSet& ks_;
+  Program& prog_;
   Builder b_;
   std::string kernel_;
   GiNaC::exhashmap<InputRef> inputs_;
   GiNaC::exhashmap<ex> temporaries_;  // KernelSet::temporaries
+  std::vector<bool> p_only_;          // parameter_only, per value of prog_
   GiNaC::exhashmap<int> memo_;
   GiNaC::exhashmap<Canon> canon_;
   GiNaC::exhashmap<bool> constant_;

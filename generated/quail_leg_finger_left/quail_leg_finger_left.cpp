@@ -230,36 +230,36 @@ extern "C" void quail_leg_finger_left_cable_lengths(const double* q, const doubl
   const double t17 = 0.0074000000000000003 / t16;
   const double t18 = std::asin(t17);
   const double t19 = 0.0074000000000000003 * t18;
-  const double t20 = 30.3951367781155 * p[0];
-  const double t21 = 0.14285714285714285 - t20;
-  const double t22 = std::asin(t21);
-  const double t23 = 0.0047000000000000002 * t22;
-  const double t24 = 0.0020147799999999999 - t12;
-  const double t25 = t24 - t13;
-  const double t26 = std::sqrt(t25);
-  const double t27 = 10000.0 * p[0];
-  const double t28 = 47.0 - t27;
-  const double t29 = t28 * t28;
-  const double t30 = 1e-08 * t29;
-  const double t31 = 0.00108241 - t30;
-  const double t32 = std::sqrt(t31);
-  const double t33 = 0.0074000000000000003 * q[2];
+  const double t20 = 0.0020147799999999999 - t12;
+  const double t21 = t20 - t13;
+  const double t22 = std::sqrt(t21);
+  const double t23 = 0.0074000000000000003 * q[2];
+  const double t24 = 30.3951367781155 * p[0];
+  const double t25 = 0.14285714285714285 - t24;
+  const double t26 = std::asin(t25);
+  const double t27 = 0.0047000000000000002 * t26;
+  const double t28 = 10000.0 * p[0];
+  const double t29 = 47.0 - t28;
+  const double t30 = t29 * t29;
+  const double t31 = 1e-08 * t30;
+  const double t32 = 0.00108241 - t31;
+  const double t33 = std::sqrt(t32);
   const double t34 = 0.0028926402327115585 + t33;
-  const double t35 = t32 + t34;
-  const double t36 = t26 + t35;
-  const double t37 = 0.049646752159632761 + t36;
-  const double t38 = 0.043739887209040401 + t37;
-  const double t39 = t23 + t38;
+  const double t35 = 0.049646752159632761 + t34;
+  const double t36 = 0.043739887209040401 + t35;
+  const double t37 = t27 + t36;
+  const double t38 = t23 + t37;
+  const double t39 = t22 + t38;
   const double t40 = t19 + t39;
   const double t41 = t11 + t40;
-  const double t42 = q[0] + t22;
-  const double t43 = p[0] * p[0];
-  const double t44 = 0.0016000000000000001 + t43;
-  const double t45 = std::sqrt(t44);
-  const double t46 = p[0] / t45;
-  const double t47 = std::asin(t46);
-  const double t48 = t42 - t47;
-  const double t49 = t48 - 1.5208379310729541;
+  const double t42 = p[0] * p[0];
+  const double t43 = 0.0016000000000000001 + t42;
+  const double t44 = std::sqrt(t43);
+  const double t45 = p[0] / t44;
+  const double t46 = std::asin(t45);
+  const double t47 = 1.5208379310729541 + t46;
+  const double t48 = t26 - t47;
+  const double t49 = q[0] + t48;
   const double t50 = p[0] * t49;
   const double t51 = t41 - t50;
   const double t52 = 0.0047000000000000002 * q[1];
@@ -1077,12 +1077,12 @@ extern "C" void quail_leg_finger_left_point_positions(const double* q, const dou
   const double t73 = 0.0001 * t72;
   const double t74 = t67 + t73;
   const double t75 = -t74;
-  const double t76 = t0 * t65;
+  const double t76 = t1 * t71;
   const double t77 = 0.0001 * t76;
-  const double t78 = t1 * t71;
+  const double t78 = t0 * t65;
   const double t79 = 0.0001 * t78;
-  const double t80 = t77 - t79;
-  const double t81 = p[0] - t80;
+  const double t80 = t79 - p[0];
+  const double t81 = t77 - t80;
   out[0] = -0.02;  // point_positions[toe_rear][x]
   out[1] = 0.0;  // point_positions[toe_rear][y]
   out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -1134,7 +1134,7 @@ extern "C" void quail_leg_finger_left_pulley_centers(const double* q, const doub
 }
 
 // cable_segments [4 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
-// ops: 53 add, 51 mul, 2 div, 3 asin, 1 atan2, 8 sincos, 2 sqrt
+// ops: 52 add, 51 mul, 2 div, 3 asin, 1 atan2, 8 sincos, 2 sqrt
 extern "C" void quail_leg_finger_left_cable_segments(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
@@ -1168,96 +1168,95 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t30 = 0.032899999999999999 * t25;
   const double t31 = p[0] + t30;
   const double t32 = t29 + t31;
-  const double t33 = 1.5707963267948966 + q[1];
+  const double t33 = 1.3317351505377428 + q[1];
   const double t34 = q[0] + t33;
-  const double t35 = t34 - 0.23906117625715362;
-  const double t36 = std::sin(t35), t37 = std::cos(t35);
-  const double t38 = 0.0047000000000000002 * t36;
-  const double t39 = t26 + t38;
-  const double t40 = -t39;
-  const double t41 = 0.0047000000000000002 * t37;
-  const double t42 = t31 + t41;
-  const double t43 = 0.0074000000000000003 * t36;
-  const double t44 = std::sin(q[1]), t45 = std::cos(q[1]);
-  const double t46 = 73.0 * t45;
-  const double t47 = 47.0 + t46;
-  const double t48 = t24 * t47;
-  const double t49 = 0.00069999999999999999 * t48;
-  const double t50 = t25 * t44;
-  const double t51 = 0.0511 * t50;
-  const double t52 = t49 + t51;
-  const double t53 = t43 - t52;
-  const double t54 = t25 * t47;
-  const double t55 = 0.00069999999999999999 * t54;
-  const double t56 = 0.0074000000000000003 * t37;
-  const double t57 = t24 * t44;
-  const double t58 = 0.0511 * t57;
-  const double t59 = t56 + t58;
-  const double t60 = t59 - p[0];
-  const double t61 = t55 - t60;
-  const double t62 = std::sin(q[3]), t63 = std::cos(q[3]);
-  const double t64 = 0.00172 * t63;
-  const double t65 = 0.00021599999999999999 * t62;
-  const double t66 = t64 + t65;
-  const double t67 = 0.0020695399999999999 - t66;
-  const double t68 = std::sqrt(t67);
-  const double t69 = 0.0074000000000000003 / t68;
-  const double t70 = std::asin(t69);
-  const double t71 = 0.012771661825743307 * t63;
-  const double t72 = 0.017504989408989972 * t62;
-  const double t73 = 0.0193659545810119 + t72;
-  const double t74 = t71 - t73;
-  const double t75 = 0.012771661825743307 * t62;
-  const double t76 = 0.017504989408989972 * t63;
-  const double t77 = t75 + t76;
-  const double t78 = 0.0349994257548061 - t77;
-  const double t79 = std::atan2(t74, t78);
-  const double t80 = q[1] + q[2];
-  const double t81 = 2.0761864901787344 + t80;
-  const double t82 = q[0] + t81;
-  const double t83 = t79 + t82;
-  const double t84 = t70 + t83;
-  const double t85 = std::sin(t84), t86 = std::cos(t84);
-  const double t87 = 0.0074000000000000003 * t85;
-  const double t88 = t87 - t52;
-  const double t89 = 0.0074000000000000003 * t86;
-  const double t90 = t58 + t89;
-  const double t91 = t90 - p[0];
-  const double t92 = t55 - t91;
-  const double t93 = std::sin(q[2]), t94 = std::cos(q[2]);
-  const double t95 = 215.0 * t62;
-  const double t96 = 27.0 * t63;
-  const double t97 = t95 - t96;
-  const double t98 = t93 * t97;
-  const double t99 = 511.0 + t98;
-  const double t100 = 27.0 * t62;
-  const double t101 = 215.0 * t63;
-  const double t102 = t100 + t101;
-  const double t103 = t102 - 400.0;
-  const double t104 = t103 * t94;
-  const double t105 = t99 - t104;
-  const double t106 = t44 * t105;
-  const double t107 = t94 * t97;
-  const double t108 = t103 * t93;
-  const double t109 = t107 + t108;
-  const double t110 = t45 * t109;
-  const double t111 = t106 - t110;
-  const double t112 = t25 * t111;
-  const double t113 = 0.0001 * t112;
-  const double t114 = t44 * t109;
-  const double t115 = t45 * t105;
-  const double t116 = 329.0 + t115;
-  const double t117 = t114 + t116;
-  const double t118 = t24 * t117;
-  const double t119 = 0.0001 * t118;
-  const double t120 = t113 + t119;
-  const double t121 = -t120;
-  const double t122 = t24 * t111;
-  const double t123 = 0.0001 * t122;
-  const double t124 = t25 * t117;
-  const double t125 = 0.0001 * t124;
-  const double t126 = t123 - t125;
-  const double t127 = p[0] - t126;
+  const double t35 = std::sin(t34), t36 = std::cos(t34);
+  const double t37 = 0.0047000000000000002 * t35;
+  const double t38 = t26 + t37;
+  const double t39 = -t38;
+  const double t40 = 0.0047000000000000002 * t36;
+  const double t41 = t31 + t40;
+  const double t42 = 0.0074000000000000003 * t35;
+  const double t43 = std::sin(q[1]), t44 = std::cos(q[1]);
+  const double t45 = 73.0 * t44;
+  const double t46 = 47.0 + t45;
+  const double t47 = t24 * t46;
+  const double t48 = 0.00069999999999999999 * t47;
+  const double t49 = t25 * t43;
+  const double t50 = 0.0511 * t49;
+  const double t51 = t48 + t50;
+  const double t52 = t42 - t51;
+  const double t53 = t25 * t46;
+  const double t54 = 0.00069999999999999999 * t53;
+  const double t55 = 0.0074000000000000003 * t36;
+  const double t56 = t24 * t43;
+  const double t57 = 0.0511 * t56;
+  const double t58 = t55 + t57;
+  const double t59 = t58 - p[0];
+  const double t60 = t54 - t59;
+  const double t61 = std::sin(q[3]), t62 = std::cos(q[3]);
+  const double t63 = 0.00172 * t62;
+  const double t64 = 0.00021599999999999999 * t61;
+  const double t65 = t63 + t64;
+  const double t66 = 0.0020695399999999999 - t65;
+  const double t67 = std::sqrt(t66);
+  const double t68 = 0.0074000000000000003 / t67;
+  const double t69 = std::asin(t68);
+  const double t70 = 0.012771661825743307 * t62;
+  const double t71 = 0.017504989408989972 * t61;
+  const double t72 = 0.0193659545810119 + t71;
+  const double t73 = t70 - t72;
+  const double t74 = 0.012771661825743307 * t61;
+  const double t75 = 0.017504989408989972 * t62;
+  const double t76 = t74 + t75;
+  const double t77 = 0.0349994257548061 - t76;
+  const double t78 = std::atan2(t73, t77);
+  const double t79 = 2.0761864901787344 + q[1];
+  const double t80 = q[2] + t79;
+  const double t81 = q[0] + t80;
+  const double t82 = t78 + t81;
+  const double t83 = t69 + t82;
+  const double t84 = std::sin(t83), t85 = std::cos(t83);
+  const double t86 = 0.0074000000000000003 * t84;
+  const double t87 = t86 - t51;
+  const double t88 = 0.0074000000000000003 * t85;
+  const double t89 = t57 + t88;
+  const double t90 = t89 - p[0];
+  const double t91 = t54 - t90;
+  const double t92 = std::sin(q[2]), t93 = std::cos(q[2]);
+  const double t94 = 215.0 * t61;
+  const double t95 = 27.0 * t62;
+  const double t96 = t94 - t95;
+  const double t97 = t92 * t96;
+  const double t98 = 511.0 + t97;
+  const double t99 = 27.0 * t61;
+  const double t100 = 215.0 * t62;
+  const double t101 = t99 + t100;
+  const double t102 = t101 - 400.0;
+  const double t103 = t102 * t93;
+  const double t104 = t98 - t103;
+  const double t105 = t43 * t104;
+  const double t106 = t93 * t96;
+  const double t107 = t102 * t92;
+  const double t108 = t106 + t107;
+  const double t109 = t44 * t108;
+  const double t110 = t105 - t109;
+  const double t111 = t25 * t110;
+  const double t112 = 0.0001 * t111;
+  const double t113 = t43 * t108;
+  const double t114 = t44 * t104;
+  const double t115 = 329.0 + t114;
+  const double t116 = t113 + t115;
+  const double t117 = t24 * t116;
+  const double t118 = 0.0001 * t117;
+  const double t119 = t112 + t118;
+  const double t120 = -t119;
+  const double t121 = t25 * t116;
+  const double t122 = 0.0001 * t121;
+  const double t123 = t24 * t110;
+  const double t124 = 0.0001 * t123;
+  const double t125 = t124 - p[0];
+  const double t126 = t122 - t125;
   out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
   out[1] = 0.0;  // cable_segments[long/0][y0]
   out[2] = t9;  // cable_segments[long/0][x1]
@@ -1266,17 +1265,17 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   out[5] = t22;  // cable_segments[long/1][y0]
   out[6] = t28;  // cable_segments[long/1][x1]
   out[7] = t32;  // cable_segments[long/1][y1]
-  out[8] = t40;  // cable_segments[long/2][x0]
-  out[9] = t42;  // cable_segments[long/2][y0]
-  out[10] = t53;  // cable_segments[long/2][x1]
-  out[11] = t61;  // cable_segments[long/2][y1]
-  out[12] = t88;  // cable_segments[long/3][x0]
-  out[13] = t92;  // cable_segments[long/3][y0]
-  out[14] = t121;  // cable_segments[long/3][x1]
-  out[15] = t127;  // cable_segments[long/3][y1]
+  out[8] = t39;  // cable_segments[long/2][x0]
+  out[9] = t41;  // cable_segments[long/2][y0]
+  out[10] = t52;  // cable_segments[long/2][x1]
+  out[11] = t60;  // cable_segments[long/2][y1]
+  out[12] = t87;  // cable_segments[long/3][x0]
+  out[13] = t91;  // cable_segments[long/3][y0]
+  out[14] = t120;  // cable_segments[long/3][x1]
+  out[15] = t126;  // cable_segments[long/3][y1]
 }
 
-// all kernels with shared subexpressions; ops: 157 add, 177 mul, 23 div, 3 asin, 1 atan2, 8 sincos,
+// all kernels with shared subexpressions; ops: 156 add, 177 mul, 23 div, 3 asin, 1 atan2, 8 sincos,
 // 5 sqrt
 extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double* qd,
                                                    const double* p, double* const* outs) noexcept {
@@ -1381,12 +1380,12 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
   const double t101 = std::sqrt(t100);
   const double t102 = 0.0074000000000000003 / t101;
   const double t103 = std::asin(t102);
-  const double t104 = 30.3951367781155 * p[0];
-  const double t105 = 0.14285714285714285 - t104;
-  const double t106 = std::asin(t105);
-  const double t107 = 0.0020147799999999999 - t97;
-  const double t108 = t107 - t98;
-  const double t109 = std::sqrt(t108);
+  const double t104 = 0.0020147799999999999 - t97;
+  const double t105 = t104 - t98;
+  const double t106 = std::sqrt(t105);
+  const double t107 = 30.3951367781155 * p[0];
+  const double t108 = 0.14285714285714285 - t107;
+  const double t109 = std::asin(t108);
   const double t110 = p[0] * p[0];
   const double t111 = 0.0016000000000000001 + t110;
   const double t112 = std::sqrt(t111);
@@ -1419,7 +1418,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
   const double t139 = t131 * t138;
   const double t140 = t130 / t139;
   const double t141 = 3.9999999999999998e-06 * t129;
-  const double t142 = t141 / t109;
+  const double t142 = t141 / t106;
   const double t143 = t140 - t142;
   const double t144 = t126 - t143;
   const double t145 = t129 * t129;
@@ -1436,7 +1435,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
   const double t156 = t119 * t117;
   const double t157 = t94 * t116;
   const double t158 = t156 - t157;
-  const double t159 = t108 * t109;
+  const double t159 = t105 * t106;
   const double t160 = 0.035009978817979945 * t2;
   const double t161 = 0.038731909162023799 + t160;
   const double t162 = 0.025543323651486614 * t3;
@@ -1512,12 +1511,12 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
   const double t232 = 0.0001 * t231;
   const double t233 = t226 + t232;
   const double t234 = -t233;
-  const double t235 = t0 * t224;
+  const double t235 = t1 * t230;
   const double t236 = 0.0001 * t235;
-  const double t237 = t1 * t230;
+  const double t237 = t0 * t224;
   const double t238 = 0.0001 * t237;
-  const double t239 = t236 - t238;
-  const double t240 = p[0] - t239;
+  const double t239 = t238 - p[0];
+  const double t240 = t236 - t239;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     out[0] = t34;  // potential
   }
@@ -1548,25 +1547,25 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     const double t241 = 0.0074000000000000003 * t96;
     const double t242 = 0.0074000000000000003 * t103;
-    const double t243 = 0.0047000000000000002 * t106;
-    const double t244 = 10000.0 * p[0];
-    const double t245 = 47.0 - t244;
-    const double t246 = t245 * t245;
-    const double t247 = 1e-08 * t246;
-    const double t248 = 0.00108241 - t247;
-    const double t249 = std::sqrt(t248);
-    const double t250 = 0.0074000000000000003 * q[2];
+    const double t243 = 0.0074000000000000003 * q[2];
+    const double t244 = 0.0047000000000000002 * t109;
+    const double t245 = 10000.0 * p[0];
+    const double t246 = 47.0 - t245;
+    const double t247 = t246 * t246;
+    const double t248 = 1e-08 * t247;
+    const double t249 = 0.00108241 - t248;
+    const double t250 = std::sqrt(t249);
     const double t251 = 0.0028926402327115585 + t250;
-    const double t252 = t249 + t251;
-    const double t253 = t109 + t252;
-    const double t254 = 0.049646752159632761 + t253;
-    const double t255 = 0.043739887209040401 + t254;
-    const double t256 = t243 + t255;
+    const double t252 = 0.049646752159632761 + t251;
+    const double t253 = 0.043739887209040401 + t252;
+    const double t254 = t244 + t253;
+    const double t255 = t243 + t254;
+    const double t256 = t106 + t255;
     const double t257 = t242 + t256;
     const double t258 = t241 + t257;
-    const double t259 = q[0] + t106;
-    const double t260 = t259 - t114;
-    const double t261 = t260 - 1.5208379310729541;
+    const double t259 = 1.5208379310729541 + t114;
+    const double t260 = t109 - t259;
+    const double t261 = q[0] + t260;
     const double t262 = p[0] * t261;
     const double t263 = t258 - t262;
     const double t264 = 0.0047000000000000002 * q[1];
@@ -1585,7 +1584,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t268 = 2.6284800000000001e-15 * t145;
     const double t269 = t268 / t152;
     const double t270 = 3.9999999999999998e-06 * t155;
-    const double t271 = t270 / t109;
+    const double t271 = t270 / t106;
     const double t272 = t269 + t271;
     const double t273 = t267 + t272;
     const double t274 = 2.1904e-10 * t155;
@@ -1648,7 +1647,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t296 = 46250000000.0 * t121;
     const double t297 = t296 / t125;
     const double t298 = 25000000.0 * t129;
-    const double t299 = t298 / t109;
+    const double t299 = t298 / t106;
     const double t300 = t297 + t299;
     const double t301 = 1369.0 * t129;
     const double t302 = t301 / t139;
@@ -1678,7 +1677,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t320 = t319 / t149;
     const double t321 = t318 - t320;
     const double t322 = 6250000000000.0 * t155;
-    const double t323 = t322 / t109;
+    const double t323 = t322 / t106;
     const double t324 = t321 - t323;
     const double t325 = 4107.0 * t145;
     const double t326 = t325 / t152;
@@ -1757,7 +1756,7 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t337 = -t336;
     const double t338 = p[0] * t335;
     const double t339 = p[0] + t338;
-    const double t340 = 1.5707963267948966 + t106;
+    const double t340 = 1.5707963267948966 + t109;
     const double t341 = q[0] + t340;
     const double t342 = std::sin(t341), t343 = std::cos(t341);
     const double t344 = p[0] * t342;
@@ -1769,33 +1768,32 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t350 = -t349;
     const double t351 = 0.0047000000000000002 * t343;
     const double t352 = t176 + t351;
-    const double t353 = 1.5707963267948966 + q[1];
+    const double t353 = 1.3317351505377428 + q[1];
     const double t354 = q[0] + t353;
-    const double t355 = t354 - 0.23906117625715362;
-    const double t356 = std::sin(t355), t357 = std::cos(t355);
-    const double t358 = 0.0047000000000000002 * t356;
-    const double t359 = t173 + t358;
-    const double t360 = -t359;
-    const double t361 = 0.0047000000000000002 * t357;
-    const double t362 = t176 + t361;
-    const double t363 = 0.0074000000000000003 * t356;
-    const double t364 = t363 - t183;
-    const double t365 = 0.0074000000000000003 * t357;
-    const double t366 = t189 + t365;
-    const double t367 = t366 - p[0];
-    const double t368 = t186 - t367;
-    const double t369 = q[1] + q[2];
-    const double t370 = 2.0761864901787344 + t369;
-    const double t371 = q[0] + t370;
-    const double t372 = t96 + t371;
-    const double t373 = t103 + t372;
-    const double t374 = std::sin(t373), t375 = std::cos(t373);
-    const double t376 = 0.0074000000000000003 * t374;
-    const double t377 = t376 - t183;
-    const double t378 = 0.0074000000000000003 * t375;
-    const double t379 = t189 + t378;
-    const double t380 = t379 - p[0];
-    const double t381 = t186 - t380;
+    const double t355 = std::sin(t354), t356 = std::cos(t354);
+    const double t357 = 0.0047000000000000002 * t355;
+    const double t358 = t173 + t357;
+    const double t359 = -t358;
+    const double t360 = 0.0047000000000000002 * t356;
+    const double t361 = t176 + t360;
+    const double t362 = 0.0074000000000000003 * t355;
+    const double t363 = t362 - t183;
+    const double t364 = 0.0074000000000000003 * t356;
+    const double t365 = t189 + t364;
+    const double t366 = t365 - p[0];
+    const double t367 = t186 - t366;
+    const double t368 = 2.0761864901787344 + q[1];
+    const double t369 = q[2] + t368;
+    const double t370 = q[0] + t369;
+    const double t371 = t96 + t370;
+    const double t372 = t103 + t371;
+    const double t373 = std::sin(t372), t374 = std::cos(t372);
+    const double t375 = 0.0074000000000000003 * t373;
+    const double t376 = t375 - t183;
+    const double t377 = 0.0074000000000000003 * t374;
+    const double t378 = t189 + t377;
+    const double t379 = t378 - p[0];
+    const double t380 = t186 - t379;
     out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
     out[2] = t337;  // cable_segments[long/0][x1]
@@ -1804,35 +1802,41 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     out[5] = t347;  // cable_segments[long/1][y0]
     out[6] = t350;  // cable_segments[long/1][x1]
     out[7] = t352;  // cable_segments[long/1][y1]
-    out[8] = t360;  // cable_segments[long/2][x0]
-    out[9] = t362;  // cable_segments[long/2][y0]
-    out[10] = t364;  // cable_segments[long/2][x1]
-    out[11] = t368;  // cable_segments[long/2][y1]
-    out[12] = t377;  // cable_segments[long/3][x0]
-    out[13] = t381;  // cable_segments[long/3][y0]
+    out[8] = t359;  // cable_segments[long/2][x0]
+    out[9] = t361;  // cable_segments[long/2][y0]
+    out[10] = t363;  // cable_segments[long/2][x1]
+    out[11] = t367;  // cable_segments[long/2][y1]
+    out[12] = t376;  // cable_segments[long/3][x0]
+    out[13] = t380;  // cable_segments[long/3][y0]
     out[14] = t234;  // cable_segments[long/3][x1]
     out[15] = t240;  // cable_segments[long/3][y1]
   }
 }
 
-// parameter-only values of evaluate_all; ops: 10 add, 11 mul, 1 div, 2 asin, 1 sincos, 2 sqrt
+// parameter-only values of evaluate_all; ops: 16 add, 11 mul, 1 div, 2 asin, 1 sincos, 2 sqrt
 extern "C" void quail_leg_finger_left_prepare(const double* p, double* pc) noexcept {
-  const double t104 = 30.3951367781155 * p[0];
-  const double t105 = 0.14285714285714285 - t104;
-  const double t106 = std::asin(t105);
+  const double t107 = 30.3951367781155 * p[0];
+  const double t108 = 0.14285714285714285 - t107;
+  const double t109 = std::asin(t108);
   const double t110 = p[0] * p[0];
   const double t111 = 0.0016000000000000001 + t110;
   const double t112 = std::sqrt(t111);
   const double t113 = p[0] / t112;
   const double t114 = std::asin(t113);
   const double t115 = -p[0];
-  const double t243 = 0.0047000000000000002 * t106;
-  const double t244 = 10000.0 * p[0];
-  const double t245 = 47.0 - t244;
-  const double t246 = t245 * t245;
-  const double t247 = 1e-08 * t246;
-  const double t248 = 0.00108241 - t247;
-  const double t249 = std::sqrt(t248);
+  const double t244 = 0.0047000000000000002 * t109;
+  const double t245 = 10000.0 * p[0];
+  const double t246 = 47.0 - t245;
+  const double t247 = t246 * t246;
+  const double t248 = 1e-08 * t247;
+  const double t249 = 0.00108241 - t248;
+  const double t250 = std::sqrt(t249);
+  const double t251 = 0.0028926402327115585 + t250;
+  const double t252 = 0.049646752159632761 + t251;
+  const double t253 = 0.043739887209040401 + t252;
+  const double t254 = t244 + t253;
+  const double t259 = 1.5208379310729541 + t114;
+  const double t260 = t109 - t259;
   const double t286 = p[0] * p[1];
   const double t290 = 0.0047000000000000002 * p[1];
   const double t294 = 0.0074000000000000003 * p[1];
@@ -1843,22 +1847,20 @@ extern "C" void quail_leg_finger_left_prepare(const double* p, double* pc) noexc
   const double t337 = -t336;
   const double t338 = p[0] * t335;
   const double t339 = p[0] + t338;
-  const double t340 = 1.5707963267948966 + t106;
-  pc[2] = t106;
-  pc[3] = t114;
-  pc[8] = t115;
-  pc[1] = t243;
-  pc[0] = t249;
-  pc[4] = t286;
-  pc[5] = t290;
-  pc[6] = t294;
-  pc[9] = t332;
-  pc[10] = t337;
-  pc[11] = t339;
-  pc[7] = t340;
+  const double t340 = 1.5707963267948966 + t109;
+  pc[6] = t115;
+  pc[0] = t254;
+  pc[1] = t260;
+  pc[2] = t286;
+  pc[3] = t290;
+  pc[4] = t294;
+  pc[7] = t332;
+  pc[8] = t337;
+  pc[9] = t339;
+  pc[5] = t340;
 }
 
-// evaluate_all after prepare; ops per call: 147 add, 166 mul, 22 div, 1 asin, 1 atan2, 7 sincos, 3
+// evaluate_all after prepare; ops per call: 140 add, 166 mul, 22 div, 1 asin, 1 atan2, 7 sincos, 3
 // sqrt
 extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, const double* qd,
                                                             const double* p, const double* pc,
@@ -1964,9 +1966,9 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   const double t101 = std::sqrt(t100);
   const double t102 = 0.0074000000000000003 / t101;
   const double t103 = std::asin(t102);
-  const double t107 = 0.0020147799999999999 - t97;
-  const double t108 = t107 - t98;
-  const double t109 = std::sqrt(t108);
+  const double t104 = 0.0020147799999999999 - t97;
+  const double t105 = t104 - t98;
+  const double t106 = std::sqrt(t105);
   const double t116 = t90 - t88;
   const double t117 = t89 - t88;
   const double t118 = t116 * t117;
@@ -1993,7 +1995,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   const double t139 = t131 * t138;
   const double t140 = t130 / t139;
   const double t141 = 3.9999999999999998e-06 * t129;
-  const double t142 = t141 / t109;
+  const double t142 = t141 / t106;
   const double t143 = t140 - t142;
   const double t144 = t126 - t143;
   const double t145 = t129 * t129;
@@ -2010,7 +2012,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   const double t156 = t119 * t117;
   const double t157 = t94 * t116;
   const double t158 = t156 - t157;
-  const double t159 = t108 * t109;
+  const double t159 = t105 * t106;
   const double t160 = 0.035009978817979945 * t2;
   const double t161 = 0.038731909162023799 + t160;
   const double t162 = 0.025543323651486614 * t3;
@@ -2086,12 +2088,12 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   const double t232 = 0.0001 * t231;
   const double t233 = t226 + t232;
   const double t234 = -t233;
-  const double t235 = t0 * t224;
+  const double t235 = t1 * t230;
   const double t236 = 0.0001 * t235;
-  const double t237 = t1 * t230;
+  const double t237 = t0 * t224;
   const double t238 = 0.0001 * t237;
-  const double t239 = t236 - t238;
-  const double t240 = p[0] - t239;
+  const double t239 = t238 - p[0];
+  const double t240 = t236 - t239;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     out[0] = t34;  // potential
   }
@@ -2122,18 +2124,12 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     const double t241 = 0.0074000000000000003 * t96;
     const double t242 = 0.0074000000000000003 * t103;
-    const double t250 = 0.0074000000000000003 * q[2];
-    const double t251 = 0.0028926402327115585 + t250;
-    const double t252 = pc[0] + t251;
-    const double t253 = t109 + t252;
-    const double t254 = 0.049646752159632761 + t253;
-    const double t255 = 0.043739887209040401 + t254;
-    const double t256 = pc[1] + t255;
+    const double t243 = 0.0074000000000000003 * q[2];
+    const double t255 = t243 + pc[0];
+    const double t256 = t106 + t255;
     const double t257 = t242 + t256;
     const double t258 = t241 + t257;
-    const double t259 = q[0] + pc[2];
-    const double t260 = t259 - pc[3];
-    const double t261 = t260 - 1.5208379310729541;
+    const double t261 = q[0] + pc[1];
     const double t262 = p[0] * t261;
     const double t263 = t258 - t262;
     const double t264 = 0.0047000000000000002 * q[1];
@@ -2141,7 +2137,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[0] = t265;  // cable_lengths[long]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 4]
-    out[0] = pc[8];  // cable_length_jacobian[q1]
+    out[0] = pc[6];  // cable_length_jacobian[q1]
     out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
     out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
     out[3] = t144;  // cable_length_jacobian[q4]
@@ -2152,7 +2148,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t268 = 2.6284800000000001e-15 * t145;
     const double t269 = t268 / t152;
     const double t270 = 3.9999999999999998e-06 * t155;
-    const double t271 = t270 / t109;
+    const double t271 = t270 / t106;
     const double t272 = t269 + t271;
     const double t273 = t267 + t272;
     const double t274 = 2.1904e-10 * t155;
@@ -2202,17 +2198,17 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[7] = t73;  // com_jacobian[y][q4]
   }
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
-    const double t287 = t36 + pc[4];
+    const double t287 = t36 + pc[2];
     const double t288 = t38 + t287;
     const double t289 = -t288;
-    const double t291 = t36 + pc[5];
+    const double t291 = t36 + pc[3];
     const double t292 = t43 + t291;
     const double t293 = -t292;
-    const double t295 = pc[6] - t55;
+    const double t295 = pc[4] - t55;
     const double t296 = 46250000000.0 * t121;
     const double t297 = t296 / t125;
     const double t298 = 25000000.0 * t129;
-    const double t299 = t298 / t109;
+    const double t299 = t298 / t106;
     const double t300 = t297 + t299;
     const double t301 = 1369.0 * t129;
     const double t302 = t301 / t139;
@@ -2242,7 +2238,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t320 = t319 / t149;
     const double t321 = t318 - t320;
     const double t322 = 6250000000000.0 * t155;
-    const double t323 = t322 / t109;
+    const double t323 = t322 / t106;
     const double t324 = t321 - t323;
     const double t325 = 4107.0 * t145;
     const double t326 = t325 / t152;
@@ -2269,8 +2265,8 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[15] = t331;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
-    out[0] = pc[9];  // static_residual_dp[q1][r_d]
-    out[1] = pc[8];  // static_residual_dp[q1][F_long]
+    out[0] = pc[7];  // static_residual_dp[q1][r_d]
+    out[1] = pc[6];  // static_residual_dp[q1][F_long]
     out[2] = 0.0;  // static_residual_dp[q2][r_d]
     out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
     out[4] = 0.0;  // static_residual_dp[q3][r_d]
@@ -2314,7 +2310,7 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
-    const double t341 = q[0] + pc[7];
+    const double t341 = q[0] + pc[5];
     const double t342 = std::sin(t341), t343 = std::cos(t341);
     const double t344 = p[0] * t342;
     const double t345 = -t344;
@@ -2325,47 +2321,46 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t350 = -t349;
     const double t351 = 0.0047000000000000002 * t343;
     const double t352 = t176 + t351;
-    const double t353 = 1.5707963267948966 + q[1];
+    const double t353 = 1.3317351505377428 + q[1];
     const double t354 = q[0] + t353;
-    const double t355 = t354 - 0.23906117625715362;
-    const double t356 = std::sin(t355), t357 = std::cos(t355);
-    const double t358 = 0.0047000000000000002 * t356;
-    const double t359 = t173 + t358;
-    const double t360 = -t359;
-    const double t361 = 0.0047000000000000002 * t357;
-    const double t362 = t176 + t361;
-    const double t363 = 0.0074000000000000003 * t356;
-    const double t364 = t363 - t183;
-    const double t365 = 0.0074000000000000003 * t357;
-    const double t366 = t189 + t365;
-    const double t367 = t366 - p[0];
-    const double t368 = t186 - t367;
-    const double t369 = q[1] + q[2];
-    const double t370 = 2.0761864901787344 + t369;
-    const double t371 = q[0] + t370;
-    const double t372 = t96 + t371;
-    const double t373 = t103 + t372;
-    const double t374 = std::sin(t373), t375 = std::cos(t373);
-    const double t376 = 0.0074000000000000003 * t374;
-    const double t377 = t376 - t183;
-    const double t378 = 0.0074000000000000003 * t375;
-    const double t379 = t189 + t378;
-    const double t380 = t379 - p[0];
-    const double t381 = t186 - t380;
+    const double t355 = std::sin(t354), t356 = std::cos(t354);
+    const double t357 = 0.0047000000000000002 * t355;
+    const double t358 = t173 + t357;
+    const double t359 = -t358;
+    const double t360 = 0.0047000000000000002 * t356;
+    const double t361 = t176 + t360;
+    const double t362 = 0.0074000000000000003 * t355;
+    const double t363 = t362 - t183;
+    const double t364 = 0.0074000000000000003 * t356;
+    const double t365 = t189 + t364;
+    const double t366 = t365 - p[0];
+    const double t367 = t186 - t366;
+    const double t368 = 2.0761864901787344 + q[1];
+    const double t369 = q[2] + t368;
+    const double t370 = q[0] + t369;
+    const double t371 = t96 + t370;
+    const double t372 = t103 + t371;
+    const double t373 = std::sin(t372), t374 = std::cos(t372);
+    const double t375 = 0.0074000000000000003 * t373;
+    const double t376 = t375 - t183;
+    const double t377 = 0.0074000000000000003 * t374;
+    const double t378 = t189 + t377;
+    const double t379 = t378 - p[0];
+    const double t380 = t186 - t379;
     out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = pc[10];  // cable_segments[long/0][x1]
-    out[3] = pc[11];  // cable_segments[long/0][y1]
+    out[2] = pc[8];  // cable_segments[long/0][x1]
+    out[3] = pc[9];  // cable_segments[long/0][y1]
     out[4] = t345;  // cable_segments[long/1][x0]
     out[5] = t347;  // cable_segments[long/1][y0]
     out[6] = t350;  // cable_segments[long/1][x1]
     out[7] = t352;  // cable_segments[long/1][y1]
-    out[8] = t360;  // cable_segments[long/2][x0]
-    out[9] = t362;  // cable_segments[long/2][y0]
-    out[10] = t364;  // cable_segments[long/2][x1]
-    out[11] = t368;  // cable_segments[long/2][y1]
-    out[12] = t377;  // cable_segments[long/3][x0]
-    out[13] = t381;  // cable_segments[long/3][y0]
+    out[8] = t359;  // cable_segments[long/2][x0]
+    out[9] = t361;  // cable_segments[long/2][y0]
+    out[10] = t363;  // cable_segments[long/2][x1]
+    out[11] = t367;  // cable_segments[long/2][y1]
+    out[12] = t376;  // cable_segments[long/3][x0]
+    out[13] = t380;  // cable_segments[long/3][y0]
     out[14] = t234;  // cable_segments[long/3][x1]
     out[15] = t240;  // cable_segments[long/3][y1]
   }

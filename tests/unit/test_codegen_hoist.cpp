@@ -44,6 +44,20 @@ TEST(CodegenHoist, SymbolicChainMovesParameterWorkOutOfTheCall) {
   }
 }
 
+// the recursive M and G of a 7-link chain need the sin and cos of each joint angle once, and
+// of no sum of angles (the rotations compose by multiplication: angle-addition recurrences)
+TEST(CodegenHoist, ChainNeedsOneSincosPerJointAngle) {
+  const codegen::LoweredModel lm = lowered("specs/bench/chain_7.yaml", ParameterMode::Spec);
+  const codegen::OpCounts c = codegen::count_ops(lm.all);
+  EXPECT_EQ(c.calls.count("sin"), 0u);
+  EXPECT_EQ(c.calls.count("cos"), 0u);
+  ASSERT_EQ(c.calls.count("sincos"), 1u);
+  EXPECT_EQ(c.calls.at("sincos"), 7);
+  for (const codegen::Instr& in : lm.all.code)
+    if (in.op == codegen::Op::Call && (in.fn == codegen::Fn::Sin || in.fn == codegen::Fn::Cos))
+      EXPECT_EQ(lm.all.code[static_cast<size_t>(in.a)].op, codegen::Op::Input);  // of q_i
+}
+
 TEST(CodegenHoist, FoldedChainHasNothingToHoist) {
   const codegen::LoweredModel lm = lowered("specs/bench/chain_7.yaml", ParameterMode::Folded);
   const codegen::Hoisting h = codegen::hoist(lm.all);
