@@ -122,6 +122,15 @@ bool is_cable_kernel(const std::string& kernel) {
          kernel == "cable_segments" || kernel == "cable_length_dp";
 }
 
+// Kernels whose values are about the cables' geometry, directly or through the elastic
+// cables' energy. Their derivatives can be finite where the geometry does not exist (a
+// moment arm is a perpendicular distance and needs no tangent length), so a finite value of
+// one of them is only accepted when every cable has a geometry at q.
+bool depends_on_cables(const std::string& kernel) {
+  return is_cable_kernel(kernel) || kernel.rfind("potential", 0) == 0 ||
+         kernel.rfind("static_residual", 0) == 0 || kernel.rfind("bias", 0) == 0;
+}
+
 }  // namespace
 
 ModelLabels ModelLabels::from_json(const nlohmann::json& j) {
@@ -170,15 +179,27 @@ void eval_checked(const KernelModel& m, int k, const double* q, const double* qd
     backend_error = e.what();
   }
   int bad = -1;
+  CableFailure cable;
   if (backend_error.empty()) {
     for (int i = 0; i < sh.size() && bad < 0; ++i)
       if (!std::isfinite(out[i])) bad = i;
-    if (bad < 0) return;
+    if (bad < 0) {
+      if (depends_on_cables(m.kernel_name(k)) && m.find("cable_lengths") >= 0)
+        cable = failing_cable(m, q, p, labels);
+      if (cable.cable.empty()) return;
+    }
   }
   DomainError::Info info = base_info(m, q, qd, p);
   info.kernel = m.kernel_name(k);
   const KernelLabels* kl = labels ? labels->find(info.kernel) : nullptr;
   std::string what = "model '" + info.model + "': kernel '" + info.kernel + "'";
+  if (!cable.cable.empty()) {
+    // finite, but of a geometry that is not there
+    info.value = NAN;
+    info.element = "cable '" + cable.cable + "'";
+    info.problem = what + " has no value: " + cable_problem(cable);
+    throw DomainError(std::move(info));
+  }
   if (bad >= 0) {
     info.row = bad / sh.cols;
     info.col = bad % sh.cols;
@@ -198,7 +219,6 @@ void eval_checked(const KernelModel& m, int k, const double* q, const double* qd
   }
   // which cable: the entry's own row when the kernel is about cables, else any cable that
   // has no geometry at this configuration (its NaN spreads into energies and residuals)
-  CableFailure cable;
   if (is_cable_kernel(info.kernel) && info.row >= 0 && info.kernel != "cable_segments" &&
       info.kernel != "cable_length_dp") {
     const std::string row = kl ? prefix(label(kl->rows, info.row)) : "";

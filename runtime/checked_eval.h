@@ -77,7 +77,10 @@ std::string describe_values(const std::vector<std::string>& names, const double*
 // an entry is NaN or Inf, or when the backend itself throws (the interpreted backend reports
 // complex values that way). When the entry is about a cable, or any kernel fails while one of
 // the model's cables has no geometry at q (found from the cable_segments and cable_lengths
-// kernels), the error names that cable. qd may be null for static kernels.
+// kernels), the error names that cable. A kernel about the cables (cable_*, potential*,
+// static_residual*, bias*) is also an error when its value is finite but a cable has no
+// geometry at q: a moment arm or a curvature can be finite there, and meaningless.
+// qd may be null for static kernels.
 void eval_checked(const KernelModel& m, int k, const double* q, const double* qd, const double* p,
                   double* out, const ModelLabels* labels = nullptr);
 

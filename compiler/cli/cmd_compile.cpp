@@ -14,7 +14,6 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -23,13 +22,8 @@
 #include <thread>
 
 #include "compiler/cli/commands.h"
-#include "compiler/codegen/layout.h"
-#include "compiler/codegen/emit_cpp.h"
-#include "compiler/codegen/emit_json.h"
-#include "compiler/codegen/lower.h"
-#include "compiler/codegen/schedule.h"
-#include "compiler/codegen/sincos.h"
-#include "compiler/codegen/validate.h"
+#include "compiler/codegen/codegen.h"
+#include "compiler/codegen/pipeline.h"
 #include "compiler/diagnostics.h"
 #include "compiler/model/derive.h"
 #include "compiler/pipeline.h"
@@ -164,32 +158,6 @@ class Progress {
   Clock::time_point start_ = Clock::now();
 };
 
-// codegen::lower_model (compiler/codegen/pipeline.cpp) one kernel at a time, reporting each.
-codegen::LoweredModel lower_with_progress(const KernelSet& ks, Progress& progress) {
-  using namespace codegen;
-  validate(ks);
-  auto lower_and_schedule = [&](const std::vector<int>& kernels) {
-    Program prog = lower(ks, kernels);
-    pair_sincos(prog);
-    return schedule(prog);
-  };
-  LoweredModel lm;
-  const int n = static_cast<int>(ks.kernels.size());
-  std::vector<int> all;
-  for (int k = 0; k < n; ++k) {
-    progress.detail(std::to_string(k + 1) + "/" + std::to_string(n) +
-                    " kernels: " + ks.kernels[k].name);
-    lm.kernels.push_back(lower_and_schedule({k}));
-    SINEW_ASSERT(ks.kernels[k].uses_qd || !reads(lm.kernels.back(), InputKind::Qd),
-                 "model '" + ks.model + "': kernel '" + ks.kernels[k].name +
-                     "' reads qd but uses_qd is false");
-    all.push_back(k);
-  }
-  progress.detail("evaluate_all: all " + std::to_string(n) + " kernels with shared subexpressions");
-  lm.all = lower_and_schedule(all);
-  return lm;
-}
-
 }  // namespace
 
 Command add_compile(CLI::App& app) {
@@ -250,25 +218,24 @@ Command add_compile(CLI::App& app) {
         const SymbolicModel model = build_model(mech, opt.build);
         progress.done("built the symbolic model");
         progress.begin("deriving kernels");
-        const KernelSet ks = derive_kernels(model);
+        int derived = 0;
+        const KernelSet ks = derive_kernels(model, [&](const std::string& name) {
+          progress.detail(std::to_string(++derived) + " so far, the last " + name);
+        });
         progress.done("derived " + std::to_string(ks.kernels.size()) + " kernels");
-        // write_model (compiler/codegen/codegen.cpp), with the lowering one kernel at a time
+        // write_model (compiler/codegen/codegen.cpp), stage by stage
         progress.begin("lowering (CSE)");
-        const codegen::LoweredModel lm = lower_with_progress(ks, progress);
+        const codegen::LoweredModel lm =
+            codegen::lower_model(ks, [&](int k, int n, const std::string& name) {
+              progress.detail(k < n ? std::to_string(k + 1) + "/" + std::to_string(n) +
+                                          " kernels: " + name
+                                    : "evaluate_all: all " + std::to_string(n) +
+                                          " kernels with shared subexpressions");
+            });
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
-        GeneratedFiles files;
-        files.header = codegen::layout(codegen::emit_header(ks, lm));
-        files.source = codegen::layout(codegen::emit_source(ks, lm));
-        files.json = codegen::emit_json(ks, lm);
-        const std::filesystem::path dir = std::filesystem::path(o->out) / ks.model;
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (ec)
-          throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
-        codegen::write_if_changed((dir / (ks.model + ".h")).string(), files.header);
-        codegen::write_if_changed((dir / (ks.model + ".cpp")).string(), files.source);
-        codegen::write_if_changed((dir / (ks.model + ".json")).string(), files.json);
+        const GeneratedFiles files = emit_model(ks, lm);
+        write_model_files(files, ks.model, o->out);
         progress.done("emitted " + std::to_string(files.source.size() / 1024) + " KiB of C++");
         const double s = seconds_since(t0);
         std::cerr << "sinew: wrote " << o->out << "/" << ks.model << "/ (" << ks.kernels.size()

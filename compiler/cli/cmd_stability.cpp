@@ -77,7 +77,7 @@ nlohmann::json matrix_rows(const Eigen::MatrixXd& H) {
 
 int run(const Opts& o) {
   const StaticSession s = open_static_session(o.spec, o.set);
-  const StaticModel& m = *s.statics;
+  const StaticModel& m = *s.checked;  // every number printed comes from a checked evaluation
   const StaticModelInfo& info = m.info();
   if (o.q.empty())
     throw UserError({}, "--q", "a configuration is required",

@@ -124,7 +124,7 @@ void add_stability(const StaticSession& s, const std::map<int, double>& stiffnes
   for (SweepPoint& pt : r.points) {
     const EquilibriumResult& e = pt.equilibrium;
     if (!e.converged) continue;
-    pt.stability = analyse_stability(equilibrium_stiffness(*s.statics, e.q, e.p) +
+    pt.stability = analyse_stability(equilibrium_stiffness(*s.checked, e.q, e.p) +
                                      cable_stiffness(s, stiffness, e.q, e.p));
   }
 }

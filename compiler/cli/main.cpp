@@ -7,12 +7,14 @@
 //   sinew sweep SPEC --vary NAME=FROM:TO:STEPS [--json FILE] [--plot FILE.png]
 //   sinew reproduce bird-leg [--json FILE] [--out DIR]
 // (docs/cli.md)
-// User errors print "file:line:col: error: element: message" and a hint, exit status 1.
+// User errors print "file:line:col: error: element: message" and a hint, exit status 1;
+// a numerical domain error (runtime/checked_eval.h) prints its element and configuration, 3.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "compiler/cli/commands.h"
 #include "compiler/diagnostics.h"
+#include "runtime/checked_eval.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"sinew: a model compiler for mechanisms with cables, pulleys and closed loops"};
@@ -30,6 +32,11 @@ int main(int argc, char** argv) {
   } catch (const sinew::UserError& e) {
     std::cerr << e.what() << '\n';
     return 1;
+  } catch (const sinew::DomainError& e) {
+    // a kernel has no value at the configuration a command reports on (a cable without
+    // geometry, NaN): the same status as "no equilibrium", never a printed number
+    std::cerr << "sinew: no value: " << e.what() << '\n';
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "sinew: error: " << e.what() << '\n';
     return 2;

@@ -50,6 +50,9 @@ StaticSession open_static_session(const std::string& path, const std::vector<std
   info.support_x = support_at(s.mech(), s.kernels(), s.session.p);
   try {
     s.statics = std::make_unique<StaticModel>(s.kernels(), info);
+    s.checked_kernels = std::make_shared<const CheckedKernelModel>(
+        s.session.model, labels_of(s.session.spec.kernels));
+    s.checked = std::make_unique<StaticModel>(*s.checked_kernels, info);
   } catch (const std::runtime_error& e) {
     throw UserError({path, 0, 0}, "model '" + s.kernels().name() + "'",
                     std::string("cannot run static analyses: ") + e.what(),
@@ -105,7 +108,7 @@ Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::stri
     given[c] = length;
   }
   const auto& inext = m.inextensible_cables();
-  const Eigen::VectorXd at_ref = m.cable_lengths(s.reference_q, s.p);
+  const Eigen::VectorXd at_ref = s.checked->cable_lengths(s.reference_q, s.p);
   Eigen::VectorXd out(static_cast<Eigen::Index>(inext.size()));
   for (size_t i = 0; i < inext.size(); ++i) {
     const int c = inext[i];
@@ -136,7 +139,7 @@ std::map<int, double> parse_stiffnesses(const StaticSession& s,
 
 Eigen::MatrixXd cable_stiffness(const StaticSession& s, const std::map<int, double>& stiffness,
                                 const Eigen::VectorXd& q, const Eigen::VectorXd& p) {
-  const Eigen::MatrixXd J = s.statics->cable_length_jacobian(q, p);
+  const Eigen::MatrixXd J = s.checked->cable_length_jacobian(q, p);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(q.size(), q.size());
   for (const auto& [c, k] : stiffness) K += k * J.row(c).transpose() * J.row(c);
   return K;
@@ -144,7 +147,7 @@ Eigen::MatrixXd cable_stiffness(const StaticSession& s, const std::map<int, doub
 
 Eigen::VectorXd tension_guess(const StaticSession& s, const Eigen::VectorXd& q0,
                               const Eigen::VectorXd& p) {
-  const StaticModel& m = *s.statics;
+  const StaticModel& m = *s.checked;  // a guess where a cable has no geometry is an error
   const auto& inext = m.inextensible_cables();
   if (inext.empty()) return {};
   Eigen::VectorXd pz = p;

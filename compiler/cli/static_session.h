@@ -19,7 +19,12 @@ namespace sinew::cli {
 
 struct StaticSession {
   Session session;  // the compiled spec and its kernel model
-  std::unique_ptr<StaticModel> statics;
+  std::unique_ptr<StaticModel> statics;  // for the solvers: NaN where the model has no value
+  // The same model evaluated through the checked kernels (runtime/checked_eval.h), for what a
+  // command reports at a given configuration (a stability verdict): a NaN or Inf entry is a
+  // DomainError naming the kernel, the element (the cable) and q, never a printed number.
+  std::shared_ptr<const CheckedKernelModel> checked_kernels;
+  std::unique_ptr<StaticModel> checked;
   Eigen::VectorXd p;                  // np kernel parameters, --set applied
   Eigen::VectorXd reference_q;        // nq, the spec's reference_q (zeros when not given)
   std::map<std::string, double> set;  // the --set assignments as given

@@ -16,8 +16,9 @@ namespace sinew {
 
 using codegen::write_if_changed;
 
-GeneratedFiles emit_model(const KernelSet& ks) {
-  codegen::LoweredModel lm = codegen::lower_model(ks);
+GeneratedFiles emit_model(const KernelSet& ks) { return emit_model(ks, codegen::lower_model(ks)); }
+
+GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm) {
   GeneratedFiles files;
   files.header = codegen::layout(codegen::emit_header(ks, lm));
   files.source = codegen::layout(codegen::emit_source(ks, lm));
@@ -26,14 +27,18 @@ GeneratedFiles emit_model(const KernelSet& ks) {
 }
 
 void write_model(const KernelSet& ks, const std::string& out_dir) {
-  GeneratedFiles files = emit_model(ks);
-  std::filesystem::path dir = std::filesystem::path(out_dir) / ks.model;
+  write_model_files(emit_model(ks), ks.model, out_dir);
+}
+
+void write_model_files(const GeneratedFiles& files, const std::string& model,
+                       const std::string& out_dir) {
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / model;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
-  write_if_changed((dir / (ks.model + ".h")).string(), files.header);
-  write_if_changed((dir / (ks.model + ".cpp")).string(), files.source);
-  write_if_changed((dir / (ks.model + ".json")).string(), files.json);
+  write_if_changed((dir / (model + ".h")).string(), files.header);
+  write_if_changed((dir / (model + ".cpp")).string(), files.source);
+  write_if_changed((dir / (model + ".json")).string(), files.json);
 }
 
 }  // namespace sinew

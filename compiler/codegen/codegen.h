@@ -6,6 +6,10 @@
 
 #include "compiler/model/kernel_set.h"
 
+namespace sinew::codegen {
+struct LoweredModel;
+}
+
 namespace sinew {
 
 inline constexpr const char* kSinewVersion = "0.1.0";
@@ -17,11 +21,16 @@ struct GeneratedFiles {
 // The three files of a model. Deterministic: the same KernelSet gives byte-identical text.
 // header and source are laid out by compiler/codegen/layout.h (no formatter is run). Internal error (SINEW_ASSERT) on expressions code generation cannot lower.
 GeneratedFiles emit_model(const KernelSet& ks);
+// The same from an already lowered model (codegen::lower_model, compiler/codegen/pipeline.h).
+GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm);
 
 // Writes out_dir/<model>/<model>.{h,cpp,json}, creating directories; a file whose content
 // is already the same is not rewritten (timestamps stay, builds do not redo work).
 // Throws std::runtime_error when a file cannot be written.
 void write_model(const KernelSet& ks, const std::string& out_dir);
+// The same for files already emitted; model is the directory and file stem (ks.model).
+void write_model_files(const GeneratedFiles& files, const std::string& model,
+                       const std::string& out_dir);
 
 }  // namespace sinew
 

@@ -230,6 +230,7 @@ class Lowerer {
       n_it = neg.erase(n_it);
     }
     if (pos.empty() && neg.empty()) return b_.constant(0.0);
+    factor_constants(pos, neg);
     // parameter-only terms first and summed on their own, so that their sum is one value
     // hoisting can move out of the call (hoist.h): p1 + (p2 + x) would keep two additions
     // per call, (p1 + p2) + x keeps one
@@ -253,6 +254,63 @@ class Lowerer {
     }
     for (; n < neg.size(); ++n) v = b_.sub(v, neg[n]);
     return v;
+  }
+
+  // c x + c y - c z = c (x + y - z): the terms of a sum that are one constant (not +-1)
+  // times something share one multiplication. GiNaC distributes numbers over sums (2 (a +
+  // b) is 2 a + 2 b), which this undoes where it costs multiplications.
+  void factor_constants(std::vector<int>& pos, std::vector<int>& neg) {
+    auto coefficient = [&](int t, int* rest) {
+      const Instr& in = prog_.values[static_cast<size_t>(t)];
+      if (in.op != Op::Mul) return -1;
+      for (int side = 0; side < 2; ++side) {
+        const int c = side ? in.b : in.a, x = side ? in.a : in.b;
+        const Instr& k = prog_.values[static_cast<size_t>(c)];
+        if (k.op == Op::Const && k.value != 1.0 && k.value != -1.0) {
+          *rest = x;
+          return c;
+        }
+      }
+      return -1;
+    };
+    // constant -> (x, positive) in term order, so the result does not depend on hashing
+    std::vector<std::pair<int, std::vector<std::pair<int, bool>>>> groups;
+    for (int sign = 0; sign < 2; ++sign)
+      for (int t : sign ? neg : pos) {
+        int x = -1;
+        const int c = coefficient(t, &x);
+        if (c < 0) continue;
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& e) { return e.first == c; });
+        if (g == groups.end()) {
+          groups.push_back({c, {}});
+          g = groups.end() - 1;
+        }
+        g->second.push_back({x, sign == 0});
+      }
+    for (const auto& [c, members] : groups) {
+      if (members.size() < 2) continue;
+      // drop the members from pos and neg, then add c * (their signed sum)
+      for (const auto& [x, positive] : members) {
+        std::vector<int>& from = positive ? pos : neg;
+        for (auto it = from.begin(); it != from.end(); ++it) {
+          int rest = -1;
+          if (coefficient(*it, &rest) == c && rest == x) {
+            from.erase(it);
+            break;
+          }
+        }
+      }
+      int inner = -1;
+      bool all_negative = true;
+      for (const auto& [x, positive] : members) all_negative = all_negative && !positive;
+      for (const auto& [x, positive] : members)
+        if (positive || all_negative) inner = inner < 0 ? x : b_.add(inner, x);
+      if (!all_negative)
+        for (const auto& [x, positive] : members)
+          if (!positive) inner = b_.sub(inner, x);
+      (all_negative ? neg : pos).push_back(b_.mul(c, inner));
+    }
   }
 
   int sum(const std::vector<int>& terms) {
@@ -338,6 +396,18 @@ class Lowerer {
     std::vector<int> num_p;
     split_parameter_only(num, num_p);
     const bool scaled = coeff != 1.0 && coeff != -1.0;
+    // a factor that is itself x * P with P parameter-only (a temporary, lowered before this
+    // product) gives up P to the parameter factors: p * (x * P) becomes (p * P) * x, and
+    // hoisting takes p * P. Never more work per call: x * P stays wherever else it is used.
+    if (!num_p.empty() || scaled)
+      for (int& f : num) {
+        const Instr in = prog_.values[static_cast<size_t>(f)];
+        if (in.op != Op::Mul) continue;
+        const bool a_p = parameter_only(in.a), b_p = parameter_only(in.b);
+        if (a_p == b_p) continue;
+        num_p.push_back(a_p ? in.a : in.b);
+        f = a_p ? in.b : in.a;
+      }
     int v = -1;
     if (!num_p.empty()) {
       v = product(num_p);
@@ -412,7 +482,7 @@ class Lowerer {
   std::string kernel_;
   GiNaC::exhashmap<InputRef> inputs_;
   GiNaC::exhashmap<ex> temporaries_;  // KernelSet::temporaries
-  std::vector<bool> p_only_;          // parameter_only, per value of prog_
+  std::vector<char> p_only_;          // parameter_only: 0, 1 or 2 per value of prog_
   GiNaC::exhashmap<int> memo_;
   GiNaC::exhashmap<Canon> canon_;
   GiNaC::exhashmap<bool> constant_;

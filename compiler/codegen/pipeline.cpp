@@ -20,11 +20,13 @@ static Function lower_and_schedule(const KernelSet& ks, const std::vector<int>& 
   return schedule(prog);
 }
 
-LoweredModel lower_model(const KernelSet& ks) {
+LoweredModel lower_model(const KernelSet& ks, const LowerProgress& on_kernel) {
   validate(ks);
   LoweredModel lm;
   std::vector<int> all;
-  for (int k = 0; k < static_cast<int>(ks.kernels.size()); ++k) {
+  const int n = static_cast<int>(ks.kernels.size());
+  for (int k = 0; k < n; ++k) {
+    if (on_kernel) on_kernel(k, n, ks.kernels[k].name);
     lm.kernels.push_back(lower_and_schedule(ks, {k}));
     // a kernel that reads qd while claiming not to would crash callers passing qd = null
     SINEW_ASSERT(ks.kernels[k].uses_qd || !reads(lm.kernels.back(), InputKind::Qd),
@@ -32,6 +34,7 @@ LoweredModel lower_model(const KernelSet& ks) {
                      "' reads qd but uses_qd is false");
     all.push_back(k);
   }
+  if (on_kernel) on_kernel(n, n, "evaluate_all");
   lm.all = lower_and_schedule(ks, all);
   return lm;
 }

@@ -5,6 +5,8 @@
 // (evaluate_all, model-wide CSE).
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "compiler/codegen/ir.h"
@@ -17,7 +19,11 @@ struct LoweredModel {
   Function all;                   // evaluate_all: outputs[k] and sections[k] for kernel k
 };
 
-LoweredModel lower_model(const KernelSet& ks);
+// on_kernel (may be empty) is called before each function is lowered: (k, n, name) for
+// kernel k of n, then (n, n, "evaluate_all"). `sinew compile --progress` shows it.
+using LowerProgress = std::function<void(int k, int n, const std::string& name)>;
+
+LoweredModel lower_model(const KernelSet& ks, const LowerProgress& on_kernel = {});
 
 // Does f read any input of this kind (q, qd or p)?
 bool reads(const Function& f, InputKind kind);

@@ -33,12 +33,14 @@ std::vector<std::string> names_of_points(const Mechanism& mech) {
 
 }  // namespace
 
-KernelSet derive_kernels(const SymbolicModel& m) {
+KernelSet derive_kernels(const SymbolicModel& m,
+                         const std::function<void(const std::string&)>& on_kernel) {
   const Mechanism& mech = *m.mech;
   const size_t n = m.q.size(), nc = mech.cables.size(), np = m.p.size();
   KernelSet ks;
   ks.model = mech.name;
   ks.requested = m.kernels;
+  ks.on_added = on_kernel;
   // the file name only: the generated text must not depend on where the spec was read from
   ks.source = mech.file.substr(mech.file.find_last_of('/') + 1);
   ks.in.q = m.q;
@@ -187,6 +189,7 @@ KernelSet derive_kernels(const SymbolicModel& m) {
     }
   ks.requested.clear();
   ks.available.clear();
+  ks.on_added = nullptr;
   ks.meta.push_back({"cables", cable_names});
   ks.meta.push_back({"cable_models", cable_kinds});
   ks.meta.push_back({"tension_only", tension_only});

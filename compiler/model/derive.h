@@ -14,11 +14,17 @@
 //   actuation_matrix. Shapes and conventions: docs/dynamics.md.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "compiler/model/kernel_set.h"
 #include "compiler/model/symbolic_model.h"
 
 namespace sinew {
 
-KernelSet derive_kernels(const SymbolicModel& m);
+// on_kernel (may be empty) is called with each kernel's name as soon as its value is derived,
+// in the order of the list above: the only progress there is inside this one call.
+KernelSet derive_kernels(const SymbolicModel& m,
+                         const std::function<void(const std::string&)>& on_kernel = {});
 
 }  // namespace sinew

@@ -67,6 +67,7 @@ void add_kernel(KernelSet& ks, std::string name, std::string doc, matrix value,
   k.col_names = std::move(cols);
   k.uses_qd = uses_qd;
   ks.kernels.push_back(std::move(k));
+  if (ks.on_added) ks.on_added(ks.kernels.back().name);
 }
 
 }  // namespace sinew

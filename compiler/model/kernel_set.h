@@ -12,6 +12,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,9 @@ struct KernelSet {
   // BuildOptions::kernels while deriving: add_kernel keeps only these (empty: all) and
   // records every name in `available`, so that an unknown request can be reported.
   std::vector<std::string> requested, available;
+  // While deriving: called by add_kernel with each kernel it keeps, after its value is
+  // complete (progress of `sinew compile --progress`, docs/limits.md). Cleared at the end.
+  std::function<void(const std::string&)> on_added;
   // free-form metadata copied into the JSON sidecar (cable names, kinds, ...): key -> list
   std::vector<std::pair<std::string, std::vector<std::string>>> meta;
 

@@ -110,7 +110,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int double_pendulum_minus_nq = 2, double_pendulum_minus_np = 5, double_pendulum_minus_npc = 18;
+constexpr int double_pendulum_minus_nq = 2, double_pendulum_minus_np = 5, double_pendulum_minus_npc = 30;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void double_pendulum_minus_potential(const double* q, const double* qd, const double* p,

@@ -8,13 +8,13 @@
 #include <cmath>
 
 // potential [1 x 1]: potential energy U(q): gravity + elastic cables + springs, J
-// ops: 21 add, 18 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 22 add, 17 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_potential(const double* q, const double* qd, const double* p,
                                                double* out) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -46,8 +46,8 @@ extern "C" void double_pendulum_plus_potential(const double* q, const double* qd
   const double t31 = t10 + t30;
   const double t32 = t31 * t31;
   const double t33 = p[2] * p[4];
-  const double t34 = t32 * t33;
-  const double t35 = 0.5 * t34;
+  const double t34 = 0.5 * t33;
+  const double t35 = t32 * t34;
   const double t36 = std::sin(q[1]), t37 = std::cos(q[1]);
   const double t38 = 400.0 * t37;
   const double t39 = 511.0 + t38;
@@ -63,13 +63,13 @@ extern "C" void double_pendulum_plus_potential(const double* q, const double* qd
 }
 
 // potential_gradient [2 x 1]: dU/dq, N*m (or N for prismatic coordinates)
-// ops: 22 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 23 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_potential_gradient(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -100,8 +100,8 @@ extern "C" void double_pendulum_plus_potential_gradient(const double* q, const d
   const double t30 = t16 + t29;
   const double t31 = t10 + t30;
   const double t32 = p[2] * p[4];
-  const double t33 = t31 * t32;
-  const double t34 = p[0] * t33;
+  const double t33 = p[0] * t32;
+  const double t34 = t31 * t33;
   const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
   const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
   const double t39 = t36 * t37;
@@ -112,17 +112,18 @@ extern "C" void double_pendulum_plus_potential_gradient(const double* q, const d
   const double t44 = 0.0001 * t43;
   const double t45 = t40 + t44;
   const double t46 = t34 - t45;
-  const double t47 = p[1] * t33;
-  const double t48 = t38 * t35;
-  const double t49 = 0.040000000000000001 * t48;
-  const double t50 = t40 + t49;
-  const double t51 = t47 - t50;
+  const double t47 = p[1] * t32;
+  const double t48 = t31 * t47;
+  const double t49 = t38 * t35;
+  const double t50 = t39 + t49;
+  const double t51 = 0.040000000000000001 * t50;
+  const double t52 = t48 - t51;
   out[0] = t46;  // potential_gradient[q_ankle]
-  out[1] = t51;  // potential_gradient[q_knee]
+  out[1] = t52;  // potential_gradient[q_knee]
 }
 
 // potential_hessian [2 x 2]: d2U/dq2 (stiffness matrix), N*m/rad^2
-// ops: 7 add, 14 mul, 0 div, 2 sincos
+// ops: 6 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_potential_hessian(const double* q, const double* qd,
                                                        const double* p, double* out) noexcept {
   (void)qd;
@@ -141,28 +142,27 @@ extern "C" void double_pendulum_plus_potential_hessian(const double* q, const do
   const double t14 = t5 - t13;
   const double t15 = p[0] * t11;
   const double t16 = p[1] * t15;
-  const double t17 = t5 + t16;
-  const double t18 = t3 * t1;
+  const double t17 = t3 * t1;
+  const double t18 = t4 - t17;
   const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t17 - t19;
+  const double t20 = t16 + t19;
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
-  const double t23 = t5 + t22;
-  const double t24 = t23 - t19;
+  const double t23 = t19 + t22;
   out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
   out[1] = t20;  // potential_hessian[q_ankle][q_knee]
   out[2] = t20;  // potential_hessian[q_knee][q_ankle]
-  out[3] = t24;  // potential_hessian[q_knee][q_knee]
+  out[3] = t23;  // potential_hessian[q_knee][q_knee]
 }
 
 // cable_lengths [1 x 1]: cable lengths l(q), m
-// ops: 16 add, 9 mul, 0 div, 3 asin, 3 sqrt
+// ops: 17 add, 8 mul, 0 div, 3 asin, 3 sqrt
 extern "C" void double_pendulum_plus_cable_lengths(const double* q, const double* qd,
                                                    const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -218,13 +218,13 @@ extern "C" void double_pendulum_plus_cable_length_hessian(const double* q, const
 }
 
 // cable_tensions [1 x 1]: cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>
-// ops: 17 add, 11 mul, 0 div, 3 asin, 3 sqrt
+// ops: 18 add, 10 mul, 0 div, 3 asin, 3 sqrt
 extern "C" void double_pendulum_plus_cable_tensions(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -301,8 +301,8 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
   const double t9 = 0.0001 * t8;
   const double t10 = t5 - t9;
   const double t11 = t3 * t1;
-  const double t12 = 0.040000000000000001 * t11;
-  const double t13 = t5 - t12;
+  const double t12 = t4 - t11;
+  const double t13 = 0.040000000000000001 * t12;
   const double t14 = t1 * t2;
   const double t15 = 0.040000000000000001 * t14;
   const double t16 = t7 * t0;
@@ -310,8 +310,8 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
   const double t18 = t15 + t17;
   const double t19 = -t18;
   const double t20 = t3 * t0;
-  const double t21 = 0.040000000000000001 * t20;
-  const double t22 = t15 + t21;
+  const double t21 = t14 + t20;
+  const double t22 = 0.040000000000000001 * t21;
   const double t23 = -t22;
   out[0] = t10;  // com_jacobian[x][q_ankle]
   out[1] = t13;  // com_jacobian[x][q_knee]
@@ -320,13 +320,13 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
 }
 
 // static_residual [2 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
-// ops: 22 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
+// ops: 23 add, 20 mul, 0 div, 3 asin, 2 sincos, 3 sqrt
 extern "C" void double_pendulum_plus_static_residual(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -357,8 +357,8 @@ extern "C" void double_pendulum_plus_static_residual(const double* q, const doub
   const double t30 = t16 + t29;
   const double t31 = t10 + t30;
   const double t32 = p[2] * p[4];
-  const double t33 = t31 * t32;
-  const double t34 = p[0] * t33;
+  const double t33 = p[0] * t32;
+  const double t34 = t31 * t33;
   const double t35 = std::sin(q[0]), t36 = std::cos(q[0]);
   const double t37 = std::sin(q[1]), t38 = std::cos(q[1]);
   const double t39 = t36 * t37;
@@ -369,17 +369,18 @@ extern "C" void double_pendulum_plus_static_residual(const double* q, const doub
   const double t44 = 0.0001 * t43;
   const double t45 = t40 + t44;
   const double t46 = t34 - t45;
-  const double t47 = p[1] * t33;
-  const double t48 = t38 * t35;
-  const double t49 = 0.040000000000000001 * t48;
-  const double t50 = t40 + t49;
-  const double t51 = t47 - t50;
+  const double t47 = p[1] * t32;
+  const double t48 = t31 * t47;
+  const double t49 = t38 * t35;
+  const double t50 = t39 + t49;
+  const double t51 = 0.040000000000000001 * t50;
+  const double t52 = t48 - t51;
   out[0] = t46;  // static_residual[q_ankle]
-  out[1] = t51;  // static_residual[q_knee]
+  out[1] = t52;  // static_residual[q_knee]
 }
 
 // static_residual_jacobian [2 x 2]: d static_residual / dq, N*m/rad
-// ops: 7 add, 14 mul, 0 div, 2 sincos
+// ops: 6 add, 14 mul, 0 div, 2 sincos
 extern "C" void double_pendulum_plus_static_residual_jacobian(const double* q, const double* qd,
                                                               const double* p,
                                                               double* out) noexcept {
@@ -399,143 +400,137 @@ extern "C" void double_pendulum_plus_static_residual_jacobian(const double* q, c
   const double t14 = t5 - t13;
   const double t15 = p[0] * t11;
   const double t16 = p[1] * t15;
-  const double t17 = t5 + t16;
-  const double t18 = t3 * t1;
+  const double t17 = t3 * t1;
+  const double t18 = t4 - t17;
   const double t19 = 0.040000000000000001 * t18;
-  const double t20 = t17 - t19;
+  const double t20 = t16 + t19;
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
-  const double t23 = t5 + t22;
-  const double t24 = t23 - t19;
+  const double t23 = t19 + t22;
   out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
   out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
   out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
-  out[3] = t24;  // static_residual_jacobian[q_knee][q_knee]
+  out[3] = t23;  // static_residual_jacobian[q_knee][q_knee]
 }
 
 // static_residual_dp [2 x 5]: d static_residual / dp
-// ops: 40 add, 49 mul, 10 div, 3 asin, 6 sqrt
+// ops: 41 add, 43 mul, 10 div, 3 asin, 6 sqrt
 extern "C" void double_pendulum_plus_static_residual_dp(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = 78183.0 * q[0];
-  const double t1 = p[0] - p[1];
-  const double t2 = t1 * t1;
-  const double t3 = 382.96421965295781 * t2;
-  const double t4 = 1.0 - t3;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 1530.0 / t5;
-  const double t7 = p[0] * p[0];
-  const double t8 = 6535.9477124183004 * t7;
-  const double t9 = 1.0 - t8;
-  const double t10 = std::sqrt(t9);
-  const double t11 = 6320.720924071873 / t10;
-  const double t12 = t6 + t11;
-  const double t13 = p[0] * t12;
-  const double t14 = 1000.0 * t13;
-  const double t15 = 19.569471624266146 * p[0];
-  const double t16 = 19.569471624266146 * p[1];
-  const double t17 = t15 - t16;
-  const double t18 = std::asin(t17);
-  const double t19 = 78183.0 * t18;
-  const double t20 = 19153.16681924761 + t19;
-  const double t21 = t14 + t20;
-  const double t22 = 1530000.0 * p[1];
-  const double t23 = t22 / t5;
-  const double t24 = 78183.0 * p[0];
-  const double t25 = 0.00015300000000000001 - t7;
-  const double t26 = std::sqrt(t25);
-  const double t27 = t24 / t26;
-  const double t28 = 80.84520834544432 * p[0];
-  const double t29 = -t28;
-  const double t30 = std::asin(t29);
-  const double t31 = 78183.0 * t30;
-  const double t32 = 78183.0 * t1;
-  const double t33 = 0.0026112100000000001 - t2;
-  const double t34 = std::sqrt(t33);
-  const double t35 = t32 / t34;
-  const double t36 = t31 + t35;
-  const double t37 = t27 + t36;
-  const double t38 = t23 + t37;
-  const double t39 = t21 - t38;
-  const double t40 = t0 + t39;
-  const double t41 = p[2] * p[4];
-  const double t42 = p[0] * t41;
-  const double t43 = t40 * t42;
-  const double t44 = 1.2790504329585715e-05 * t43;
-  const double t45 = 0.244978663126864 + t18;
-  const double t46 = t45 - t30;
-  const double t47 = q[0] + t46;
-  const double t48 = p[0] * t47;
-  const double t49 = 65.372045046061345 * p[1];
-  const double t50 = std::asin(t49);
-  const double t51 = 0.19739555984988089 + t50;
-  const double t52 = t51 - t18;
-  const double t53 = q[1] + t52;
-  const double t54 = p[1] * t53;
-  const double t55 = p[1] * p[1];
-  const double t56 = 0.000234 - t55;
-  const double t57 = std::sqrt(t56);
-  const double t58 = t34 + t57;
-  const double t59 = t26 + t58;
-  const double t60 = t59 - p[3];
-  const double t61 = t54 + t60;
-  const double t62 = t48 + t61;
-  const double t63 = t41 * t62;
-  const double t64 = t44 + t63;
-  const double t65 = 59787.0 * q[1];
-  const double t66 = 4273.5042735042734 * t55;
-  const double t67 = 1.0 - t66;
-  const double t68 = std::sqrt(t67);
-  const double t69 = 390.83984571688694 / t68;
-  const double t70 = 117.0 / t5;
-  const double t71 = t69 + t70;
-  const double t72 = p[1] * t71;
-  const double t73 = 10000.0 * t72;
-  const double t74 = 59787.0 * t1;
-  const double t75 = t74 / t34;
-  const double t76 = 59787.0 * t50;
-  const double t77 = t75 + t76;
-  const double t78 = t73 + t77;
-  const double t79 = 11801.688336744828 + t78;
-  const double t80 = 59787.0 * t18;
-  const double t81 = 59787.0 * p[1];
-  const double t82 = t81 / t57;
-  const double t83 = 1170000.0 * p[0];
-  const double t84 = t83 / t5;
-  const double t85 = t82 + t84;
-  const double t86 = t80 + t85;
-  const double t87 = t79 - t86;
-  const double t88 = t65 + t87;
-  const double t89 = p[4] * t88;
-  const double t90 = p[2] * t89;
-  const double t91 = p[0] * t90;
-  const double t92 = 1.6726044123304398e-05 * t91;
-  const double t93 = p[4] * t62;
-  const double t94 = p[0] * t93;
-  const double t95 = -t42;
-  const double t96 = p[2] * t62;
-  const double t97 = p[0] * t96;
-  const double t98 = t40 * t41;
-  const double t99 = p[1] * t98;
-  const double t100 = 1.2790504329585715e-05 * t99;
-  const double t101 = p[1] * t90;
-  const double t102 = 1.6726044123304398e-05 * t101;
-  const double t103 = t63 + t102;
-  const double t104 = p[1] * t93;
-  const double t105 = p[1] * t41;
-  const double t106 = -t105;
-  const double t107 = p[1] * t96;
-  out[0] = t64;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t92;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t94;  // static_residual_dp[q_ankle][K]
-  out[3] = t95;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t97;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t100;  // static_residual_dp[q_knee][r_c]
-  out[6] = t103;  // static_residual_dp[q_knee][r_g]
-  out[7] = t104;  // static_residual_dp[q_knee][K]
-  out[8] = t106;  // static_residual_dp[q_knee][l_v]
-  out[9] = t107;  // static_residual_dp[q_knee][active_ligament]
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
+  const double t3 = std::asin(t2);
+  const double t4 = q[0] + t3;
+  const double t5 = 80.84520834544432 * p[0];
+  const double t6 = -t5;
+  const double t7 = std::asin(t6);
+  const double t8 = t4 - t7;
+  const double t9 = 78183.0 * t8;
+  const double t10 = p[0] - p[1];
+  const double t11 = t10 * t10;
+  const double t12 = 382.96421965295781 * t11;
+  const double t13 = 1.0 - t12;
+  const double t14 = std::sqrt(t13);
+  const double t15 = 1530.0 / t14;
+  const double t16 = p[0] * p[0];
+  const double t17 = 6535.9477124183004 * t16;
+  const double t18 = 1.0 - t17;
+  const double t19 = std::sqrt(t18);
+  const double t20 = 6320.720924071873 / t19;
+  const double t21 = t15 + t20;
+  const double t22 = p[0] * t21;
+  const double t23 = 1000.0 * t22;
+  const double t24 = 19153.16681924761 + t23;
+  const double t25 = 1530000.0 * p[1];
+  const double t26 = t25 / t14;
+  const double t27 = 78183.0 * t10;
+  const double t28 = 0.0026112100000000001 - t11;
+  const double t29 = std::sqrt(t28);
+  const double t30 = t27 / t29;
+  const double t31 = 78183.0 * p[0];
+  const double t32 = 0.00015300000000000001 - t16;
+  const double t33 = std::sqrt(t32);
+  const double t34 = t31 / t33;
+  const double t35 = t30 + t34;
+  const double t36 = t26 + t35;
+  const double t37 = t24 - t36;
+  const double t38 = t9 + t37;
+  const double t39 = p[2] * p[4];
+  const double t40 = p[0] * t39;
+  const double t41 = 1.2790504329585715e-05 * t40;
+  const double t42 = t38 * t41;
+  const double t43 = 0.244978663126864 + t3;
+  const double t44 = t43 - t7;
+  const double t45 = q[0] + t44;
+  const double t46 = p[0] * t45;
+  const double t47 = 65.372045046061345 * p[1];
+  const double t48 = std::asin(t47);
+  const double t49 = 0.19739555984988089 + t48;
+  const double t50 = t49 - t3;
+  const double t51 = q[1] + t50;
+  const double t52 = p[1] * t51;
+  const double t53 = p[1] * p[1];
+  const double t54 = 0.000234 - t53;
+  const double t55 = std::sqrt(t54);
+  const double t56 = t29 + t55;
+  const double t57 = t33 + t56;
+  const double t58 = t57 - p[3];
+  const double t59 = t52 + t58;
+  const double t60 = t46 + t59;
+  const double t61 = t39 * t60;
+  const double t62 = t42 + t61;
+  const double t63 = q[1] + t48;
+  const double t64 = t63 - t3;
+  const double t65 = 59787.0 * t64;
+  const double t66 = 59787.0 * t10;
+  const double t67 = t66 / t29;
+  const double t68 = 4273.5042735042734 * t53;
+  const double t69 = 1.0 - t68;
+  const double t70 = std::sqrt(t69);
+  const double t71 = 390.83984571688694 / t70;
+  const double t72 = 117.0 / t14;
+  const double t73 = t71 + t72;
+  const double t74 = p[1] * t73;
+  const double t75 = 10000.0 * t74;
+  const double t76 = t67 + t75;
+  const double t77 = 11801.688336744828 + t76;
+  const double t78 = 59787.0 * p[1];
+  const double t79 = t78 / t55;
+  const double t80 = 1170000.0 * p[0];
+  const double t81 = t80 / t14;
+  const double t82 = t79 + t81;
+  const double t83 = t77 - t82;
+  const double t84 = t65 + t83;
+  const double t85 = 1.6726044123304398e-05 * t40;
+  const double t86 = t84 * t85;
+  const double t87 = p[0] * p[4];
+  const double t88 = t60 * t87;
+  const double t89 = -t40;
+  const double t90 = p[0] * p[2];
+  const double t91 = t60 * t90;
+  const double t92 = p[1] * t39;
+  const double t93 = 1.2790504329585715e-05 * t92;
+  const double t94 = t38 * t93;
+  const double t95 = 1.6726044123304398e-05 * t92;
+  const double t96 = t84 * t95;
+  const double t97 = t61 + t96;
+  const double t98 = p[1] * p[4];
+  const double t99 = t60 * t98;
+  const double t100 = -t92;
+  const double t101 = p[1] * p[2];
+  const double t102 = t60 * t101;
+  out[0] = t62;  // static_residual_dp[q_ankle][r_c]
+  out[1] = t86;  // static_residual_dp[q_ankle][r_g]
+  out[2] = t88;  // static_residual_dp[q_ankle][K]
+  out[3] = t89;  // static_residual_dp[q_ankle][l_v]
+  out[4] = t91;  // static_residual_dp[q_ankle][active_ligament]
+  out[5] = t94;  // static_residual_dp[q_knee][r_c]
+  out[6] = t97;  // static_residual_dp[q_knee][r_g]
+  out[7] = t99;  // static_residual_dp[q_knee][K]
+  out[8] = t100;  // static_residual_dp[q_knee][l_v]
+  out[9] = t102;  // static_residual_dp[q_knee][active_ligament]
 }
 
 // joint_positions [2 x 2]: world origin of each body frame (its joint), m
@@ -606,7 +601,7 @@ extern "C" void double_pendulum_plus_pulley_centers(const double* q, const doubl
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
-// ops: 22 add, 25 mul, 0 div, 3 asin, 5 sincos
+// ops: 23 add, 24 mul, 0 div, 3 asin, 5 sincos
 extern "C" void double_pendulum_plus_cable_segments(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
@@ -618,9 +613,9 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t6 = p[0] * t4;
   const double t7 = p[0] * t5;
   const double t8 = 0.032899999999999999 - t7;
-  const double t9 = 19.569471624266146 * p[0];
-  const double t10 = 19.569471624266146 * p[1];
-  const double t11 = t9 - t10;
+  const double t9 = p[1] - p[0];
+  const double t10 = 19.569471624266146 * t9;
+  const double t11 = -t10;
   const double t12 = std::asin(t11);
   const double t13 = 1.5707963267948966 + t12;
   const double t14 = q[0] + t13;
@@ -679,13 +674,13 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   out[11] = t59;  // cable_segments[ligament/2][y1]
 }
 
-// all kernels with shared subexpressions; ops: 82 add, 91 mul, 10 div, 3 asin, 5 sincos, 6 sqrt
+// all kernels with shared subexpressions; ops: 81 add, 85 mul, 10 div, 3 asin, 5 sincos, 6 sqrt
 extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double* qd,
                                                   const double* p, double* const* outs) noexcept {
   (void)qd;
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -725,31 +720,31 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
   const double t41 = 0.032899999999999999 + t40;
   const double t42 = t37 * t33;
   const double t43 = 0.040000000000000001 * t42;
-  const double t44 = t31 * t32;
-  const double t45 = p[0] * t44;
+  const double t44 = p[0] * t32;
+  const double t45 = t31 * t44;
   const double t46 = t38 * t33;
   const double t47 = 0.040000000000000001 * t46;
   const double t48 = t36 * t37;
   const double t49 = 0.0001 * t48;
   const double t50 = t47 + t49;
   const double t51 = t45 - t50;
-  const double t52 = p[1] * t44;
-  const double t53 = t34 * t37;
-  const double t54 = 0.040000000000000001 * t53;
-  const double t55 = t47 + t54;
-  const double t56 = t52 - t55;
-  const double t57 = t17 * t32;
-  const double t58 = t40 - t57;
-  const double t59 = t43 - t58;
-  const double t60 = p[0] * t32;
-  const double t61 = p[1] * t60;
-  const double t62 = t43 + t61;
-  const double t63 = t34 * t38;
+  const double t52 = p[1] * t32;
+  const double t53 = t31 * t52;
+  const double t54 = t34 * t37;
+  const double t55 = t46 + t54;
+  const double t56 = 0.040000000000000001 * t55;
+  const double t57 = t53 - t56;
+  const double t58 = t17 * t32;
+  const double t59 = t40 - t58;
+  const double t60 = t43 - t59;
+  const double t61 = p[1] * t44;
+  const double t62 = t34 * t38;
+  const double t63 = t42 - t62;
   const double t64 = 0.040000000000000001 * t63;
-  const double t65 = t62 - t64;
+  const double t65 = t61 + t64;
   const double t66 = t20 * t32;
-  const double t67 = t43 + t66;
-  const double t68 = t67 - t64;
+  const double t67 = t64 + t66;
+  const double t68 = t31 * t32;
   const double t69 = -t50;
   const double t70 = 0.0511 * t37;
   const double t71 = -t70;
@@ -775,21 +770,21 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
   const double t91 = t87 - t90;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     const double t92 = t31 * t31;
-    const double t93 = t92 * t32;
-    const double t94 = 0.5 * t93;
+    const double t93 = 0.5 * t32;
+    const double t94 = t92 * t93;
     const double t95 = t94 + t41;
     const double t96 = t95 - t43;
     out[0] = t96;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
     out[0] = t51;  // potential_gradient[q_ankle]
-    out[1] = t56;  // potential_gradient[q_knee]
+    out[1] = t57;  // potential_gradient[q_knee]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    out[0] = t59;  // potential_hessian[q_ankle][q_ankle]
+    out[0] = t60;  // potential_hessian[q_ankle][q_ankle]
     out[1] = t65;  // potential_hessian[q_ankle][q_knee]
     out[2] = t65;  // potential_hessian[q_knee][q_ankle]
-    out[3] = t68;  // potential_hessian[q_knee][q_knee]
+    out[3] = t67;  // potential_hessian[q_knee][q_knee]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
     const double t97 = t16 + t28;
@@ -807,7 +802,7 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[3] = 0.0;  // cable_length_hessian[ligament/q_knee][q_knee]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = t44;  // cable_tensions[ligament]
+    out[0] = t68;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
     const double t99 = t41 - t43;
@@ -816,107 +811,100 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
     const double t100 = t43 - t40;
-    const double t101 = t43 - t64;
-    const double t102 = -t55;
+    const double t101 = -t56;
     out[0] = t100;  // com_jacobian[x][q_ankle]
-    out[1] = t101;  // com_jacobian[x][q_knee]
+    out[1] = t64;  // com_jacobian[x][q_knee]
     out[2] = t69;  // com_jacobian[y][q_ankle]
-    out[3] = t102;  // com_jacobian[y][q_knee]
+    out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
     out[0] = t51;  // static_residual[q_ankle]
-    out[1] = t56;  // static_residual[q_knee]
+    out[1] = t57;  // static_residual[q_knee]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
-    out[0] = t59;  // static_residual_jacobian[q_ankle][q_ankle]
+    out[0] = t60;  // static_residual_jacobian[q_ankle][q_ankle]
     out[1] = t65;  // static_residual_jacobian[q_ankle][q_knee]
     out[2] = t65;  // static_residual_jacobian[q_knee][q_ankle]
-    out[3] = t68;  // static_residual_jacobian[q_knee][q_knee]
+    out[3] = t67;  // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
-    const double t103 = 78183.0 * q[0];
-    const double t104 = 382.96421965295781 * t24;
-    const double t105 = 1.0 - t104;
-    const double t106 = std::sqrt(t105);
-    const double t107 = 1530.0 / t106;
-    const double t108 = 6535.9477124183004 * t17;
-    const double t109 = 1.0 - t108;
-    const double t110 = std::sqrt(t109);
-    const double t111 = 6320.720924071873 / t110;
-    const double t112 = t107 + t111;
-    const double t113 = p[0] * t112;
-    const double t114 = 1000.0 * t113;
-    const double t115 = 78183.0 * t3;
+    const double t102 = q[0] + t3;
+    const double t103 = t102 - t7;
+    const double t104 = 78183.0 * t103;
+    const double t105 = 382.96421965295781 * t24;
+    const double t106 = 1.0 - t105;
+    const double t107 = std::sqrt(t106);
+    const double t108 = 1530.0 / t107;
+    const double t109 = 6535.9477124183004 * t17;
+    const double t110 = 1.0 - t109;
+    const double t111 = std::sqrt(t110);
+    const double t112 = 6320.720924071873 / t111;
+    const double t113 = t108 + t112;
+    const double t114 = p[0] * t113;
+    const double t115 = 1000.0 * t114;
     const double t116 = 19153.16681924761 + t115;
-    const double t117 = t114 + t116;
-    const double t118 = 1530000.0 * p[1];
-    const double t119 = t118 / t106;
-    const double t120 = 78183.0 * p[0];
-    const double t121 = t120 / t19;
-    const double t122 = 78183.0 * t7;
-    const double t123 = 78183.0 * t23;
-    const double t124 = t123 / t26;
-    const double t125 = t122 + t124;
-    const double t126 = t121 + t125;
-    const double t127 = t119 + t126;
-    const double t128 = t117 - t127;
-    const double t129 = t103 + t128;
-    const double t130 = t60 * t129;
-    const double t131 = 1.2790504329585715e-05 * t130;
-    const double t132 = t44 + t131;
-    const double t133 = 59787.0 * q[1];
-    const double t134 = 4273.5042735042734 * t20;
-    const double t135 = 1.0 - t134;
-    const double t136 = std::sqrt(t135);
-    const double t137 = 390.83984571688694 / t136;
-    const double t138 = 117.0 / t106;
-    const double t139 = t137 + t138;
-    const double t140 = p[1] * t139;
-    const double t141 = 10000.0 * t140;
-    const double t142 = 59787.0 * t23;
-    const double t143 = t142 / t26;
-    const double t144 = 59787.0 * t12;
-    const double t145 = t143 + t144;
-    const double t146 = t141 + t145;
-    const double t147 = 11801.688336744828 + t146;
-    const double t148 = 59787.0 * t3;
-    const double t149 = 59787.0 * p[1];
-    const double t150 = t149 / t22;
-    const double t151 = 1170000.0 * p[0];
-    const double t152 = t151 / t106;
-    const double t153 = t150 + t152;
-    const double t154 = t148 + t153;
-    const double t155 = t147 - t154;
-    const double t156 = t133 + t155;
-    const double t157 = p[4] * t156;
-    const double t158 = p[2] * t157;
-    const double t159 = p[0] * t158;
-    const double t160 = 1.6726044123304398e-05 * t159;
-    const double t161 = p[4] * t31;
-    const double t162 = p[0] * t161;
-    const double t163 = -t60;
-    const double t164 = p[2] * t31;
-    const double t165 = p[0] * t164;
-    const double t166 = t32 * t129;
-    const double t167 = p[1] * t166;
-    const double t168 = 1.2790504329585715e-05 * t167;
-    const double t169 = p[1] * t158;
-    const double t170 = 1.6726044123304398e-05 * t169;
-    const double t171 = t44 + t170;
-    const double t172 = p[1] * t161;
-    const double t173 = p[1] * t32;
-    const double t174 = -t173;
-    const double t175 = p[1] * t164;
-    out[0] = t132;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t160;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t162;  // static_residual_dp[q_ankle][K]
-    out[3] = t163;  // static_residual_dp[q_ankle][l_v]
-    out[4] = t165;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t168;  // static_residual_dp[q_knee][r_c]
-    out[6] = t171;  // static_residual_dp[q_knee][r_g]
-    out[7] = t172;  // static_residual_dp[q_knee][K]
-    out[8] = t174;  // static_residual_dp[q_knee][l_v]
-    out[9] = t175;  // static_residual_dp[q_knee][active_ligament]
+    const double t117 = 1530000.0 * p[1];
+    const double t118 = t117 / t107;
+    const double t119 = 78183.0 * t23;
+    const double t120 = t119 / t26;
+    const double t121 = 78183.0 * p[0];
+    const double t122 = t121 / t19;
+    const double t123 = t120 + t122;
+    const double t124 = t118 + t123;
+    const double t125 = t116 - t124;
+    const double t126 = t104 + t125;
+    const double t127 = 1.2790504329585715e-05 * t44;
+    const double t128 = t126 * t127;
+    const double t129 = t68 + t128;
+    const double t130 = q[1] + t12;
+    const double t131 = t130 - t3;
+    const double t132 = 59787.0 * t131;
+    const double t133 = 59787.0 * t23;
+    const double t134 = t133 / t26;
+    const double t135 = 4273.5042735042734 * t20;
+    const double t136 = 1.0 - t135;
+    const double t137 = std::sqrt(t136);
+    const double t138 = 390.83984571688694 / t137;
+    const double t139 = 117.0 / t107;
+    const double t140 = t138 + t139;
+    const double t141 = p[1] * t140;
+    const double t142 = 10000.0 * t141;
+    const double t143 = t134 + t142;
+    const double t144 = 11801.688336744828 + t143;
+    const double t145 = 59787.0 * p[1];
+    const double t146 = t145 / t22;
+    const double t147 = 1170000.0 * p[0];
+    const double t148 = t147 / t107;
+    const double t149 = t146 + t148;
+    const double t150 = t144 - t149;
+    const double t151 = t132 + t150;
+    const double t152 = 1.6726044123304398e-05 * t44;
+    const double t153 = t151 * t152;
+    const double t154 = p[0] * p[4];
+    const double t155 = t31 * t154;
+    const double t156 = -t44;
+    const double t157 = p[0] * p[2];
+    const double t158 = t31 * t157;
+    const double t159 = 1.2790504329585715e-05 * t52;
+    const double t160 = t126 * t159;
+    const double t161 = 1.6726044123304398e-05 * t52;
+    const double t162 = t151 * t161;
+    const double t163 = t68 + t162;
+    const double t164 = p[1] * p[4];
+    const double t165 = t31 * t164;
+    const double t166 = -t52;
+    const double t167 = p[1] * p[2];
+    const double t168 = t31 * t167;
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t155;  // static_residual_dp[q_ankle][K]
+    out[3] = t156;  // static_residual_dp[q_ankle][l_v]
+    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t160;  // static_residual_dp[q_knee][r_c]
+    out[6] = t163;  // static_residual_dp[q_knee][r_g]
+    out[7] = t165;  // static_residual_dp[q_knee][K]
+    out[8] = t166;  // static_residual_dp[q_knee][l_v]
+    out[9] = t168;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
     out[0] = 0.0;  // joint_positions[shank][x]
@@ -939,49 +927,49 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
-    const double t176 = 1.3258176636680326 + t7;
+    const double t169 = 1.3258176636680326 + t7;
+    const double t170 = std::sin(t169), t171 = std::cos(t169);
+    const double t172 = p[0] * t170;
+    const double t173 = p[0] * t171;
+    const double t174 = 0.032899999999999999 - t173;
+    const double t175 = 1.5707963267948966 + t3;
+    const double t176 = q[0] + t175;
     const double t177 = std::sin(t176), t178 = std::cos(t176);
     const double t179 = p[0] * t177;
     const double t180 = p[0] * t178;
     const double t181 = 0.032899999999999999 - t180;
-    const double t182 = 1.5707963267948966 + t3;
-    const double t183 = q[0] + t182;
-    const double t184 = std::sin(t183), t185 = std::cos(t183);
-    const double t186 = p[0] * t184;
-    const double t187 = p[0] * t185;
-    const double t188 = 0.032899999999999999 - t187;
-    const double t189 = p[1] * t184;
-    const double t190 = t189 - t70;
-    const double t191 = p[1] * t185;
-    const double t192 = t73 - t191;
-    const double t193 = 1.7681918866447774 + t12;
-    const double t194 = q[1] + t193;
-    const double t195 = q[0] + t194;
-    const double t196 = std::sin(t195), t197 = std::cos(t195);
-    const double t198 = p[1] * t196;
-    const double t199 = t198 - t70;
-    const double t200 = p[1] * t197;
-    const double t201 = t73 - t200;
+    const double t182 = p[1] * t177;
+    const double t183 = t182 - t70;
+    const double t184 = p[1] * t178;
+    const double t185 = t73 - t184;
+    const double t186 = 1.7681918866447774 + t12;
+    const double t187 = q[1] + t186;
+    const double t188 = q[0] + t187;
+    const double t189 = std::sin(t188), t190 = std::cos(t188);
+    const double t191 = p[1] * t189;
+    const double t192 = t191 - t70;
+    const double t193 = p[1] * t190;
+    const double t194 = t73 - t193;
     out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
     out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = t179;  // cable_segments[ligament/0][x1]
-    out[3] = t181;  // cable_segments[ligament/0][y1]
-    out[4] = t186;  // cable_segments[ligament/1][x0]
-    out[5] = t188;  // cable_segments[ligament/1][y0]
-    out[6] = t190;  // cable_segments[ligament/1][x1]
-    out[7] = t192;  // cable_segments[ligament/1][y1]
-    out[8] = t199;  // cable_segments[ligament/2][x0]
-    out[9] = t201;  // cable_segments[ligament/2][y0]
+    out[2] = t172;  // cable_segments[ligament/0][x1]
+    out[3] = t174;  // cable_segments[ligament/0][y1]
+    out[4] = t179;  // cable_segments[ligament/1][x0]
+    out[5] = t181;  // cable_segments[ligament/1][y0]
+    out[6] = t183;  // cable_segments[ligament/1][x1]
+    out[7] = t185;  // cable_segments[ligament/1][y1]
+    out[8] = t192;  // cable_segments[ligament/2][x0]
+    out[9] = t194;  // cable_segments[ligament/2][y0]
     out[10] = t85;  // cable_segments[ligament/2][x1]
     out[11] = t91;  // cable_segments[ligament/2][y1]
   }
 }
 
-// parameter-only values of evaluate_all; ops: 36 add, 32 mul, 10 div, 3 asin, 1 sincos, 6 sqrt
+// parameter-only values of evaluate_all; ops: 33 add, 36 mul, 10 div, 3 asin, 1 sincos, 6 sqrt
 extern "C" void double_pendulum_plus_prepare(const double* p, double* pc) noexcept {
-  const double t0 = 19.569471624266146 * p[0];
-  const double t1 = 19.569471624266146 * p[1];
-  const double t2 = t0 - t1;
+  const double t0 = p[1] - p[0];
+  const double t1 = 19.569471624266146 * t0;
+  const double t2 = -t1;
   const double t3 = std::asin(t2);
   const double t4 = 0.244978663126864 + t3;
   const double t5 = 80.84520834544432 * p[0];
@@ -1006,87 +994,101 @@ extern "C" void double_pendulum_plus_prepare(const double* p, double* pc) noexce
   const double t28 = t19 + t27;
   const double t29 = t28 - p[3];
   const double t32 = p[2] * p[4];
-  const double t57 = t17 * t32;
-  const double t60 = p[0] * t32;
-  const double t61 = p[1] * t60;
+  const double t44 = p[0] * t32;
+  const double t52 = p[1] * t32;
+  const double t58 = t17 * t32;
+  const double t61 = p[1] * t44;
   const double t66 = t20 * t32;
-  const double t104 = 382.96421965295781 * t24;
-  const double t105 = 1.0 - t104;
-  const double t106 = std::sqrt(t105);
-  const double t107 = 1530.0 / t106;
-  const double t108 = 6535.9477124183004 * t17;
-  const double t109 = 1.0 - t108;
-  const double t110 = std::sqrt(t109);
-  const double t111 = 6320.720924071873 / t110;
-  const double t112 = t107 + t111;
-  const double t113 = p[0] * t112;
-  const double t114 = 1000.0 * t113;
-  const double t115 = 78183.0 * t3;
+  const double t93 = 0.5 * t32;
+  const double t105 = 382.96421965295781 * t24;
+  const double t106 = 1.0 - t105;
+  const double t107 = std::sqrt(t106);
+  const double t108 = 1530.0 / t107;
+  const double t109 = 6535.9477124183004 * t17;
+  const double t110 = 1.0 - t109;
+  const double t111 = std::sqrt(t110);
+  const double t112 = 6320.720924071873 / t111;
+  const double t113 = t108 + t112;
+  const double t114 = p[0] * t113;
+  const double t115 = 1000.0 * t114;
   const double t116 = 19153.16681924761 + t115;
-  const double t117 = t114 + t116;
-  const double t118 = 1530000.0 * p[1];
-  const double t119 = t118 / t106;
-  const double t120 = 78183.0 * p[0];
-  const double t121 = t120 / t19;
-  const double t122 = 78183.0 * t7;
-  const double t123 = 78183.0 * t23;
-  const double t124 = t123 / t26;
-  const double t125 = t122 + t124;
-  const double t126 = t121 + t125;
-  const double t127 = t119 + t126;
-  const double t128 = t117 - t127;
-  const double t134 = 4273.5042735042734 * t20;
-  const double t135 = 1.0 - t134;
-  const double t136 = std::sqrt(t135);
-  const double t137 = 390.83984571688694 / t136;
-  const double t138 = 117.0 / t106;
-  const double t139 = t137 + t138;
-  const double t140 = p[1] * t139;
-  const double t141 = 10000.0 * t140;
-  const double t142 = 59787.0 * t23;
-  const double t143 = t142 / t26;
-  const double t144 = 59787.0 * t12;
-  const double t145 = t143 + t144;
-  const double t146 = t141 + t145;
-  const double t147 = 11801.688336744828 + t146;
-  const double t148 = 59787.0 * t3;
-  const double t149 = 59787.0 * p[1];
-  const double t150 = t149 / t22;
-  const double t151 = 1170000.0 * p[0];
-  const double t152 = t151 / t106;
-  const double t153 = t150 + t152;
-  const double t154 = t148 + t153;
-  const double t155 = t147 - t154;
-  const double t163 = -t60;
-  const double t173 = p[1] * t32;
-  const double t174 = -t173;
-  const double t176 = 1.3258176636680326 + t7;
-  const double t177 = std::sin(t176), t178 = std::cos(t176);
-  const double t179 = p[0] * t177;
-  const double t180 = p[0] * t178;
-  const double t181 = 0.032899999999999999 - t180;
-  const double t182 = 1.5707963267948966 + t3;
-  const double t193 = 1.7681918866447774 + t12;
+  const double t117 = 1530000.0 * p[1];
+  const double t118 = t117 / t107;
+  const double t119 = 78183.0 * t23;
+  const double t120 = t119 / t26;
+  const double t121 = 78183.0 * p[0];
+  const double t122 = t121 / t19;
+  const double t123 = t120 + t122;
+  const double t124 = t118 + t123;
+  const double t125 = t116 - t124;
+  const double t127 = 1.2790504329585715e-05 * t44;
+  const double t133 = 59787.0 * t23;
+  const double t134 = t133 / t26;
+  const double t135 = 4273.5042735042734 * t20;
+  const double t136 = 1.0 - t135;
+  const double t137 = std::sqrt(t136);
+  const double t138 = 390.83984571688694 / t137;
+  const double t139 = 117.0 / t107;
+  const double t140 = t138 + t139;
+  const double t141 = p[1] * t140;
+  const double t142 = 10000.0 * t141;
+  const double t143 = t134 + t142;
+  const double t144 = 11801.688336744828 + t143;
+  const double t145 = 59787.0 * p[1];
+  const double t146 = t145 / t22;
+  const double t147 = 1170000.0 * p[0];
+  const double t148 = t147 / t107;
+  const double t149 = t146 + t148;
+  const double t150 = t144 - t149;
+  const double t152 = 1.6726044123304398e-05 * t44;
+  const double t154 = p[0] * p[4];
+  const double t156 = -t44;
+  const double t157 = p[0] * p[2];
+  const double t159 = 1.2790504329585715e-05 * t52;
+  const double t161 = 1.6726044123304398e-05 * t52;
+  const double t164 = p[1] * p[4];
+  const double t166 = -t52;
+  const double t167 = p[1] * p[2];
+  const double t169 = 1.3258176636680326 + t7;
+  const double t170 = std::sin(t169), t171 = std::cos(t169);
+  const double t172 = p[0] * t170;
+  const double t173 = p[0] * t171;
+  const double t174 = 0.032899999999999999 - t173;
+  const double t175 = 1.5707963267948966 + t3;
+  const double t186 = 1.7681918866447774 + t12;
+  pc[11] = t3;
+  pc[12] = t7;
   pc[0] = t8;
+  pc[15] = t12;
   pc[1] = t14;
-  pc[7] = t28;
+  pc[10] = t28;
   pc[2] = t29;
-  pc[3] = t32;
-  pc[4] = t57;
-  pc[9] = t60;
-  pc[5] = t61;
-  pc[6] = t66;
-  pc[8] = t128;
-  pc[10] = t155;
-  pc[13] = t163;
-  pc[14] = t174;
-  pc[15] = t179;
-  pc[16] = t181;
-  pc[11] = t182;
-  pc[12] = t193;
+  pc[8] = t32;
+  pc[3] = t44;
+  pc[4] = t52;
+  pc[5] = t58;
+  pc[6] = t61;
+  pc[7] = t66;
+  pc[9] = t93;
+  pc[13] = t125;
+  pc[14] = t127;
+  pc[16] = t150;
+  pc[17] = t152;
+  pc[18] = t154;
+  pc[26] = t156;
+  pc[19] = t157;
+  pc[20] = t159;
+  pc[21] = t161;
+  pc[22] = t164;
+  pc[27] = t166;
+  pc[23] = t167;
+  pc[28] = t172;
+  pc[29] = t174;
+  pc[24] = t175;
+  pc[25] = t186;
 }
 
-// evaluate_all after prepare; ops per call: 46 add, 59 mul, 0 div, 4 sincos
+// evaluate_all after prepare; ops per call: 48 add, 49 mul, 0 div, 4 sincos
 extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, const double* qd,
                                                            const double* p, const double* pc,
                                                            double* const* outs) noexcept {
@@ -1106,27 +1108,26 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
   const double t41 = 0.032899999999999999 + t40;
   const double t42 = t37 * t33;
   const double t43 = 0.040000000000000001 * t42;
-  const double t44 = t31 * pc[3];
-  const double t45 = p[0] * t44;
+  const double t45 = t31 * pc[3];
   const double t46 = t38 * t33;
   const double t47 = 0.040000000000000001 * t46;
   const double t48 = t36 * t37;
   const double t49 = 0.0001 * t48;
   const double t50 = t47 + t49;
   const double t51 = t45 - t50;
-  const double t52 = p[1] * t44;
-  const double t53 = t34 * t37;
-  const double t54 = 0.040000000000000001 * t53;
-  const double t55 = t47 + t54;
-  const double t56 = t52 - t55;
-  const double t58 = t40 - pc[4];
-  const double t59 = t43 - t58;
-  const double t62 = t43 + pc[5];
-  const double t63 = t34 * t38;
+  const double t53 = t31 * pc[4];
+  const double t54 = t34 * t37;
+  const double t55 = t46 + t54;
+  const double t56 = 0.040000000000000001 * t55;
+  const double t57 = t53 - t56;
+  const double t59 = t40 - pc[5];
+  const double t60 = t43 - t59;
+  const double t62 = t34 * t38;
+  const double t63 = t42 - t62;
   const double t64 = 0.040000000000000001 * t63;
-  const double t65 = t62 - t64;
-  const double t67 = t43 + pc[6];
-  const double t68 = t67 - t64;
+  const double t65 = pc[6] + t64;
+  const double t67 = t64 + pc[7];
+  const double t68 = t31 * pc[8];
   const double t69 = -t50;
   const double t70 = 0.0511 * t37;
   const double t71 = -t70;
@@ -1152,24 +1153,23 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
   const double t91 = t87 - t90;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     const double t92 = t31 * t31;
-    const double t93 = t92 * pc[3];
-    const double t94 = 0.5 * t93;
+    const double t94 = t92 * pc[9];
     const double t95 = t94 + t41;
     const double t96 = t95 - t43;
     out[0] = t96;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
     out[0] = t51;  // potential_gradient[q_ankle]
-    out[1] = t56;  // potential_gradient[q_knee]
+    out[1] = t57;  // potential_gradient[q_knee]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    out[0] = t59;  // potential_hessian[q_ankle][q_ankle]
+    out[0] = t60;  // potential_hessian[q_ankle][q_ankle]
     out[1] = t65;  // potential_hessian[q_ankle][q_knee]
     out[2] = t65;  // potential_hessian[q_knee][q_ankle]
-    out[3] = t68;  // potential_hessian[q_knee][q_knee]
+    out[3] = t67;  // potential_hessian[q_knee][q_knee]
   }
   if (double* const out = outs[3]) {  // cable_lengths [1 x 1]
-    const double t97 = t16 + pc[7];
+    const double t97 = t16 + pc[10];
     const double t98 = t10 + t97;
     out[0] = t98;  // cable_lengths[ligament]
   }
@@ -1184,7 +1184,7 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
     out[3] = 0.0;  // cable_length_hessian[ligament/q_knee][q_knee]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
-    out[0] = t44;  // cable_tensions[ligament]
+    out[0] = t68;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
     const double t99 = t41 - t43;
@@ -1193,57 +1193,51 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
     const double t100 = t43 - t40;
-    const double t101 = t43 - t64;
-    const double t102 = -t55;
+    const double t101 = -t56;
     out[0] = t100;  // com_jacobian[x][q_ankle]
-    out[1] = t101;  // com_jacobian[x][q_knee]
+    out[1] = t64;  // com_jacobian[x][q_knee]
     out[2] = t69;  // com_jacobian[y][q_ankle]
-    out[3] = t102;  // com_jacobian[y][q_knee]
+    out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
     out[0] = t51;  // static_residual[q_ankle]
-    out[1] = t56;  // static_residual[q_knee]
+    out[1] = t57;  // static_residual[q_knee]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [2 x 2]
-    out[0] = t59;  // static_residual_jacobian[q_ankle][q_ankle]
+    out[0] = t60;  // static_residual_jacobian[q_ankle][q_ankle]
     out[1] = t65;  // static_residual_jacobian[q_ankle][q_knee]
     out[2] = t65;  // static_residual_jacobian[q_knee][q_ankle]
-    out[3] = t68;  // static_residual_jacobian[q_knee][q_knee]
+    out[3] = t67;  // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
-    const double t103 = 78183.0 * q[0];
-    const double t129 = t103 + pc[8];
-    const double t130 = pc[9] * t129;
-    const double t131 = 1.2790504329585715e-05 * t130;
-    const double t132 = t44 + t131;
-    const double t133 = 59787.0 * q[1];
-    const double t156 = t133 + pc[10];
-    const double t157 = p[4] * t156;
-    const double t158 = p[2] * t157;
-    const double t159 = p[0] * t158;
-    const double t160 = 1.6726044123304398e-05 * t159;
-    const double t161 = p[4] * t31;
-    const double t162 = p[0] * t161;
-    const double t164 = p[2] * t31;
-    const double t165 = p[0] * t164;
-    const double t166 = pc[3] * t129;
-    const double t167 = p[1] * t166;
-    const double t168 = 1.2790504329585715e-05 * t167;
-    const double t169 = p[1] * t158;
-    const double t170 = 1.6726044123304398e-05 * t169;
-    const double t171 = t44 + t170;
-    const double t172 = p[1] * t161;
-    const double t175 = p[1] * t164;
-    out[0] = t132;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t160;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t162;  // static_residual_dp[q_ankle][K]
-    out[3] = pc[13];  // static_residual_dp[q_ankle][l_v]
-    out[4] = t165;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t168;  // static_residual_dp[q_knee][r_c]
-    out[6] = t171;  // static_residual_dp[q_knee][r_g]
-    out[7] = t172;  // static_residual_dp[q_knee][K]
-    out[8] = pc[14];  // static_residual_dp[q_knee][l_v]
-    out[9] = t175;  // static_residual_dp[q_knee][active_ligament]
+    const double t102 = q[0] + pc[11];
+    const double t103 = t102 - pc[12];
+    const double t104 = 78183.0 * t103;
+    const double t126 = t104 + pc[13];
+    const double t128 = t126 * pc[14];
+    const double t129 = t68 + t128;
+    const double t130 = q[1] + pc[15];
+    const double t131 = t130 - pc[11];
+    const double t132 = 59787.0 * t131;
+    const double t151 = t132 + pc[16];
+    const double t153 = t151 * pc[17];
+    const double t155 = t31 * pc[18];
+    const double t158 = t31 * pc[19];
+    const double t160 = t126 * pc[20];
+    const double t162 = t151 * pc[21];
+    const double t163 = t68 + t162;
+    const double t165 = t31 * pc[22];
+    const double t168 = t31 * pc[23];
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
+    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
+    out[2] = t155;  // static_residual_dp[q_ankle][K]
+    out[3] = pc[26];  // static_residual_dp[q_ankle][l_v]
+    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
+    out[5] = t160;  // static_residual_dp[q_knee][r_c]
+    out[6] = t163;  // static_residual_dp[q_knee][r_g]
+    out[7] = t165;  // static_residual_dp[q_knee][K]
+    out[8] = pc[27];  // static_residual_dp[q_knee][l_v]
+    out[9] = t168;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
     out[0] = 0.0;  // joint_positions[shank][x]
@@ -1266,32 +1260,32 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
-    const double t183 = q[0] + pc[11];
-    const double t184 = std::sin(t183), t185 = std::cos(t183);
-    const double t186 = p[0] * t184;
-    const double t187 = p[0] * t185;
-    const double t188 = 0.032899999999999999 - t187;
-    const double t189 = p[1] * t184;
-    const double t190 = t189 - t70;
-    const double t191 = p[1] * t185;
-    const double t192 = t73 - t191;
-    const double t194 = q[1] + pc[12];
-    const double t195 = q[0] + t194;
-    const double t196 = std::sin(t195), t197 = std::cos(t195);
-    const double t198 = p[1] * t196;
-    const double t199 = t198 - t70;
-    const double t200 = p[1] * t197;
-    const double t201 = t73 - t200;
+    const double t176 = q[0] + pc[24];
+    const double t177 = std::sin(t176), t178 = std::cos(t176);
+    const double t179 = p[0] * t177;
+    const double t180 = p[0] * t178;
+    const double t181 = 0.032899999999999999 - t180;
+    const double t182 = p[1] * t177;
+    const double t183 = t182 - t70;
+    const double t184 = p[1] * t178;
+    const double t185 = t73 - t184;
+    const double t187 = q[1] + pc[25];
+    const double t188 = q[0] + t187;
+    const double t189 = std::sin(t188), t190 = std::cos(t188);
+    const double t191 = p[1] * t189;
+    const double t192 = t191 - t70;
+    const double t193 = p[1] * t190;
+    const double t194 = t73 - t193;
     out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
     out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = pc[15];  // cable_segments[ligament/0][x1]
-    out[3] = pc[16];  // cable_segments[ligament/0][y1]
-    out[4] = t186;  // cable_segments[ligament/1][x0]
-    out[5] = t188;  // cable_segments[ligament/1][y0]
-    out[6] = t190;  // cable_segments[ligament/1][x1]
-    out[7] = t192;  // cable_segments[ligament/1][y1]
-    out[8] = t199;  // cable_segments[ligament/2][x0]
-    out[9] = t201;  // cable_segments[ligament/2][y0]
+    out[2] = pc[28];  // cable_segments[ligament/0][x1]
+    out[3] = pc[29];  // cable_segments[ligament/0][y1]
+    out[4] = t179;  // cable_segments[ligament/1][x0]
+    out[5] = t181;  // cable_segments[ligament/1][y0]
+    out[6] = t183;  // cable_segments[ligament/1][x1]
+    out[7] = t185;  // cable_segments[ligament/1][y1]
+    out[8] = t192;  // cable_segments[ligament/2][x0]
+    out[9] = t194;  // cable_segments[ligament/2][y0]
     out[10] = t85;  // cable_segments[ligament/2][x1]
     out[11] = t91;  // cable_segments[ligament/2][y1]
   }

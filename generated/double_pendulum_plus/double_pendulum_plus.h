@@ -109,7 +109,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int double_pendulum_plus_nq = 2, double_pendulum_plus_np = 5, double_pendulum_plus_npc = 17;
+constexpr int double_pendulum_plus_nq = 2, double_pendulum_plus_np = 5, double_pendulum_plus_npc = 30;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void double_pendulum_plus_potential(const double* q, const double* qd, const double* p,

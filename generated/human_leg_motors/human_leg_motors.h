@@ -133,7 +133,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int human_leg_motors_nq = 3, human_leg_motors_np = 17, human_leg_motors_npc = 52;
+constexpr int human_leg_motors_nq = 3, human_leg_motors_np = 17, human_leg_motors_npc = 134;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void human_leg_motors_potential(const double* q, const double* qd, const double* p,

@@ -108,7 +108,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_nq = 4, quail_leg_np = 2, quail_leg_npc = 8;
+constexpr int quail_leg_nq = 4, quail_leg_np = 2, quail_leg_npc = 11;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_potential(const double* q, const double* qd, const double* p,

@@ -121,7 +121,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_3cables_nq = 4, quail_leg_3cables_np = 12, quail_leg_3cables_npc = 41;
+constexpr int quail_leg_3cables_nq = 4, quail_leg_3cables_np = 12, quail_leg_3cables_npc = 75;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_3cables_potential(const double* q, const double* qd, const double* p,

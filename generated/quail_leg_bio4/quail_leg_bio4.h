@@ -122,7 +122,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_bio4_nq = 4, quail_leg_bio4_np = 13, quail_leg_bio4_npc = 35;
+constexpr int quail_leg_bio4_nq = 4, quail_leg_bio4_np = 13, quail_leg_bio4_npc = 64;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_bio4_potential(const double* q, const double* qd, const double* p,

@@ -109,7 +109,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int quail_leg_finger_left_nq = 4, quail_leg_finger_left_np = 2, quail_leg_finger_left_npc = 10;
+constexpr int quail_leg_finger_left_nq = 4, quail_leg_finger_left_np = 2, quail_leg_finger_left_npc = 13;
 
 // [1 x 1] potential energy U(q): gravity + elastic cables + springs, J
 extern "C" void quail_leg_finger_left_potential(const double* q, const double* qd, const double* p,

@@ -40,7 +40,9 @@ TEST(CodegenHoist, SymbolicChainMovesParameterWorkOutOfTheCall) {
   // no sin/cos of a coordinate is hoisted, and no pair is split
   for (size_t i = 0; i < lm.all.code.size(); ++i) {
     const codegen::Instr& in = lm.all.code[i];
-    if (in.partner >= 0) EXPECT_EQ(h.hoisted[i], h.hoisted[in.partner]) << i;
+    if (in.partner >= 0) {
+      EXPECT_EQ(h.hoisted[i], h.hoisted[in.partner]) << i;
+    }
   }
 }
 
@@ -54,8 +56,9 @@ TEST(CodegenHoist, ChainNeedsOneSincosPerJointAngle) {
   ASSERT_EQ(c.calls.count("sincos"), 1u);
   EXPECT_EQ(c.calls.at("sincos"), 7);
   for (const codegen::Instr& in : lm.all.code)
-    if (in.op == codegen::Op::Call && (in.fn == codegen::Fn::Sin || in.fn == codegen::Fn::Cos))
+    if (in.op == codegen::Op::Call && (in.fn == codegen::Fn::Sin || in.fn == codegen::Fn::Cos)) {
       EXPECT_EQ(lm.all.code[static_cast<size_t>(in.a)].op, codegen::Op::Input);  // of q_i
+    }
 }
 
 TEST(CodegenHoist, FoldedChainHasNothingToHoist) {

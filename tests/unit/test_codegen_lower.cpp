@@ -35,6 +35,29 @@ struct OneExpr {
   Function lower1(const GiNaC::ex& e) const { return lower_model(ks(scalar(e))).kernels[0]; }
 };
 
+// output 0 of f at (q, p): enough of an evaluator for the ops these tests produce
+double value_of(const Function& f, const std::vector<double>& q, const std::vector<double>& p) {
+  std::vector<double> v(f.code.size());
+  for (size_t i = 0; i < f.code.size(); ++i) {
+    const Instr& in = f.code[i];
+    const double a = in.a >= 0 ? v[static_cast<size_t>(in.a)] : 0;
+    const double b = in.b >= 0 ? v[static_cast<size_t>(in.b)] : 0;
+    switch (in.op) {
+      case Op::Const: v[i] = in.value; break;
+      case Op::Input: v[i] = in.input == InputKind::P ? p[in.index] : q[in.index]; break;
+      case Op::Add: v[i] = a + b; break;
+      case Op::Sub: v[i] = a - b; break;
+      case Op::Mul: v[i] = a * b; break;
+      case Op::Div: v[i] = a / b; break;
+      case Op::Neg: v[i] = -a; break;
+      case Op::Call:
+        v[i] = in.fn == Fn::Sin ? std::sin(a) : in.fn == Fn::Cos ? std::cos(a) : NAN;
+        break;
+    }
+  }
+  return v[static_cast<size_t>(f.outputs[0][0])];
+}
+
 int calls(const Function& f, const std::string& name) {
   OpCounts c = count_ops(f);
   return c.calls.count(name) ? c.calls.at(name) : 0;
@@ -112,6 +135,42 @@ TEST(CodegenLower, SumsUseSubtractionNotNegation) {
   EXPECT_EQ(count_ops(g).mul, 2);
 }
 
+// Factoring of constant coefficients (lower.cpp, factor_constants): GiNaC distributes a
+// number over a sum, 3 (sin x + cos y - x y) is 3 sin x + 3 cos y - 3 x y; lowering takes
+// the 3 out again: one multiplication by 3 instead of three.
+TEST(CodegenLower, CommonConstantCoefficientsAreFactoredOut) {
+  OneExpr t;
+  const GiNaC::ex e = 3 * GiNaC::sin(t.x) + 3 * GiNaC::cos(t.y) - 3 * t.x * t.y + t.y;
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::add>(e)) << e;  // GiNaC did distribute the 3
+  Function f = t.lower1(e);
+  OpCounts c = count_ops(f);
+  EXPECT_EQ(c.mul, 2);  // x y, and 3 * (...)
+  EXPECT_EQ(c.add, 3);
+  // the value is unchanged
+  EXPECT_NEAR(value_of(f, {0.3, -1.1}, {1.5}), 3 * std::sin(0.3) + 3 * std::cos(-1.1) - 3 * 0.3 * -1.1 - 1.1, 1e-15);
+  // only when two terms share the number: 3 x + 2 y keeps its two products
+  EXPECT_EQ(count_ops(t.lower1(3 * t.x + 2 * t.y)).mul, 2);
+}
+
+// A parameter factor inside a temporary joins the other parameter factors: a * T with
+// T := a x lowers as (a a) x, so that hoisting (hoist.h) leaves one multiplication per call.
+TEST(CodegenLower, ParameterFactorsOfATemporaryJoinTheProduct) {
+  OneExpr t;
+  const GiNaC::symbol tmp("T");
+  KernelSet ks = t.ks(scalar(t.a * tmp * t.y));
+  ks.temporaries.push_back({tmp, t.a * t.x});
+  const Function f = lower_model(ks).kernels[0];
+  // the product of the two parameter factors is one value that reads only p
+  bool param_square = false;
+  for (const Instr& in : f.code)
+    if (in.op == Op::Mul && in.a == in.b && f.code[static_cast<size_t>(in.a)].op == Op::Input &&
+        f.code[static_cast<size_t>(in.a)].input == InputKind::P)
+      param_square = true;
+  EXPECT_TRUE(param_square);
+
+  EXPECT_NEAR(value_of(f, {0.3, -1.1}, {1.5}), 1.5 * 1.5 * 0.3 * -1.1, 1e-15);
+}
+
 TEST(CodegenLower, ConstantsFold) {
   OneExpr t;
   // sin(1) stays symbolic in GiNaC; lowering folds it into one constant factor
@@ -172,6 +231,22 @@ TEST(CodegenLower, CommonSubexpressionsAcrossKernelsInEvaluateAll) {
   const Instr& last = lm.all.code[lm.all.outputs[2][1]];
   EXPECT_EQ(last.op, Op::Mul);
   EXPECT_GE(lm.all.outputs[2][1], lm.all.sections[2]);
+}
+
+// The progress hook of `sinew compile --progress`: each kernel before it is lowered, then
+// evaluate_all as (n, n); the result is the same as without the hook.
+TEST(CodegenLower, LowerModelReportsEachFunctionBeforeLoweringIt) {
+  KernelSet ks = sinew::testing::shared_sin_set();
+  std::vector<std::string> seen;
+  const LoweredModel lm = lower_model(ks, [&](int k, int n, const std::string& name) {
+    EXPECT_EQ(n, 3);
+    EXPECT_EQ(k, static_cast<int>(seen.size()));
+    seen.push_back(name);
+  });
+  EXPECT_EQ(seen, (std::vector<std::string>{ks.kernels[0].name, ks.kernels[1].name,
+                                            ks.kernels[2].name, "evaluate_all"}));
+  const LoweredModel plain = lower_model(ks);
+  EXPECT_EQ(lm.all.code.size(), plain.all.code.size());
 }
 
 TEST(CodegenLower, SinAndCosOfOneArgumentArePaired) {

@@ -151,6 +151,26 @@ TEST(DynamicsRecursive, ThirteenCoordinatesMatchLagrangian) {
 
 // ---- Let ------------------------------------------------------------------------------------
 
+// The progress hook of `sinew compile --progress` (docs/limits.md): derive_kernels names each
+// kernel it keeps, once, in the order of the KernelSet, as soon as its value is there.
+TEST(DynamicsRecursive, DeriveReportsEachKernelInOrder) {
+  std::mt19937 rng(7);
+  const Mechanism mech = to_mechanism(planar_chain(rng, 3));
+  BuildOptions opt;
+  opt.dynamics = DynamicsMode::On;
+  std::vector<std::string> seen;
+  const KernelSet ks =
+      derive_kernels(build_model(mech, opt), [&](const std::string& k) { seen.push_back(k); });
+  ASSERT_EQ(seen.size(), ks.kernels.size());
+  for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], ks.kernels[i].name);
+  EXPECT_FALSE(ks.on_added) << "the hook must not outlive the derivation";
+  // with --kernels only the kept ones are reported
+  opt.kernels = {"gravity", "mass_matrix"};
+  seen.clear();
+  derive_kernels(build_model(mech, opt), [&](const std::string& k) { seen.push_back(k); });
+  EXPECT_EQ(seen, (std::vector<std::string>{"mass_matrix", "gravity"}));
+}
+
 TEST(Let, DifferentiatesThroughTemporaries) {
   KernelSet ks;
   GiNaC::symbol x("x"), y("y");

@@ -159,9 +159,18 @@ TEST(RuntimeChecked, InfeasibleCableGeometryNamesTheCable) {
                                quail.p(0.002), &quail.labels));
   for (const char* kernel : {"cable_lengths", "cable_segments"})
     expect_cable_long_infeasible(quail, kernel);
-  // the same segment has a constant length, so the moment arms stay finite: only the
-  // entries that are NaN are errors
-  EXPECT_NO_THROW(eval_checked(quail.model, "cable_length_jacobian", kMeasuredQ, VectorXd(),
+  // the same segment has a constant length, so the moment arms stay finite, but they are
+  // moment arms of a cable that is not there: a finite cable kernel is an error too when a
+  // cable has no geometry (a stability verdict built on them would be a silent wrong number)
+  for (const char* kernel : {"cable_length_jacobian", "cable_length_hessian"}) {
+    std::vector<double> out(quail.model.shape(quail.model.require(kernel)).size());
+    quail.model.eval(quail.model.require(kernel), kMeasuredQ.data(), nullptr, quail.p(0.05).data(),
+                     out.data());
+    for (double v : out) EXPECT_TRUE(std::isfinite(v)) << kernel << ": finite unchecked";
+    expect_cable_long_infeasible(quail, kernel);
+  }
+  // kernels that do not depend on the cables keep their values
+  EXPECT_NO_THROW(eval_checked(quail.model, "joint_positions", kMeasuredQ, VectorXd(),
                                quail.p(0.05), &quail.labels));
   // an elastic long cable is in the potential: its NaN spreads to the energy and the
   // residual, and the error still names the cable (found through cable_segments)

@@ -97,6 +97,31 @@ TEST_F(CheckedCli, EvalOfAFeasibleConfigurationIsUnchanged) {
   EXPECT_TRUE(contains(r.out, "\"kernel\":\"cable_lengths\"")) << r.out;
 }
 
+// The analyses report through the checked model too (compiler/cli/static_session.h): a
+// stability verdict at a configuration without cable geometry is exit status 3 naming the
+// cable and q, not a matrix of NaN.
+TEST_F(CheckedCli, StabilityAtAnInfeasibleConfigurationIsADomainError) {
+  const Outcome r = sinew("stability " + std::string(kQuail) + " --q " + kMeasuredQ +
+                          " --set r_d=0.05 --set F_long=10");
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(contains(r.err, "sinew: no value: model 'quail_leg'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "cable 'long' has no geometry here")) << r.err;
+  EXPECT_TRUE(contains(r.err, "at q = (q1 = 0.0493, q2 = -0.5055")) << r.err;
+  EXPECT_FALSE(contains(r.err, "nan")) << r.err;
+}
+
+// A held length taken at reference_q where the cable has no geometry: the same error,
+// instead of holding the cable at NaN m and failing to converge.
+TEST_F(CheckedCli, EquilibriumWithoutGeometryAtTheReferenceIsADomainError) {
+  const Outcome r = sinew("equilibrium " + std::string(kQuail) + " --set r_d=0.05");
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err, "sinew: no value: model 'quail_leg': kernel 'cable_lengths'"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "cable 'long'")) << r.err;
+  EXPECT_FALSE(contains(r.err, "held at nan")) << r.err;
+}
+
 TEST_F(CheckedCli, CompileProgressNamesTheStages) {
   const Outcome r =
       sinew("compile " + std::string(kQuail) + " --progress -o " + quote((tmp_ / "g").string()));

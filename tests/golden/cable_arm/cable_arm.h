@@ -71,7 +71,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int cable_arm_nq = 2, cable_arm_np = 7, cable_arm_npc = 3;
+constexpr int cable_arm_nq = 2, cable_arm_np = 7, cable_arm_npc = 6;
 
 // [1 x 1] cable length (m)
 extern "C" void cable_arm_cable_length(const double* q, const double* qd, const double* p,

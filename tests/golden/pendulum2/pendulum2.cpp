@@ -7,22 +7,23 @@
 #include <cmath>
 
 // potential [1 x 1]: gravitational potential energy U (J)
-// ops: 4 add, 5 mul, 0 div, 2 cos
+// ops: 4 add, 6 mul, 0 div, 2 cos
 extern "C" void pendulum2_potential(const double* q, const double* qd, const double* p,
                                     double* out) noexcept {
   (void)qd;
   const double t0 = std::cos(q[0]);
-  const double t1 = p[2] * t0;
-  const double t2 = p[0] * t1;
+  const double t1 = p[0] * p[2];
+  const double t2 = t0 * t1;
   const double t3 = q[0] + q[1];
   const double t4 = std::cos(t3);
   const double t5 = p[3] * t4;
-  const double t6 = t1 + t5;
-  const double t7 = p[1] * t6;
-  const double t8 = t2 + t7;
-  const double t9 = p[4] * t8;
-  const double t10 = -t9;
-  out[0] = t10;  // potential
+  const double t6 = p[2] * t0;
+  const double t7 = t5 + t6;
+  const double t8 = p[1] * t7;
+  const double t9 = t2 + t8;
+  const double t10 = p[4] * t9;
+  const double t11 = -t10;
+  out[0] = t11;  // potential
 }
 
 // potential_gradient [2 x 1]: dU/dq (J/rad)
@@ -41,35 +42,36 @@ extern "C" void pendulum2_potential_gradient(const double* q, const double* qd, 
   const double t8 = p[1] * t7;
   const double t9 = t2 + t8;
   const double t10 = p[4] * t9;
-  const double t11 = p[4] * t4;
-  const double t12 = p[3] * t11;
-  const double t13 = p[1] * t12;
+  const double t11 = p[3] * p[4];
+  const double t12 = p[1] * t11;
+  const double t13 = t4 * t12;
   out[0] = t10;  // potential_gradient[q1]
   out[1] = t13;  // potential_gradient[q2]
 }
 
 // potential_hessian [2 x 2]: d2U/dq2 (J/rad^2)
-// ops: 3 add, 8 mul, 0 div, 2 cos
+// ops: 3 add, 9 mul, 0 div, 2 cos
 extern "C" void pendulum2_potential_hessian(const double* q, const double* qd, const double* p,
                                             double* out) noexcept {
   (void)qd;
   const double t0 = std::cos(q[0]);
-  const double t1 = p[2] * t0;
-  const double t2 = p[0] * t1;
+  const double t1 = p[0] * p[2];
+  const double t2 = t0 * t1;
   const double t3 = q[0] + q[1];
   const double t4 = std::cos(t3);
   const double t5 = p[3] * t4;
-  const double t6 = t1 + t5;
-  const double t7 = p[1] * t6;
-  const double t8 = t2 + t7;
-  const double t9 = p[4] * t8;
-  const double t10 = p[3] * p[4];
-  const double t11 = p[1] * t10;
-  const double t12 = t4 * t11;
-  out[0] = t9;  // potential_hessian[q1][q1]
-  out[1] = t12;  // potential_hessian[q1][q2]
-  out[2] = t12;  // potential_hessian[q2][q1]
-  out[3] = t12;  // potential_hessian[q2][q2]
+  const double t6 = p[2] * t0;
+  const double t7 = t5 + t6;
+  const double t8 = p[1] * t7;
+  const double t9 = t2 + t8;
+  const double t10 = p[4] * t9;
+  const double t11 = p[3] * p[4];
+  const double t12 = p[1] * t11;
+  const double t13 = t4 * t12;
+  out[0] = t10;  // potential_hessian[q1][q1]
+  out[1] = t13;  // potential_hessian[q1][q2]
+  out[2] = t13;  // potential_hessian[q2][q1]
+  out[3] = t13;  // potential_hessian[q2][q2]
 }
 
 // positions [2 x 2]: link end positions (m)
@@ -95,60 +97,58 @@ extern "C" void pendulum2_positions(const double* q, const double* qd, const dou
 }
 
 // mass_matrix [2 x 2]: M(q) = d2T/dqd2 (kg m^2)
-// ops: 12 add, 28 mul, 0 div, 2 sincos
+// ops: 12 add, 26 mul, 0 div, 2 sincos
 extern "C" void pendulum2_mass_matrix(const double* q, const double* qd, const double* p,
                                       double* out) noexcept {
   (void)qd;
-  const double t0 = p[2] * p[2];
-  const double t1 = std::sin(q[0]), t2 = std::cos(q[0]);
-  const double t3 = t1 * t1;
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = t0 * t0;
+  const double t3 = p[2] * p[2];
   const double t4 = p[0] * t3;
-  const double t5 = t0 * t4;
+  const double t5 = t2 * t4;
   const double t6 = p[3] * p[3];
-  const double t7 = q[0] + q[1];
-  const double t8 = std::sin(t7), t9 = std::cos(t7);
-  const double t10 = t9 * t9;
-  const double t11 = t6 * t10;
-  const double t12 = p[1] * t11;
-  const double t13 = p[2] * t2;
-  const double t14 = p[3] * t13;
-  const double t15 = p[1] * t14;
-  const double t16 = t9 * t15;
-  const double t17 = 2.0 * t16;
-  const double t18 = t2 * t2;
-  const double t19 = t0 * t18;
-  const double t20 = p[1] * t19;
-  const double t21 = p[0] * t0;
-  const double t22 = t18 * t21;
-  const double t23 = t8 * t8;
-  const double t24 = t6 * t23;
-  const double t25 = p[1] * t24;
-  const double t26 = t3 * t0;
-  const double t27 = p[1] * t26;
-  const double t28 = p[2] * t8;
-  const double t29 = t1 * t28;
-  const double t30 = p[3] * t29;
-  const double t31 = p[1] * t30;
-  const double t32 = 2.0 * t31;
-  const double t33 = t27 + t32;
-  const double t34 = t25 + t33;
-  const double t35 = t22 + t34;
-  const double t36 = t20 + t35;
-  const double t37 = t17 + t36;
-  const double t38 = t12 + t37;
-  const double t39 = t5 + t38;
-  const double t40 = t31 + t16;
-  const double t41 = t25 + t40;
-  const double t42 = t12 + t41;
-  const double t43 = t25 + t12;
-  out[0] = t39;  // mass_matrix[q1][q1]
-  out[1] = t42;  // mass_matrix[q1][q2]
-  out[2] = t42;  // mass_matrix[q2][q1]
-  out[3] = t43;  // mass_matrix[q2][q2]
+  const double t7 = p[1] * t6;
+  const double t8 = q[0] + q[1];
+  const double t9 = std::sin(t8), t10 = std::cos(t8);
+  const double t11 = t10 * t10;
+  const double t12 = t7 * t11;
+  const double t13 = p[2] * p[3];
+  const double t14 = p[1] * t13;
+  const double t15 = 2.0 * t14;
+  const double t16 = t15 * t1;
+  const double t17 = t10 * t16;
+  const double t18 = p[1] * t3;
+  const double t19 = t1 * t1;
+  const double t20 = t18 * t19;
+  const double t21 = t19 * t4;
+  const double t22 = t9 * t9;
+  const double t23 = t22 * t7;
+  const double t24 = t2 * t18;
+  const double t25 = t9 * t15;
+  const double t26 = t0 * t25;
+  const double t27 = t24 + t26;
+  const double t28 = t23 + t27;
+  const double t29 = t21 + t28;
+  const double t30 = t20 + t29;
+  const double t31 = t17 + t30;
+  const double t32 = t12 + t31;
+  const double t33 = t5 + t32;
+  const double t34 = t14 * t1;
+  const double t35 = t10 * t34;
+  const double t36 = t9 * t14;
+  const double t37 = t0 * t36;
+  const double t38 = t35 + t37;
+  const double t39 = t23 + t38;
+  const double t40 = t12 + t39;
+  const double t41 = t23 + t12;
+  out[0] = t33;  // mass_matrix[q1][q1]
+  out[1] = t40;  // mass_matrix[q1][q2]
+  out[2] = t40;  // mass_matrix[q2][q1]
+  out[3] = t41;  // mass_matrix[q2][q2]
 }
 
 // kinetic_energy [1 x 1]: T(q, qd) (J)
-// ops: 8 add, 24 mul, 0 div, 2 sincos
+// ops: 8 add, 23 mul, 0 div, 2 sincos
 extern "C" void pendulum2_kinetic_energy(const double* q, const double* qd, const double* p,
                                          double* out) noexcept {
   const double t0 = qd[0] * qd[0];
@@ -161,31 +161,30 @@ extern "C" void pendulum2_kinetic_energy(const double* q, const double* qd, cons
   const double t8 = t4 * t7;
   const double t9 = t0 * t8;
   const double t10 = t6 + t9;
-  const double t11 = p[0] * t10;
-  const double t12 = 0.5 * t11;
+  const double t11 = 0.5 * p[0];
+  const double t12 = t10 * t11;
   const double t13 = q[0] + q[1];
   const double t14 = std::sin(t13), t15 = std::cos(t13);
   const double t16 = p[3] * t14;
   const double t17 = p[2] * t1;
   const double t18 = t16 + t17;
   const double t19 = qd[0] * t18;
-  const double t20 = qd[1] * t14;
-  const double t21 = p[3] * t20;
+  const double t20 = qd[1] * p[3];
+  const double t21 = t14 * t20;
   const double t22 = t19 + t21;
   const double t23 = t22 * t22;
-  const double t24 = qd[1] * p[3];
-  const double t25 = t15 * t24;
-  const double t26 = p[3] * t15;
-  const double t27 = p[2] * t2;
-  const double t28 = t26 + t27;
-  const double t29 = qd[0] * t28;
-  const double t30 = t25 + t29;
-  const double t31 = t30 * t30;
-  const double t32 = t23 + t31;
-  const double t33 = p[1] * t32;
-  const double t34 = 0.5 * t33;
-  const double t35 = t12 + t34;
-  out[0] = t35;  // kinetic_energy
+  const double t24 = t20 * t15;
+  const double t25 = p[3] * t15;
+  const double t26 = p[2] * t2;
+  const double t27 = t25 + t26;
+  const double t28 = qd[0] * t27;
+  const double t29 = t24 + t28;
+  const double t30 = t29 * t29;
+  const double t31 = t23 + t30;
+  const double t32 = 0.5 * p[1];
+  const double t33 = t31 * t32;
+  const double t34 = t12 + t33;
+  out[0] = t34;  // kinetic_energy
 }
 
 // structure [2 x 2]: zeros, a constant and l1^2 g
@@ -202,265 +201,266 @@ extern "C" void pendulum2_structure(const double* q, const double* qd, const dou
   out[3] = 0.0;  // structure[1][1]
 }
 
-// all kernels with shared subexpressions; ops: 24 add, 60 mul, 0 div, 2 sincos
+// all kernels with shared subexpressions; ops: 24 add, 58 mul, 0 div, 2 sincos
 static const double k_zero_qd[2] = {};  // qd = null
 extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const double* p,
                                        double* const* outs) noexcept {
   if (!qd) qd = k_zero_qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = p[2] * t1;
-  const double t3 = p[0] * t2;
+  const double t2 = p[0] * p[2];
+  const double t3 = t1 * t2;
   const double t4 = q[0] + q[1];
   const double t5 = std::sin(t4), t6 = std::cos(t4);
   const double t7 = p[3] * t6;
-  const double t8 = t2 + t7;
-  const double t9 = p[1] * t8;
-  const double t10 = t3 + t9;
-  const double t11 = p[4] * t10;
-  const double t12 = p[3] * t5;
-  const double t13 = p[2] * t0;
-  const double t14 = t12 + t13;
-  const double t15 = p[2] * p[2];
-  const double t16 = t0 * t0;
-  const double t17 = t1 * t1;
-  const double t18 = t15 * t17;
-  const double t19 = t16 * t15;
+  const double t8 = p[2] * t1;
+  const double t9 = t7 + t8;
+  const double t10 = p[1] * t9;
+  const double t11 = t3 + t10;
+  const double t12 = p[4] * t11;
+  const double t13 = p[3] * t5;
+  const double t14 = p[2] * t0;
+  const double t15 = t13 + t14;
+  const double t16 = p[3] * p[4];
+  const double t17 = p[1] * t16;
+  const double t18 = t0 * t0;
+  const double t19 = p[2] * p[2];
+  const double t20 = t1 * t1;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    const double t20 = -t11;
-    out[0] = t20;  // potential
+    const double t21 = -t12;
+    out[0] = t21;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
-    const double t21 = p[0] * p[2];
-    const double t22 = t0 * t21;
-    const double t23 = p[1] * t14;
+    const double t22 = t2 * t0;
+    const double t23 = p[1] * t15;
     const double t24 = t22 + t23;
     const double t25 = p[4] * t24;
-    const double t26 = p[4] * t5;
-    const double t27 = p[3] * t26;
-    const double t28 = p[1] * t27;
+    const double t26 = t5 * t17;
     out[0] = t25;  // potential_gradient[q1]
-    out[1] = t28;  // potential_gradient[q2]
+    out[1] = t26;  // potential_gradient[q2]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    const double t29 = p[3] * p[4];
-    const double t30 = p[1] * t29;
-    const double t31 = t6 * t30;
-    out[0] = t11;  // potential_hessian[q1][q1]
-    out[1] = t31;  // potential_hessian[q1][q2]
-    out[2] = t31;  // potential_hessian[q2][q1]
-    out[3] = t31;  // potential_hessian[q2][q2]
+    const double t27 = t6 * t17;
+    out[0] = t12;  // potential_hessian[q1][q1]
+    out[1] = t27;  // potential_hessian[q1][q2]
+    out[2] = t27;  // potential_hessian[q2][q1]
+    out[3] = t27;  // potential_hessian[q2][q2]
   }
   if (double* const out = outs[3]) {  // positions [2 x 2]
-    const double t32 = -t2;
-    const double t33 = -t8;
-    out[0] = t13;  // positions[link1][x]
-    out[1] = t32;  // positions[link1][y]
-    out[2] = t14;  // positions[link2][x]
-    out[3] = t33;  // positions[link2][y]
+    const double t28 = -t8;
+    const double t29 = -t9;
+    out[0] = t14;  // positions[link1][x]
+    out[1] = t28;  // positions[link1][y]
+    out[2] = t15;  // positions[link2][x]
+    out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
-    const double t34 = p[0] * t16;
-    const double t35 = t15 * t34;
-    const double t36 = p[3] * p[3];
-    const double t37 = t6 * t6;
-    const double t38 = t36 * t37;
-    const double t39 = p[1] * t38;
-    const double t40 = p[3] * t2;
-    const double t41 = p[1] * t40;
-    const double t42 = t6 * t41;
-    const double t43 = 2.0 * t42;
-    const double t44 = p[1] * t18;
-    const double t45 = p[0] * t15;
-    const double t46 = t17 * t45;
-    const double t47 = t5 * t5;
-    const double t48 = t36 * t47;
-    const double t49 = p[1] * t48;
-    const double t50 = p[1] * t19;
-    const double t51 = p[2] * t5;
-    const double t52 = t0 * t51;
-    const double t53 = p[3] * t52;
-    const double t54 = p[1] * t53;
-    const double t55 = 2.0 * t54;
-    const double t56 = t50 + t55;
-    const double t57 = t49 + t56;
-    const double t58 = t46 + t57;
-    const double t59 = t44 + t58;
-    const double t60 = t43 + t59;
-    const double t61 = t39 + t60;
+    const double t30 = p[0] * t19;
+    const double t31 = t18 * t30;
+    const double t32 = p[3] * p[3];
+    const double t33 = p[1] * t32;
+    const double t34 = t6 * t6;
+    const double t35 = t33 * t34;
+    const double t36 = p[2] * p[3];
+    const double t37 = p[1] * t36;
+    const double t38 = 2.0 * t37;
+    const double t39 = t1 * t38;
+    const double t40 = t6 * t39;
+    const double t41 = p[1] * t19;
+    const double t42 = t41 * t20;
+    const double t43 = t20 * t30;
+    const double t44 = t5 * t5;
+    const double t45 = t44 * t33;
+    const double t46 = t18 * t41;
+    const double t47 = t5 * t38;
+    const double t48 = t0 * t47;
+    const double t49 = t46 + t48;
+    const double t50 = t45 + t49;
+    const double t51 = t43 + t50;
+    const double t52 = t42 + t51;
+    const double t53 = t40 + t52;
+    const double t54 = t35 + t53;
+    const double t55 = t31 + t54;
+    const double t56 = t1 * t37;
+    const double t57 = t6 * t56;
+    const double t58 = t5 * t37;
+    const double t59 = t0 * t58;
+    const double t60 = t57 + t59;
+    const double t61 = t45 + t60;
     const double t62 = t35 + t61;
-    const double t63 = t54 + t42;
-    const double t64 = t49 + t63;
-    const double t65 = t39 + t64;
-    const double t66 = t49 + t39;
-    out[0] = t62;  // mass_matrix[q1][q1]
-    out[1] = t65;  // mass_matrix[q1][q2]
-    out[2] = t65;  // mass_matrix[q2][q1]
-    out[3] = t66;  // mass_matrix[q2][q2]
+    const double t63 = t45 + t35;
+    out[0] = t55;  // mass_matrix[q1][q1]
+    out[1] = t62;  // mass_matrix[q1][q2]
+    out[2] = t62;  // mass_matrix[q2][q1]
+    out[3] = t63;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
-    const double t67 = qd[0] * qd[0];
-    const double t68 = t19 * t67;
-    const double t69 = t18 * t67;
-    const double t70 = t68 + t69;
-    const double t71 = p[0] * t70;
-    const double t72 = 0.5 * t71;
-    const double t73 = qd[0] * t14;
-    const double t74 = qd[1] * t5;
-    const double t75 = p[3] * t74;
-    const double t76 = t73 + t75;
-    const double t77 = t76 * t76;
-    const double t78 = qd[1] * p[3];
-    const double t79 = t6 * t78;
-    const double t80 = qd[0] * t8;
-    const double t81 = t79 + t80;
-    const double t82 = t81 * t81;
-    const double t83 = t77 + t82;
-    const double t84 = p[1] * t83;
-    const double t85 = 0.5 * t84;
-    const double t86 = t72 + t85;
-    out[0] = t86;  // kinetic_energy
+    const double t64 = qd[0] * qd[0];
+    const double t65 = t18 * t19;
+    const double t66 = t64 * t65;
+    const double t67 = t19 * t20;
+    const double t68 = t64 * t67;
+    const double t69 = t66 + t68;
+    const double t70 = 0.5 * p[0];
+    const double t71 = t69 * t70;
+    const double t72 = qd[0] * t15;
+    const double t73 = qd[1] * p[3];
+    const double t74 = t5 * t73;
+    const double t75 = t72 + t74;
+    const double t76 = t75 * t75;
+    const double t77 = t6 * t73;
+    const double t78 = qd[0] * t9;
+    const double t79 = t77 + t78;
+    const double t80 = t79 * t79;
+    const double t81 = t76 + t80;
+    const double t82 = 0.5 * p[1];
+    const double t83 = t81 * t82;
+    const double t84 = t71 + t83;
+    out[0] = t84;  // kinetic_energy
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
-    const double t87 = p[4] * t15;
+    const double t85 = p[4] * t19;
     out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = t87;  // structure[1][0]
+    out[2] = t85;  // structure[1][0]
     out[3] = 0.0;  // structure[1][1]
   }
 }
 
-// parameter-only values of evaluate_all; ops: 0 add, 7 mul, 0 div
+// parameter-only values of evaluate_all; ops: 0 add, 14 mul, 0 div
 extern "C" void pendulum2_prepare(const double* p, double* pc) noexcept {
-  const double t15 = p[2] * p[2];
-  const double t21 = p[0] * p[2];
-  const double t29 = p[3] * p[4];
-  const double t30 = p[1] * t29;
-  const double t36 = p[3] * p[3];
-  const double t45 = p[0] * t15;
-  const double t87 = p[4] * t15;
-  pc[0] = t15;
-  pc[1] = t21;
+  const double t2 = p[0] * p[2];
+  const double t16 = p[3] * p[4];
+  const double t17 = p[1] * t16;
+  const double t19 = p[2] * p[2];
+  const double t30 = p[0] * t19;
+  const double t32 = p[3] * p[3];
+  const double t33 = p[1] * t32;
+  const double t36 = p[2] * p[3];
+  const double t37 = p[1] * t36;
+  const double t38 = 2.0 * t37;
+  const double t41 = p[1] * t19;
+  const double t70 = 0.5 * p[0];
+  const double t82 = 0.5 * p[1];
+  const double t85 = p[4] * t19;
+  pc[0] = t2;
+  pc[1] = t17;
+  pc[7] = t19;
   pc[2] = t30;
-  pc[3] = t36;
-  pc[4] = t45;
-  pc[5] = t87;
+  pc[3] = t33;
+  pc[6] = t37;
+  pc[4] = t38;
+  pc[5] = t41;
+  pc[8] = t70;
+  pc[9] = t82;
+  pc[10] = t85;
 }
 
-// evaluate_all after prepare; ops per call: 24 add, 53 mul, 0 div, 2 sincos
+// evaluate_all after prepare; ops per call: 24 add, 44 mul, 0 div, 2 sincos
 extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* qd, const double* p,
                                                 const double* pc, double* const* outs) noexcept {
   if (!qd) qd = k_zero_qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = p[2] * t1;
-  const double t3 = p[0] * t2;
+  const double t3 = t1 * pc[0];
   const double t4 = q[0] + q[1];
   const double t5 = std::sin(t4), t6 = std::cos(t4);
   const double t7 = p[3] * t6;
-  const double t8 = t2 + t7;
-  const double t9 = p[1] * t8;
-  const double t10 = t3 + t9;
-  const double t11 = p[4] * t10;
-  const double t12 = p[3] * t5;
-  const double t13 = p[2] * t0;
-  const double t14 = t12 + t13;
-  const double t16 = t0 * t0;
-  const double t17 = t1 * t1;
-  const double t18 = pc[0] * t17;
-  const double t19 = t16 * pc[0];
+  const double t8 = p[2] * t1;
+  const double t9 = t7 + t8;
+  const double t10 = p[1] * t9;
+  const double t11 = t3 + t10;
+  const double t12 = p[4] * t11;
+  const double t13 = p[3] * t5;
+  const double t14 = p[2] * t0;
+  const double t15 = t13 + t14;
+  const double t18 = t0 * t0;
+  const double t20 = t1 * t1;
   if (double* const out = outs[0]) {  // potential [1 x 1]
-    const double t20 = -t11;
-    out[0] = t20;  // potential
+    const double t21 = -t12;
+    out[0] = t21;  // potential
   }
   if (double* const out = outs[1]) {  // potential_gradient [2 x 1]
-    const double t22 = t0 * pc[1];
-    const double t23 = p[1] * t14;
+    const double t22 = pc[0] * t0;
+    const double t23 = p[1] * t15;
     const double t24 = t22 + t23;
     const double t25 = p[4] * t24;
-    const double t26 = p[4] * t5;
-    const double t27 = p[3] * t26;
-    const double t28 = p[1] * t27;
+    const double t26 = t5 * pc[1];
     out[0] = t25;  // potential_gradient[q1]
-    out[1] = t28;  // potential_gradient[q2]
+    out[1] = t26;  // potential_gradient[q2]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    const double t31 = t6 * pc[2];
-    out[0] = t11;  // potential_hessian[q1][q1]
-    out[1] = t31;  // potential_hessian[q1][q2]
-    out[2] = t31;  // potential_hessian[q2][q1]
-    out[3] = t31;  // potential_hessian[q2][q2]
+    const double t27 = t6 * pc[1];
+    out[0] = t12;  // potential_hessian[q1][q1]
+    out[1] = t27;  // potential_hessian[q1][q2]
+    out[2] = t27;  // potential_hessian[q2][q1]
+    out[3] = t27;  // potential_hessian[q2][q2]
   }
   if (double* const out = outs[3]) {  // positions [2 x 2]
-    const double t32 = -t2;
-    const double t33 = -t8;
-    out[0] = t13;  // positions[link1][x]
-    out[1] = t32;  // positions[link1][y]
-    out[2] = t14;  // positions[link2][x]
-    out[3] = t33;  // positions[link2][y]
+    const double t28 = -t8;
+    const double t29 = -t9;
+    out[0] = t14;  // positions[link1][x]
+    out[1] = t28;  // positions[link1][y]
+    out[2] = t15;  // positions[link2][x]
+    out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
-    const double t34 = p[0] * t16;
-    const double t35 = pc[0] * t34;
-    const double t37 = t6 * t6;
-    const double t38 = pc[3] * t37;
-    const double t39 = p[1] * t38;
-    const double t40 = p[3] * t2;
-    const double t41 = p[1] * t40;
-    const double t42 = t6 * t41;
-    const double t43 = 2.0 * t42;
-    const double t44 = p[1] * t18;
-    const double t46 = t17 * pc[4];
-    const double t47 = t5 * t5;
-    const double t48 = pc[3] * t47;
-    const double t49 = p[1] * t48;
-    const double t50 = p[1] * t19;
-    const double t51 = p[2] * t5;
-    const double t52 = t0 * t51;
-    const double t53 = p[3] * t52;
-    const double t54 = p[1] * t53;
-    const double t55 = 2.0 * t54;
-    const double t56 = t50 + t55;
-    const double t57 = t49 + t56;
-    const double t58 = t46 + t57;
-    const double t59 = t44 + t58;
-    const double t60 = t43 + t59;
-    const double t61 = t39 + t60;
+    const double t31 = t18 * pc[2];
+    const double t34 = t6 * t6;
+    const double t35 = pc[3] * t34;
+    const double t39 = t1 * pc[4];
+    const double t40 = t6 * t39;
+    const double t42 = pc[5] * t20;
+    const double t43 = t20 * pc[2];
+    const double t44 = t5 * t5;
+    const double t45 = t44 * pc[3];
+    const double t46 = t18 * pc[5];
+    const double t47 = t5 * pc[4];
+    const double t48 = t0 * t47;
+    const double t49 = t46 + t48;
+    const double t50 = t45 + t49;
+    const double t51 = t43 + t50;
+    const double t52 = t42 + t51;
+    const double t53 = t40 + t52;
+    const double t54 = t35 + t53;
+    const double t55 = t31 + t54;
+    const double t56 = t1 * pc[6];
+    const double t57 = t6 * t56;
+    const double t58 = t5 * pc[6];
+    const double t59 = t0 * t58;
+    const double t60 = t57 + t59;
+    const double t61 = t45 + t60;
     const double t62 = t35 + t61;
-    const double t63 = t54 + t42;
-    const double t64 = t49 + t63;
-    const double t65 = t39 + t64;
-    const double t66 = t49 + t39;
-    out[0] = t62;  // mass_matrix[q1][q1]
-    out[1] = t65;  // mass_matrix[q1][q2]
-    out[2] = t65;  // mass_matrix[q2][q1]
-    out[3] = t66;  // mass_matrix[q2][q2]
+    const double t63 = t45 + t35;
+    out[0] = t55;  // mass_matrix[q1][q1]
+    out[1] = t62;  // mass_matrix[q1][q2]
+    out[2] = t62;  // mass_matrix[q2][q1]
+    out[3] = t63;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
-    const double t67 = qd[0] * qd[0];
-    const double t68 = t19 * t67;
-    const double t69 = t18 * t67;
-    const double t70 = t68 + t69;
-    const double t71 = p[0] * t70;
-    const double t72 = 0.5 * t71;
-    const double t73 = qd[0] * t14;
-    const double t74 = qd[1] * t5;
-    const double t75 = p[3] * t74;
-    const double t76 = t73 + t75;
-    const double t77 = t76 * t76;
-    const double t78 = qd[1] * p[3];
-    const double t79 = t6 * t78;
-    const double t80 = qd[0] * t8;
-    const double t81 = t79 + t80;
-    const double t82 = t81 * t81;
-    const double t83 = t77 + t82;
-    const double t84 = p[1] * t83;
-    const double t85 = 0.5 * t84;
-    const double t86 = t72 + t85;
-    out[0] = t86;  // kinetic_energy
+    const double t64 = qd[0] * qd[0];
+    const double t65 = t18 * pc[7];
+    const double t66 = t64 * t65;
+    const double t67 = pc[7] * t20;
+    const double t68 = t64 * t67;
+    const double t69 = t66 + t68;
+    const double t71 = t69 * pc[8];
+    const double t72 = qd[0] * t15;
+    const double t73 = qd[1] * p[3];
+    const double t74 = t5 * t73;
+    const double t75 = t72 + t74;
+    const double t76 = t75 * t75;
+    const double t77 = t6 * t73;
+    const double t78 = qd[0] * t9;
+    const double t79 = t77 + t78;
+    const double t80 = t79 * t79;
+    const double t81 = t76 + t80;
+    const double t83 = t81 * pc[9];
+    const double t84 = t71 + t83;
+    out[0] = t84;  // kinetic_energy
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
     out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = pc[5];  // structure[1][0]
+    out[2] = pc[10];  // structure[1][0]
     out[3] = 0.0;  // structure[1][1]
   }
 }
