@@ -123,9 +123,8 @@ class Progress {
                                "compiling stopped while " + (stage_.empty() ? "starting" : stage_) +
                                    ": " + format(rss, 0) + " MiB in use, more than --max-memory " +
                                    format(limit_mib_, 0) + " MiB",
-                               "raise --max-memory (0: no limit), or compile a smaller model "
-                               "(docs/limits.md: with dynamics, memory grows about 2.4x per "
-                               "link of a serial chain)")
+                               "raise --max-memory (0: no limit), or ask for fewer kernels "
+                               "(--kernels; docs/limits.md has the largest measured models)")
                          .what()
                   << std::endl;
         std::_Exit(1);

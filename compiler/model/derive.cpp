@@ -70,7 +70,13 @@ KernelSet derive_kernels(const SymbolicModel& m,
   const std::vector<std::string> axes = axis_names(mech.dim);
 
   // potential energy and its derivatives
-  const std::vector<ex> grad_u = gradient(m.potential, m.q);
+  // Skipped when no kernel asks for it (--kernels): for a 40-link chain the gradient of the
+  // expanded potential alone is most of a mass_matrix,gravity,bias compile.
+  const bool static_kernels = m.wants("potential_gradient") || m.wants("potential_hessian") ||
+                              m.wants("static_residual") || m.wants("static_residual_jacobian") ||
+                              m.wants("static_residual_dp");
+  const std::vector<ex> grad_u =
+      static_kernels ? gradient(m.potential, m.q) : std::vector<ex>(n, ex(0));
   add("potential", "potential energy U(q): gravity + elastic cables + springs, J",
       column({m.potential}));
   add("potential_gradient", "dU/dq, N*m (or N for prismatic coordinates)", column(grad_u), qn);
@@ -104,7 +110,8 @@ KernelSet derive_kernels(const SymbolicModel& m,
   // centre of mass
   add("com", dim == 2 ? "total centre of mass (x, y), m" : "total centre of mass (x, y, z), m",
       column(m.com), axes);
-  add("com_jacobian", "d com / dq, m/rad", jacobian(m.com, m.q), axes, qn);
+  add("com_jacobian", "d com / dq, m/rad",
+      m.wants("com_jacobian") ? jacobian(m.com, m.q) : matrix(dim, n), axes, qn);
 
   // static equilibrium with inextensible cables: dU/dq + sum F_i dl_i/dq = 0
   std::vector<ex> residual = grad_u;
