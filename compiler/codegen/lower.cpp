@@ -230,6 +230,7 @@ class Lowerer {
       n_it = neg.erase(n_it);
     }
     if (pos.empty() && neg.empty()) return b_.constant(0.0);
+    factor_common_values(pos, neg);
     factor_constants(pos, neg);
     // parameter-only terms first and summed on their own, so that their sum is one value
     // hoisting can move out of the call (hoist.h): p1 + (p2 + x) would keep two additions
@@ -254,6 +255,59 @@ class Lowerer {
     }
     for (; n < neg.size(); ++n) v = b_.sub(v, neg[n]);
     return v;
+  }
+
+  // x P + x Q - x R = x (P + Q - R) when P, Q, R read only parameters and constants: the
+  // coefficient sum is one value that hoisting (hoist.h) moves out of the call, so the call
+  // keeps one multiplication where it had three, and no addition. Recursive derivations
+  // produce such sums wherever two composite quantities meet the same rotation entry.
+  void factor_common_values(std::vector<int>& pos, std::vector<int>& neg) {
+    auto split = [&](int t, int* x, int* coeff) {
+      const Instr& in = prog_.values[static_cast<size_t>(t)];
+      if (in.op != Op::Mul) return false;
+      const bool a_p = parameter_only(in.a, true), b_p = parameter_only(in.b, true);
+      if (a_p == b_p) return false;
+      *x = a_p ? in.b : in.a;
+      *coeff = a_p ? in.a : in.b;
+      return true;
+    };
+    // x -> (coefficient, positive), in term order so that the result does not depend on
+    // hashing
+    std::vector<std::pair<int, std::vector<std::pair<int, bool>>>> groups;
+    for (int sign = 0; sign < 2; ++sign)
+      for (int t : sign ? neg : pos) {
+        int x = -1, c = -1;
+        if (!split(t, &x, &c)) continue;
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& e) { return e.first == x; });
+        if (g == groups.end()) {
+          groups.push_back({x, {}});
+          g = groups.end() - 1;
+        }
+        g->second.push_back({c, sign == 0});
+      }
+    for (const auto& [x, members] : groups) {
+      if (members.size() < 2) continue;
+      for (const auto& [c, positive] : members) {
+        std::vector<int>& from = positive ? pos : neg;
+        for (auto it = from.begin(); it != from.end(); ++it) {
+          int x2 = -1, c2 = -1;
+          if (split(*it, &x2, &c2) && x2 == x && c2 == c) {
+            from.erase(it);
+            break;
+          }
+        }
+      }
+      bool all_negative = true;
+      for (const auto& [c, positive] : members) all_negative = all_negative && !positive;
+      int coeff = -1;
+      for (const auto& [c, positive] : members)
+        if (positive || all_negative) coeff = coeff < 0 ? c : b_.add(coeff, c);
+      if (!all_negative)
+        for (const auto& [c, positive] : members)
+          if (!positive) coeff = b_.sub(coeff, c);
+      (all_negative ? neg : pos).push_back(b_.mul(coeff, x));
+    }
   }
 
   // c x + c y - c z = c (x + y - z): the terms of a sum that are one constant (not +-1)
@@ -396,18 +450,6 @@ class Lowerer {
     std::vector<int> num_p;
     split_parameter_only(num, num_p);
     const bool scaled = coeff != 1.0 && coeff != -1.0;
-    // a factor that is itself x * P with P parameter-only (a temporary, lowered before this
-    // product) gives up P to the parameter factors: p * (x * P) becomes (p * P) * x, and
-    // hoisting takes p * P. Never more work per call: x * P stays wherever else it is used.
-    if (!num_p.empty() || scaled)
-      for (int& f : num) {
-        const Instr in = prog_.values[static_cast<size_t>(f)];
-        if (in.op != Op::Mul) continue;
-        const bool a_p = parameter_only(in.a), b_p = parameter_only(in.b);
-        if (a_p == b_p) continue;
-        num_p.push_back(a_p ? in.a : in.b);
-        f = a_p ? in.b : in.a;
-      }
     int v = -1;
     if (!num_p.empty()) {
       v = product(num_p);

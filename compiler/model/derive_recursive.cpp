@@ -4,12 +4,15 @@
 // body velocities, and the Coriolis matrix as 1/2 dh/dqd differentiated through the
 // recursion (Let::diff). Featherstone, Rigid Body Dynamics Algorithms (2008), ch. 5-6, in
 // body coordinates: every quantity of body b is expressed in b's frame, at b's origin.
+// Planar M and G are the exception: they use world-aligned frames (world_aligned below).
 //
 // Why not the Lagrangian (derive_dynamics.cpp): M from Jacobians of expanded world positions
 // costs O(n^3) terms for a chain and h by differentiating T again O(n^4); here M costs
 // O(n^2) and h O(n). Every intermediate is a Let temporary, so expressions stay small.
 // The Lagrangian route stays as the independent check (tests compare both).
 #include "compiler/model/derive_recursive.h"
+
+#include <algorithm>
 
 #include "compiler/model/derive_util.h"
 #include "compiler/model/differentiate.h"
@@ -31,6 +34,8 @@ struct TreeBody {
   int parent = 0;
   sp::Pose pose;                              // in the parent's frame
   std::vector<std::pair<int, sp::Motion>> s;  // joint columns: coordinate, motion (body frame)
+  std::vector<Vec> dp;                        // per column: d pose.p / dq (parent axes)
+  ex offset2 = 0;                             // |pose.p|^2
   sp::Inertia inertia;                        // about the body origin, body frame
   bool massless = true;
 };
@@ -90,7 +95,9 @@ std::vector<TreeBody> tree_of(const SymbolicModel& m) {
       for (unsigned i = 0; i < 3; ++i) dp[i] = differentiate(t.pose.p[i], q);
       col.v = mul_transposed(t.pose.R, dp);
       t.s.emplace_back(coord, col);
+      t.dp.push_back(dp);
     }
+    t.offset2 = sp::dot(t.pose.p, t.pose.p);
     const ex mass = body.mass.subs(m.fold);
     const matrix ic = GiNaC::ex_to<matrix>(body.inertia.subs(m.fold));
     matrix i3(3, 3);
@@ -106,6 +113,46 @@ std::vector<TreeBody> tree_of(const SymbolicModel& m) {
     t.massless = mass.is_zero() && i3.is_zero_matrix();
   }
   return tree;
+}
+
+// Planar trees for M and G in world-aligned frames: the axes of the world, the origin at each
+// body's frame origin. A step from child to parent is then a translation only, so the
+// forces of the CRBA columns and the composite first moments are carried up without a 2x2
+// rotation per step, and gravity is the same vector in every frame. What rotates is each
+// body's own data, once: its absolute rotation (one complex multiplication per joint), its
+// joint offset, joint axes and first moment. (Pinocchio's CRBA works in world axes too.)
+// from this tree depth (bodies from the ground to the deepest leaf) on; measured below
+constexpr int kAlignedDepth = 4;
+
+std::vector<TreeBody> world_aligned(const std::vector<TreeBody>& tree, Let& let) {
+  std::vector<TreeBody> out(tree.size());
+  std::vector<matrix> absolute(tree.size(), identity3());
+  for (size_t b = 1; b < tree.size(); ++b) {
+    const TreeBody& t = tree[b];
+    const matrix& up = absolute[t.parent];
+    // a z-rotation (c, -s; s, c): let-bound once, its negation shared
+    const matrix r = up.mul(t.pose.R);
+    const ex c = let(r(0, 0)), sn = let(r(1, 0));
+    absolute[b] = identity3();
+    absolute[b](0, 0) = absolute[b](1, 1) = c;
+    absolute[b](1, 0) = sn;
+    absolute[b](0, 1) = -sn;
+    TreeBody& a = out[b];
+    a.parent = t.parent;
+    a.pose.R = identity3();
+    a.pose.p = mul(up, t.pose.p);  // not let-bound: composites factor by the rotation
+    a.offset2 = t.offset2;
+    for (size_t k = 0; k < t.s.size(); ++k) {
+      sp::Motion col;
+      col.w = t.s[k].second.w;  // about z: the same in every planar frame
+      col.v = let(mul(up, t.dp[k]));
+      a.s.emplace_back(t.s[k].first, col);
+    }
+    a.inertia = t.inertia;
+    a.inertia.h = mul(absolute[b], t.inertia.h);  // m and I_zz do not change
+    a.massless = t.massless;
+  }
+  return out;
 }
 
 sp::Inertia let_inertia(Let& let, const sp::Inertia& in) {
@@ -125,9 +172,26 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   const Mechanism& mech = *m.mech;
   const bool planar = mech.dim == 2;
   const size_t nb = mech.bodies.size(), n = m.q.size();
-  const std::vector<TreeBody> tree = tree_of(m);
+  const std::vector<TreeBody> body_frames = tree_of(m);
   Let let(ks);
   RecursiveDynamics out;
+  // M and G of planar trees at least kAlignedDepth deep in world-aligned frames, the rest in
+  // body frames. The aligned frames cost an absolute rotation per body and save a rotation
+  // per CRBA step, so they win with depth. Per-call ops of M + G of the symbolic n-link
+  // chain, body / aligned: n = 3: 47 / 51, 4: 83 / 82, 5: 126 / 116, 7: 239 / 207,
+  // 9: 391 / 308, 15: 1030 / 726; the four-bar biped (legs 4-5 deep): M 385 / 355, G 200 / 155.
+  int depth = 0;
+  {
+    std::vector<int> d(nb, 0);
+    for (size_t b = 1; b < nb; ++b) depth = std::max(depth, d[b] = d[body_frames[b].parent] + 1);
+  }
+  const bool aligned = planar && depth >= kAlignedDepth;
+  const std::vector<TreeBody> tree = aligned ? world_aligned(body_frames, let) : body_frames;
+
+  // the joint offsets once per joint as temporaries: every column that passes a joint
+  // multiplies by them (in world-aligned frames they are the rotated offsets)
+  std::vector<sp::Pose> crba_pose(nb);
+  for (size_t b = 1; b < nb; ++b) crba_pose[b] = {tree[b].pose.R, let(tree[b].pose.p)};
 
   // Composite inertias, leaves first (bodies are sorted parents first).
   std::vector<sp::Inertia> composite(nb);
@@ -135,7 +199,10 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   for (size_t b = nb - 1; b >= 1; --b) {
     const int p = tree[b].parent;
     if (p == 0) continue;
-    sp::Inertia moved = sp::to_parent(tree[b].pose, composite[b]);
+    sp::Inertia moved =
+        aligned ? sp::translate_to_parent(tree[b].pose.p, crba_pose[b].p, tree[b].offset2,
+                                          composite[b])
+               : sp::to_parent(tree[b].pose, composite[b]);
     if (planar) keep_planar_part(moved);
     composite[p] = let_inertia(let, sp::sum(composite[p], moved));
   }
@@ -152,7 +219,7 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
         out.mass_matrix(i2, i) = out.mass_matrix(i, i2) = sp::dot(col2, f);
       }
       for (int a = static_cast<int>(b); tree[a].parent != 0;) {
-        f = let_force(let, sp::to_parent(tree[a].pose, f));
+        f = let_force(let, sp::to_parent(crba_pose[a], f));
         a = tree[a].parent;
         for (const auto& [i2, col2] : tree[a].s)
           out.mass_matrix(i2, i) = out.mass_matrix(i, i2) = sp::dot(col2, f);
@@ -181,7 +248,7 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   a[0].v = {-g[0], -g[1], -g[2]};
   out.kinetic_energy = 0;
   for (size_t b = 1; b < nb; ++b) {
-    const TreeBody& t = tree[b];
+    const TreeBody& t = body_frames[b];
     sp::Motion vj;
     for (const auto& [i, col] : t.s)
       for (unsigned r = 0; r < 3; ++r) {
@@ -203,7 +270,7 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   }
   out.bias.assign(n, ex(0));
   for (size_t b = nb - 1; b >= 1; --b) {
-    const TreeBody& t = tree[b];
+    const TreeBody& t = body_frames[b];
     for (const auto& [i, col] : t.s) out.bias[i] = sp::dot(col, f[b]);
     if (t.parent != 0)
       f[t.parent] = let_force(let, sp::sum(f[t.parent], sp::to_parent(t.pose, f[b])));

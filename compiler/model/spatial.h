@@ -48,6 +48,13 @@ Force to_parent(const Pose& x, const Force& child);
 // A child-frame inertia about the parent origin in parent axes:
 // m, R h + m p, R I R^T + m (|p|^2 1 - p p^T) + 2 (p . R h) 1 - R h p^T - p (R h)^T.
 Inertia to_parent(const Pose& x, const Inertia& child);
+// The same for a pure translation (R = 1), with |p|^2 given: when p is an offset rotated
+// into other axes, its length is known from the unrotated components (GiNaC cannot see
+// c^2 + s^2 = 1 through Let temporaries). p_moment is the same offset in another form (a
+// temporary) for the rotational-inertia terms, so that their products p_i h_j can be the
+// ones the CRBA's force steps compute; p is used for the first moment.
+Inertia translate_to_parent(const Vec& p, const Vec& p_moment, const GiNaC::ex& p2,
+                            const Inertia& child);
 
 Inertia sum(const Inertia& a, const Inertia& b);
 Motion sum(const Motion& a, const Motion& b);

@@ -121,7 +121,7 @@ TEST(CodegenEmit, HeaderDocumentsTheModel) {
            "//        rows: q1, q2\n//        cols: q1, q2\n",
            "//   5: kinetic_energy [1 x 1], uses qd",
            "#pragma once",
-           "constexpr int pendulum2_nq = 2, pendulum2_np = 5, pendulum2_npc = 11;",
+           "constexpr int pendulum2_nq = 2, pendulum2_np = 5, pendulum2_npc = 10;",
            "extern \"C\" void pendulum2_prepare(const double* p, double* pc) noexcept;",
            "extern \"C\" void pendulum2_potential(const double* q, const double* qd, const double* "
            "p,",

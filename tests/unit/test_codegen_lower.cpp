@@ -152,23 +152,30 @@ TEST(CodegenLower, CommonConstantCoefficientsAreFactoredOut) {
   EXPECT_EQ(count_ops(t.lower1(3 * t.x + 2 * t.y)).mul, 2);
 }
 
-// A parameter factor inside a temporary joins the other parameter factors: a * T with
-// T := a x lowers as (a a) x, so that hoisting (hoist.h) leaves one multiplication per call.
-TEST(CodegenLower, ParameterFactorsOfATemporaryJoinTheProduct) {
+// Factoring of a common per-call factor with parameter-only coefficients (lower.cpp,
+// factor_common_values): sin x * a + sin x * 2 a^2 - sin x * 3 = sin x * (a + 2 a^2 - 3), and
+// the coefficient sum reads only p, so hoisting leaves one multiplication per call.
+TEST(CodegenLower, CommonFactorsWithParameterCoefficientsAreFactoredOut) {
   OneExpr t;
-  const GiNaC::symbol tmp("T");
-  KernelSet ks = t.ks(scalar(t.a * tmp * t.y));
-  ks.temporaries.push_back({tmp, t.a * t.x});
-  const Function f = lower_model(ks).kernels[0];
-  // the product of the two parameter factors is one value that reads only p
-  bool param_square = false;
-  for (const Instr& in : f.code)
-    if (in.op == Op::Mul && in.a == in.b && f.code[static_cast<size_t>(in.a)].op == Op::Input &&
-        f.code[static_cast<size_t>(in.a)].input == InputKind::P)
-      param_square = true;
-  EXPECT_TRUE(param_square);
-
-  EXPECT_NEAR(value_of(f, {0.3, -1.1}, {1.5}), 1.5 * 1.5 * 0.3 * -1.1, 1e-15);
+  const GiNaC::ex s = GiNaC::sin(t.x);
+  const GiNaC::ex e = s * t.a + 2 * s * t.a * t.a - 3 * s + t.y;
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::add>(e)) << e;
+  const Function f = t.lower1(e);
+  // one product of sin x with the per-parameter-set coefficient; the rest reads only p
+  int per_call_muls = 0;
+  std::vector<bool> p_only(f.code.size(), false);
+  for (size_t i = 0; i < f.code.size(); ++i) {
+    const Instr& in = f.code[i];
+    if (in.op == Op::Input) p_only[i] = in.input == InputKind::P;
+    if (in.op == Op::Const) p_only[i] = true;
+    if (in.op == Op::Add || in.op == Op::Sub || in.op == Op::Mul || in.op == Op::Neg)
+      p_only[i] = p_only[static_cast<size_t>(in.a)] &&
+                  (in.b < 0 || p_only[static_cast<size_t>(in.b)]);
+    if (in.op == Op::Mul && !p_only[i]) ++per_call_muls;
+  }
+  EXPECT_EQ(per_call_muls, 1);
+  EXPECT_NEAR(value_of(f, {0.3, -1.1}, {1.5}),
+              std::sin(0.3) * (1.5 + 2 * 1.5 * 1.5 - 3) - 1.1, 1e-14);
 }
 
 TEST(CodegenLower, ConstantsFold) {

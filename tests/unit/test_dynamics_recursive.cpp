@@ -119,6 +119,20 @@ TEST(DynamicsRecursive, PlanarMixedJointsMatchLagrangian) {
   compare(planar_mixed(rng), 12);
 }
 
+// Trees of depth 4 and more get M and G in world-aligned frames (derive_recursive.cpp):
+// the same checks on deep trees with every planar joint type.
+TEST(DynamicsRecursive, DeepPlanarTreesInWorldAlignedFramesMatchLagrangian) {
+  std::mt19937 rng(21);
+  compare(planar_chain(rng, 8), 31);
+  TestModel mixed = planar_mixed(rng);
+  for (int i = 0; i < 3; ++i)  // r5 is 5 deep: three more links make it 8
+    mixed.bodies.push_back(
+        planar_link(rng, "d" + std::to_string(i), i == 0 ? 5 : 6 + i, {0.02, 0.3, 0}));
+  mixed.name = "planar_mixed_deep";
+  compare(mixed, 32);
+  compare(planar_floating_chain(rng, 7), 33);
+}
+
 TEST(DynamicsRecursive, PlanarFloatingWithSpringMatchesLagrangian) {
   std::mt19937 rng(3);
   TestModel t = planar_floating_chain(rng, 3);

@@ -97,54 +97,51 @@ extern "C" void pendulum2_positions(const double* q, const double* qd, const dou
 }
 
 // mass_matrix [2 x 2]: M(q) = d2T/dqd2 (kg m^2)
-// ops: 12 add, 26 mul, 0 div, 2 sincos
+// ops: 11 add, 24 mul, 0 div, 2 sincos
 extern "C" void pendulum2_mass_matrix(const double* q, const double* qd, const double* p,
                                       double* out) noexcept {
   (void)qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = t0 * t0;
+  const double t2 = t1 * t1;
   const double t3 = p[2] * p[2];
-  const double t4 = p[0] * t3;
-  const double t5 = t2 * t4;
-  const double t6 = p[3] * p[3];
-  const double t7 = p[1] * t6;
-  const double t8 = q[0] + q[1];
-  const double t9 = std::sin(t8), t10 = std::cos(t8);
-  const double t11 = t10 * t10;
-  const double t12 = t7 * t11;
-  const double t13 = p[2] * p[3];
-  const double t14 = p[1] * t13;
-  const double t15 = 2.0 * t14;
-  const double t16 = t15 * t1;
-  const double t17 = t10 * t16;
-  const double t18 = p[1] * t3;
-  const double t19 = t1 * t1;
-  const double t20 = t18 * t19;
-  const double t21 = t19 * t4;
-  const double t22 = t9 * t9;
-  const double t23 = t22 * t7;
-  const double t24 = t2 * t18;
-  const double t25 = t9 * t15;
-  const double t26 = t0 * t25;
-  const double t27 = t24 + t26;
-  const double t28 = t23 + t27;
-  const double t29 = t21 + t28;
-  const double t30 = t20 + t29;
-  const double t31 = t17 + t30;
-  const double t32 = t12 + t31;
-  const double t33 = t5 + t32;
-  const double t34 = t14 * t1;
-  const double t35 = t10 * t34;
-  const double t36 = t9 * t14;
-  const double t37 = t0 * t36;
-  const double t38 = t35 + t37;
-  const double t39 = t23 + t38;
-  const double t40 = t12 + t39;
-  const double t41 = t23 + t12;
-  out[0] = t33;  // mass_matrix[q1][q1]
-  out[1] = t40;  // mass_matrix[q1][q2]
-  out[2] = t40;  // mass_matrix[q2][q1]
-  out[3] = t41;  // mass_matrix[q2][q2]
+  const double t4 = p[1] * t3;
+  const double t5 = p[0] * t3;
+  const double t6 = t4 + t5;
+  const double t7 = t2 * t6;
+  const double t8 = t0 * t0;
+  const double t9 = t8 * t6;
+  const double t10 = p[3] * p[3];
+  const double t11 = p[1] * t10;
+  const double t12 = q[0] + q[1];
+  const double t13 = std::sin(t12), t14 = std::cos(t12);
+  const double t15 = t14 * t14;
+  const double t16 = t11 * t15;
+  const double t17 = p[2] * p[3];
+  const double t18 = p[1] * t17;
+  const double t19 = 2.0 * t18;
+  const double t20 = t19 * t1;
+  const double t21 = t14 * t20;
+  const double t22 = t13 * t19;
+  const double t23 = t0 * t22;
+  const double t24 = t13 * t13;
+  const double t25 = t24 * t11;
+  const double t26 = t23 + t25;
+  const double t27 = t21 + t26;
+  const double t28 = t16 + t27;
+  const double t29 = t9 + t28;
+  const double t30 = t7 + t29;
+  const double t31 = t18 * t1;
+  const double t32 = t14 * t31;
+  const double t33 = t13 * t18;
+  const double t34 = t0 * t33;
+  const double t35 = t32 + t34;
+  const double t36 = t25 + t35;
+  const double t37 = t16 + t36;
+  const double t38 = t25 + t16;
+  out[0] = t30;  // mass_matrix[q1][q1]
+  out[1] = t37;  // mass_matrix[q1][q2]
+  out[2] = t37;  // mass_matrix[q2][q1]
+  out[3] = t38;  // mass_matrix[q2][q2]
 }
 
 // kinetic_energy [1 x 1]: T(q, qd) (J)
@@ -201,7 +198,7 @@ extern "C" void pendulum2_structure(const double* q, const double* qd, const dou
   out[3] = 0.0;  // structure[1][1]
 }
 
-// all kernels with shared subexpressions; ops: 24 add, 58 mul, 0 div, 2 sincos
+// all kernels with shared subexpressions; ops: 23 add, 56 mul, 0 div, 2 sincos
 static const double k_zero_qd[2] = {};  // qd = null
 extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const double* p,
                                        double* const* outs) noexcept {
@@ -222,9 +219,9 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
   const double t15 = t13 + t14;
   const double t16 = p[3] * p[4];
   const double t17 = p[1] * t16;
-  const double t18 = t0 * t0;
+  const double t18 = t1 * t1;
   const double t19 = p[2] * p[2];
-  const double t20 = t1 * t1;
+  const double t20 = t0 * t0;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     const double t21 = -t12;
     out[0] = t21;  // potential
@@ -254,108 +251,105 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
     out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
-    const double t30 = p[0] * t19;
-    const double t31 = t18 * t30;
-    const double t32 = p[3] * p[3];
-    const double t33 = p[1] * t32;
-    const double t34 = t6 * t6;
-    const double t35 = t33 * t34;
-    const double t36 = p[2] * p[3];
-    const double t37 = p[1] * t36;
-    const double t38 = 2.0 * t37;
-    const double t39 = t1 * t38;
-    const double t40 = t6 * t39;
-    const double t41 = p[1] * t19;
-    const double t42 = t41 * t20;
-    const double t43 = t20 * t30;
-    const double t44 = t5 * t5;
-    const double t45 = t44 * t33;
-    const double t46 = t18 * t41;
-    const double t47 = t5 * t38;
-    const double t48 = t0 * t47;
-    const double t49 = t46 + t48;
-    const double t50 = t45 + t49;
-    const double t51 = t43 + t50;
-    const double t52 = t42 + t51;
-    const double t53 = t40 + t52;
-    const double t54 = t35 + t53;
-    const double t55 = t31 + t54;
-    const double t56 = t1 * t37;
-    const double t57 = t6 * t56;
-    const double t58 = t5 * t37;
-    const double t59 = t0 * t58;
-    const double t60 = t57 + t59;
-    const double t61 = t45 + t60;
-    const double t62 = t35 + t61;
-    const double t63 = t45 + t35;
-    out[0] = t55;  // mass_matrix[q1][q1]
-    out[1] = t62;  // mass_matrix[q1][q2]
-    out[2] = t62;  // mass_matrix[q2][q1]
-    out[3] = t63;  // mass_matrix[q2][q2]
+    const double t30 = p[1] * t19;
+    const double t31 = p[0] * t19;
+    const double t32 = t30 + t31;
+    const double t33 = t18 * t32;
+    const double t34 = t20 * t32;
+    const double t35 = p[3] * p[3];
+    const double t36 = p[1] * t35;
+    const double t37 = t6 * t6;
+    const double t38 = t36 * t37;
+    const double t39 = p[2] * p[3];
+    const double t40 = p[1] * t39;
+    const double t41 = 2.0 * t40;
+    const double t42 = t1 * t41;
+    const double t43 = t6 * t42;
+    const double t44 = t5 * t41;
+    const double t45 = t0 * t44;
+    const double t46 = t5 * t5;
+    const double t47 = t46 * t36;
+    const double t48 = t45 + t47;
+    const double t49 = t43 + t48;
+    const double t50 = t38 + t49;
+    const double t51 = t34 + t50;
+    const double t52 = t33 + t51;
+    const double t53 = t1 * t40;
+    const double t54 = t6 * t53;
+    const double t55 = t5 * t40;
+    const double t56 = t0 * t55;
+    const double t57 = t54 + t56;
+    const double t58 = t47 + t57;
+    const double t59 = t38 + t58;
+    const double t60 = t47 + t38;
+    out[0] = t52;  // mass_matrix[q1][q1]
+    out[1] = t59;  // mass_matrix[q1][q2]
+    out[2] = t59;  // mass_matrix[q2][q1]
+    out[3] = t60;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
-    const double t64 = qd[0] * qd[0];
-    const double t65 = t18 * t19;
-    const double t66 = t64 * t65;
-    const double t67 = t19 * t20;
-    const double t68 = t64 * t67;
-    const double t69 = t66 + t68;
-    const double t70 = 0.5 * p[0];
-    const double t71 = t69 * t70;
-    const double t72 = qd[0] * t15;
-    const double t73 = qd[1] * p[3];
-    const double t74 = t5 * t73;
-    const double t75 = t72 + t74;
-    const double t76 = t75 * t75;
-    const double t77 = t6 * t73;
-    const double t78 = qd[0] * t9;
-    const double t79 = t77 + t78;
-    const double t80 = t79 * t79;
-    const double t81 = t76 + t80;
-    const double t82 = 0.5 * p[1];
-    const double t83 = t81 * t82;
-    const double t84 = t71 + t83;
-    out[0] = t84;  // kinetic_energy
+    const double t61 = qd[0] * qd[0];
+    const double t62 = t20 * t19;
+    const double t63 = t61 * t62;
+    const double t64 = t19 * t18;
+    const double t65 = t61 * t64;
+    const double t66 = t63 + t65;
+    const double t67 = 0.5 * p[0];
+    const double t68 = t66 * t67;
+    const double t69 = qd[0] * t15;
+    const double t70 = qd[1] * p[3];
+    const double t71 = t5 * t70;
+    const double t72 = t69 + t71;
+    const double t73 = t72 * t72;
+    const double t74 = t6 * t70;
+    const double t75 = qd[0] * t9;
+    const double t76 = t74 + t75;
+    const double t77 = t76 * t76;
+    const double t78 = t73 + t77;
+    const double t79 = 0.5 * p[1];
+    const double t80 = t78 * t79;
+    const double t81 = t68 + t80;
+    out[0] = t81;  // kinetic_energy
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
-    const double t85 = p[4] * t19;
+    const double t82 = p[4] * t19;
     out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = t85;  // structure[1][0]
+    out[2] = t82;  // structure[1][0]
     out[3] = 0.0;  // structure[1][1]
   }
 }
 
-// parameter-only values of evaluate_all; ops: 0 add, 14 mul, 0 div
+// parameter-only values of evaluate_all; ops: 1 add, 14 mul, 0 div
 extern "C" void pendulum2_prepare(const double* p, double* pc) noexcept {
   const double t2 = p[0] * p[2];
   const double t16 = p[3] * p[4];
   const double t17 = p[1] * t16;
   const double t19 = p[2] * p[2];
-  const double t30 = p[0] * t19;
-  const double t32 = p[3] * p[3];
-  const double t33 = p[1] * t32;
-  const double t36 = p[2] * p[3];
-  const double t37 = p[1] * t36;
-  const double t38 = 2.0 * t37;
-  const double t41 = p[1] * t19;
-  const double t70 = 0.5 * p[0];
-  const double t82 = 0.5 * p[1];
-  const double t85 = p[4] * t19;
+  const double t30 = p[1] * t19;
+  const double t31 = p[0] * t19;
+  const double t32 = t30 + t31;
+  const double t35 = p[3] * p[3];
+  const double t36 = p[1] * t35;
+  const double t39 = p[2] * p[3];
+  const double t40 = p[1] * t39;
+  const double t41 = 2.0 * t40;
+  const double t67 = 0.5 * p[0];
+  const double t79 = 0.5 * p[1];
+  const double t82 = p[4] * t19;
   pc[0] = t2;
   pc[1] = t17;
-  pc[7] = t19;
-  pc[2] = t30;
-  pc[3] = t33;
-  pc[6] = t37;
-  pc[4] = t38;
-  pc[5] = t41;
-  pc[8] = t70;
+  pc[6] = t19;
+  pc[2] = t32;
+  pc[3] = t36;
+  pc[5] = t40;
+  pc[4] = t41;
+  pc[7] = t67;
+  pc[8] = t79;
   pc[9] = t82;
-  pc[10] = t85;
 }
 
-// evaluate_all after prepare; ops per call: 24 add, 44 mul, 0 div, 2 sincos
+// evaluate_all after prepare; ops per call: 22 add, 42 mul, 0 div, 2 sincos
 extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* qd, const double* p,
                                                 const double* pc, double* const* outs) noexcept {
   if (!qd) qd = k_zero_qd;
@@ -372,8 +366,8 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
   const double t13 = p[3] * t5;
   const double t14 = p[2] * t0;
   const double t15 = t13 + t14;
-  const double t18 = t0 * t0;
-  const double t20 = t1 * t1;
+  const double t18 = t1 * t1;
+  const double t20 = t0 * t0;
   if (double* const out = outs[0]) {  // potential [1 x 1]
     const double t21 = -t12;
     out[0] = t21;  // potential
@@ -403,64 +397,60 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
     out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
-    const double t31 = t18 * pc[2];
-    const double t34 = t6 * t6;
-    const double t35 = pc[3] * t34;
-    const double t39 = t1 * pc[4];
-    const double t40 = t6 * t39;
-    const double t42 = pc[5] * t20;
-    const double t43 = t20 * pc[2];
-    const double t44 = t5 * t5;
-    const double t45 = t44 * pc[3];
-    const double t46 = t18 * pc[5];
-    const double t47 = t5 * pc[4];
-    const double t48 = t0 * t47;
-    const double t49 = t46 + t48;
-    const double t50 = t45 + t49;
-    const double t51 = t43 + t50;
-    const double t52 = t42 + t51;
-    const double t53 = t40 + t52;
-    const double t54 = t35 + t53;
-    const double t55 = t31 + t54;
-    const double t56 = t1 * pc[6];
-    const double t57 = t6 * t56;
-    const double t58 = t5 * pc[6];
-    const double t59 = t0 * t58;
-    const double t60 = t57 + t59;
-    const double t61 = t45 + t60;
-    const double t62 = t35 + t61;
-    const double t63 = t45 + t35;
-    out[0] = t55;  // mass_matrix[q1][q1]
-    out[1] = t62;  // mass_matrix[q1][q2]
-    out[2] = t62;  // mass_matrix[q2][q1]
-    out[3] = t63;  // mass_matrix[q2][q2]
+    const double t33 = t18 * pc[2];
+    const double t34 = t20 * pc[2];
+    const double t37 = t6 * t6;
+    const double t38 = pc[3] * t37;
+    const double t42 = t1 * pc[4];
+    const double t43 = t6 * t42;
+    const double t44 = t5 * pc[4];
+    const double t45 = t0 * t44;
+    const double t46 = t5 * t5;
+    const double t47 = t46 * pc[3];
+    const double t48 = t45 + t47;
+    const double t49 = t43 + t48;
+    const double t50 = t38 + t49;
+    const double t51 = t34 + t50;
+    const double t52 = t33 + t51;
+    const double t53 = t1 * pc[5];
+    const double t54 = t6 * t53;
+    const double t55 = t5 * pc[5];
+    const double t56 = t0 * t55;
+    const double t57 = t54 + t56;
+    const double t58 = t47 + t57;
+    const double t59 = t38 + t58;
+    const double t60 = t47 + t38;
+    out[0] = t52;  // mass_matrix[q1][q1]
+    out[1] = t59;  // mass_matrix[q1][q2]
+    out[2] = t59;  // mass_matrix[q2][q1]
+    out[3] = t60;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
-    const double t64 = qd[0] * qd[0];
-    const double t65 = t18 * pc[7];
-    const double t66 = t64 * t65;
-    const double t67 = pc[7] * t20;
-    const double t68 = t64 * t67;
-    const double t69 = t66 + t68;
-    const double t71 = t69 * pc[8];
-    const double t72 = qd[0] * t15;
-    const double t73 = qd[1] * p[3];
-    const double t74 = t5 * t73;
-    const double t75 = t72 + t74;
-    const double t76 = t75 * t75;
-    const double t77 = t6 * t73;
-    const double t78 = qd[0] * t9;
-    const double t79 = t77 + t78;
-    const double t80 = t79 * t79;
-    const double t81 = t76 + t80;
-    const double t83 = t81 * pc[9];
-    const double t84 = t71 + t83;
-    out[0] = t84;  // kinetic_energy
+    const double t61 = qd[0] * qd[0];
+    const double t62 = t20 * pc[6];
+    const double t63 = t61 * t62;
+    const double t64 = pc[6] * t18;
+    const double t65 = t61 * t64;
+    const double t66 = t63 + t65;
+    const double t68 = t66 * pc[7];
+    const double t69 = qd[0] * t15;
+    const double t70 = qd[1] * p[3];
+    const double t71 = t5 * t70;
+    const double t72 = t69 + t71;
+    const double t73 = t72 * t72;
+    const double t74 = t6 * t70;
+    const double t75 = qd[0] * t9;
+    const double t76 = t74 + t75;
+    const double t77 = t76 * t76;
+    const double t78 = t73 + t77;
+    const double t80 = t78 * pc[8];
+    const double t81 = t68 + t80;
+    out[0] = t81;  // kinetic_energy
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
     out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = pc[10];  // structure[1][0]
+    out[2] = pc[9];  // structure[1][0]
     out[3] = 0.0;  // structure[1][1]
   }
 }

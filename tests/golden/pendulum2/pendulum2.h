@@ -73,7 +73,7 @@ typedef struct sinew_model_info {
 #endif /* SINEW_ABI_V1 */
 // clang-format on
 
-constexpr int pendulum2_nq = 2, pendulum2_np = 5, pendulum2_npc = 11;
+constexpr int pendulum2_nq = 2, pendulum2_np = 5, pendulum2_npc = 10;
 
 // [1 x 1] gravitational potential energy U (J)
 extern "C" void pendulum2_potential(const double* q, const double* qd, const double* p,
