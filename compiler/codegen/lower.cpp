@@ -257,12 +257,55 @@ class Lowerer {
     return v;
   }
 
+  // Terms key * rest of a sum that share their key become key * (the signed sum of their
+  // rests). split(t, &key, &rest) says whether term t is such a product. Groups are taken in
+  // term order, so the result does not depend on hashing.
+  template <class Split>
+  void factor_out(std::vector<int>& pos, std::vector<int>& neg, Split split) {
+    std::vector<std::pair<int, std::vector<std::pair<int, bool>>>> groups;  // key -> (rest, +)
+    for (int sign = 0; sign < 2; ++sign)
+      for (int t : sign ? neg : pos) {
+        int key = -1, rest = -1;
+        if (!split(t, &key, &rest)) continue;
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& e) { return e.first == key; });
+        if (g == groups.end()) {
+          groups.push_back({key, {}});
+          g = groups.end() - 1;
+        }
+        g->second.push_back({rest, sign == 0});
+      }
+    for (const auto& [key, members] : groups) {
+      if (members.size() < 2) continue;
+      // drop the members from pos and neg, then add key * (their signed sum)
+      for (const auto& [rest, positive] : members) {
+        std::vector<int>& from = positive ? pos : neg;
+        for (auto it = from.begin(); it != from.end(); ++it) {
+          int k2 = -1, r2 = -1;
+          if (split(*it, &k2, &r2) && k2 == key && r2 == rest) {
+            from.erase(it);
+            break;
+          }
+        }
+      }
+      bool all_negative = true;
+      for (const auto& [rest, positive] : members) all_negative = all_negative && !positive;
+      int inner = -1;
+      for (const auto& [rest, positive] : members)
+        if (positive || all_negative) inner = inner < 0 ? rest : b_.add(inner, rest);
+      if (!all_negative)
+        for (const auto& [rest, positive] : members)
+          if (!positive) inner = b_.sub(inner, rest);
+      (all_negative ? neg : pos).push_back(b_.mul(key, inner));
+    }
+  }
+
   // x P + x Q - x R = x (P + Q - R) when P, Q, R read only parameters and constants: the
   // coefficient sum is one value that hoisting (hoist.h) moves out of the call, so the call
   // keeps one multiplication where it had three, and no addition. Recursive derivations
   // produce such sums wherever two composite quantities meet the same rotation entry.
   void factor_common_values(std::vector<int>& pos, std::vector<int>& neg) {
-    auto split = [&](int t, int* x, int* coeff) {
+    factor_out(pos, neg, [&](int t, int* x, int* coeff) {
       const Instr& in = prog_.values[static_cast<size_t>(t)];
       if (in.op != Op::Mul) return false;
       const bool a_p = parameter_only(in.a, true), b_p = parameter_only(in.b, true);
@@ -270,101 +313,27 @@ class Lowerer {
       *x = a_p ? in.b : in.a;
       *coeff = a_p ? in.a : in.b;
       return true;
-    };
-    // x -> (coefficient, positive), in term order so that the result does not depend on
-    // hashing
-    std::vector<std::pair<int, std::vector<std::pair<int, bool>>>> groups;
-    for (int sign = 0; sign < 2; ++sign)
-      for (int t : sign ? neg : pos) {
-        int x = -1, c = -1;
-        if (!split(t, &x, &c)) continue;
-        auto g = std::find_if(groups.begin(), groups.end(),
-                              [&](const auto& e) { return e.first == x; });
-        if (g == groups.end()) {
-          groups.push_back({x, {}});
-          g = groups.end() - 1;
-        }
-        g->second.push_back({c, sign == 0});
-      }
-    for (const auto& [x, members] : groups) {
-      if (members.size() < 2) continue;
-      for (const auto& [c, positive] : members) {
-        std::vector<int>& from = positive ? pos : neg;
-        for (auto it = from.begin(); it != from.end(); ++it) {
-          int x2 = -1, c2 = -1;
-          if (split(*it, &x2, &c2) && x2 == x && c2 == c) {
-            from.erase(it);
-            break;
-          }
-        }
-      }
-      bool all_negative = true;
-      for (const auto& [c, positive] : members) all_negative = all_negative && !positive;
-      int coeff = -1;
-      for (const auto& [c, positive] : members)
-        if (positive || all_negative) coeff = coeff < 0 ? c : b_.add(coeff, c);
-      if (!all_negative)
-        for (const auto& [c, positive] : members)
-          if (!positive) coeff = b_.sub(coeff, c);
-      (all_negative ? neg : pos).push_back(b_.mul(coeff, x));
-    }
+    });
   }
 
   // c x + c y - c z = c (x + y - z): the terms of a sum that are one constant (not +-1)
   // times something share one multiplication. GiNaC distributes numbers over sums (2 (a +
   // b) is 2 a + 2 b), which this undoes where it costs multiplications.
   void factor_constants(std::vector<int>& pos, std::vector<int>& neg) {
-    auto coefficient = [&](int t, int* rest) {
+    factor_out(pos, neg, [&](int t, int* c, int* x) {
       const Instr& in = prog_.values[static_cast<size_t>(t)];
-      if (in.op != Op::Mul) return -1;
+      if (in.op != Op::Mul) return false;
       for (int side = 0; side < 2; ++side) {
-        const int c = side ? in.b : in.a, x = side ? in.a : in.b;
-        const Instr& k = prog_.values[static_cast<size_t>(c)];
-        if (k.op == Op::Const && k.value != 1.0 && k.value != -1.0) {
-          *rest = x;
-          return c;
+        const int k = side ? in.b : in.a;
+        const Instr& kv = prog_.values[static_cast<size_t>(k)];
+        if (kv.op == Op::Const && kv.value != 1.0 && kv.value != -1.0) {
+          *c = k;
+          *x = side ? in.a : in.b;
+          return true;
         }
       }
-      return -1;
-    };
-    // constant -> (x, positive) in term order, so the result does not depend on hashing
-    std::vector<std::pair<int, std::vector<std::pair<int, bool>>>> groups;
-    for (int sign = 0; sign < 2; ++sign)
-      for (int t : sign ? neg : pos) {
-        int x = -1;
-        const int c = coefficient(t, &x);
-        if (c < 0) continue;
-        auto g = std::find_if(groups.begin(), groups.end(),
-                              [&](const auto& e) { return e.first == c; });
-        if (g == groups.end()) {
-          groups.push_back({c, {}});
-          g = groups.end() - 1;
-        }
-        g->second.push_back({x, sign == 0});
-      }
-    for (const auto& [c, members] : groups) {
-      if (members.size() < 2) continue;
-      // drop the members from pos and neg, then add c * (their signed sum)
-      for (const auto& [x, positive] : members) {
-        std::vector<int>& from = positive ? pos : neg;
-        for (auto it = from.begin(); it != from.end(); ++it) {
-          int rest = -1;
-          if (coefficient(*it, &rest) == c && rest == x) {
-            from.erase(it);
-            break;
-          }
-        }
-      }
-      int inner = -1;
-      bool all_negative = true;
-      for (const auto& [x, positive] : members) all_negative = all_negative && !positive;
-      for (const auto& [x, positive] : members)
-        if (positive || all_negative) inner = inner < 0 ? x : b_.add(inner, x);
-      if (!all_negative)
-        for (const auto& [x, positive] : members)
-          if (!positive) inner = b_.sub(inner, x);
-      (all_negative ? neg : pos).push_back(b_.mul(c, inner));
-    }
+      return false;
+    });
   }
 
   int sum(const std::vector<int>& terms) {
