@@ -121,7 +121,8 @@ std::vector<TreeBody> tree_of(const SymbolicModel& m) {
 // rotation per step, and gravity is the same vector in every frame. What rotates is each
 // body's own data, once: its absolute rotation (one complex multiplication per joint), its
 // joint offset, joint axes and first moment. (Pinocchio's CRBA works in world axes too.)
-// from this tree depth (bodies from the ground to the deepest leaf) on; measured below
+// Used from kAlignedDepth bodies between the ground and the deepest leaf on (measured in
+// derive_recursive_dynamics).
 constexpr int kAlignedDepth = 4;
 
 std::vector<TreeBody> world_aligned(const std::vector<TreeBody>& tree, Let& let) {
