@@ -32,6 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 
 set(SINEW_WARNINGS -Wall -Wextra -Wpedantic)
@@ -45,7 +46,7 @@ add_library(sinew_runtime STATIC ${SINEW_RUNTIME_SRC})
 target_include_directories(sinew_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinew_runtime PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                      NLopt::nlopt ${CMAKE_DL_LIBS})
+                      NLopt::nlopt Threads::Threads ${CMAKE_DL_LIBS})
 # runtime/dynamics/simulate.cpp integrates with CVODE; the SUNDIALS headers stay private.
 target_link_libraries(sinew_runtime PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
                       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -288,97 +288,174 @@ Eigen::VectorXd LegDesigner::heuristic(const Architecture& arch,
   return p;
 }
 
-DesignResult LegDesigner::optimise(const Architecture& arch) const {
+// One branch choice of an architecture, set up for SLSQP: the epigraph NLP (variables:
+// the motors' design parameters, then s), its box, and the heuristic start.
+struct LegDesigner::Branch {
+  Problem pr;
+  NlpProblem nlp;
+  int nv = 0;
+  Eigen::VectorXd x_start;
+  double scale_f = 1, scale_c = 1;  // SLSQP is sensitive to scaling: set per start
+};
+
+std::unique_ptr<LegDesigner::Branch> LegDesigner::branch(const Architecture& arch,
+                                                         const std::vector<int>& signs,
+                                                         const std::vector<size_t>& rows) const {
+  auto b = std::make_unique<Branch>(Branch{Problem{*this, arch, {}, {}, rows, {}, {}, {}, 0, {}},
+                                           {}, 0, {}, 1, 1});
+  Problem& pr = b->pr;
+  std::vector<double> lo, hi;
+  int mono = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int m = arch.motors[i];
+    for (const std::string& n : motor_params(m)) {
+      pr.var_param.push_back(param(n));
+      pr.var_motor.push_back(i);
+    }
+    region(m, is_mono(m) ? signs[static_cast<size_t>(mono++)] : 0, lo, hi);
+  }
+  for (size_t v = 0; v < lo.size(); ++v)
+    if (lo[v] > hi[v]) return nullptr;  // the joint's range leaves no singularity-free branch
+  const int nv = b->nv = pr.nvar();
+  NlpProblem& nlp = b->nlp;
+  nlp.n = nv + 1;
+  nlp.lower = Eigen::VectorXd(nlp.n);
+  nlp.upper = Eigen::VectorXd(nlp.n);
+  for (int v = 0; v < nv; ++v) {
+    nlp.lower[v] = lo[static_cast<size_t>(v)];
+    nlp.upper[v] = hi[static_cast<size_t>(v)];
+  }
+  nlp.lower[nv] = 0;
+  nlp.upper[nv] = 1e6;
+  const double mu = opt_.mu;
+  // objective (mu s + C2) / scale_c, constraints (+-F - s) / scale_f
+  Branch* bp = b.get();
+  nlp.objective = [bp, nv, mu](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    bp->pr.update(x.head(nv));
+    if (g) {
+      g->head(nv) = bp->pr.dc2 / bp->scale_c;
+      (*g)[nv] = mu / bp->scale_c;
+    }
+    return (mu * x[nv] + bp->pr.c2) / bp->scale_c;
+  };
+  nlp.n_ineq = static_cast<int>(rows.size()) * 6;
+  nlp.inequality = [bp, nv](const Eigen::VectorXd& x, Eigen::VectorXd& c, Eigen::MatrixXd* jac) {
+    Problem& p = bp->pr;
+    const double sf = bp->scale_f;
+    p.update(x.head(nv));
+    for (size_t r = 0; r < p.rows.size(); ++r) {
+      const Eigen::Index t = static_cast<Eigen::Index>(p.rows[r]);
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Index a = static_cast<Eigen::Index>(6 * r + 2 * i);
+        c[a] = (p.F(t, i) - x[nv]) / sf;
+        c[a + 1] = (-p.F(t, i) - x[nv]) / sf;
+        if (jac) {
+          jac->row(a).head(nv) = p.dF[static_cast<size_t>(t)].row(i) / sf;
+          jac->row(a + 1).head(nv) = -p.dF[static_cast<size_t>(t)].row(i) / sf;
+          (*jac)(a, nv) = -1 / sf;
+          (*jac)(a + 1, nv) = -1 / sf;
+        }
+      }
+    }
+  };
+  const Eigen::VectorXd p = heuristic(arch, signs);
+  b->x_start = Eigen::VectorXd::Zero(nv + 1);
+  for (int v = 0; v < nv; ++v) b->x_start[v] = p[pr.var_param[v]];
+  return b;
+}
+
+double LegDesigner::max_force(const Architecture& arch, const Eigen::VectorXd& p,
+                              double limit) const {
+  RowMat J(kMotorTypes, 3);
+  const double qd0[3] = {0, 0, 0};
+  double c1 = 0;
+  for (const DesignSample& s : samples_) {
+    k_.eval(k_jac_, s.q.data(), qd0, p.data(), J.data());
+    Eigen::Matrix3d B;
+    for (int i = 0; i < 3; ++i) B.col(i) = J.row(arch.motors[i]).transpose();
+    const double f = B.fullPivLu().solve(s.tau).cwiseAbs().maxCoeff();
+    if (!std::isfinite(f)) return std::numeric_limits<double>::infinity();
+    c1 = std::max(c1, f);
+    if (c1 > limit) break;  // already worse than what the caller keeps
+  }
+  return c1;
+}
+
+DesignResult LegDesigner::optimise(const Architecture& arch,
+                                   const std::vector<Eigen::VectorXd>& extra) const {
   DesignResult best;
   best.arch = arch;
   best.lower_bound = lower_bound(arch);
   double best_cost = std::numeric_limits<double>::infinity();
-  std::vector<int> monos;
-  for (int m : arch.motors)
-    if (is_mono(m)) monos.push_back(m);
-  const int combos = 1 << monos.size();
+  int monos = 0;
+  for (int m : arch.motors) monos += is_mono(m);
   std::vector<size_t> rows;
   for (size_t t = 0; t < samples_.size(); t += static_cast<size_t>(opt_.constraint_stride))
     rows.push_back(t);
+  std::vector<std::unique_ptr<Branch>> branches;
+  for (int combo = 0; combo < (1 << monos); ++combo) {
+    std::vector<int> signs;
+    for (int i = 0; i < monos; ++i) signs.push_back((combo >> i) & 1 ? -1 : 1);
+    if (auto b = branch(arch, signs, rows)) branches.push_back(std::move(b));
+  }
   bool heuristic_set = false;
-  for (int combo = 0; combo < combos; ++combo) {
-    std::vector<int> branch;
-    for (size_t i = 0; i < monos.size(); ++i) branch.push_back((combo >> i) & 1 ? -1 : 1);
-    Problem pr{*this, arch, {}, {}, rows, {}, {}, {}, 0, {}};
-    NlpProblem nlp;
-    std::vector<double> lo, hi;
-    int mono = 0;
-    for (int i = 0; i < 3; ++i) {
-      const int m = arch.motors[i];
-      const std::vector<std::string> n = motor_params(m);
-      for (size_t v = 0; v < n.size(); ++v) {
-        pr.var_param.push_back(param(n[v]));
-        pr.var_motor.push_back(i);
-      }
-      region(m, is_mono(m) ? branch[mono++] : 0, lo, hi);
+  // one SLSQP run from x0 (design variables, s ignored); the result is judged on all samples
+  // (the constraints may use a subset)
+  auto local = [&](Branch& b, Eigen::VectorXd x0) {
+    const int nv = b.nv;
+    const Eigen::MatrixXd F0 = forces(arch, b.pr.kernel_params(x0.head(nv)));
+    double c2_0 = 0;
+    for (size_t t = 0; t < samples_.size(); ++t)
+      c2_0 += samples_[t].weight * F0.row(static_cast<Eigen::Index>(t)).squaredNorm();
+    const double c1_0 = F0.cwiseAbs().maxCoeff();
+    if (!std::isfinite(c1_0)) return;
+    x0[nv] = c1_0 * 1.001;
+    b.scale_f = x0[nv];
+    b.scale_c = opt_.mu * x0[nv] + c2_0;
+    if (!heuristic_set || c1_0 < best.heuristic_c1) {
+      best.heuristic_c1 = c1_0;
+      best.heuristic_c2 = c2_0;
+      heuristic_set = true;
     }
-    bool feasible = true;
-    for (size_t v = 0; v < lo.size(); ++v) feasible = feasible && lo[v] <= hi[v];
-    if (!feasible) continue;  // the joint's range leaves no singularity-free branch
-    const int nv = pr.nvar();
-    nlp.n = nv + 1;
-    nlp.lower = Eigen::VectorXd(nlp.n);
-    nlp.upper = Eigen::VectorXd(nlp.n);
-    for (int v = 0; v < nv; ++v) {
-      nlp.lower[v] = lo[static_cast<size_t>(v)];
-      nlp.upper[v] = hi[static_cast<size_t>(v)];
+    NlpOptions no;
+    no.constraint_tol = 1e-9;  // relative to the start's force
+    no.max_evaluations = opt_.max_evaluations;
+    no.ftol_rel = 1e-10;
+    no.xtol_rel = 1e-8;
+    const NlpResult r = solve_nlp(b.nlp, x0, no);
+    ++best.starts;
+    best.evaluations += r.evaluations;
+    MotorDesign md[3];
+    evaluate_motors(arch, b.pr.kernel_params(r.x.head(nv)), md);
+    const double c1 = std::max({md[0].c1, md[1].c1, md[2].c1}),
+                 c2 = md[0].c2 + md[1].c2 + md[2].c2;
+    const double cost = opt_.mu * c1 + c2;
+    if (std::isfinite(cost) && cost < best_cost) {
+      best_cost = cost;
+      best.motors.assign(md, md + 3);
+      best.c1 = c1;
+      best.c2 = c2;
+      best.converged = r.success;
+      best.message = r.message;
     }
-    nlp.lower[nv] = 0;
-    nlp.upper[nv] = 1e6;
-    const double mu = opt_.mu;
-    // scaled by the start's cost and force (SLSQP is sensitive to scaling): objective
-    // (mu s + C2) / cost0, constraints (+-F - s) / s0
-    double scale_f = 1, scale_c = 1;
-    nlp.objective = [&pr, nv, mu, &scale_c](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
-      pr.update(x.head(nv));
-      if (g) {
-        g->head(nv) = pr.dc2 / scale_c;
-        (*g)[nv] = mu / scale_c;
-      }
-      return (mu * x[nv] + pr.c2) / scale_c;
-    };
-    nlp.n_ineq = static_cast<int>(rows.size()) * 6;
-    nlp.inequality = [&pr, nv, &scale_f](const Eigen::VectorXd& x, Eigen::VectorXd& c,
-                                         Eigen::MatrixXd* jac) {
-      pr.update(x.head(nv));
-      for (size_t r = 0; r < pr.rows.size(); ++r) {
-        const size_t t = pr.rows[r];
-        for (int i = 0; i < 3; ++i) {
-          const Eigen::Index a = static_cast<Eigen::Index>(6 * r + 2 * i);
-          c[a] = (pr.F(static_cast<Eigen::Index>(t), i) - x[nv]) / scale_f;
-          c[a + 1] = (-pr.F(static_cast<Eigen::Index>(t), i) - x[nv]) / scale_f;
-          if (jac) {
-            jac->row(a).head(nv) = pr.dF[t].row(i) / scale_f;
-            jac->row(a + 1).head(nv) = -pr.dF[t].row(i) / scale_f;
-            (*jac)(a, nv) = -1 / scale_f;
-            (*jac)(a + 1, nv) = -1 / scale_f;
-          }
-        }
-      }
-    };
-    // start: the heuristic, with the bi-articular angles from a coarse grid
-    Eigen::VectorXd p = heuristic(arch, branch);
+  };
+
+  // Phase 1, per branch: the heuristic, with the bi-articular angles from a coarse grid (the
+  // best few points of it, each a start), and the caller's extra starts.
+  for (auto& bp : branches) {
+    Branch& b = *bp;
+    const int nv = b.nv;
     std::vector<int> angle_vars;
     for (int v = 0; v < nv; ++v)
-      if (!is_mono(arch.motors[pr.var_motor[v]]) && (k_.p_names()[pr.var_param[v]][0] == 'q'))
+      if (!is_mono(arch.motors[b.pr.var_motor[v]]) && k_.p_names()[b.pr.var_param[v]][0] == 'q')
         angle_vars.push_back(v);
-    Eigen::VectorXd x_start(nv + 1);
-    for (int v = 0; v < nv; ++v) x_start[v] = p[pr.var_param[v]];
-    x_start[nv] = 0;
-    // bi-articular angles: the best few points of a coarse grid (the problem has many local
-    // optima, the paper notes), each a start
     std::vector<std::pair<double, Eigen::VectorXd>> candidates;
     if (angle_vars.empty()) {
-      candidates.push_back({0.0, x_start});
+      candidates.push_back({0.0, b.x_start});
     } else {
       // a full 8-point grid per angle for one bi-articular motor; for two, 512 points drawn
       // from it with a fixed seed (the run stays reproducible)
-      Eigen::VectorXd trial = x_start;
+      Eigen::VectorXd trial = b.x_start;
       const int steps = 8, total = static_cast<int>(std::pow(steps, angle_vars.size()));
       std::mt19937 rng(12345);
       std::uniform_int_distribution<int> pick(0, total - 1);
@@ -389,53 +466,56 @@ DesignResult LegDesigner::optimise(const Architecture& arch) const {
           trial[v] = -kPi + 2 * kPi * (code % steps) / steps;
           code /= steps;
         }
-        const Eigen::MatrixXd Fg = forces(arch, pr.kernel_params(trial.head(nv)));
-        const double cost = Fg.cwiseAbs().maxCoeff();
+        const double cost = max_force(arch, b.pr.kernel_params(trial.head(nv)));
         if (std::isfinite(cost)) candidates.push_back({cost, trial});
       }
       std::sort(candidates.begin(), candidates.end(),
-                [](const auto& a, const auto& b) { return a.first < b.first; });
+                [](const auto& a, const auto& c) { return a.first < c.first; });
       if (candidates.size() > static_cast<size_t>(opt_.starts))
         candidates.resize(static_cast<size_t>(opt_.starts));
     }
-    for (auto& [grid_cost, x0] : candidates) {
-      (void)grid_cost;
-      const Eigen::MatrixXd F0 = forces(arch, pr.kernel_params(x0.head(nv)));
-      double c2_0 = 0;
-      for (size_t t = 0; t < samples_.size(); ++t)
-        c2_0 += samples_[t].weight * F0.row(static_cast<Eigen::Index>(t)).squaredNorm();
-      x0[nv] = F0.cwiseAbs().maxCoeff() * 1.001;
-      scale_f = x0[nv];
-      scale_c = mu * x0[nv] + c2_0;
-      if (!heuristic_set || F0.cwiseAbs().maxCoeff() < best.heuristic_c1) {
-        best.heuristic_c1 = F0.cwiseAbs().maxCoeff();
-        best.heuristic_c2 = c2_0;
-        heuristic_set = true;
+    for (const Eigen::VectorXd& pe : extra) {
+      Eigen::VectorXd xe = Eigen::VectorXd::Zero(nv + 1);
+      bool inside = true;
+      for (int v = 0; v < nv; ++v) {
+        xe[v] = pe[b.pr.var_param[v]];
+        inside = inside && xe[v] >= b.nlp.lower[v] && xe[v] <= b.nlp.upper[v];
       }
-      NlpOptions no;
-      no.constraint_tol = 1e-9;  // relative to the start's force
-      no.max_evaluations = opt_.max_evaluations;
-      no.ftol_rel = 1e-10;
-      no.xtol_rel = 1e-8;
-      const NlpResult r = solve_nlp(nlp, x0, no);
-      ++best.starts;
-      best.evaluations += r.evaluations;
-      // judged on all samples (the constraints may have used a subset)
-      const Eigen::VectorXd pk = pr.kernel_params(r.x.head(nv));
-      MotorDesign md[3];
-      evaluate_motors(arch, pk, md);
-      const double c1 = std::max({md[0].c1, md[1].c1, md[2].c1}),
-                   c2 = md[0].c2 + md[1].c2 + md[2].c2;
-      const double cost = mu * c1 + c2;
-      if (std::isfinite(cost) && cost < best_cost) {
-        best_cost = cost;
-        best.motors.assign(md, md + 3);
-        best.c1 = c1;
-        best.c2 = c2;
-        best.converged = r.success;
-        best.message = r.message;
-      }
+      if (inside) candidates.push_back({0.0, xe});
     }
+    for (auto& c : candidates) local(b, c.second);
+  }
+
+  // Phase 2, only where phase 1 stayed far above the lower bound: a global screen. Points
+  // drawn uniformly (fixed seed) from the boxes of all branches, ranked by C1 (early exit
+  // once a point is worse than the ones kept), the best few each a start.
+  if (!best.motors.empty() && opt_.screen_points > 0 && opt_.screen_starts > 0 &&
+      best.c1 > best.lower_bound * (1 + opt_.screen_gap)) {
+    struct Point {
+      double c1;
+      size_t branch;
+      Eigen::VectorXd x;
+    };
+    std::vector<Point> kept;  // the screen_starts best so far, sorted by c1
+    const size_t keep = static_cast<size_t>(opt_.screen_starts);
+    std::mt19937 rng(777);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int g = 0; g < opt_.screen_points; ++g) {
+      const size_t bi = static_cast<size_t>(g) % branches.size();
+      const Branch& b = *branches[bi];
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(b.nv + 1);
+      for (int v = 0; v < b.nv; ++v)
+        x[v] = b.nlp.lower[v] + (b.nlp.upper[v] - b.nlp.lower[v]) * unit(rng);
+      const double limit =
+          kept.size() < keep ? std::numeric_limits<double>::infinity() : kept.back().c1;
+      const double c1 = max_force(arch, b.pr.kernel_params(x.head(b.nv)), limit);
+      if (!(c1 < limit)) continue;
+      auto at = std::upper_bound(kept.begin(), kept.end(), c1,
+                                 [](double v, const Point& p) { return v < p.c1; });
+      kept.insert(at, Point{c1, bi, x});
+      if (kept.size() > keep) kept.pop_back();
+    }
+    for (Point& p : kept) local(*branches[p.branch], p.x);
   }
   if (best.motors.empty()) best.message = "no singularity-free start for this architecture";
   return best;

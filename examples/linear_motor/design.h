@@ -10,6 +10,8 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,13 @@ struct DesignOptions {
   int constraint_stride = 1;       // every k-th sample enters the minimax constraints
   int max_evaluations = 400;       // per start
   int starts = 3;                  // per branch choice, for architectures with bi-articular motors
+  // global screen, for architectures whose local starts end more than screen_gap above their
+  // lower bound: screen_points points drawn uniformly (fixed seed) from the whole box of the
+  // attachment regions, the screen_starts best by C1 each a further start (the problem has
+  // many local optima that the grid over the bi-articular angles alone does not reach)
+  double screen_gap = 0.05;
+  int screen_points = 20000;
+  int screen_starts = 10;
 };
 
 class LegDesigner {
@@ -77,7 +86,10 @@ class LegDesigner {
   LegDesigner(const KernelModel& kernels, std::vector<DesignSample> samples,
               DesignOptions options = {});
 
-  DesignResult optimise(const Architecture& arch) const;
+  // extra: further starts (kernel parameter vectors), each tried in every branch whose box
+  // holds it
+  DesignResult optimise(const Architecture& arch,
+                        const std::vector<Eigen::VectorXd>& extra = {}) const;
   // Forces of every motor of arch at every sample, for the kernel parameters p (N x 3).
   Eigen::MatrixXd forces(const Architecture& arch, const Eigen::VectorXd& p) const;
   // An architecture's criteria at kernel parameters p, on this designer's samples.
@@ -104,6 +116,15 @@ class LegDesigner {
 
  private:
   struct Problem;
+  struct Branch;
+  // the NLP of one branch choice (signs of the mono-articular motors); null where a joint's
+  // range leaves that branch no singularity-free interval
+  std::unique_ptr<Branch> branch(const Architecture& arch, const std::vector<int>& signs,
+                                 const std::vector<size_t>& rows) const;
+  // C1 of arch at kernel parameters p, on this designer's samples; stops early (returning a
+  // value > limit) once it exceeds limit
+  double max_force(const Architecture& arch, const Eigen::VectorXd& p,
+                   double limit = std::numeric_limits<double>::infinity()) const;
   Eigen::VectorXd heuristic(const Architecture& arch, const std::vector<int>& branch) const;
   void evaluate_motors(const Architecture& arch, const Eigen::VectorXd& p, MotorDesign* out) const;
 

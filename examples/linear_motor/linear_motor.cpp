@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -23,6 +24,7 @@
 #include "examples/linear_motor/redundancy.h"
 #include "examples/reproduce.h"
 #include "generated/registry.h"
+#include "runtime/parallel_for.h"
 
 namespace sinew {
 namespace {
@@ -74,16 +76,25 @@ RedundantRun design_redundant(const LegDesigner& fast, const LegDesigner& full,
   const auto t0 = std::chrono::steady_clock::now();
   const linear_motor::RedundantDesigner red_fast(fast), red_full(full);
   RedundantRun run;
-  for (const auto& a : linear_motor::redundant_architectures()) {
-    std::cerr << "sinew: linear-motor: four motors R" << a.number << " (" << a.label() << ")\n";
+  const auto sets = linear_motor::redundant_architectures();
+  // per set: least squares, then minimax (slots 2i, 2i + 1); the sets run in parallel
+  run.results.resize(2 * sets.size());
+  run.minimax_c1_of_ls.assign(2 * sets.size(), 0.0);
+  std::mutex log;
+  parallel_for(sets.size(), 0, [&](size_t i) {
+    const auto& a = sets[i];
+    {
+      std::lock_guard<std::mutex> lock(log);
+      std::cerr << "sinew: linear-motor: four motors R" << a.number << " (" << a.label() << ")\n";
+    }
     const RedundantResult ls = red_fast.optimise(a, Distribution::kLeastSquares, three);
     std::vector<Eigen::VectorXd> extra;
     if (!ls.motors.empty()) extra.push_back(red_fast.params(ls));
     const RedundantResult mm = red_fast.optimise(a, Distribution::kMinimax, three, extra);
+    size_t slot = 2 * i;
     for (const RedundantResult& r : {ls, mm}) {
       if (r.motors.empty()) {
-        run.results.push_back(r);
-        run.minimax_c1_of_ls.push_back(0);
+        run.results[slot++] = r;
         continue;
       }
       const Eigen::VectorXd p = red_fast.params(r);
@@ -95,10 +106,10 @@ RedundantRun design_redundant(const LegDesigner& fast, const LegDesigner& full,
       e.message = r.message;
       e.starts = r.starts;
       e.evaluations = r.evaluations;
-      run.results.push_back(e);
-      run.minimax_c1_of_ls.push_back(red_full.evaluate(a, p, Distribution::kMinimax).c1);
+      run.minimax_c1_of_ls[slot] = red_full.evaluate(a, p, Distribution::kMinimax).c1;
+      run.results[slot++] = e;
     }
-  }
+  });
   for (size_t i = 0; i < run.results.size(); ++i)
     if (!run.results[i].motors.empty() &&
         (run.best < 0 || run.results[i].c1 < run.results[static_cast<size_t>(run.best)].c1))
@@ -237,14 +248,20 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
   const FunctionTableModel kernels(info, "linked");
   const LegDesigner fast(kernels, sub), full(kernels, all);
 
-  std::vector<DesignResult> results;
-  for (const Architecture& a : linear_motor::architectures()) {
-    std::cerr << "sinew: linear-motor: architecture " << a.number << " (" << a.label() << ")\n";
+  // the eight architectures are independent: they run in parallel, each result in its slot
+  const std::vector<Architecture> arch_list = linear_motor::architectures();
+  std::vector<DesignResult> results(arch_list.size());
+  std::mutex log;
+  parallel_for(arch_list.size(), 0, [&](size_t i) {
+    const Architecture& a = arch_list[i];
+    {
+      std::lock_guard<std::mutex> lock(log);
+      std::cerr << "sinew: linear-motor: architecture " << a.number << " (" << a.label() << ")\n";
+    }
     const DesignResult r = fast.optimise(a);
     if (r.motors.empty()) {
-      DesignResult failed = r;
-      results.push_back(failed);
-      continue;
+      results[i] = r;
+      return;
     }
     DesignResult e = full.evaluate(a, fast.params(r));
     e.converged = r.converged;
@@ -253,8 +270,8 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
     e.evaluations = r.evaluations;
     e.heuristic_c1 = r.heuristic_c1;
     e.heuristic_c2 = r.heuristic_c2;
-    results.push_back(e);
-  }
+    results[i] = e;
+  });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

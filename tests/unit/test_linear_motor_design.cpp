@@ -85,5 +85,26 @@ TEST(LinearMotorDesign, BiArticularBeatsItsStartAndRespectsItsBound) {
   std::printf("%s\n", r.message.c_str());
 }
 
+TEST(LinearMotorDesign, GlobalScreenRunsOnlyFarAboveTheBoundAndNeverLoses) {
+  DesignOptions local_only;
+  local_only.screen_points = 0;
+  DesignOptions never = local_only;  // screen configured, gap never reached
+  never.screen_points = 2000;
+  never.screen_starts = 4;
+  never.screen_gap = 1e9;
+  DesignOptions always = never;
+  always.screen_gap = -1;
+  const Architecture a = architectures()[4];
+  const DesignResult r0 = LegDesigner(leg(), synthetic_motion(), local_only).optimise(a);
+  const DesignResult r1 = LegDesigner(leg(), synthetic_motion(), never).optimise(a);
+  const DesignResult r2 = LegDesigner(leg(), synthetic_motion(), always).optimise(a);
+  ASSERT_FALSE(r0.motors.empty()) << r0.message;
+  EXPECT_EQ(r1.starts, r0.starts);
+  EXPECT_DOUBLE_EQ(r1.c1, r0.c1);
+  EXPECT_EQ(r2.starts, r0.starts + 4);
+  EXPECT_LE(30000 * r2.c1 + r2.c2, 30000 * r0.c1 + r0.c2);
+  EXPECT_GE(r2.c1, r2.lower_bound * (1 - 1e-6));
+}
+
 }  // namespace
 }  // namespace sinew::linear_motor
