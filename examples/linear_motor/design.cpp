@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "runtime/parallel_for.h"
 #include "runtime/solvers/nlp.h"
 
 namespace sinew::linear_motor {
@@ -36,6 +37,23 @@ std::vector<int> spanned_joints(int motor) {
     default:
       return {2};
   }
+}
+
+std::vector<DesignSample> design_samples(const std::vector<Motion>& motions) {
+  std::vector<DesignSample> all;
+  for (const Motion& m : motions)
+    for (const MotionSample& s : m.samples) all.push_back({s.q, s.qd, s.tau, m.dt});
+  return all;
+}
+
+std::vector<DesignSample> thin_samples(const std::vector<DesignSample>& all, size_t target) {
+  const size_t stride = std::max<size_t>(1, all.size() / std::max<size_t>(1, target));
+  std::vector<DesignSample> sub;
+  for (size_t i = 0; i < all.size(); i += stride) {
+    sub.push_back(all[i]);
+    sub.back().weight *= static_cast<double>(stride);
+  }
+  return sub;
 }
 
 std::string Architecture::label() const {
@@ -519,6 +537,31 @@ DesignResult LegDesigner::optimise(const Architecture& arch,
   }
   if (best.motors.empty()) best.message = "no singularity-free start for this architecture";
   return best;
+}
+
+std::vector<DesignResult> optimise_all(const LegDesigner& optimiser, const LegDesigner& judge,
+                                       const std::function<void(const Architecture&)>& on_start) {
+  // the architectures are independent: one per thread, each result in its own slot
+  const std::vector<Architecture> list = architectures();
+  std::vector<DesignResult> results(list.size());
+  parallel_for(list.size(), 0, [&](size_t i) {
+    const Architecture& a = list[i];
+    if (on_start) on_start(a);
+    const DesignResult r = optimiser.optimise(a);
+    if (r.motors.empty()) {
+      results[i] = r;
+      return;
+    }
+    DesignResult e = judge.evaluate(a, optimiser.params(r));
+    e.converged = r.converged;
+    e.message = r.message;
+    e.starts = r.starts;
+    e.evaluations = r.evaluations;
+    e.heuristic_c1 = r.heuristic_c1;
+    e.heuristic_c2 = r.heuristic_c2;
+    results[i] = e;
+  });
+  return results;
 }
 
 }  // namespace sinew::linear_motor

@@ -10,11 +10,13 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "examples/linear_motor/motions.h"
 #include "runtime/kernel_model.h"
 
 namespace sinew::linear_motor {
@@ -32,6 +34,12 @@ struct DesignSample {
   Eigen::Vector3d q, qd, tau;
   double weight = 0;
 };
+
+// D as design samples: every sample of every motion, weighted by its motion's dt.
+std::vector<DesignSample> design_samples(const std::vector<Motion>& motions);
+// Every k-th sample, k = max(1, size / target), the weights scaled by k so C2 keeps its
+// meaning: the optimiser's D.
+std::vector<DesignSample> thin_samples(const std::vector<DesignSample>& all, size_t target);
 
 struct Architecture {
   int number = 0;                  // the paper's numbering (Fig. 1, appendix 8.3)
@@ -135,5 +143,11 @@ class LegDesigner {
   int k_jac_, k_jac_dp_;
   Eigen::Vector3d q_min_, q_max_, tau_peak_q_, tau_max_;
 };
+
+// All eight architectures, optimised by `optimiser` (on its samples) and judged by `judge`
+// (on its own, usually all of D), on parallel threads; on_start(arch) is called as each one
+// starts (from its thread). Results in the order of architectures().
+std::vector<DesignResult> optimise_all(const LegDesigner& optimiser, const LegDesigner& judge,
+                                       const std::function<void(const Architecture&)>& on_start = {});
 
 }  // namespace sinew::linear_motor

@@ -224,22 +224,11 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   std::cerr << "sinew: linear-motor: desired motions and inverse dynamics...\n";
   const std::vector<linear_motor::Motion> motions = linear_motor::desired_motions();
-  std::vector<DesignSample> all;
-  std::vector<size_t> motion_start;
-  for (const auto& m : motions) {
-    motion_start.push_back(all.size());
-    for (const auto& s : m.samples) all.push_back({s.q, s.qd, s.tau, m.dt});
-  }
+  const std::vector<DesignSample> all = linear_motor::design_samples(motions);
   Eigen::Vector3d peak = Eigen::Vector3d::Zero();
   for (const DesignSample& s : all) peak = peak.cwiseMax(s.tau.cwiseAbs());
-  // the optimiser works on every k-th sample (weights scaled so C2 keeps its meaning); the
-  // results are evaluated on all of D
-  const size_t stride = std::max<size_t>(1, all.size() / 250);
-  std::vector<DesignSample> sub;
-  for (size_t i = 0; i < all.size(); i += stride) {
-    sub.push_back(all[i]);
-    sub.back().weight *= static_cast<double>(stride);
-  }
+  // the optimiser works on a thinned D; the results are evaluated on all of it
+  const std::vector<DesignSample> sub = linear_motor::thin_samples(all, 250);
   const sinew_model_info* info = linked_model("human_leg_motors");
   if (!info) {
     std::cerr << "sinew: human_leg_motors is not linked into this program\n";
@@ -248,30 +237,13 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
   const FunctionTableModel kernels(info, "linked");
   const LegDesigner fast(kernels, sub), full(kernels, all);
 
-  // the eight architectures are independent: they run in parallel, each result in its slot
-  const std::vector<Architecture> arch_list = linear_motor::architectures();
-  std::vector<DesignResult> results(arch_list.size());
   std::mutex log;
-  parallel_for(arch_list.size(), 0, [&](size_t i) {
-    const Architecture& a = arch_list[i];
-    {
-      std::lock_guard<std::mutex> lock(log);
-      std::cerr << "sinew: linear-motor: architecture " << a.number << " (" << a.label() << ")\n";
-    }
-    const DesignResult r = fast.optimise(a);
-    if (r.motors.empty()) {
-      results[i] = r;
-      return;
-    }
-    DesignResult e = full.evaluate(a, fast.params(r));
-    e.converged = r.converged;
-    e.message = r.message;
-    e.starts = r.starts;
-    e.evaluations = r.evaluations;
-    e.heuristic_c1 = r.heuristic_c1;
-    e.heuristic_c2 = r.heuristic_c2;
-    results[i] = e;
-  });
+  const std::vector<DesignResult> results =
+      linear_motor::optimise_all(fast, full, [&](const Architecture& a) {
+        std::lock_guard<std::mutex> lock(log);
+        std::cerr << "sinew: linear-motor: architecture " << a.number << " (" << a.label()
+                  << ")\n";
+      });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -106,5 +106,15 @@ TEST(LinearMotorDesign, GlobalScreenRunsOnlyFarAboveTheBoundAndNeverLoses) {
   EXPECT_GE(r2.c1, r2.lower_bound * (1 - 1e-6));
 }
 
+TEST(LinearMotorDesign, ThinnedSamplesKeepTheIntegralOfC2) {
+  std::vector<DesignSample> all(1003);
+  for (size_t i = 0; i < all.size(); ++i) all[i].weight = 0.01, all[i].q.setConstant(double(i));
+  const std::vector<DesignSample> sub = thin_samples(all, 250);
+  ASSERT_EQ(sub.size(), 251u);  // every 4th, both ends of 0..1000
+  EXPECT_DOUBLE_EQ(sub[1].q[0], 4.0);
+  EXPECT_DOUBLE_EQ(sub[0].weight, 0.04);
+  EXPECT_EQ(thin_samples(all, 5000).size(), all.size());
+}
+
 }  // namespace
 }  // namespace sinew::linear_motor
