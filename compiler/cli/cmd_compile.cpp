@@ -162,7 +162,7 @@ class Progress {
 Command add_compile(CLI::App& app) {
   struct Opts {
     std::string spec, out = "generated", params = "spec", dynamics = "auto";
-    bool progress = false, nlp_derivatives = false;
+    bool progress = false, nlp_derivatives = false, vector_trig = false;
     std::vector<std::string> kernels;
     double max_memory = default_memory_limit_mib();
   };
@@ -185,6 +185,11 @@ Command add_compile(CLI::App& app) {
                   "only these kernels, comma-separated (e.g. mass_matrix,gravity,bias); "
                   "default: all")
       ->delimiter(',');
+  sub->add_flag("--vector-trig", o->vector_trig,
+                "sines and cosines of the coordinates in batches of 4 (glibc's libmvec, at most "
+                "4 ulp) when the generated source is compiled with -mavx2 -DSINEW_LIBMVEC and "
+                "linked with -lmvec; one std::sin/std::cos pair at a time otherwise "
+                "(docs/codegen.md)");
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
                 "stderr is a terminal)");
@@ -233,7 +238,9 @@ Command add_compile(CLI::App& app) {
             });
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
-        const GeneratedFiles files = emit_model(ks, lm);
+        EmitOptions emit;
+        emit.vector_trig = o->vector_trig;
+        const GeneratedFiles files = emit_model(ks, lm, emit);
         write_model_files(files, ks.model, o->out);
         progress.done("emitted " + std::to_string(files.source.size() / 1024) + " KiB of C++");
         const double s = seconds_since(t0);

@@ -18,10 +18,11 @@ using codegen::write_if_changed;
 
 GeneratedFiles emit_model(const KernelSet& ks) { return emit_model(ks, codegen::lower_model(ks)); }
 
-GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm) {
+GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm,
+                          const EmitOptions& options) {
   GeneratedFiles files;
   files.header = codegen::layout(codegen::emit_header(ks, lm));
-  files.source = codegen::layout(codegen::emit_source(ks, lm));
+  files.source = codegen::layout(codegen::emit_source(ks, lm, options));
   files.json = codegen::emit_json(ks, lm);
   return files;
 }

@@ -14,6 +14,16 @@ namespace sinew {
 
 inline constexpr const char* kSinewVersion = "0.1.0";
 
+// Choices of the emitted C++ that do not change what is computed.
+struct EmitOptions {
+  // Sines and cosines of the coordinates in batches (the sincos_batch helper of the
+  // generated source, docs/codegen.md): 4 at a time with glibc's vector functions (libmvec)
+  // where the file is compiled for AVX2 on x86-64 glibc with -DSINEW_LIBMVEC and linked with
+  // -lmvec, one std::sin/std::cos pair at a time otherwise. Off: one sincos per pair, in
+  // schedule order (the default; generated/ is emitted so).
+  bool vector_trig = false;
+};
+
 struct GeneratedFiles {
   std::string header, source, json;
 };
@@ -22,7 +32,8 @@ struct GeneratedFiles {
 // header and source are laid out by compiler/codegen/layout.h (no formatter is run). Internal error (SINEW_ASSERT) on expressions code generation cannot lower.
 GeneratedFiles emit_model(const KernelSet& ks);
 // The same from an already lowered model (codegen::lower_model, compiler/codegen/pipeline.h).
-GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm);
+GeneratedFiles emit_model(const KernelSet& ks, const codegen::LoweredModel& lm,
+                          const EmitOptions& options = {});
 
 // Writes out_dir/<model>/<model>.{h,cpp,json}, creating directories; a file whose content
 // is already the same is not rewritten (timestamps stay, builds do not redo work).

@@ -1,5 +1,6 @@
 #include "compiler/codegen/emit_cpp.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "compiler/codegen/abi_block.h"
@@ -104,8 +105,10 @@ class Printer {
   // With h: Part::PerCall leaves the hoisted values out and reads them from pc[];
   // Part::Prepare prints only them.
   enum class Part { All, PerCall, Prepare };
-  explicit Printer(const Function& f, const Hoisting* h = nullptr, Part part = Part::All)
-      : f_(f), temp_(f.code.size(), -1), h_(h), part_(part) {
+  // batch_trig: sin/cos pairs of inputs go through sincos_batch (EmitOptions::vector_trig)
+  explicit Printer(const Function& f, const Hoisting* h = nullptr, Part part = Part::All,
+                   bool batch_trig = false)
+      : f_(f), temp_(f.code.size(), -1), h_(h), part_(part), batch_trig_(batch_trig) {
     int n = 0;
     for (size_t i = 0; i < f.code.size(); ++i)
       if (!f.code[i].leaf()) temp_[i] = n++;
@@ -124,12 +127,38 @@ class Printer {
 
   // declarations of code[begin, end)
   void code(std::ostream& s, int begin, int end) const {
+    // with batch_trig, the sin/cos pairs of inputs in the range, computed first in one
+    // sincos_batch call (their arguments are available from the start); each pair's
+    // declaration stays where the schedule put it and reads the batch's arrays
+    std::vector<int> batch;  // first member of each batched pair
+    if (batch_trig_ && part_ != Part::Prepare)
+      for (int i = begin; i < end; ++i)
+        if (printed(i) && f_.code[i].partner > i && f_.code[f_.code[i].a].leaf())
+          batch.push_back(i);
+    if (batch.size() < 2) batch.clear();  // one pair: a plain sincos is as fast
+    const std::string name = "trig" + std::to_string(begin);
+    if (!batch.empty()) {
+      const size_t n = (batch.size() + 3) / 4 * 4;  // whole vectors of 4
+      s << "const double " << name << "_x[" << n << "] = {";
+      for (size_t k = 0; k < n; ++k)
+        s << (k ? ", " : "") << (k < batch.size() ? operand(f_.code[batch[k]].a) : "0.0");
+      s << "};\ndouble " << name << "_s[" << n << "], " << name << "_c[" << n << "];\n"
+        << "sincos_batch(" << name << "_x, " << name << "_s, " << name << "_c, " << n << ");\n";
+      ++*batches_;
+    }
     for (int i = begin; i < end; ++i) {
       const Instr& in = f_.code[i];
-      if (in.leaf()) continue;
-      if (part_ != Part::All && h_->hoisted[i] != (part_ == Part::Prepare)) continue;
+      if (!printed(i)) continue;
       if (in.partner >= 0) {
         if (in.partner < i) continue;  // printed with its first member
+        const auto k = std::find(batch.begin(), batch.end(), i) - batch.begin();
+        if (k < static_cast<std::ptrdiff_t>(batch.size())) {
+          const bool sin_first = in.fn == Fn::Sin;
+          s << "const double " << operand(i) << " = " << name << (sin_first ? "_s[" : "_c[") << k
+            << "], " << operand(in.partner) << " = " << name << (sin_first ? "_c[" : "_s[") << k
+            << "];\n";
+          continue;
+        }
         s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
           << " = " << expr(f_.code[in.partner]) << ";\n";
         continue;
@@ -137,6 +166,9 @@ class Printer {
       s << "const double " << operand(i) << " = " << expr(in) << ";\n";
     }
   }
+
+  // sincos_batch calls printed so far (the source needs the helper when > 0)
+  void count_batches(int* n) { batches_ = n; }
 
   void stores(std::ostream& s, const Kernel& k, const std::vector<int>& entries) const {
     for (int r = 0, e = 0; r < k.rows(); ++r)
@@ -170,11 +202,54 @@ class Printer {
     SINEW_ASSERT(false, "Printer::expr: leaf has no expression");
   }
 
+  // code[i] is declared by this printer
+  bool printed(int i) const {
+    if (f_.code[i].leaf()) return false;
+    return part_ == Part::All || h_->hoisted[i] == (part_ == Part::Prepare);
+  }
+
   const Function& f_;
   std::vector<int> temp_;
   const Hoisting* h_;
   Part part_;
+  bool batch_trig_;
+  int unused_ = 0;
+  int* batches_ = &unused_;
 };
+
+// The helper of EmitOptions::vector_trig, emitted verbatim (its preprocessor lines are not
+// indented by the layout).
+const char* const kSincosBatch = R"(// clang-format off
+#if defined(SINEW_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__) && defined(__GLIBC__)
+#include <immintrin.h>
+extern "C" __m256d _ZGVdN4v_sin(__m256d);  // glibc's libmvec: link with -lmvec
+extern "C" __m256d _ZGVdN4v_cos(__m256d);
+#endif
+
+namespace {
+
+// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n, n a multiple of 4: four at a time with
+// glibc's vector functions (libmvec, at most 4 ulp) where this file is compiled for AVX2
+// with SINEW_LIBMVEC defined, one std::sin/std::cos pair (1 ulp) at a time otherwise.
+inline void sincos_batch(const double* x, double* s, double* c, int n) noexcept {
+#if defined(SINEW_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__) && defined(__GLIBC__)
+  for (int i = 0; i < n; i += 4) {
+    const __m256d v = _mm256_loadu_pd(x + i);
+    _mm256_storeu_pd(s + i, _ZGVdN4v_sin(v));
+    _mm256_storeu_pd(c + i, _ZGVdN4v_cos(v));
+  }
+#else
+  for (int i = 0; i < n; ++i) {
+    s[i] = std::sin(x[i]);
+    c[i] = std::cos(x[i]);
+  }
+#endif
+}
+
+}  // namespace
+// clang-format on
+
+)";
 
 void unused_inputs(std::ostream& s, const Function& f, bool out_used, const char* out_name) {
   if (!reads(f, InputKind::Q)) s << "(void)q;\n";
@@ -244,23 +319,21 @@ std::string emit_header(const KernelSet& ks, const LoweredModel& lm) {
   return s.str();
 }
 
-std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
+std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
+                        const EmitOptions& options) {
   const std::string& m = ks.model;
   const size_t nk = ks.kernels.size();
   SINEW_ASSERT(lm.kernels.size() == nk && lm.all.outputs.size() == nk,
                "emit_source: lowered model does not match the kernel set");
+  const bool vt = options.vector_trig;
+  int batches = 0;  // sincos_batch calls: the helper goes in front of the code when any
   std::ostringstream s;
-  s << "// " << m << ".cpp: straight-line kernels of model '" << m << "' from "
-    << comment_text(ks.source) << ".\n"
-    << "// generated by sinew " << kSinewVersion << " — do not edit.\n"
-    << "// Each kernel has its own common subexpressions;\n"
-    << "// " << m << "_evaluate_all shares them across all kernels.\n"
-    << "#include \"" << m << ".h\"\n\n#include <cmath>\n\n";
 
   for (size_t k = 0; k < nk; ++k) {
     const Kernel& kn = ks.kernels[k];
     const Function& f = lm.kernels[k];
-    Printer pr(f);
+    Printer pr(f, nullptr, Printer::Part::All, vt);
+    pr.count_batches(&batches);
     s << "// " << kn.name << " " << shape(kn) << ": " << comment_text(kn.doc) << "\n"
       << "// ops: " << ops_summary(count_ops(f)) << "\n"
       << signature(m, kn.name) << " {\n";
@@ -271,7 +344,8 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
   }
 
   const Function& all = lm.all;
-  Printer pr(all);
+  Printer pr(all, nullptr, Printer::Part::All, vt);
+  pr.count_batches(&batches);
   bool zero_qd = reads(all, InputKind::Qd);
   s << "// all kernels with shared subexpressions; ops: " << ops_summary(count_ops(all)) << "\n";
   if (zero_qd) s << "static const double k_zero_qd[" << ks.in.q.size() << "] = {};  // qd = null\n";
@@ -301,7 +375,8 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
       if (h.slot[i] >= 0)
         s << "pc[" << h.slot[i] << "] = " << pre.operand(static_cast<int>(i)) << ";\n";
     s << "}\n\n";
-    Printer per(all, &h, Printer::Part::PerCall);
+    Printer per(all, &h, Printer::Part::PerCall, vt);
+    per.count_batches(&batches);
     s << "// evaluate_all after prepare; ops per call: " << ops_summary(count_ops(all, h, false))
       << "\n";
     s << evaluate_all_prepared_signature(m) << " {\n";
@@ -364,7 +439,15 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm) {
     << (nk > 0 ? "k_kernels" : "nullptr") << ", " << m << "_evaluate_all};\n\n"
     << "extern \"C\" const sinew_model_info* " << m
     << "_model_info(void) { return &k_model_info; }\n";
-  return s.str();
+  std::ostringstream head;
+  head << "// " << m << ".cpp: straight-line kernels of model '" << m << "' from "
+       << comment_text(ks.source) << ".\n"
+       << "// generated by sinew " << kSinewVersion << " — do not edit.\n"
+       << "// Each kernel has its own common subexpressions;\n"
+       << "// " << m << "_evaluate_all shares them across all kernels.\n"
+       << "#include \"" << m << ".h\"\n\n#include <cmath>\n\n";
+  if (batches > 0) head << kSincosBatch;
+  return head.str() + s.str();
 }
 
 }  // namespace sinew::codegen

@@ -20,6 +20,7 @@ std::string emit_header(const KernelSet& ks, const LoweredModel& lm);
 // <model>.cpp: one straight-line function per kernel, <model>_evaluate_all, its split into
 // <model>_prepare (parameter-only values, hoist.h) and <model>_evaluate_all_prepared, and
 // the static const model table returned by <model>_model_info(). lm = lower_model(ks).
-std::string emit_source(const KernelSet& ks, const LoweredModel& lm);
+std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
+                        const EmitOptions& options = {});
 
 }  // namespace sinew::codegen

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "compiler/codegen/codegen.h"
+#include "compiler/codegen/pipeline.h"
 
 namespace sinew {
 namespace {
@@ -61,13 +62,14 @@ int run(const std::string& cmd, std::string& output) {
 }  // namespace
 
 std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts) {
-  GeneratedFiles files = emit_model(ks);
+  GeneratedFiles files = emit_model(ks, codegen::lower_model(ks), opts.emit);
   const std::string cxx = compiler_of(opts);
   std::vector<std::string> flags = {"-O2",   "-std=c++17", "-shared", "-fPIC",
                                     "-Wall", "-Wextra",    "-Werror"};
   flags.insert(flags.end(), opts.extra_flags.begin(), opts.extra_flags.end());
   std::string key = files.header + '\0' + files.source + '\0' + cxx;
   for (const auto& f : flags) key += '\0' + f;
+  for (const auto& l : opts.libs) key += "\0lib " + l;
 
   const fs::path dir =
       fs::path(opts.cache_dir.empty() ? default_cache_dir() : opts.cache_dir) / hex_hash(key);
@@ -88,6 +90,7 @@ std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& 
     std::string cmd = shell_quote(cxx);
     for (const auto& f : flags) cmd += " " + shell_quote(f);
     cmd += " -o " + shell_quote(tmp.string()) + " " + shell_quote(src.string());
+    for (const auto& l : opts.libs) cmd += " " + shell_quote(l);
     std::string output;
     if (run(cmd, output) != 0) {
       fs::remove(tmp, ec);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/codegen/codegen.h"
 #include "compiler/model/kernel_set.h"
 #include "runtime/kernel_model.h"
 
@@ -23,6 +24,10 @@ struct JitOptions {
   std::string compiler;
   // Added after the fixed flags -O2 -std=c++17 -shared -fPIC -Wall -Wextra -Werror.
   std::vector<std::string> extra_flags;
+  // Added after the source file (libraries: -lmvec for EmitOptions::vector_trig).
+  std::vector<std::string> libs;
+  // How the source is emitted (compiler/codegen/codegen.h).
+  EmitOptions emit;
 };
 
 // Throws std::runtime_error with the compiler's output when compilation fails, and when

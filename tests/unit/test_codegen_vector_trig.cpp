@@ -1,0 +1,158 @@
+// EmitOptions::vector_trig (compiler/codegen/emit_cpp.cpp): the sines and cosines of the
+// coordinates go through one sincos_batch call per function, the default output is untouched,
+// and the kernels agree with the interpreted model to 1e-12 on both paths of the helper: the
+// portable one (std::sin/std::cos, default flags) and glibc's libmvec (-mavx2
+// -DSINEW_LIBMVEC -lmvec, where the CPU has AVX2).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "compiler/codegen/emit_cpp.h"
+#include "compiler/codegen/interpret.h"
+#include "compiler/codegen/jit.h"
+#include "compiler/pipeline.h"
+
+namespace sinew {
+namespace {
+
+namespace fs = std::filesystem;
+
+KernelSet chain7() {
+  CompileOptions o;
+  o.build.dynamics = DynamicsMode::On;
+  o.build.kernels = {"mass_matrix", "gravity", "bias"};
+  return compile_spec(std::string(SINEW_SOURCE_DIR) + "/specs/bench/chain_7.yaml", o).kernels;
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(CodegenVectorTrig, OneBatchPerFunctionAndTheDefaultUntouched) {
+  const KernelSet ks = chain7();
+  const codegen::LoweredModel lm = codegen::lower_model(ks);
+  EmitOptions vt;
+  vt.vector_trig = true;
+  const std::string plain = emit_model(ks, lm).source, batched = emit_model(ks, lm, vt).source;
+  EXPECT_EQ(plain.find("sincos_batch"), std::string::npos);
+  EXPECT_EQ(count(batched, "inline void sincos_batch("), 1u);
+  // M, G, h and evaluate_all_prepared read all 7 angles at the top: one call each, padded to
+  // 8; evaluate_all shares them the same way
+  EXPECT_EQ(count(batched, "sincos_batch(trig"), 5u) << batched.substr(0, 4000);
+  EXPECT_EQ(count(batched, "_x[8] = {"), 5u);
+  EXPECT_EQ(count(batched, "std::sin(q["), 0u);
+  EXPECT_EQ(count(plain, "std::sin(q["), count(plain, "std::cos(q["));
+}
+
+// The batched source compiles warning-free with the strict embedded flags of
+// test_codegen_emit.cpp, with gcc and clang, on both paths of its helper.
+TEST(CodegenVectorTrig, CompilesWarningFreeWithGccAndClangOnBothPaths) {
+  const KernelSet ks = chain7();
+  EmitOptions vt;
+  vt.vector_trig = true;
+  std::string tmpl = (fs::temp_directory_path() / "sinew-vtc-XXXXXX").string();
+  const fs::path dir = mkdtemp(tmpl.data());
+  write_model_files(emit_model(ks, codegen::lower_model(ks), vt), ks.model, dir.string());
+  const fs::path src = dir / ks.model / (ks.model + ".cpp");
+  int compiled = 0;
+  for (const char* cxx : {"g++", "clang++"}) {
+    if (std::system((std::string("command -v ") + cxx + " > /dev/null 2>&1").c_str()) != 0)
+      continue;
+    for (const char* extra : {"", " -mavx2 -DSINEW_LIBMVEC"}) {
+      const std::string cmd = std::string(cxx) +
+                              " -std=c++17 -Wall -Wextra -Werror -pedantic -Wshadow -Wconversion "
+                              "-Wdouble-promotion -fno-exceptions -fno-rtti -O1 -c" +
+                              extra + " -o '" + (dir / "k.o").string() + "' '" + src.string() +
+                              "' 2>&1";
+      EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+      ++compiled;
+    }
+  }
+  fs::remove_all(dir);
+  if (compiled == 0) GTEST_SKIP() << "neither g++ nor clang++ found";
+}
+
+class CodegenVectorTrigJit : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "sinew-vt-XXXXXX").string();
+    cache_ = mkdtemp(tmpl.data());
+  }
+  void TearDown() override { fs::remove_all(cache_); }
+
+  // every kernel and evaluate_all against the interpreted model at 50 random states
+  void expect_agree(const JitOptions& o) {
+    const KernelSet ks = chain7();
+    const auto gen = jit_compile(ks, o);
+    const InterpretedModel ref(ks);
+    const auto* table = dynamic_cast<const FunctionTableModel*>(gen.get());
+    ASSERT_NE(table, nullptr);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> angle(-6.0, 6.0), speed(-2.0, 2.0);
+    for (int n = 0; n < 50; ++n) {
+      std::vector<double> q(7), qd(7), p = ref.p_defaults();
+      for (int i = 0; i < 7; ++i) q[i] = angle(rng), qd[i] = speed(rng);
+      std::vector<std::vector<double>> all(static_cast<size_t>(ref.nkernels()));
+      std::vector<double*> outs;
+      for (int k = 0; k < ref.nkernels(); ++k) {
+        all[k].resize(ref.shape(k).size());
+        outs.push_back(all[k].data());
+      }
+      table->info()->evaluate_all(q.data(), qd.data(), p.data(), outs.data());
+      for (int k = 0; k < ref.nkernels(); ++k) {
+        std::vector<double> a(ref.shape(k).size()), b(a.size());
+        gen->eval(k, q.data(), qd.data(), p.data(), a.data());
+        ref.eval(k, q.data(), qd.data(), p.data(), b.data());
+        for (size_t e = 0; e < a.size(); ++e) {
+          EXPECT_NEAR(a[e], b[e], 1e-12 * (1 + std::fabs(b[e]))) << ref.kernel_name(k) << e;
+          EXPECT_NEAR(all[k][e], b[e], 1e-12 * (1 + std::fabs(b[e]))) << ref.kernel_name(k) << e;
+        }
+      }
+    }
+  }
+  fs::path cache_;
+};
+
+TEST_F(CodegenVectorTrigJit, PortablePathAgreesWithInterpreted) {
+  JitOptions o;
+  o.cache_dir = cache_.string();
+  o.emit.vector_trig = true;
+  expect_agree(o);
+}
+
+TEST_F(CodegenVectorTrigJit, LibmvecPathAgreesWithInterpreted) {
+#if defined(__x86_64__) && defined(__GLIBC__)
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+  JitOptions o;
+  o.cache_dir = cache_.string();
+  o.emit.vector_trig = true;
+  o.extra_flags = {"-mavx2", "-mfma", "-DSINEW_LIBMVEC"};
+  o.libs = {"-lmvec"};
+  expect_agree(o);
+  // and the library really calls libmvec (the guard did not fall back to std::sin)
+  bool found = false;
+  for (const auto& e : fs::recursive_directory_iterator(cache_))
+    if (e.path().extension() == ".so") {
+      FILE* nm = popen(("nm -D '" + e.path().string() + "' 2>/dev/null").c_str(), "r");
+      ASSERT_NE(nm, nullptr);
+      char line[512];
+      while (std::fgets(line, sizeof line, nm))
+        found = found || std::string(line).find("_ZGVdN4v_sin") != std::string::npos;
+      pclose(nm);
+    }
+  EXPECT_TRUE(found) << "no _ZGVdN4v_sin in the compiled model";
+#else
+  GTEST_SKIP() << "libmvec is glibc x86-64 only";
+#endif
+}
+
+}  // namespace
+}  // namespace sinew
