@@ -195,14 +195,20 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   for (size_t b = 1; b < nb; ++b) crba_pose[b] = {tree[b].pose.R, let(tree[b].pose.p)};
 
   // Composite inertias, leaves first (bodies are sorted parents first).
+  // In world-aligned frames, p_b . h_b (joint offset . composite first moment) is one
+  // temporary: the composite update adds 2 p.h, and the first CRBA step of a revolute
+  // column at b adds p.h to its moment (below). Bound explicitly, because the lowering does
+  // not reassociate sums to find it (that would depend on GiNaC's term order).
   std::vector<sp::Inertia> composite(nb);
+  std::vector<ex> offset_dot_h(nb);
   for (size_t b = 1; b < nb; ++b) composite[b] = let_inertia(let, tree[b].inertia);
   for (size_t b = nb - 1; b >= 1; --b) {
     const int p = tree[b].parent;
     if (p == 0) continue;
+    if (aligned) offset_dot_h[b] = let(sp::dot(crba_pose[b].p, composite[b].h));
     sp::Inertia moved =
         aligned ? sp::translate_to_parent(tree[b].pose.p, crba_pose[b].p, tree[b].offset2,
-                                          composite[b])
+                                          offset_dot_h[b], composite[b])
                : sp::to_parent(tree[b].pose, composite[b]);
     if (planar) keep_planar_part(moved);
     composite[p] = let_inertia(let, sp::sum(composite[p], moved));
@@ -219,8 +225,17 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
         const auto& [i2, col2] = tree[b].s[k2];
         out.mass_matrix(i2, i) = out.mass_matrix(i, i2) = sp::dot(col2, f);
       }
+      // a rotation about +-z through the body's origin: f = (I w, w x h), and its moment
+      // about the parent's origin gains p x (w x h) = +-p.h, the shared temporary
+      const bool about_z = aligned && col.v[0].is_zero() && col.v[1].is_zero() &&
+                           col.v[2].is_zero() && col.w[0].is_zero() && col.w[1].is_zero() &&
+                           (col.w[2] == 1 || col.w[2] == -1);
       for (int a = static_cast<int>(b); tree[a].parent != 0;) {
-        f = let_force(let, sp::to_parent(crba_pose[a], f));
+        if (a == static_cast<int>(b) && about_z) {
+          f.n[2] = let(f.n[2] + col.w[2] * offset_dot_h[b]);
+        } else {
+          f = let_force(let, sp::to_parent(crba_pose[a], f));
+        }
         a = tree[a].parent;
         for (const auto& [i2, col2] : tree[a].s)
           out.mass_matrix(i2, i) = out.mass_matrix(i, i2) = sp::dot(col2, f);

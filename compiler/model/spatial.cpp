@@ -52,12 +52,13 @@ Inertia to_parent(const Pose& x, const Inertia& child) {
   return out;
 }
 
-Inertia translate_to_parent(const Vec& p, const Vec& pm, const ex& p2, const Inertia& child) {
+Inertia translate_to_parent(const Vec& p, const Vec& pm, const ex& p2, const ex& pm_h,
+                            const Inertia& child) {
   Inertia out;
   out.m = child.m;
   const Vec& h = child.h;
   out.h = plus(h, times(child.m, p));
-  const ex ph = 2 * dot(pm, h);
+  const ex ph = 2 * pm_h;
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j)
       out.I(i, j) = child.I(i, j) + child.m * ((i == j ? p2 : ex(0)) - pm[i] * pm[j]) +

@@ -52,9 +52,10 @@ Inertia to_parent(const Pose& x, const Inertia& child);
 // into other axes, its length is known from the unrotated components (GiNaC cannot see
 // c^2 + s^2 = 1 through Let temporaries). p_moment is the same offset in another form (a
 // temporary) for the rotational-inertia terms, so that their products p_i h_j can be the
-// ones the CRBA's force steps compute; p is used for the first moment.
+// ones the CRBA's force steps compute; p is used for the first moment. pm_h = p_moment . h
+// of the child (a temporary the caller shares with the CRBA step of the child's column).
 Inertia translate_to_parent(const Vec& p, const Vec& p_moment, const GiNaC::ex& p2,
-                            const Inertia& child);
+                            const GiNaC::ex& pm_h, const Inertia& child);
 
 Inertia sum(const Inertia& a, const Inertia& b);
 Motion sum(const Motion& a, const Motion& b);
