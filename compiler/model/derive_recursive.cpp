@@ -179,8 +179,8 @@ RecursiveDynamics derive_recursive_dynamics(const SymbolicModel& m, KernelSet& k
   // M and G of planar trees at least kAlignedDepth deep in world-aligned frames, the rest in
   // body frames. The aligned frames cost an absolute rotation per body and save a rotation
   // per CRBA step, so they win with depth. Per-call ops of M + G of the symbolic n-link
-  // chain, body / aligned: n = 3: 47 / 51, 4: 83 / 82, 5: 126 / 116, 7: 239 / 207,
-  // 9: 391 / 308, 15: 1030 / 726; the four-bar biped (legs 4-5 deep): M 385 / 355, G 200 / 155.
+  // chain, body / aligned: n = 3: 47 / 51, 4: 83 / 79, 5: 126 / 114, 7: 239 / 200,
+  // 9: 391 / 302, 15: 1030 / 714; the four-bar biped (legs 4-5 deep): M 385 / 352, G 200 / 155.
   int depth = 0;
   {
     std::vector<int> d(nb, 0);
