@@ -9,11 +9,10 @@
 // Results and the command that produced them: bench/README.md.
 #include <benchmark/benchmark.h>
 
-#include <iostream>
 #include <stdexcept>
-#include <streambuf>
 #include <vector>
 
+#include "bench/quiet_streams.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
 #include "examples/reproduce.h"
@@ -59,20 +58,13 @@ void BM_DesignEightArchitectures(benchmark::State& state) {
   state.counters["best_C1_N"] = best;
 }
 
-class NullBuffer : public std::streambuf {
- protected:
-  int_type overflow(int_type c) override { return traits_type::not_eof(c); }
-};
-
 void BM_ReproduceLinearMotor(benchmark::State& state) {
-  NullBuffer null;
-  std::streambuf* cout = std::cout.rdbuf(&null);
-  std::streambuf* cerr = std::cerr.rdbuf(&null);  // progress lines
   int status = 0;
-  for (auto _ : state)
-    status = sinew::reproduce_linear_motor(sinew::ReproduceOptions{"", "", false});
-  std::cout.rdbuf(cout);
-  std::cerr.rdbuf(cerr);
+  {
+    const sinew::bench::QuietStreams quiet;  // the tables and progress lines
+    for (auto _ : state)
+      status = sinew::reproduce_linear_motor(sinew::ReproduceOptions{"", "", false});
+  }
   if (status != 0) state.SkipWithError("reproduce_linear_motor returned a non-zero status");
 }
 

@@ -9,12 +9,11 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
-#include <iostream>
 #include <stdexcept>
-#include <streambuf>
 #include <string>
 #include <vector>
 
+#include "bench/quiet_streams.h"
 #include "compiler/codegen/emit_cpp.h"
 #include "compiler/pipeline.h"
 #include "examples/common/loaded_model.h"
@@ -105,20 +104,13 @@ void BM_EquilibriumSolve(benchmark::State& state) {
   state.counters["solver_iterations"] = iterations;
 }
 
-// Swallows the reproduction's table so the terminal shows the benchmark's own.
-class NullBuffer : public std::streambuf {
- protected:
-  int_type overflow(int_type c) override { return traits_type::not_eof(c); }
-};
-
 void BM_ReproduceBirdLeg(benchmark::State& state) {
-  NullBuffer null;
-  std::streambuf* cout = std::cout.rdbuf(&null);
-  std::streambuf* cerr = std::cerr.rdbuf(&null);  // per-section progress lines
   int status = 0;
-  for (auto _ : state) status = sinew::reproduce_bird_leg(sinew::ReproduceOptions{"", "", false});
-  std::cout.rdbuf(cout);
-  std::cerr.rdbuf(cerr);
+  {
+    const sinew::bench::QuietStreams quiet;  // the tables and per-section progress lines
+    for (auto _ : state)
+      status = sinew::reproduce_bird_leg(sinew::ReproduceOptions{"", "", false});
+  }
   if (status != 0) state.SkipWithError("reproduce_bird_leg returned a non-zero status");
 }
 
