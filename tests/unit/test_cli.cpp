@@ -223,6 +223,24 @@ TEST_F(Cli, CompileKernelsEmitsOnlyThoseNamed) {
   EXPECT_NE(bad.err.find("potential_hessian"), std::string::npos) << bad.err;  // the list
 }
 
+// --vector-trig: the source batches its sines and cosines (sincos_batch), the header and
+// sidecar are the same as without it
+TEST_F(Cli, CompileVectorTrigBatchesTheSinesAndCosines) {
+  const fs::path plain = tmp_ / "plain", batched = tmp_ / "batched";
+  const std::string args = "compile " + std::string(kQuail) + " --dynamics on --kernels " +
+                           "mass_matrix,gravity -o ";
+  ASSERT_EQ(sinew(args + quote(plain.string())).status, 0);
+  ASSERT_EQ(sinew(args + quote(batched.string()) + " --vector-trig").status, 0);
+  const std::string a = read_file(plain / "quail_leg" / "quail_leg.cpp"),
+                    b = read_file(batched / "quail_leg" / "quail_leg.cpp");
+  EXPECT_EQ(a.find("sincos_batch"), std::string::npos);
+  EXPECT_NE(b.find("sincos_batch(trig"), std::string::npos);
+  EXPECT_EQ(read_file(plain / "quail_leg" / "quail_leg.h"),
+            read_file(batched / "quail_leg" / "quail_leg.h"));
+  EXPECT_EQ(read_file(plain / "quail_leg" / "quail_leg.json"),
+            read_file(batched / "quail_leg" / "quail_leg.json"));
+}
+
 // ---- eval ---------------------------------------------------------------------------------
 
 TEST_F(Cli, EvalPrintsOneJsonDocumentForAVectorKernel) {
