@@ -144,7 +144,7 @@ class Printer {
         s << (k ? ", " : "") << (k < batch.size() ? operand(f_.code[batch[k]].a) : "0.0");
       s << "};\ndouble " << name << "_s[" << n << "], " << name << "_c[" << n << "];\n"
         << "sincos_batch(" << name << "_x, " << name << "_s, " << name << "_c, " << n << ");\n";
-      ++*batches_;
+      ++batches_;
     }
     for (int i = begin; i < end; ++i) {
       const Instr& in = f_.code[i];
@@ -167,8 +167,8 @@ class Printer {
     }
   }
 
-  // sincos_batch calls printed so far (the source needs the helper when > 0)
-  void count_batches(int* n) { batches_ = n; }
+  // sincos_batch calls printed so far (the source needs the helper when any printer made one)
+  int batches() const { return batches_; }
 
   void stores(std::ostream& s, const Kernel& k, const std::vector<int>& entries) const {
     for (int r = 0, e = 0; r < k.rows(); ++r)
@@ -213,8 +213,7 @@ class Printer {
   const Hoisting* h_;
   Part part_;
   bool batch_trig_;
-  int unused_ = 0;
-  int* batches_ = &unused_;
+  mutable int batches_ = 0;
 };
 
 // The helper of EmitOptions::vector_trig, emitted verbatim (its preprocessor lines are not
@@ -333,7 +332,6 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
     const Kernel& kn = ks.kernels[k];
     const Function& f = lm.kernels[k];
     Printer pr(f, nullptr, Printer::Part::All, vt);
-    pr.count_batches(&batches);
     s << "// " << kn.name << " " << shape(kn) << ": " << comment_text(kn.doc) << "\n"
       << "// ops: " << ops_summary(count_ops(f)) << "\n"
       << signature(m, kn.name) << " {\n";
@@ -341,11 +339,11 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
     pr.code(s, 0, static_cast<int>(f.code.size()));
     pr.stores(s, kn, f.outputs[0]);
     s << "}\n\n";
+    batches += pr.batches();
   }
 
   const Function& all = lm.all;
   Printer pr(all, nullptr, Printer::Part::All, vt);
-  pr.count_batches(&batches);
   bool zero_qd = reads(all, InputKind::Qd);
   s << "// all kernels with shared subexpressions; ops: " << ops_summary(count_ops(all)) << "\n";
   if (zero_qd) s << "static const double k_zero_qd[" << ks.in.q.size() << "] = {};  // qd = null\n";
@@ -361,6 +359,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
     s << "}\n";
   }
   s << "}\n\n";
+  batches += pr.batches();
 
   // the same in two parts (hoist.h)
   const Hoisting h = hoist(all);
@@ -376,7 +375,6 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
         s << "pc[" << h.slot[i] << "] = " << pre.operand(static_cast<int>(i)) << ";\n";
     s << "}\n\n";
     Printer per(all, &h, Printer::Part::PerCall, vt);
-    per.count_batches(&batches);
     s << "// evaluate_all after prepare; ops per call: " << ops_summary(count_ops(all, h, false))
       << "\n";
     s << evaluate_all_prepared_signature(m) << " {\n";
@@ -407,6 +405,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
       s << "}\n";
     }
     s << "}\n\n";
+    batches += per.batches();
   }
 
   // read-only tables of the model; no zero-sized arrays (ill-formed C++), null instead

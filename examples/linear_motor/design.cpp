@@ -112,16 +112,20 @@ double LegDesigner::lower_bound(const Architecture& arch) const {
   return lb;
 }
 
+Eigen::Vector3d LegDesigner::sample_forces(const Architecture& arch, const Eigen::VectorXd& p,
+                                           const DesignSample& s) const {
+  RowMat J(kMotorTypes, 3);
+  const double qd0[3] = {0, 0, 0};
+  k_.eval(k_jac_, s.q.data(), qd0, p.data(), J.data());
+  Eigen::Matrix3d B;
+  for (int i = 0; i < 3; ++i) B.col(i) = J.row(arch.motors[i]).transpose();
+  return B.fullPivLu().solve(s.tau);
+}
+
 Eigen::MatrixXd LegDesigner::forces(const Architecture& arch, const Eigen::VectorXd& p) const {
   Eigen::MatrixXd F(samples_.size(), 3);
-  RowMat J(kMotorTypes, 3);
-  const std::vector<double> qd0(3, 0.0);
-  for (size_t t = 0; t < samples_.size(); ++t) {
-    k_.eval(k_jac_, samples_[t].q.data(), qd0.data(), p.data(), J.data());
-    Eigen::Matrix3d B;
-    for (int i = 0; i < 3; ++i) B.col(i) = J.row(arch.motors[i]).transpose();
-    F.row(static_cast<Eigen::Index>(t)) = B.fullPivLu().solve(samples_[t].tau).transpose();
-  }
+  for (size_t t = 0; t < samples_.size(); ++t)
+    F.row(static_cast<Eigen::Index>(t)) = sample_forces(arch, p, samples_[t]).transpose();
   return F;
 }
 
@@ -384,14 +388,9 @@ std::unique_ptr<LegDesigner::Branch> LegDesigner::branch(const Architecture& arc
 
 double LegDesigner::max_force(const Architecture& arch, const Eigen::VectorXd& p,
                               double limit) const {
-  RowMat J(kMotorTypes, 3);
-  const double qd0[3] = {0, 0, 0};
   double c1 = 0;
   for (const DesignSample& s : samples_) {
-    k_.eval(k_jac_, s.q.data(), qd0, p.data(), J.data());
-    Eigen::Matrix3d B;
-    for (int i = 0; i < 3; ++i) B.col(i) = J.row(arch.motors[i]).transpose();
-    const double f = B.fullPivLu().solve(s.tau).cwiseAbs().maxCoeff();
+    const double f = sample_forces(arch, p, s).cwiseAbs().maxCoeff();
     if (!std::isfinite(f)) return std::numeric_limits<double>::infinity();
     c1 = std::max(c1, f);
     if (c1 > limit) break;  // already worse than what the caller keeps

@@ -129,6 +129,9 @@ class LegDesigner {
   // range leaves that branch no singularity-free interval
   std::unique_ptr<Branch> branch(const Architecture& arch, const std::vector<int>& signs,
                                  const std::vector<size_t>& rows) const;
+  // the three motors' forces at one sample: B(q, p) F = tau
+  Eigen::Vector3d sample_forces(const Architecture& arch, const Eigen::VectorXd& p,
+                                const DesignSample& s) const;
   // C1 of arch at kernel parameters p, on this designer's samples; stops early (returning a
   // value > limit) once it exceeds limit
   double max_force(const Architecture& arch, const Eigen::VectorXd& p,
