@@ -235,7 +235,8 @@ Command add_compile(CLI::App& app) {
                                           " kernels: " + name
                                     : "evaluate_all: all " + std::to_string(n) +
                                           " kernels with shared subexpressions");
-            });
+            },
+            {o->vector_trig});
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
         EmitOptions emit;

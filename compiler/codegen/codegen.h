@@ -16,7 +16,7 @@ inline constexpr const char* kSinewVersion = "0.1.0";
 
 // Choices of the emitted C++ that do not change what is computed.
 struct EmitOptions {
-  // Sines and cosines of the coordinates in batches (the sincos_batch helper of the
+  // Sines and cosines of the coordinates in batches (the sincos4 helper of the
   // generated source, docs/codegen.md): 4 at a time with glibc's vector functions (libmvec)
   // where the file is compiled for AVX2 on x86-64 glibc with -DSINEW_LIBMVEC and linked with
   // -lmvec, one std::sin/std::cos pair at a time otherwise. Off: one sincos per pair, in

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "compiler/codegen/abi_block.h"
 #include "compiler/codegen/codegen.h"
@@ -105,7 +107,7 @@ class Printer {
   // With h: Part::PerCall leaves the hoisted values out and reads them from pc[];
   // Part::Prepare prints only them.
   enum class Part { All, PerCall, Prepare };
-  // batch_trig: sin/cos pairs of inputs go through sincos_batch (EmitOptions::vector_trig)
+  // batch_trig: sin/cos pairs of inputs go through sincos4 (EmitOptions::vector_trig)
   explicit Printer(const Function& f, const Hoisting* h = nullptr, Part part = Part::All,
                    bool batch_trig = false)
       : f_(f), temp_(f.code.size(), -1), h_(h), part_(part), batch_trig_(batch_trig) {
@@ -127,36 +129,64 @@ class Printer {
 
   // declarations of code[begin, end)
   void code(std::ostream& s, int begin, int end) const {
-    // with batch_trig, the sin/cos pairs of inputs in the range, computed first in one
-    // sincos_batch call (their arguments are available from the start); each pair's
-    // declaration stays where the schedule put it and reads the batch's arrays
-    std::vector<int> batch;  // first member of each batched pair
+    // with batch_trig, the sines and cosines of inputs and of sums of inputs in the range
+    // (compiler/codegen/angle_sums.h), computed first in one batch of sincos4 calls (their
+    // arguments are available from the start; the sums are declared before the batch);
+    // each declaration stays where the schedule put it and reads the batch's arrays
+    std::vector<int> batch;  // the call of each batched argument (first member of a pair)
     if (batch_trig_ && part_ != Part::Prepare)
-      for (int i = begin; i < end; ++i)
-        if (printed(i) && f_.code[i].partner > i && f_.code[f_.code[i].a].leaf())
+      for (int i = begin; i < end; ++i) {
+        const Instr& in = f_.code[i];
+        if (printed(i) && in.op == Op::Call && (in.fn == Fn::Sin || in.fn == Fn::Cos) &&
+            (in.partner < 0 || in.partner > i) && input_sum(in.a))
           batch.push_back(i);
+      }
     if (batch.size() < 2) batch.clear();  // one pair: a plain sincos is as fast
+    // inputs first and in input order, so that q[0], q[1], ... can load as one vector
+    auto key = [&](int i) {
+      const Instr& a = f_.code[f_.code[i].a];
+      return a.leaf() ? std::tuple(0, static_cast<int>(a.input), a.index)
+                      : std::tuple(1, 0, f_.code[i].a);
+    };
+    std::stable_sort(batch.begin(), batch.end(), [&](int x, int y) { return key(x) < key(y); });
+    std::vector<bool> early(f_.code.size(), false);  // sums declared before the batch
+    for (int i : batch) mark_sum(f_.code[i].a, begin, early);
+    for (int i = begin; i < end; ++i)
+      if (early[i]) s << "const double " << operand(i) << " = " << expr(f_.code[i]) << ";\n";
     const std::string name = "trig" + std::to_string(begin);
     if (!batch.empty()) {
+      // The arguments go in as scalars, four per call: an array of them written here
+      // and read back as one vector would stall on store forwarding (~17 ns a call at
+      // n = 7, a quarter of the kernel); the results come back as vectors, which the
+      // scalar reads below take without a stall.
       const size_t n = (batch.size() + 3) / 4 * 4;  // whole vectors of 4
-      s << "const double " << name << "_x[" << n << "] = {";
-      for (size_t k = 0; k < n; ++k)
-        s << (k ? ", " : "") << (k < batch.size() ? operand(f_.code[batch[k]].a) : "0.0");
-      s << "};\ndouble " << name << "_s[" << n << "], " << name << "_c[" << n << "];\n"
-        << "sincos_batch(" << name << "_x, " << name << "_s, " << name << "_c, " << n << ");\n";
+      s << "double " << name << "_s[" << n << "], " << name << "_c[" << n << "];\n";
+      for (size_t v = 0; v < n; v += 4) {
+        s << "sincos4(";
+        for (size_t k = v; k < v + 4; ++k)
+          s << (k < batch.size() ? operand(f_.code[batch[k]].a) : "0.0") << ", ";
+        const std::string at = v ? " + " + std::to_string(v) : std::string();
+        s << name << "_s" << at << ", " << name << "_c" << at << ");\n";
+      }
       ++batches_;
     }
+    auto from_batch = [&](int i, size_t k) {
+      return name + (f_.code[i].fn == Fn::Sin ? "_s[" : "_c[") + std::to_string(k) + "]";
+    };
     for (int i = begin; i < end; ++i) {
       const Instr& in = f_.code[i];
-      if (!printed(i)) continue;
+      if (!printed(i) || early[i]) continue;
+      const auto found = std::find(batch.begin(), batch.end(), i);
+      const size_t k = static_cast<size_t>(found - batch.begin());
+      if (found != batch.end() && in.partner < 0) {
+        s << "const double " << operand(i) << " = " << from_batch(i, k) << ";\n";
+        continue;
+      }
       if (in.partner >= 0) {
         if (in.partner < i) continue;  // printed with its first member
-        const auto k = std::find(batch.begin(), batch.end(), i) - batch.begin();
-        if (k < static_cast<std::ptrdiff_t>(batch.size())) {
-          const bool sin_first = in.fn == Fn::Sin;
-          s << "const double " << operand(i) << " = " << name << (sin_first ? "_s[" : "_c[") << k
-            << "], " << operand(in.partner) << " = " << name << (sin_first ? "_c[" : "_s[") << k
-            << "];\n";
+        if (found != batch.end()) {
+          s << "const double " << operand(i) << " = " << from_batch(i, k) << ", "
+            << operand(in.partner) << " = " << from_batch(in.partner, k) << ";\n";
           continue;
         }
         s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
@@ -167,7 +197,7 @@ class Printer {
     }
   }
 
-  // sincos_batch calls printed so far (the source needs the helper when any printer made one)
+  // sincos4 batches printed so far (the source needs the helper when any printer made one)
   int batches() const { return batches_; }
 
   void stores(std::ostream& s, const Kernel& k, const std::vector<int>& entries) const {
@@ -202,6 +232,33 @@ class Printer {
     SINEW_ASSERT(false, "Printer::expr: leaf has no expression");
   }
 
+  // code[v] is an input or a sum, difference, negation or integer multiple of such
+  bool input_sum(int v) const {
+    const Instr& in = f_.code[v];
+    switch (in.op) {
+      case Op::Input:
+        return true;
+      case Op::Add:
+      case Op::Sub:
+        return input_sum(in.a) && input_sum(in.b);
+      case Op::Neg:
+        return input_sum(in.a);
+      case Op::Mul:
+        return f_.code[in.a].op == Op::Const && input_sum(in.b);
+      default:
+        return false;
+    }
+  }
+
+  // marks the temporaries of the input sum code[v] that code[begin, ...) declares
+  void mark_sum(int v, int begin, std::vector<bool>& early) const {
+    const Instr& in = f_.code[v];
+    if (in.leaf() || v < begin || early[v] || !printed(v)) return;
+    early[v] = true;
+    mark_sum(in.a, begin, early);
+    if (in.b >= 0) mark_sum(in.b, begin, early);
+  }
+
   // code[i] is declared by this printer
   bool printed(int i) const {
     if (f_.code[i].leaf()) return false;
@@ -227,18 +284,17 @@ extern "C" __m256d _ZGVdN4v_cos(__m256d);
 
 namespace {
 
-// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n, n a multiple of 4: four at a time with
-// glibc's vector functions (libmvec, at most 4 ulp) where this file is compiled for AVX2
-// with SINEW_LIBMVEC defined, one std::sin/std::cos pair (1 ulp) at a time otherwise.
-inline void sincos_batch(const double* x, double* s, double* c, int n) noexcept {
+// s[i] = sin(x_i), c[i] = cos(x_i) for i < 4: with glibc's vector functions (libmvec, at
+// most 4 ulp) where this file is compiled for AVX2 with SINEW_LIBMVEC defined, one
+// std::sin/std::cos pair (1 ulp) at a time otherwise.
+inline void sincos4(double x0, double x1, double x2, double x3, double* s, double* c) noexcept {
 #if defined(SINEW_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__) && defined(__GLIBC__)
-  for (int i = 0; i < n; i += 4) {
-    const __m256d v = _mm256_loadu_pd(x + i);
-    _mm256_storeu_pd(s + i, _ZGVdN4v_sin(v));
-    _mm256_storeu_pd(c + i, _ZGVdN4v_cos(v));
-  }
+  const __m256d v = _mm256_set_pd(x3, x2, x1, x0);
+  _mm256_storeu_pd(s, _ZGVdN4v_sin(v));
+  _mm256_storeu_pd(c, _ZGVdN4v_cos(v));
 #else
-  for (int i = 0; i < n; ++i) {
+  const double x[4] = {x0, x1, x2, x3};
+  for (int i = 0; i < 4; ++i) {
     s[i] = std::sin(x[i]);
     c[i] = std::cos(x[i]);
   }
@@ -325,7 +381,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
   SINEW_ASSERT(lm.kernels.size() == nk && lm.all.outputs.size() == nk,
                "emit_source: lowered model does not match the kernel set");
   const bool vt = options.vector_trig;
-  int batches = 0;  // sincos_batch calls: the helper goes in front of the code when any
+  int batches = 0;  // sincos4 batches: the helper goes in front of the code when any
   std::ostringstream s;
 
   for (size_t k = 0; k < nk; ++k) {

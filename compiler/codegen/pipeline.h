@@ -1,6 +1,7 @@
 // The code generation pipeline as a flat list of passes, from a KernelSet to the
 // straight-line functions the emitters print:
-//   validate -> lower (+ CSE, power lowering, constant folding) -> pair_sincos -> schedule
+//   validate -> lower (+ CSE, power lowering, constant folding) [-> direct_angle_sums]
+//   -> pair_sincos -> schedule
 // once per kernel (each kernel function has its own CSE) and once for all kernels together
 // (evaluate_all, model-wide CSE).
 #pragma once
@@ -23,7 +24,15 @@ struct LoweredModel {
 // kernel k of n, then (n, n, "evaluate_all"). `sinew compile --progress` shows it.
 using LowerProgress = std::function<void(int k, int n, const std::string& name)>;
 
-LoweredModel lower_model(const KernelSet& ks, const LowerProgress& on_kernel = {});
+struct LowerOptions {
+  // Sines and cosines of sums of coordinates directly instead of by angle addition
+  // (compiler/codegen/angle_sums.h): pays only with vectorised sines and cosines, so
+  // `sinew compile --vector-trig` and JitOptions set it with EmitOptions::vector_trig.
+  bool angle_sums = false;
+};
+
+LoweredModel lower_model(const KernelSet& ks, const LowerProgress& on_kernel = {},
+                         const LowerOptions& options = {});
 
 // Does f read any input of this kind (q, qd or p)?
 bool reads(const Function& f, InputKind kind);

@@ -223,8 +223,9 @@ TEST_F(Cli, CompileKernelsEmitsOnlyThoseNamed) {
   EXPECT_NE(bad.err.find("potential_hessian"), std::string::npos) << bad.err;  // the list
 }
 
-// --vector-trig: the source batches its sines and cosines (sincos_batch), the header and
-// sidecar are the same as without it
+// --vector-trig: the source batches its sines and cosines (sincos4) and takes those of sums
+// of angles directly (compiler/codegen/angle_sums.h); the header is the same as without it,
+// the sidecar too except for the operation counts, which are no higher
 TEST_F(Cli, CompileVectorTrigBatchesTheSinesAndCosines) {
   const fs::path plain = tmp_ / "plain", batched = tmp_ / "batched";
   const std::string args = "compile " + std::string(kQuail) + " --dynamics on --kernels " +
@@ -233,12 +234,20 @@ TEST_F(Cli, CompileVectorTrigBatchesTheSinesAndCosines) {
   ASSERT_EQ(sinew(args + quote(batched.string()) + " --vector-trig").status, 0);
   const std::string a = read_file(plain / "quail_leg" / "quail_leg.cpp"),
                     b = read_file(batched / "quail_leg" / "quail_leg.cpp");
-  EXPECT_EQ(a.find("sincos_batch"), std::string::npos);
-  EXPECT_NE(b.find("sincos_batch(trig"), std::string::npos);
+  EXPECT_EQ(a.find("sincos4"), std::string::npos);
+  EXPECT_NE(b.find("sincos4(q[0], "), std::string::npos);
   EXPECT_EQ(read_file(plain / "quail_leg" / "quail_leg.h"),
             read_file(batched / "quail_leg" / "quail_leg.h"));
-  EXPECT_EQ(read_file(plain / "quail_leg" / "quail_leg.json"),
-            read_file(batched / "quail_leg" / "quail_leg.json"));
+  json ja = json::parse(read_file(plain / "quail_leg" / "quail_leg.json")),
+       jb = json::parse(read_file(batched / "quail_leg" / "quail_leg.json"));
+  EXPECT_LT(jb["evaluate_all"]["ops"]["total"], ja["evaluate_all"]["ops"]["total"]);
+  for (json* j : {&ja, &jb}) {
+    (*j).erase("evaluate_all");
+    for (json& k : (*j)["kernels"]) {
+      for (const char* key : {"ops", "ops_per_call", "ops_prepare"}) k.erase(key);
+    }
+  }
+  EXPECT_EQ(ja, jb);
 }
 
 // ---- eval ---------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 // EmitOptions::vector_trig (compiler/codegen/emit_cpp.cpp): the sines and cosines of the
-// coordinates go through one sincos_batch call per function, the default output is untouched,
+// coordinates (and, with LowerOptions::angle_sums, of sums of them) go through one batch of
+// sincos4 calls per function, the default output is untouched,
 // and the kernels agree with the interpreted model to 1e-12 on both paths of the helper: the
 // portable one (std::sin/std::cos, default flags) and glibc's libmvec (-mavx2
 // -DSINEW_LIBMVEC -lmvec, where the CPU has AVX2).
@@ -42,14 +43,38 @@ TEST(CodegenVectorTrig, OneBatchPerFunctionAndTheDefaultUntouched) {
   EmitOptions vt;
   vt.vector_trig = true;
   const std::string plain = emit_model(ks, lm).source, batched = emit_model(ks, lm, vt).source;
-  EXPECT_EQ(plain.find("sincos_batch"), std::string::npos);
-  EXPECT_EQ(count(batched, "inline void sincos_batch("), 1u);
-  // M, G, h and evaluate_all_prepared read all 7 angles at the top: one call each, padded to
-  // 8; evaluate_all shares them the same way
-  EXPECT_EQ(count(batched, "sincos_batch(trig"), 5u) << batched.substr(0, 4000);
-  EXPECT_EQ(count(batched, "_x[8] = {"), 5u);
+  EXPECT_EQ(plain.find("sincos4"), std::string::npos);
+  EXPECT_EQ(count(batched, "inline void sincos4("), 1u);
+  // M, G, h and evaluate_all_prepared read all 7 angles at the top: one batch each, two
+  // calls of 4 (the second padded), in input order; evaluate_all shares them the same way
+  EXPECT_EQ(count(batched, "sincos4(q[0], q[1], q[2], q[3], trig0_s, trig0_c);"), 5u)
+      << batched.substr(0, 4000);
+  EXPECT_EQ(count(batched, "sincos4(q[4], q[5], q[6], 0.0, trig0_s + 4, trig0_c + 4);"), 5u);
   EXPECT_EQ(count(batched, "std::sin(q["), 0u);
   EXPECT_EQ(count(plain, "std::sin(q["), count(plain, "std::cos(q["));
+}
+
+// With the angle sums of the lowering, the mass matrix and gravity take the sines and
+// cosines of the absolute angles q0, q0 + q1, ... in one batch, declared before it as
+// prefix sums, and no longer compose them by products
+TEST(CodegenVectorTrig, AngleSumsBatchTheAbsoluteAngles) {
+  const KernelSet ks = chain7();
+  const codegen::LoweredModel lm = codegen::lower_model(ks, {}, {true});
+  EmitOptions vt;
+  vt.vector_trig = true;
+  const std::string src = emit_model(ks, lm, vt).source;
+  const std::string mass = src.substr(src.find("void chain_7_mass_matrix("));
+  const std::string head = mass.substr(0, mass.find("sincos4(t4"));
+  EXPECT_NE(head.find("const double t1 = q[0] + q[1];\n"), std::string::npos) << head;
+  EXPECT_NE(head.find("const double t6 = q[6] + t5;\n"), std::string::npos) << head;
+  EXPECT_NE(head.find("sincos4(q[0], t1, t2, t3, trig0_s, trig0_c);"), std::string::npos);
+  EXPECT_NE(mass.find("sincos4(t4, t5, t6, 0.0, trig0_s + 4, trig0_c + 4);"), std::string::npos);
+  // fewer operations than composing the rotations (the counts of the kernels' comments)
+  const codegen::LoweredModel plain = codegen::lower_model(ks);
+  for (size_t k = 0; k < 2; ++k)  // mass_matrix, gravity
+    EXPECT_LT(codegen::count_ops(lm.kernels[k]).total(),
+              codegen::count_ops(plain.kernels[k]).total() - 30)
+        << ks.kernels[k].name;
 }
 
 // The batched source compiles warning-free with the strict embedded flags of
@@ -60,7 +85,8 @@ TEST(CodegenVectorTrig, CompilesWarningFreeWithGccAndClangOnBothPaths) {
   vt.vector_trig = true;
   std::string tmpl = (fs::temp_directory_path() / "sinew-vtc-XXXXXX").string();
   const fs::path dir = mkdtemp(tmpl.data());
-  write_model_files(emit_model(ks, codegen::lower_model(ks), vt), ks.model, dir.string());
+  write_model_files(emit_model(ks, codegen::lower_model(ks, {}, {true}), vt), ks.model,
+                    dir.string());
   const fs::path src = dir / ks.model / (ks.model + ".cpp");
   int compiled = 0;
   for (const char* cxx : {"g++", "clang++"}) {
