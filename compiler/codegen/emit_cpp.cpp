@@ -8,6 +8,7 @@
 #include "compiler/codegen/abi_block.h"
 #include "compiler/codegen/codegen.h"
 #include "compiler/codegen/hoist.h"
+#include "compiler/codegen/sincos4_source.h"
 #include "compiler/diagnostics.h"
 
 namespace sinew::codegen {
@@ -273,38 +274,6 @@ class Printer {
   mutable int batches_ = 0;
 };
 
-// The helper of EmitOptions::vector_trig, emitted verbatim (its preprocessor lines are not
-// indented by the layout).
-const char* const kSincosBatch = R"(// clang-format off
-#if defined(SINEW_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__) && defined(__GLIBC__)
-#include <immintrin.h>
-extern "C" __m256d _ZGVdN4v_sin(__m256d);  // glibc's libmvec: link with -lmvec
-extern "C" __m256d _ZGVdN4v_cos(__m256d);
-#endif
-
-namespace {
-
-// s[i] = sin(x_i), c[i] = cos(x_i) for i < 4: with glibc's vector functions (libmvec, at
-// most 4 ulp) where this file is compiled for AVX2 with SINEW_LIBMVEC defined, one
-// std::sin/std::cos pair (1 ulp) at a time otherwise.
-inline void sincos4(double x0, double x1, double x2, double x3, double* s, double* c) noexcept {
-#if defined(SINEW_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__) && defined(__GLIBC__)
-  const __m256d v = _mm256_set_pd(x3, x2, x1, x0);
-  _mm256_storeu_pd(s, _ZGVdN4v_sin(v));
-  _mm256_storeu_pd(c, _ZGVdN4v_cos(v));
-#else
-  const double x[4] = {x0, x1, x2, x3};
-  for (int i = 0; i < 4; ++i) {
-    s[i] = std::sin(x[i]);
-    c[i] = std::cos(x[i]);
-  }
-#endif
-}
-
-}  // namespace
-// clang-format on
-
-)";
 
 void unused_inputs(std::ostream& s, const Function& f, bool out_used, const char* out_name) {
   if (!reads(f, InputKind::Q)) s << "(void)q;\n";
@@ -501,7 +470,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
        << "// Each kernel has its own common subexpressions;\n"
        << "// " << m << "_evaluate_all shares them across all kernels.\n"
        << "#include \"" << m << ".h\"\n\n#include <cmath>\n\n";
-  if (batches > 0) head << kSincosBatch;
+  if (batches > 0) head << sincos4_source();
   return head.str() + s.str();
 }
 

@@ -1,9 +1,11 @@
 // EmitOptions::vector_trig (compiler/codegen/emit_cpp.cpp): the sines and cosines of the
 // coordinates (and, with LowerOptions::angle_sums, of sums of them) go through one batch of
 // sincos4 calls per function, the default output is untouched,
-// and the kernels agree with the interpreted model to 1e-12 on both paths of the helper: the
-// portable one (std::sin/std::cos, default flags) and glibc's libmvec (-mavx2
-// -DSINEW_LIBMVEC -lmvec, where the CPU has AVX2).
+// and the kernels agree with the interpreted model to 1e-12 on the three paths of the helper
+// (compiler/codegen/sincos4_source.h): the portable one (std::sin/std::cos, default flags),
+// the inline AVX2 polynomial (-mavx2 -mfma) and glibc's libmvec (-mavx2 -DSINEW_LIBMVEC
+// -lmvec), the last two where the CPU has AVX2 and FMA; the helper alone is checked against
+// std::sin/std::cos at millions of arguments.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,12 +13,14 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
 #include "compiler/codegen/emit_cpp.h"
 #include "compiler/codegen/interpret.h"
 #include "compiler/codegen/jit.h"
+#include "compiler/codegen/sincos4_source.h"
 #include "compiler/pipeline.h"
 
 namespace sinew {
@@ -147,11 +151,122 @@ class CodegenVectorTrigJit : public ::testing::Test {
   fs::path cache_;
 };
 
+bool has_avx2_fma() {
+#if defined(__x86_64__)
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+// symbols of the compiled models in dir whose name contains what
+bool references(const fs::path& dir, const std::string& what) {
+  bool found = false;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".so") {
+      FILE* nm = popen(("nm -D '" + e.path().string() + "' 2>/dev/null").c_str(), "r");
+      if (!nm) return false;
+      char line[512];
+      while (std::fgets(line, sizeof line, nm))
+        found = found || std::string(line).find(what) != std::string::npos;
+      pclose(nm);
+    }
+  return found;
+}
+
 TEST_F(CodegenVectorTrigJit, PortablePathAgreesWithInterpreted) {
   JitOptions o;
   o.cache_dir = cache_.string();
   o.emit.vector_trig = true;
   expect_agree(o);
+}
+
+TEST_F(CodegenVectorTrigJit, InlineAvx2PathAgreesWithInterpreted) {
+  if (!has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  JitOptions o;
+  o.cache_dir = cache_.string();
+  o.emit.vector_trig = true;
+  o.extra_flags = {"-mavx2", "-mfma"};
+  expect_agree(o);
+  EXPECT_FALSE(references(cache_, "_ZGVdN4v_")) << "the inline path should not call libmvec";
+}
+
+// The helper alone, on each path: a program that includes its source compares it with
+// std::sin/std::cos and prints the largest error in ulps of the result (at 4 million random
+// arguments in [-20, 20] and [-1e5, 1e5]) and whether the special arguments (beyond 1e5,
+// infinities, NaN, zeros, multiples of pi/2) came out as std::sin/std::cos give them.
+TEST(CodegenVectorTrig, HelperMatchesStdSinCosOnEveryPath) {
+  std::string tmpl = (fs::temp_directory_path() / "sinew-sc4-XXXXXX").string();
+  const fs::path dir = mkdtemp(tmpl.data());
+  const fs::path src = dir / "check.cpp";
+  {
+    std::ofstream out(src);
+    out << "#include <cmath>\n#include <cstdio>\n#include <cstdint>\n"
+        << codegen::sincos4_source() << R"(
+static double ulps(double got, double want) {
+  if (std::isnan(want)) return std::isnan(got) ? 0.0 : 1e300;
+  const double e = std::fabs(got - want);
+  return e == 0.0 ? 0.0 : e / std::ldexp(1.0, std::ilogb(want == 0.0 ? 1e-300 : want) - 52);
+}
+int main() {
+  double worst = 0.0;
+  std::uint64_t seed = 1;
+  for (int i = 0; i < 1000000; ++i) {
+    double x[4], s[4], c[4];
+    for (double& xi : x) {
+      seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double u = static_cast<double>(seed >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+      xi = u * (i % 2 ? 20.0 : 1e5);
+    }
+    sincos4(x[0], x[1], x[2], x[3], s, c);
+    for (int k = 0; k < 4; ++k) {
+      worst = std::fmax(worst, ulps(s[k], std::sin(x[k])));
+      worst = std::fmax(worst, ulps(c[k], std::cos(x[k])));
+    }
+  }
+  const double special[8] = {1e6, -1e300, NAN, INFINITY, -INFINITY, 0.0, 1.5707963267948966,
+                             -3.1415926535897931};
+  int wrong = 0;
+  for (int at = 0; at < 8; at += 4) {
+    double s[4], c[4];
+    sincos4(special[at], special[at + 1], special[at + 2], special[at + 3], s, c);
+    for (int k = 0; k < 4; ++k) {
+      const double x = special[at + k];
+      wrong += ulps(s[k], std::sin(x)) > 4.0 && std::fabs(s[k] - std::sin(x)) > 1e-16;
+      wrong += ulps(c[k], std::cos(x)) > 4.0 && std::fabs(c[k] - std::cos(x)) > 1e-16;
+    }
+  }
+  std::printf("%g %d\n", worst, wrong);
+  return 0;
+}
+)";
+  }
+  struct Path {
+    const char* flags;
+    double max_ulps;
+    bool needs_avx2;
+  };
+  int ran = 0;
+  for (const Path& path : {Path{"", 0.0, false}, Path{"-mavx2 -mfma", 2.0, true},
+                           Path{"-mavx2 -mfma -DSINEW_LIBMVEC -lmvec", 4.0, true}}) {
+    if (path.needs_avx2 && !has_avx2_fma()) continue;
+    const fs::path exe = dir / "check";
+    const std::string cmd = "g++ -std=c++17 -O2 -Wall -Wextra -Werror " + std::string(path.flags) +
+                            " -o '" + exe.string() + "' '" + src.string() + "' -lm 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    FILE* run = popen(("'" + exe.string() + "'").c_str(), "r");
+    ASSERT_NE(run, nullptr);
+    double worst = -1;
+    int wrong = -1;
+    EXPECT_EQ(std::fscanf(run, "%lf %d", &worst, &wrong), 2) << path.flags;
+    pclose(run);
+    EXPECT_LE(worst, path.max_ulps) << "flags: " << path.flags;
+    EXPECT_GE(worst, 0.0) << path.flags;
+    EXPECT_EQ(wrong, 0) << path.flags;
+    ++ran;
+  }
+  fs::remove_all(dir);
+  EXPECT_GE(ran, 1);
 }
 
 TEST_F(CodegenVectorTrigJit, LibmvecPathAgreesWithInterpreted) {
@@ -164,17 +279,7 @@ TEST_F(CodegenVectorTrigJit, LibmvecPathAgreesWithInterpreted) {
   o.libs = {"-lmvec"};
   expect_agree(o);
   // and the library really calls libmvec (the guard did not fall back to std::sin)
-  bool found = false;
-  for (const auto& e : fs::recursive_directory_iterator(cache_))
-    if (e.path().extension() == ".so") {
-      FILE* nm = popen(("nm -D '" + e.path().string() + "' 2>/dev/null").c_str(), "r");
-      ASSERT_NE(nm, nullptr);
-      char line[512];
-      while (std::fgets(line, sizeof line, nm))
-        found = found || std::string(line).find("_ZGVdN4v_sin") != std::string::npos;
-      pclose(nm);
-    }
-  EXPECT_TRUE(found) << "no _ZGVdN4v_sin in the compiled model";
+  EXPECT_TRUE(references(cache_, "_ZGVdN4v_sin")) << "no _ZGVdN4v_sin in the compiled model";
 #else
   GTEST_SKIP() << "libmvec is glibc x86-64 only";
 #endif
