@@ -22,6 +22,7 @@
 #include "compiler/codegen/jit.h"
 #include "compiler/codegen/sincos4_source.h"
 #include "compiler/pipeline.h"
+#include "generated/registry.h"
 
 namespace sinew {
 namespace {
@@ -267,6 +268,58 @@ int main() {
   }
   fs::remove_all(dir);
   EXPECT_GE(ran, 1);
+}
+
+// Models beyond the chain, with loops, cables, motors and sections in evaluate_all: each
+// kernel and evaluate_all compiled with --vector-trig for AVX2 and FMA agree with the
+// committed generated model (the default emission, itself checked against the interpreter)
+// at random states.
+TEST_F(CodegenVectorTrigJit, SpecsAgreeWithTheirGeneratedModels) {
+  if (!has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  for (const char* name : {"four_bar_biped", "human_leg", "quail_leg_3cables"}) {
+    const sinew_model_info* linked = linked_model(name);
+    ASSERT_NE(linked, nullptr) << name;
+    const KernelSet ks =
+        compile_spec(std::string(SINEW_SOURCE_DIR) + "/specs/" + name + ".yaml", {}).kernels;
+    JitOptions o;
+    o.cache_dir = cache_.string();
+    o.emit.vector_trig = true;
+    o.extra_flags = {"-mavx2", "-mfma"};
+    const auto gen = jit_compile(ks, o);
+    const auto* table = dynamic_cast<const FunctionTableModel*>(gen.get());
+    ASSERT_NE(table, nullptr);
+    const sinew_model_info* vt = table->info();
+    ASSERT_EQ(vt->nkernels, linked->nkernels) << name;
+    const auto nq = static_cast<size_t>(vt->nq);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    size_t compared = 0;
+    for (int n = 0; n < 5; ++n) {
+      std::vector<double> q(nq), qd(nq), p(linked->p_defaults, linked->p_defaults + linked->np);
+      for (size_t i = 0; i < nq; ++i) q[i] = u(rng), qd[i] = u(rng);
+      std::vector<std::vector<double>> a(static_cast<size_t>(vt->nkernels)), b = a;
+      std::vector<double*> oa, ob;
+      for (int k = 0; k < vt->nkernels; ++k) {
+        const auto size = static_cast<size_t>(vt->kernels[k].rows * vt->kernels[k].cols);
+        a[k].assign(size, 0.0), b[k].assign(size, 0.0);
+        oa.push_back(a[k].data()), ob.push_back(b[k].data());
+      }
+      vt->evaluate_all(q.data(), qd.data(), p.data(), oa.data());
+      linked->evaluate_all(q.data(), qd.data(), p.data(), ob.data());
+      for (int k = 0; k < vt->nkernels; ++k) {
+        std::vector<double> one(a[k].size());
+        vt->kernels[k].fn(q.data(), qd.data(), p.data(), one.data());
+        for (size_t e = 0; e < one.size(); ++e) {
+          if (!std::isfinite(b[k][e])) continue;  // outside a loop's or cable's domain
+          ++compared;
+          const double tol = 1e-12 * (1 + std::fabs(b[k][e]));
+          EXPECT_NEAR(a[k][e], b[k][e], tol) << name << " " << vt->kernels[k].name << " " << e;
+          EXPECT_NEAR(one[e], b[k][e], tol) << name << " " << vt->kernels[k].name << " " << e;
+        }
+      }
+    }
+    EXPECT_GT(compared, 500u) << name;  // most entries are finite at these states
+  }
 }
 
 TEST_F(CodegenVectorTrigJit, LibmvecPathAgreesWithInterpreted) {
