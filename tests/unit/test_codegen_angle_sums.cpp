@@ -13,57 +13,12 @@
 #include "compiler/codegen/pipeline.h"
 #include "compiler/codegen/schedule.h"
 #include "compiler/pipeline.h"
+#include "tests/unit/ir_evaluate.h"
 
 namespace sinew::codegen {
 namespace {
 
 namespace fs = std::filesystem;
-
-double call(Fn fn, double a, double b) {
-  switch (fn) {
-    case Fn::Sin: return std::sin(a);
-    case Fn::Cos: return std::cos(a);
-    case Fn::Tan: return std::tan(a);
-    case Fn::Asin: return std::asin(a);
-    case Fn::Acos: return std::acos(a);
-    case Fn::Atan: return std::atan(a);
-    case Fn::Atan2: return std::atan2(a, b);
-    case Fn::Exp: return std::exp(a);
-    case Fn::Log: return std::log(a);
-    case Fn::Abs: return std::fabs(a);
-    case Fn::Sqrt: return std::sqrt(a);
-    case Fn::Pow: return std::pow(a, b);
-  }
-  return NAN;
-}
-
-// every output entry of f, in order
-std::vector<double> values(const Function& f, const std::vector<double>& q,
-                           const std::vector<double>& qd, const std::vector<double>& p) {
-  std::vector<double> v(f.code.size());
-  for (size_t i = 0; i < f.code.size(); ++i) {
-    const Instr& in = f.code[i];
-    const double a = in.a >= 0 ? v[static_cast<size_t>(in.a)] : 0;
-    const double b = in.b >= 0 ? v[static_cast<size_t>(in.b)] : 0;
-    switch (in.op) {
-      case Op::Const: v[i] = in.value; break;
-      case Op::Input:
-        v[i] = in.input == InputKind::Q ? q[in.index] : in.input == InputKind::Qd ? qd[in.index]
-                                                                                 : p[in.index];
-        break;
-      case Op::Add: v[i] = a + b; break;
-      case Op::Sub: v[i] = a - b; break;
-      case Op::Mul: v[i] = a * b; break;
-      case Op::Div: v[i] = a / b; break;
-      case Op::Neg: v[i] = -a; break;
-      case Op::Call: v[i] = call(in.fn, a, b); break;
-    }
-  }
-  std::vector<double> out;
-  for (const auto& entries : f.outputs)
-    for (int e : entries) out.push_back(v[static_cast<size_t>(e)]);
-  return out;
-}
 
 // A Program of one output per expression built by make(b, q0, q1, q2).
 template <class Make>
@@ -113,7 +68,7 @@ TEST(AngleSums, RecognisesAngleAdditionInEveryForm) {
   std::uniform_real_distribution<double> u(-7, 7);
   for (int n = 0; n < 100; ++n) {
     const std::vector<double> q = {u(rng), u(rng), u(rng)};
-    const auto a = values(before, q, {}, {}), b = values(after, q, {}, {});
+    const auto a = ir_outputs(before, q, {}, {}), b = ir_outputs(after, q, {}, {});
     ASSERT_EQ(a.size(), b.size());
     for (size_t e = 0; e < a.size(); ++e) EXPECT_NEAR(a[e], b[e], 1e-14) << e;
   }
@@ -163,8 +118,8 @@ TEST(AngleSums, EverySpecKeepsItsValues) {
     for (int n = 0; n < 10; ++n) {
       std::vector<double> q(nq), qd(nq);
       for (size_t i = 0; i < nq; ++i) q[i] = u(rng), qd[i] = u(rng);
-      const auto a = values(plain.all, q, qd, ks.in.p_defaults),
-                 b = values(sums.all, q, qd, ks.in.p_defaults);
+      const auto a = ir_outputs(plain.all, q, qd, ks.in.p_defaults),
+                 b = ir_outputs(sums.all, q, qd, ks.in.p_defaults);
       ASSERT_EQ(a.size(), b.size());
       for (size_t k = 0; k < a.size(); ++k) {
         if (!std::isfinite(a[k])) continue;  // outside a cable's or loop's domain

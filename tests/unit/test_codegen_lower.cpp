@@ -10,6 +10,7 @@
 #include "compiler/codegen/pipeline.h"
 #include "compiler/codegen/schedule.h"
 #include "compiler/codegen/sincos.h"
+#include "tests/unit/ir_evaluate.h"
 #include "tests/unit/test_codegen_fixtures.h"
 
 namespace sinew::codegen {
@@ -35,27 +36,9 @@ struct OneExpr {
   Function lower1(const GiNaC::ex& e) const { return lower_model(ks(scalar(e))).kernels[0]; }
 };
 
-// output 0 of f at (q, p): enough of an evaluator for the ops these tests produce
+// output 0 of f at (q, p)
 double value_of(const Function& f, const std::vector<double>& q, const std::vector<double>& p) {
-  std::vector<double> v(f.code.size());
-  for (size_t i = 0; i < f.code.size(); ++i) {
-    const Instr& in = f.code[i];
-    const double a = in.a >= 0 ? v[static_cast<size_t>(in.a)] : 0;
-    const double b = in.b >= 0 ? v[static_cast<size_t>(in.b)] : 0;
-    switch (in.op) {
-      case Op::Const: v[i] = in.value; break;
-      case Op::Input: v[i] = in.input == InputKind::P ? p[in.index] : q[in.index]; break;
-      case Op::Add: v[i] = a + b; break;
-      case Op::Sub: v[i] = a - b; break;
-      case Op::Mul: v[i] = a * b; break;
-      case Op::Div: v[i] = a / b; break;
-      case Op::Neg: v[i] = -a; break;
-      case Op::Call:
-        v[i] = in.fn == Fn::Sin ? std::sin(a) : in.fn == Fn::Cos ? std::cos(a) : NAN;
-        break;
-    }
-  }
-  return v[static_cast<size_t>(f.outputs[0][0])];
+  return ir_outputs(f, q, {}, p)[0];
 }
 
 int calls(const Function& f, const std::string& name) {
