@@ -108,7 +108,8 @@ class Printer {
   // With h: Part::PerCall leaves the hoisted values out and reads them from pc[];
   // Part::Prepare prints only them.
   enum class Part { All, PerCall, Prepare };
-  // batch_trig: sin/cos pairs of inputs go through sincos4 (EmitOptions::vector_trig)
+  // batch_trig: sines and cosines of inputs and of sums of inputs go through sincos4
+  // (EmitOptions::vector_trig)
   explicit Printer(const Function& f, const Hoisting* h = nullptr, Part part = Part::All,
                    bool batch_trig = false)
       : f_(f), temp_(f.code.size(), -1), h_(h), part_(part), batch_trig_(batch_trig) {
@@ -156,10 +157,11 @@ class Printer {
       if (early[i]) s << "const double " << operand(i) << " = " << expr(f_.code[i]) << ";\n";
     const std::string name = "trig" + std::to_string(begin);
     if (!batch.empty()) {
-      // The arguments go in as scalars, four per call: an array of them written here
-      // and read back as one vector would stall on store forwarding (~17 ns a call at
-      // n = 7, a quarter of the kernel); the results come back as vectors, which the
-      // scalar reads below take without a stall.
+      // The arguments go in as scalars, four per call: an array of them written here and
+      // read back as one vector cannot be forwarded from the stores and waits for them
+      // (~17 ns for 8 arguments in a microbenchmark, ~2 ns in the chain_7 kernel, where
+      // other work overlaps it); the results come back as vectors, which the scalar reads
+      // below take without a stall.
       const size_t n = (batch.size() + 3) / 4 * 4;  // whole vectors of 4
       s << "double " << name << "_s[" << n << "], " << name << "_c[" << n << "];\n";
       for (size_t v = 0; v < n; v += 4) {
