@@ -186,9 +186,10 @@ Command add_compile(CLI::App& app) {
                   "default: all")
       ->delimiter(',');
   sub->add_flag("--vector-trig", o->vector_trig,
-                "sines and cosines of the coordinates in batches of 4 (glibc's libmvec, at most "
-                "4 ulp) when the generated source is compiled with -mavx2 -DSINEW_LIBMVEC and "
-                "linked with -lmvec; one std::sin/std::cos pair at a time otherwise "
+                "sines and cosines in batches of 4, of sums of coordinates too (the absolute "
+                "angles, instead of angle addition): an inline polynomial (at most 2 ulp) when "
+                "the generated source is compiled with -mavx2 -mfma, glibc's libmvec with "
+                "-mavx2 -DSINEW_LIBMVEC -lmvec, one std::sin/std::cos pair at a time otherwise "
                 "(docs/codegen.md)");
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
