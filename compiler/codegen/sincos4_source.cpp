@@ -5,9 +5,11 @@ namespace sinew::codegen {
 // The AVX2 path, in order:
 //  - k = round(x 2/pi) and r = x - k pi/2 by Cody-Waite reduction with pi/2 in three parts
 //    (33, 33 and 53 bits, the split of fdlibm's __ieee754_rem_pio2): k (pi/2)_1 is exact
-//    and x - k (pi/2)_1 has no rounding error for |x| <= 1e5 (|k| < 2^17); the two
-//    further parts are taken off with one rounding each (fused multiply-adds), so r is
-//    within about an ulp of x - k pi/2 even next to a multiple of pi/2; larger arguments,
+//    and x - k (pi/2)_1 has no rounding error for |x| <= 1e5 (|k| < 2^17); the second part
+//    is taken off with one rounding (a fused multiply-add); the third changes r by less
+//    than 1.3e-16 absolute, so the polynomials use r without it and only the leading term
+//    of sin r, where it matters next to a multiple of pi/2, gets it (off the critical path:
+//    one multiply-add less on it); larger arguments,
 //    infinities and NaN are redone with std::sin and std::cos after the vector part (one
 //    predictable branch).
 //  - sin r = r + r z (-1/3! + z/5! - ...), cos r = 1 + z (-1/2! + z/4! - ...), z = r^2:
@@ -36,8 +38,10 @@ inline void sincos4_avx2(__m256d x, double* sin_out, double* cos_out) noexcept {
   const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, _mm256_set1_pd(0.63661977236758138)),
                                     _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   const __m256d r_hi = _mm256_fnmadd_pd(k, _mm256_set1_pd(1.5707963267341256), x);
-  const __m256d r_mid = _mm256_fnmadd_pd(k, _mm256_set1_pd(6.077100506303966e-11), r_hi);
-  const __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(2.0222662487959506e-21), r_mid);
+  const __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(6.077100506303966e-11), r_hi);
+  // the third part changes r by < 1e-16 relative except next to a multiple of pi/2, where
+  // only the leading term of sin r notices it: it is taken off there, off the critical path
+  const __m256d r_lo = _mm256_fnmadd_pd(k, _mm256_set1_pd(2.0222662487959506e-21), r);
   const __m256d z = _mm256_mul_pd(r, r);
   const __m256d z2 = _mm256_mul_pd(z, z);
   const __m256d z4 = _mm256_mul_pd(z2, z2);
@@ -49,7 +53,7 @@ inline void sincos4_avx2(__m256d x, double* sin_out, double* cos_out) noexcept {
                                       _mm256_set1_pd(-2.505210838544172e-08));
   const __m256d s03 = _mm256_fmadd_pd(z2, s23, s01);
   const __m256d s46 = _mm256_fmadd_pd(z2, _mm256_set1_pd(-7.6471637318198164e-13), s45);
-  const __m256d sin_r = _mm256_fmadd_pd(_mm256_mul_pd(r, z), _mm256_fmadd_pd(z4, s46, s03), r);
+  const __m256d sin_r = _mm256_fmadd_pd(_mm256_mul_pd(r, z), _mm256_fmadd_pd(z4, s46, s03), r_lo);
   const __m256d c01 = _mm256_fmadd_pd(z, _mm256_set1_pd(0.041666666666666664),
                                       _mm256_set1_pd(-0.5));
   const __m256d c23 = _mm256_fmadd_pd(z, _mm256_set1_pd(2.4801587301587302e-05),
