@@ -237,7 +237,7 @@ Command add_compile(CLI::App& app) {
                                     : "evaluate_all: all " + std::to_string(n) +
                                           " kernels with shared subexpressions");
             },
-            {o->vector_trig});
+            codegen::LowerOptions::for_vector_trig(o->vector_trig));
         progress.done("lowered " + std::to_string(ks.kernels.size()) + " kernels and evaluate_all");
         progress.begin("emitting C++");
         EmitOptions emit;

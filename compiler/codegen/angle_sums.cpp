@@ -186,32 +186,7 @@ Program direct_angle_sums(const Program& prog, int* replaced) {
       ++count;
       continue;
     }
-    switch (in.op) {
-      case Op::Const:
-        nv[i] = b.constant(in.value);
-        break;
-      case Op::Input:
-        nv[i] = b.input(in.input, in.index);
-        break;
-      case Op::Add:
-        nv[i] = b.add(nv[in.a], nv[in.b]);
-        break;
-      case Op::Sub:
-        nv[i] = b.sub(nv[in.a], nv[in.b]);
-        break;
-      case Op::Mul:
-        nv[i] = b.mul(nv[in.a], nv[in.b]);
-        break;
-      case Op::Div:
-        nv[i] = b.div(nv[in.a], nv[in.b]);
-        break;
-      case Op::Neg:
-        nv[i] = b.neg(nv[in.a]);
-        break;
-      case Op::Call:
-        nv[i] = b.call(in.fn, nv[in.a], in.b >= 0 ? nv[in.b] : -1);
-        break;
-    }
+    nv[i] = b.copy(in, nv);
   }
   for (const auto& entries : prog.outputs) {
     out.outputs.emplace_back();

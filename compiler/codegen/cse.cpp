@@ -177,4 +177,26 @@ int Builder::call(Fn fn, int a, int b) {
   return intern(in);
 }
 
+int Builder::copy(const Instr& in, const std::vector<int>& nv) {
+  switch (in.op) {
+    case Op::Const:
+      return constant(in.value);
+    case Op::Input:
+      return input(in.input, in.index);
+    case Op::Add:
+      return add(nv[in.a], nv[in.b]);
+    case Op::Sub:
+      return sub(nv[in.a], nv[in.b]);
+    case Op::Mul:
+      return mul(nv[in.a], nv[in.b]);
+    case Op::Div:
+      return div(nv[in.a], nv[in.b]);
+    case Op::Neg:
+      return neg(nv[in.a]);
+    case Op::Call:
+      return call(in.fn, nv[in.a], in.b >= 0 ? nv[in.b] : -1);
+  }
+  return -1;  // unreachable: every Op is handled above
+}
+
 }  // namespace sinew::codegen

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <tuple>
+#include <vector>
 
 #include "compiler/codegen/ir.h"
 
@@ -31,6 +32,9 @@ class Builder {
   int neg(int a);
   // b only for two-argument functions (atan2(a, b), pow(a, b)).
   int call(Fn fn, int a, int b = -1);
+  // in, with its operands renamed through nv (old value -> value of this Builder): how a
+  // pass that rebuilds a Program copies the values it leaves alone
+  int copy(const Instr& in, const std::vector<int>& nv);
 
   const Instr& at(int v) const { return prog_.values[v]; }
   bool is_const(int v, double c) const { return at(v).op == Op::Const && at(v).value == c; }

@@ -62,7 +62,8 @@ int run(const std::string& cmd, std::string& output) {
 }  // namespace
 
 std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts) {
-  GeneratedFiles files = emit_model(ks, codegen::lower_model(ks, {}, {opts.emit.vector_trig}), opts.emit);
+  const codegen::LowerOptions lower = codegen::LowerOptions::for_vector_trig(opts.emit.vector_trig);
+  GeneratedFiles files = emit_model(ks, codegen::lower_model(ks, {}, lower), opts.emit);
   const std::string cxx = compiler_of(opts);
   std::vector<std::string> flags = {"-O2",   "-std=c++17", "-shared", "-fPIC",
                                     "-Wall", "-Wextra",    "-Werror"};

@@ -2,6 +2,7 @@
 
 #include "compiler/codegen/angle_sums.h"
 #include "compiler/codegen/lower.h"
+#include "compiler/codegen/reassociate.h"
 #include "compiler/codegen/schedule.h"
 #include "compiler/codegen/sincos.h"
 #include "compiler/codegen/validate.h"
@@ -19,6 +20,7 @@ static Function lower_and_schedule(const KernelSet& ks, const std::vector<int>& 
                                    const LowerOptions& options) {
   Program prog = lower(ks, kernels);
   if (options.angle_sums) prog = direct_angle_sums(prog);
+  if (options.reassociate) prog = reassociate(prog);
   pair_sincos(prog);
   return schedule(prog);
 }

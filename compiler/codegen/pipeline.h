@@ -1,7 +1,7 @@
 // The code generation pipeline as a flat list of passes, from a KernelSet to the
 // straight-line functions the emitters print:
 //   validate -> lower (+ CSE, power lowering, constant folding) [-> direct_angle_sums]
-//   -> pair_sincos -> schedule
+//   [-> reassociate] -> pair_sincos -> schedule
 // once per kernel (each kernel function has its own CSE) and once for all kernels together
 // (evaluate_all, model-wide CSE).
 #pragma once
@@ -29,6 +29,13 @@ struct LowerOptions {
   // (compiler/codegen/angle_sums.h): pays only with vectorised sines and cosines, so
   // `sinew compile --vector-trig` and JitOptions set it with EmitOptions::vector_trig.
   bool angle_sums = false;
+  // Sums and products regrouped by when their terms are ready (compiler/codegen/
+  // reassociate.h): shortens the longest dependency path, changes the rounding by ulps.
+  bool reassociate = false;
+
+  // What `sinew compile --vector-trig` and JitOptions::emit.vector_trig lower with: both
+  // passes are for kernels timed against the latency of their sines and cosines.
+  static LowerOptions for_vector_trig(bool on) { return {on, on}; }
 };
 
 LoweredModel lower_model(const KernelSet& ks, const LowerProgress& on_kernel = {},
