@@ -189,8 +189,8 @@ Command add_compile(CLI::App& app) {
                 "sines and cosines in batches of 4, of sums of coordinates too (the absolute "
                 "angles, instead of angle addition): an inline polynomial (at most 2 ulp) when "
                 "the generated source is compiled with -mavx2 -mfma, glibc's libmvec with "
-                "-mavx2 -DSINEW_LIBMVEC -lmvec, one std::sin/std::cos pair at a time otherwise "
-                "(docs/codegen.md)");
+                "-mavx2 -DSINEW_LIBMVEC -lmvec, one std::sin/std::cos pair at a time otherwise; "
+                "sums and products regrouped so the terms ready first go first (docs/codegen.md)");
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
                 "stderr is a terminal)");
