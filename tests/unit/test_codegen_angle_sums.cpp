@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,13 +11,11 @@
 #include "compiler/codegen/cse.h"
 #include "compiler/codegen/pipeline.h"
 #include "compiler/codegen/schedule.h"
-#include "compiler/pipeline.h"
 #include "tests/unit/ir_evaluate.h"
+#include "tests/unit/spec_lowerings.h"
 
 namespace sinew::codegen {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A Program of one output per expression built by make(b, q0, q1, q2).
 template <class Make>
@@ -105,29 +102,14 @@ TEST(AngleSums, LeavesEverythingElseAlone) {
 // pass (the IR evaluated directly, at random states), and none needs more operations.
 TEST(AngleSums, EverySpecKeepsItsValues) {
   int specs = 0, fewer = 0;
-  for (const auto& e : fs::directory_iterator(std::string(SINEW_SOURCE_DIR) + "/specs")) {
-    if (e.path().extension() != ".yaml") continue;
+  for (const auto& [name, ks] : spec_kernel_sets()) {
     ++specs;
-    CompileOptions o;
-    o.build.dynamics = DynamicsMode::Auto;
-    const KernelSet ks = compile_spec(e.path().string(), o).kernels;
-    const LoweredModel plain = lower_model(ks), sums = lower_model(ks, {}, {true});
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-1.5, 1.5);
-    const size_t nq = ks.in.q.size();
-    for (int n = 0; n < 10; ++n) {
-      std::vector<double> q(nq), qd(nq);
-      for (size_t i = 0; i < nq; ++i) q[i] = u(rng), qd[i] = u(rng);
-      const auto a = ir_outputs(plain.all, q, qd, ks.in.p_defaults),
-                 b = ir_outputs(sums.all, q, qd, ks.in.p_defaults);
-      ASSERT_EQ(a.size(), b.size());
-      for (size_t k = 0; k < a.size(); ++k) {
-        if (!std::isfinite(a[k])) continue;  // outside a cable's or loop's domain
-        EXPECT_NEAR(a[k], b[k], 1e-11 * (1 + std::fabs(a[k]))) << e.path().filename() << " " << k;
-      }
-    }
-    const int ops_plain = count_ops(plain.all).total(), ops_sums = count_ops(sums.all).total();
-    EXPECT_LE(ops_sums, ops_plain) << e.path().filename();
+    LowerOptions sums;
+    sums.angle_sums = true;
+    const LoweredModel plain = lower_model(ks), with = lower_model(ks, {}, sums);
+    expect_same_outputs(plain.all, with.all, ks, 11, 1e-12, name);
+    const int ops_plain = count_ops(plain.all).total(), ops_sums = count_ops(with.all).total();
+    EXPECT_LE(ops_sums, ops_plain) << name;
     fewer += ops_sums < ops_plain;
   }
   EXPECT_GE(specs, 10);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,13 +11,11 @@
 #include "compiler/codegen/pipeline.h"
 #include "compiler/codegen/reassociate.h"
 #include "compiler/codegen/schedule.h"
-#include "compiler/pipeline.h"
 #include "tests/unit/ir_evaluate.h"
+#include "tests/unit/spec_lowerings.h"
 
 namespace sinew::codegen {
 namespace {
-
-namespace fs = std::filesystem;
 
 // Both programs evaluate alike at random (q, p), relative to the largest output.
 void expect_same_values(const Program& a, const Program& b, int nq, int np) {
@@ -104,39 +101,19 @@ TEST(Reassociate, LeavesSharedPartialSumsShared) {
 // operations and has no longer a path than with the angle sums alone.
 TEST(Reassociate, EverySpecKeepsItsValuesWithAShorterPath) {
   int specs = 0, shorter = 0;
-  for (const auto& e : fs::directory_iterator(std::string(SINEW_SOURCE_DIR) + "/specs")) {
-    if (e.path().extension() != ".yaml") continue;
+  for (const auto& [name, ks] : spec_kernel_sets()) {
     ++specs;
-    CompileOptions o;
-    o.build.dynamics = DynamicsMode::Auto;
-    const KernelSet ks = compile_spec(e.path().string(), o).kernels;
     LowerOptions sums_only;
     sums_only.angle_sums = true;
     const LoweredModel a = lower_model(ks, {}, sums_only),
                        b = lower_model(ks, {}, LowerOptions::for_vector_trig(true));
-    std::mt19937 rng(13);
-    std::uniform_real_distribution<double> u(-1.5, 1.5);
-    const size_t nq = ks.in.q.size();
-    for (int n = 0; n < 10; ++n) {
-      std::vector<double> q(nq), qd(nq);
-      for (size_t i = 0; i < nq; ++i) q[i] = u(rng), qd[i] = u(rng);
-      const auto va = ir_outputs(a.all, q, qd, ks.in.p_defaults),
-                 vb = ir_outputs(b.all, q, qd, ks.in.p_defaults);
-      ASSERT_EQ(va.size(), vb.size());
-      double scale = 0;
-      for (double x : va)
-        if (std::isfinite(x)) scale = std::max(scale, std::fabs(x));
-      for (size_t k = 0; k < va.size(); ++k) {
-        if (!std::isfinite(va[k])) continue;  // outside a cable's or loop's domain
-        EXPECT_NEAR(va[k], vb[k], 1e-12 * (1 + scale)) << e.path().filename() << " " << k;
-      }
-    }
-    EXPECT_LE(count_ops(b.all).total(), count_ops(a.all).total()) << e.path().filename();
-    EXPECT_LE(critical_path(b.all), critical_path(a.all)) << e.path().filename();
+    expect_same_outputs(a.all, b.all, ks, 13, 1e-12, name);
+    EXPECT_LE(count_ops(b.all).total(), count_ops(a.all).total()) << name;
+    EXPECT_LE(critical_path(b.all), critical_path(a.all)) << name;
     shorter += critical_path(b.all) < critical_path(a.all);
     for (size_t k = 0; k < a.kernels.size(); ++k)
       EXPECT_LE(count_ops(b.kernels[k]).total(), count_ops(a.kernels[k]).total())
-          << e.path().filename() << " kernel " << k;
+          << name << " kernel " << k;
   }
   EXPECT_GE(specs, 10);
   EXPECT_GE(shorter, 10);  // all eleven today
