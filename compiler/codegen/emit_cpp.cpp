@@ -1,6 +1,7 @@
 #include "compiler/codegen/emit_cpp.h"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -129,8 +130,28 @@ class Printer {
     return "t" + std::to_string(temp_[i]);
   }
 
-  // declarations of code[begin, end)
-  void code(std::ostream& s, int begin, int end) const {
+  // declarations of code[begin, end); with k, also the stores of its entries (values of
+  // f.outputs, row-major), each right after the declaration of its value: an entry kept
+  // until the end of the function keeps a register or a stack slot (at n = 7 the mass
+  // matrix's 28 distinct entries spilled), one stored at once frees it. Entries whose value
+  // is not declared here (leaves, pc[], earlier sections) are stored first.
+  void code(std::ostream& s, int begin, int end, const Kernel* k = nullptr,
+            const std::vector<int>* entries = nullptr) const {
+    std::map<int, std::vector<int>> stored_at;  // value -> its entries
+    if (k) {
+      for (int e = 0; e < static_cast<int>(entries->size()); ++e) {
+        const int v = (*entries)[e];
+        if (printed(v) && v >= begin && v < end)
+          stored_at[v].push_back(e);
+        else
+          store(s, *k, *entries, e);
+      }
+    }
+    auto declared = [&](int i) {
+      const auto it = stored_at.find(i);
+      if (it != stored_at.end())
+        for (int e : it->second) store(s, *k, *entries, e);
+    };
     // with batch_trig, the sines and cosines of inputs and of sums of inputs in the range
     // (compiler/codegen/angle_sums.h), computed first in one batch of sincos4 calls (their
     // arguments are available from the start; the sums are declared before the batch);
@@ -154,7 +175,10 @@ class Printer {
     std::vector<bool> early(f_.code.size(), false);  // sums declared before the batch
     for (int i : batch) mark_sum(f_.code[i].a, begin, early);
     for (int i = begin; i < end; ++i)
-      if (early[i]) s << "const double " << operand(i) << " = " << expr(f_.code[i]) << ";\n";
+      if (early[i]) {
+        s << "const double " << operand(i) << " = " << expr(f_.code[i]) << ";\n";
+        declared(i);
+      }
     const std::string name = "trig" + std::to_string(begin);
     if (!batch.empty()) {
       // The arguments go in as scalars, four per call: an array of them written here and
@@ -180,37 +204,34 @@ class Printer {
       const Instr& in = f_.code[i];
       if (!printed(i) || early[i]) continue;
       const auto found = std::find(batch.begin(), batch.end(), i);
-      const size_t k = static_cast<size_t>(found - batch.begin());
+      const size_t b = static_cast<size_t>(found - batch.begin());
       if (found != batch.end() && in.partner < 0) {
-        s << "const double " << operand(i) << " = " << from_batch(i, k) << ";\n";
-        continue;
-      }
-      if (in.partner >= 0) {
+        s << "const double " << operand(i) << " = " << from_batch(i, b) << ";\n";
+      } else if (in.partner >= 0) {
         if (in.partner < i) continue;  // printed with its first member
-        if (found != batch.end()) {
-          s << "const double " << operand(i) << " = " << from_batch(i, k) << ", "
-            << operand(in.partner) << " = " << from_batch(in.partner, k) << ";\n";
-          continue;
-        }
-        s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
-          << " = " << expr(f_.code[in.partner]) << ";\n";
-        continue;
+        if (found != batch.end())
+          s << "const double " << operand(i) << " = " << from_batch(i, b) << ", "
+            << operand(in.partner) << " = " << from_batch(in.partner, b) << ";\n";
+        else
+          s << "const double " << operand(i) << " = " << expr(in) << ", " << operand(in.partner)
+            << " = " << expr(f_.code[in.partner]) << ";\n";
+        declared(in.partner);
+      } else {
+        s << "const double " << operand(i) << " = " << expr(in) << ";\n";
       }
-      s << "const double " << operand(i) << " = " << expr(in) << ";\n";
+      declared(i);
     }
   }
 
   // sincos4 batches printed so far (the source needs the helper when any printer made one)
   int batches() const { return batches_; }
 
-  void stores(std::ostream& s, const Kernel& k, const std::vector<int>& entries) const {
-    for (int r = 0, e = 0; r < k.rows(); ++r)
-      for (int c = 0; c < k.cols(); ++c, ++e)
-        s << "out[" << e << "] = " << operand(entries[e]) << ";  // "
-          << comment_text(entry_label(k, r, c)) << "\n";
+ private:
+  void store(std::ostream& s, const Kernel& k, const std::vector<int>& entries, int e) const {
+    s << "out[" << e << "] = " << operand(entries[e]) << ";  // "
+      << comment_text(entry_label(k, e / k.cols(), e % k.cols())) << "\n";
   }
 
- private:
   std::string expr(const Instr& in) const {
     // operands come in Builder order: constants first in products ("2.0 * t3")
     auto bin = [&](const char* op) { return operand(in.a) + " " + op + " " + operand(in.b); };
@@ -301,7 +322,8 @@ std::string emit_header(const KernelSet& ks, const LoweredModel& lm) {
     << "//     qd:  " << in.q.size()
     << " velocities; read only by kernels marked 'uses qd', may be null for the others\n"
     << "//     p:   " << in.p.size() << " parameters (below)\n"
-    << "//     out: rows*cols doubles, row-major\n"
+    << "//     out: rows*cols doubles, row-major; it must not overlap q, qd or p (entries are\n"
+    << "//          stored as soon as they are computed)\n"
     << "//   Kernels do not allocate, throw or touch globals; they are reentrant.\n"
     << "//   " << m << "_evaluate_all(q, qd, p, outs): all kernels at once, sharing\n"
     << "//     subexpressions; outs[k] is the out of kernel k (numbered below) or null to\n"
@@ -339,6 +361,7 @@ std::string emit_header(const KernelSet& ks, const LoweredModel& lm) {
     << evaluate_all_signature(m) << ";\n"
     << "// evaluate_all in two parts: prepare once per parameter set (pc: " << m << "_npc\n"
     << "// doubles, the values that depend on p alone), then evaluate_all_prepared per call\n"
+    << "// (the outs must not overlap pc either)\n"
     << prepare_signature(m) << ";\n"
     << evaluate_all_prepared_signature(m) << ";\n"
     << "extern \"C\" const sinew_model_info* " << m << "_model_info(void);\n";
@@ -363,8 +386,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
       << "// ops: " << ops_summary(count_ops(f)) << "\n"
       << signature(m, kn.name) << " {\n";
     unused_inputs(s, f, kn.rows() * kn.cols() > 0, "out");
-    pr.code(s, 0, static_cast<int>(f.code.size()));
-    pr.stores(s, kn, f.outputs[0]);
+    pr.code(s, 0, static_cast<int>(f.code.size()), &kn, &f.outputs[0]);
     s << "}\n\n";
     batches += pr.batches();
   }
@@ -381,8 +403,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
   for (size_t k = 0; k < nk; ++k) {
     const Kernel& kn = ks.kernels[k];
     s << "if (double* const out = outs[" << k << "]) {  // " << kn.name << " " << shape(kn) << "\n";
-    pr.code(s, all.sections[k], all.section_end(static_cast<int>(k)));
-    pr.stores(s, kn, all.outputs[k]);
+    pr.code(s, all.sections[k], all.section_end(static_cast<int>(k)), &kn, &all.outputs[k]);
     s << "}\n";
   }
   s << "}\n\n";
@@ -427,8 +448,7 @@ std::string emit_source(const KernelSet& ks, const LoweredModel& lm,
       const Kernel& kn = ks.kernels[k];
       s << "if (double* const out = outs[" << k << "]) {  // " << kn.name << " " << shape(kn)
         << "\n";
-      per.code(s, all.sections[k], all.section_end(static_cast<int>(k)));
-      per.stores(s, kn, all.outputs[k]);
+      per.code(s, all.sections[k], all.section_end(static_cast<int>(k)), &kn, &all.outputs[k]);
       s << "}\n";
     }
     s << "}\n\n";

@@ -109,13 +109,13 @@ extern "C" void double_pendulum_minus_potential_gradient(const double* q, const 
   const double t43 = t38 + t42;
   const double t44 = t32 + t43;
   const double t45 = -t44;
+  out[0] = t45;  // potential_gradient[q_ankle]
   const double t46 = p[1] * t30;
   const double t47 = t29 * t46;
   const double t48 = t36 * t33;
   const double t49 = t37 + t48;
   const double t50 = 0.040000000000000001 * t49;
   const double t51 = t47 - t50;
-  out[0] = t45;  // potential_gradient[q_ankle]
   out[1] = t51;  // potential_gradient[q_knee]
 }
 
@@ -137,18 +137,18 @@ extern "C" void double_pendulum_minus_potential_hessian(const double* q, const d
   const double t12 = t10 * t11;
   const double t13 = t9 - t12;
   const double t14 = t5 - t13;
+  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
   const double t15 = t3 * t1;
   const double t16 = t4 - t15;
   const double t17 = 0.040000000000000001 * t16;
   const double t18 = p[0] * t11;
   const double t19 = p[1] * t18;
   const double t20 = t17 - t19;
+  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
+  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
   const double t23 = t17 + t22;
-  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
-  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
-  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
   out[3] = t23;  // potential_hessian[q_knee][q_knee]
 }
 
@@ -195,9 +195,9 @@ extern "C" void double_pendulum_minus_cable_length_jacobian(const double* q, con
                                                             const double* p, double* out) noexcept {
   (void)q;
   (void)qd;
+  out[1] = p[1];  // cable_length_jacobian[q_knee]
   const double t0 = -p[0];
   out[0] = t0;  // cable_length_jacobian[q_ankle]
-  out[1] = p[1];  // cable_length_jacobian[q_knee]
 }
 
 // cable_length_hessian [2 x 2]: d2l/dq2 stacked per cable (row cable/q_i), m/rad^2
@@ -269,13 +269,13 @@ extern "C" void double_pendulum_minus_com(const double* q, const double* qd, con
   const double t9 = 0.0001 * t8;
   const double t10 = t5 + t9;
   const double t11 = -t10;
+  out[0] = t11;  // com[x]
   const double t12 = t1 * t7;
   const double t13 = 0.0001 * t12;
   const double t14 = 0.032899999999999999 + t13;
   const double t15 = t2 * t0;
   const double t16 = 0.040000000000000001 * t15;
   const double t17 = t14 - t16;
-  out[0] = t11;  // com[x]
   out[1] = t17;  // com[y]
 }
 
@@ -294,22 +294,22 @@ extern "C" void double_pendulum_minus_com_jacobian(const double* q, const double
   const double t8 = t7 * t1;
   const double t9 = 0.0001 * t8;
   const double t10 = t5 - t9;
+  out[0] = t10;  // com_jacobian[x][q_ankle]
   const double t11 = t3 * t1;
   const double t12 = t4 - t11;
   const double t13 = 0.040000000000000001 * t12;
+  out[1] = t13;  // com_jacobian[x][q_knee]
   const double t14 = t1 * t2;
   const double t15 = 0.040000000000000001 * t14;
   const double t16 = t7 * t0;
   const double t17 = 0.0001 * t16;
   const double t18 = t15 + t17;
   const double t19 = -t18;
+  out[2] = t19;  // com_jacobian[y][q_ankle]
   const double t20 = t3 * t0;
   const double t21 = t14 + t20;
   const double t22 = 0.040000000000000001 * t21;
   const double t23 = -t22;
-  out[0] = t10;  // com_jacobian[x][q_ankle]
-  out[1] = t13;  // com_jacobian[x][q_knee]
-  out[2] = t19;  // com_jacobian[y][q_ankle]
   out[3] = t23;  // com_jacobian[y][q_knee]
 }
 
@@ -362,13 +362,13 @@ extern "C" void double_pendulum_minus_static_residual(const double* q, const dou
   const double t43 = t38 + t42;
   const double t44 = t32 + t43;
   const double t45 = -t44;
+  out[0] = t45;  // static_residual[q_ankle]
   const double t46 = p[1] * t30;
   const double t47 = t29 * t46;
   const double t48 = t36 * t33;
   const double t49 = t37 + t48;
   const double t50 = 0.040000000000000001 * t49;
   const double t51 = t47 - t50;
-  out[0] = t45;  // static_residual[q_ankle]
   out[1] = t51;  // static_residual[q_knee]
 }
 
@@ -391,18 +391,18 @@ extern "C" void double_pendulum_minus_static_residual_jacobian(const double* q, 
   const double t12 = t10 * t11;
   const double t13 = t9 - t12;
   const double t14 = t5 - t13;
+  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
   const double t15 = t3 * t1;
   const double t16 = t4 - t15;
   const double t17 = 0.040000000000000001 * t16;
   const double t18 = p[0] * t11;
   const double t19 = p[1] * t18;
   const double t20 = t17 - t19;
+  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
+  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
   const double t23 = t17 + t22;
-  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
-  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
-  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
   out[3] = t23;  // static_residual_jacobian[q_knee][q_knee]
 }
 
@@ -450,6 +450,7 @@ extern "C" void double_pendulum_minus_static_residual_dp(const double* q, const 
   const double t36 = t8 + t35;
   const double t37 = p[2] * p[4];
   const double t38 = p[0] * t37;
+  out[3] = t38;  // static_residual_dp[q_ankle][l_v]
   const double t39 = 1.2790504329585715e-05 * t38;
   const double t40 = t36 * t39;
   const double t41 = 65.372045046061345 * p[1];
@@ -472,6 +473,7 @@ extern "C" void double_pendulum_minus_static_residual_dp(const double* q, const 
   const double t58 = t46 + t57;
   const double t59 = t58 * t37;
   const double t60 = t40 - t59;
+  out[0] = t60;  // static_residual_dp[q_ankle][r_c]
   const double t61 = q[1] + t42;
   const double t62 = t61 - t3;
   const double t63 = 59787.0 * t62;
@@ -497,33 +499,31 @@ extern "C" void double_pendulum_minus_static_residual_dp(const double* q, const 
   const double t83 = 1.6726044123304398e-05 * t38;
   const double t84 = t82 * t83;
   const double t85 = -t84;
+  out[1] = t85;  // static_residual_dp[q_ankle][r_g]
   const double t86 = p[0] * p[4];
   const double t87 = t58 * t86;
   const double t88 = -t87;
+  out[2] = t88;  // static_residual_dp[q_ankle][K]
   const double t89 = p[0] * p[2];
   const double t90 = t58 * t89;
   const double t91 = -t90;
+  out[4] = t91;  // static_residual_dp[q_ankle][active_ligament]
   const double t92 = p[1] * t37;
   const double t93 = 1.2790504329585715e-05 * t92;
   const double t94 = t36 * t93;
   const double t95 = -t94;
+  out[5] = t95;  // static_residual_dp[q_knee][r_c]
   const double t96 = 1.6726044123304398e-05 * t92;
   const double t97 = t82 * t96;
   const double t98 = t59 + t97;
+  out[6] = t98;  // static_residual_dp[q_knee][r_g]
   const double t99 = p[1] * p[4];
   const double t100 = t58 * t99;
+  out[7] = t100;  // static_residual_dp[q_knee][K]
   const double t101 = -t92;
+  out[8] = t101;  // static_residual_dp[q_knee][l_v]
   const double t102 = p[1] * p[2];
   const double t103 = t58 * t102;
-  out[0] = t60;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t85;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t88;  // static_residual_dp[q_ankle][K]
-  out[3] = t38;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t91;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t95;  // static_residual_dp[q_knee][r_c]
-  out[6] = t98;  // static_residual_dp[q_knee][r_g]
-  out[7] = t100;  // static_residual_dp[q_knee][K]
-  out[8] = t101;  // static_residual_dp[q_knee][l_v]
   out[9] = t103;  // static_residual_dp[q_knee][active_ligament]
 }
 
@@ -533,14 +533,14 @@ extern "C" void double_pendulum_minus_joint_positions(const double* q, const dou
                                                       const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // joint_positions[shank][x]
+  out[1] = 0.032899999999999999;  // joint_positions[shank][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.0511 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[thigh][x]
   const double t4 = 0.0511 * t1;
   const double t5 = 0.032899999999999999 + t4;
-  out[0] = 0.0;  // joint_positions[shank][x]
-  out[1] = 0.032899999999999999;  // joint_positions[shank][y]
-  out[2] = t3;  // joint_positions[thigh][x]
   out[3] = t5;  // joint_positions[thigh][y]
 }
 
@@ -550,6 +550,8 @@ extern "C" void double_pendulum_minus_point_positions(const double* q, const dou
                                                       const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0030000000000000001;  // point_positions[sole_anchor][x]
+  out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
   const double t4 = 5.0 * t2;
@@ -564,15 +566,13 @@ extern "C" void double_pendulum_minus_point_positions(const double* q, const dou
   const double t13 = 0.0001 * t12;
   const double t14 = t7 + t13;
   const double t15 = -t14;
+  out[2] = t15;  // point_positions[thigh_insert][x]
   const double t16 = t1 * t11;
   const double t17 = 0.0001 * t16;
   const double t18 = t5 * t0;
   const double t19 = 0.0030000000000000001 * t18;
   const double t20 = t19 - 0.032899999999999999;
   const double t21 = t17 - t20;
-  out[0] = 0.0030000000000000001;  // point_positions[sole_anchor][x]
-  out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
-  out[2] = t15;  // point_positions[thigh_insert][x]
   out[3] = t21;  // point_positions[thigh_insert][y]
 }
 
@@ -581,17 +581,17 @@ extern "C" void double_pendulum_minus_point_positions(const double* q, const dou
 extern "C" void double_pendulum_minus_pulley_centers(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = 0.0511 * t0;
-  const double t3 = -t2;
-  const double t4 = 0.0511 * t1;
-  const double t5 = 0.032899999999999999 + t4;
   out[0] = 0.0;  // pulley_centers[ankle_pulley][x]
   out[1] = 0.032899999999999999;  // pulley_centers[ankle_pulley][y]
   out[2] = p[0];  // pulley_centers[ankle_pulley][r]
-  out[3] = t3;  // pulley_centers[knee_pulley][x]
-  out[4] = t5;  // pulley_centers[knee_pulley][y]
   out[5] = p[1];  // pulley_centers[knee_pulley][r]
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = 0.0511 * t0;
+  const double t3 = -t2;
+  out[3] = t3;  // pulley_centers[knee_pulley][x]
+  const double t4 = 0.0511 * t1;
+  const double t5 = 0.032899999999999999 + t4;
+  out[4] = t5;  // pulley_centers[knee_pulley][y]
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
@@ -599,14 +599,18 @@ extern "C" void double_pendulum_minus_pulley_centers(const double* q, const doub
 extern "C" void double_pendulum_minus_cable_segments(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
+  out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
   const double t0 = 80.84520834544432 * p[0];
   const double t1 = std::asin(t0);
   const double t2 = 1.8157749899217608 + t1;
   const double t3 = std::sin(t2), t4 = std::cos(t2);
   const double t5 = p[0] * t3;
   const double t6 = -t5;
+  out[2] = t6;  // cable_segments[ligament/0][x1]
   const double t7 = p[0] * t4;
   const double t8 = 0.032899999999999999 + t7;
+  out[3] = t8;  // cable_segments[ligament/0][y1]
   const double t9 = p[0] + p[1];
   const double t10 = 19.569471624266146 * t9;
   const double t11 = -t10;
@@ -616,16 +620,20 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   const double t15 = std::sin(t14), t16 = std::cos(t14);
   const double t17 = p[0] * t15;
   const double t18 = -t17;
+  out[4] = t18;  // cable_segments[ligament/1][x0]
   const double t19 = p[0] * t16;
   const double t20 = 0.032899999999999999 + t19;
+  out[5] = t20;  // cable_segments[ligament/1][y0]
   const double t21 = p[1] * t15;
   const double t22 = std::sin(q[0]), t23 = std::cos(q[0]);
   const double t24 = 0.0511 * t22;
   const double t25 = t21 - t24;
+  out[6] = t25;  // cable_segments[ligament/1][x1]
   const double t26 = 0.0511 * t23;
   const double t27 = 0.032899999999999999 + t26;
   const double t28 = p[1] * t16;
   const double t29 = t27 - t28;
+  out[7] = t29;  // cable_segments[ligament/1][y1]
   const double t30 = 65.372045046061345 * p[1];
   const double t31 = std::asin(t30);
   const double t32 = 1.7681918866447774 + t31;
@@ -634,8 +642,10 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   const double t35 = std::sin(t34), t36 = std::cos(t34);
   const double t37 = p[1] * t35;
   const double t38 = t37 - t24;
+  out[8] = t38;  // cable_segments[ligament/2][x0]
   const double t39 = p[1] * t36;
   const double t40 = t27 - t39;
+  out[9] = t40;  // cable_segments[ligament/2][y0]
   const double t41 = std::sin(q[1]), t42 = std::cos(q[1]);
   const double t43 = 5.0 * t41;
   const double t44 = t42 + t43;
@@ -649,23 +659,13 @@ extern "C" void double_pendulum_minus_cable_segments(const double* q, const doub
   const double t52 = 0.0001 * t51;
   const double t53 = t46 + t52;
   const double t54 = -t53;
+  out[10] = t54;  // cable_segments[ligament/2][x1]
   const double t55 = t23 * t50;
   const double t56 = 0.0001 * t55;
   const double t57 = t22 * t44;
   const double t58 = 0.0030000000000000001 * t57;
   const double t59 = t58 - 0.032899999999999999;
   const double t60 = t56 - t59;
-  out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
-  out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-  out[2] = t6;  // cable_segments[ligament/0][x1]
-  out[3] = t8;  // cable_segments[ligament/0][y1]
-  out[4] = t18;  // cable_segments[ligament/1][x0]
-  out[5] = t20;  // cable_segments[ligament/1][y0]
-  out[6] = t25;  // cable_segments[ligament/1][x1]
-  out[7] = t29;  // cable_segments[ligament/1][y1]
-  out[8] = t38;  // cable_segments[ligament/2][x0]
-  out[9] = t40;  // cable_segments[ligament/2][y0]
-  out[10] = t54;  // cable_segments[ligament/2][x1]
   out[11] = t60;  // cable_segments[ligament/2][y1]
 }
 
@@ -786,9 +786,9 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     out[0] = t97;  // cable_lengths[ligament]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [1 x 2]
+    out[1] = p[1];  // cable_length_jacobian[q_knee]
     const double t98 = -p[0];
     out[0] = t98;  // cable_length_jacobian[q_ankle]
-    out[1] = p[1];  // cable_length_jacobian[q_knee]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [2 x 2]
     out[0] = 0.0;  // cable_length_hessian[ligament/q_ankle][q_ankle]
@@ -800,16 +800,16 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     out[0] = t67;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t99 = t39 - t41;
     out[0] = t68;  // com[x]
+    const double t99 = t39 - t41;
     out[1] = t99;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t100 = t41 - t38;
-    const double t101 = -t55;
-    out[0] = t100;  // com_jacobian[x][q_ankle]
     out[1] = t62;  // com_jacobian[x][q_knee]
     out[2] = t68;  // com_jacobian[y][q_ankle]
+    const double t100 = t41 - t38;
+    out[0] = t100;  // com_jacobian[x][q_ankle]
+    const double t101 = -t55;
     out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
@@ -823,6 +823,7 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     out[3] = t66;  // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
+    out[3] = t42;  // static_residual_dp[q_ankle][l_v]
     const double t102 = q[0] + t6;
     const double t103 = t102 - t11;
     const double t104 = 78183.0 * t103;
@@ -851,6 +852,7 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     const double t127 = 1.2790504329585715e-05 * t42;
     const double t128 = t126 * t127;
     const double t129 = t128 - t67;
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
     const double t130 = q[1] + t1;
     const double t131 = t130 - t6;
     const double t132 = 59787.0 * t131;
@@ -876,32 +878,30 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     const double t152 = 1.6726044123304398e-05 * t42;
     const double t153 = t151 * t152;
     const double t154 = -t153;
+    out[1] = t154;  // static_residual_dp[q_ankle][r_g]
     const double t155 = p[0] * p[4];
     const double t156 = t29 * t155;
     const double t157 = -t156;
+    out[2] = t157;  // static_residual_dp[q_ankle][K]
     const double t158 = p[0] * p[2];
     const double t159 = t29 * t158;
     const double t160 = -t159;
+    out[4] = t160;  // static_residual_dp[q_ankle][active_ligament]
     const double t161 = 1.2790504329585715e-05 * t51;
     const double t162 = t126 * t161;
     const double t163 = -t162;
+    out[5] = t163;  // static_residual_dp[q_knee][r_c]
     const double t164 = 1.6726044123304398e-05 * t51;
     const double t165 = t151 * t164;
     const double t166 = t67 + t165;
+    out[6] = t166;  // static_residual_dp[q_knee][r_g]
     const double t167 = p[1] * p[4];
     const double t168 = t29 * t167;
+    out[7] = t168;  // static_residual_dp[q_knee][K]
     const double t169 = -t51;
+    out[8] = t169;  // static_residual_dp[q_knee][l_v]
     const double t170 = p[1] * p[2];
     const double t171 = t29 * t170;
-    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t154;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t157;  // static_residual_dp[q_ankle][K]
-    out[3] = t42;  // static_residual_dp[q_ankle][l_v]
-    out[4] = t160;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t163;  // static_residual_dp[q_knee][r_c]
-    out[6] = t166;  // static_residual_dp[q_knee][r_g]
-    out[7] = t168;  // static_residual_dp[q_knee][K]
-    out[8] = t169;  // static_residual_dp[q_knee][l_v]
     out[9] = t171;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
@@ -925,43 +925,43 @@ extern "C" void double_pendulum_minus_evaluate_all(const double* q, const double
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[10] = t84;  // cable_segments[ligament/2][x1]
+    out[11] = t90;  // cable_segments[ligament/2][y1]
     const double t172 = 1.8157749899217608 + t11;
     const double t173 = std::sin(t172), t174 = std::cos(t172);
     const double t175 = p[0] * t173;
     const double t176 = -t175;
+    out[2] = t176;  // cable_segments[ligament/0][x1]
     const double t177 = p[0] * t174;
     const double t178 = 0.032899999999999999 + t177;
+    out[3] = t178;  // cable_segments[ligament/0][y1]
     const double t179 = 1.5707963267948966 + t6;
     const double t180 = q[0] + t179;
     const double t181 = std::sin(t180), t182 = std::cos(t180);
     const double t183 = p[0] * t181;
     const double t184 = -t183;
+    out[4] = t184;  // cable_segments[ligament/1][x0]
     const double t185 = p[0] * t182;
     const double t186 = 0.032899999999999999 + t185;
+    out[5] = t186;  // cable_segments[ligament/1][y0]
     const double t187 = p[1] * t181;
     const double t188 = t187 - t69;
+    out[6] = t188;  // cable_segments[ligament/1][x1]
     const double t189 = p[1] * t182;
     const double t190 = t72 - t189;
+    out[7] = t190;  // cable_segments[ligament/1][y1]
     const double t191 = 1.7681918866447774 + t1;
     const double t192 = q[1] + t191;
     const double t193 = q[0] + t192;
     const double t194 = std::sin(t193), t195 = std::cos(t193);
     const double t196 = p[1] * t194;
     const double t197 = t196 - t69;
+    out[8] = t197;  // cable_segments[ligament/2][x0]
     const double t198 = p[1] * t195;
     const double t199 = t72 - t198;
-    out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
-    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = t176;  // cable_segments[ligament/0][x1]
-    out[3] = t178;  // cable_segments[ligament/0][y1]
-    out[4] = t184;  // cable_segments[ligament/1][x0]
-    out[5] = t186;  // cable_segments[ligament/1][y0]
-    out[6] = t188;  // cable_segments[ligament/1][x1]
-    out[7] = t190;  // cable_segments[ligament/1][y1]
-    out[8] = t197;  // cable_segments[ligament/2][x0]
     out[9] = t199;  // cable_segments[ligament/2][y0]
-    out[10] = t84;  // cable_segments[ligament/2][x1]
-    out[11] = t90;  // cable_segments[ligament/2][y1]
   }
 }
 
@@ -1187,16 +1187,16 @@ extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, con
     out[0] = t67;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t99 = t39 - t41;
     out[0] = t68;  // com[x]
+    const double t99 = t39 - t41;
     out[1] = t99;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t100 = t41 - t38;
-    const double t101 = -t55;
-    out[0] = t100;  // com_jacobian[x][q_ankle]
     out[1] = t62;  // com_jacobian[x][q_knee]
     out[2] = t68;  // com_jacobian[y][q_ankle]
+    const double t100 = t41 - t38;
+    out[0] = t100;  // com_jacobian[x][q_ankle]
+    const double t101 = -t55;
     out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
@@ -1210,37 +1210,37 @@ extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, con
     out[3] = t66;  // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
+    out[3] = pc[3];  // static_residual_dp[q_ankle][l_v]
+    out[8] = pc[27];  // static_residual_dp[q_knee][l_v]
     const double t102 = q[0] + pc[11];
     const double t103 = t102 - pc[12];
     const double t104 = 78183.0 * t103;
     const double t126 = t104 + pc[13];
     const double t128 = t126 * pc[14];
     const double t129 = t128 - t67;
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
     const double t130 = q[1] + pc[15];
     const double t131 = t130 - pc[11];
     const double t132 = 59787.0 * t131;
     const double t151 = t132 + pc[16];
     const double t153 = t151 * pc[17];
     const double t154 = -t153;
+    out[1] = t154;  // static_residual_dp[q_ankle][r_g]
     const double t156 = t29 * pc[18];
     const double t157 = -t156;
+    out[2] = t157;  // static_residual_dp[q_ankle][K]
     const double t159 = t29 * pc[19];
     const double t160 = -t159;
+    out[4] = t160;  // static_residual_dp[q_ankle][active_ligament]
     const double t162 = t126 * pc[20];
     const double t163 = -t162;
+    out[5] = t163;  // static_residual_dp[q_knee][r_c]
     const double t165 = t151 * pc[21];
     const double t166 = t67 + t165;
-    const double t168 = t29 * pc[22];
-    const double t171 = t29 * pc[23];
-    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t154;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t157;  // static_residual_dp[q_ankle][K]
-    out[3] = pc[3];  // static_residual_dp[q_ankle][l_v]
-    out[4] = t160;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t163;  // static_residual_dp[q_knee][r_c]
     out[6] = t166;  // static_residual_dp[q_knee][r_g]
+    const double t168 = t29 * pc[22];
     out[7] = t168;  // static_residual_dp[q_knee][K]
-    out[8] = pc[27];  // static_residual_dp[q_knee][l_v]
+    const double t171 = t29 * pc[23];
     out[9] = t171;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
@@ -1264,35 +1264,35 @@ extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, con
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[2] = pc[28];  // cable_segments[ligament/0][x1]
+    out[3] = pc[29];  // cable_segments[ligament/0][y1]
+    out[10] = t84;  // cable_segments[ligament/2][x1]
+    out[11] = t90;  // cable_segments[ligament/2][y1]
     const double t180 = q[0] + pc[24];
     const double t181 = std::sin(t180), t182 = std::cos(t180);
     const double t183 = p[0] * t181;
     const double t184 = -t183;
+    out[4] = t184;  // cable_segments[ligament/1][x0]
     const double t185 = p[0] * t182;
     const double t186 = 0.032899999999999999 + t185;
+    out[5] = t186;  // cable_segments[ligament/1][y0]
     const double t187 = p[1] * t181;
     const double t188 = t187 - t69;
+    out[6] = t188;  // cable_segments[ligament/1][x1]
     const double t189 = p[1] * t182;
     const double t190 = t72 - t189;
+    out[7] = t190;  // cable_segments[ligament/1][y1]
     const double t192 = q[1] + pc[25];
     const double t193 = q[0] + t192;
     const double t194 = std::sin(t193), t195 = std::cos(t193);
     const double t196 = p[1] * t194;
     const double t197 = t196 - t69;
+    out[8] = t197;  // cable_segments[ligament/2][x0]
     const double t198 = p[1] * t195;
     const double t199 = t72 - t198;
-    out[0] = 0.0030000000000000001;  // cable_segments[ligament/0][x0]
-    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = pc[28];  // cable_segments[ligament/0][x1]
-    out[3] = pc[29];  // cable_segments[ligament/0][y1]
-    out[4] = t184;  // cable_segments[ligament/1][x0]
-    out[5] = t186;  // cable_segments[ligament/1][y0]
-    out[6] = t188;  // cable_segments[ligament/1][x1]
-    out[7] = t190;  // cable_segments[ligament/1][y1]
-    out[8] = t197;  // cable_segments[ligament/2][x0]
     out[9] = t199;  // cable_segments[ligament/2][y0]
-    out[10] = t84;  // cable_segments[ligament/2][x1]
-    out[11] = t90;  // cable_segments[ligament/2][y1]
   }
 }
 

@@ -112,13 +112,13 @@ extern "C" void double_pendulum_plus_potential_gradient(const double* q, const d
   const double t44 = 0.0001 * t43;
   const double t45 = t40 + t44;
   const double t46 = t34 - t45;
+  out[0] = t46;  // potential_gradient[q_ankle]
   const double t47 = p[1] * t32;
   const double t48 = t31 * t47;
   const double t49 = t38 * t35;
   const double t50 = t39 + t49;
   const double t51 = 0.040000000000000001 * t50;
   const double t52 = t48 - t51;
-  out[0] = t46;  // potential_gradient[q_ankle]
   out[1] = t52;  // potential_gradient[q_knee]
 }
 
@@ -140,18 +140,18 @@ extern "C" void double_pendulum_plus_potential_hessian(const double* q, const do
   const double t12 = t10 * t11;
   const double t13 = t9 - t12;
   const double t14 = t5 - t13;
+  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
   const double t15 = p[0] * t11;
   const double t16 = p[1] * t15;
   const double t17 = t3 * t1;
   const double t18 = t4 - t17;
   const double t19 = 0.040000000000000001 * t18;
   const double t20 = t16 + t19;
+  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
+  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
   const double t23 = t19 + t22;
-  out[0] = t14;  // potential_hessian[q_ankle][q_ankle]
-  out[1] = t20;  // potential_hessian[q_ankle][q_knee]
-  out[2] = t20;  // potential_hessian[q_knee][q_ankle]
   out[3] = t23;  // potential_hessian[q_knee][q_knee]
 }
 
@@ -275,13 +275,13 @@ extern "C" void double_pendulum_plus_com(const double* q, const double* qd, cons
   const double t9 = 0.0001 * t8;
   const double t10 = t5 + t9;
   const double t11 = -t10;
+  out[0] = t11;  // com[x]
   const double t12 = t1 * t7;
   const double t13 = 0.0001 * t12;
   const double t14 = 0.032899999999999999 + t13;
   const double t15 = t2 * t0;
   const double t16 = 0.040000000000000001 * t15;
   const double t17 = t14 - t16;
-  out[0] = t11;  // com[x]
   out[1] = t17;  // com[y]
 }
 
@@ -300,22 +300,22 @@ extern "C" void double_pendulum_plus_com_jacobian(const double* q, const double*
   const double t8 = t7 * t1;
   const double t9 = 0.0001 * t8;
   const double t10 = t5 - t9;
+  out[0] = t10;  // com_jacobian[x][q_ankle]
   const double t11 = t3 * t1;
   const double t12 = t4 - t11;
   const double t13 = 0.040000000000000001 * t12;
+  out[1] = t13;  // com_jacobian[x][q_knee]
   const double t14 = t1 * t2;
   const double t15 = 0.040000000000000001 * t14;
   const double t16 = t7 * t0;
   const double t17 = 0.0001 * t16;
   const double t18 = t15 + t17;
   const double t19 = -t18;
+  out[2] = t19;  // com_jacobian[y][q_ankle]
   const double t20 = t3 * t0;
   const double t21 = t14 + t20;
   const double t22 = 0.040000000000000001 * t21;
   const double t23 = -t22;
-  out[0] = t10;  // com_jacobian[x][q_ankle]
-  out[1] = t13;  // com_jacobian[x][q_knee]
-  out[2] = t19;  // com_jacobian[y][q_ankle]
   out[3] = t23;  // com_jacobian[y][q_knee]
 }
 
@@ -369,13 +369,13 @@ extern "C" void double_pendulum_plus_static_residual(const double* q, const doub
   const double t44 = 0.0001 * t43;
   const double t45 = t40 + t44;
   const double t46 = t34 - t45;
+  out[0] = t46;  // static_residual[q_ankle]
   const double t47 = p[1] * t32;
   const double t48 = t31 * t47;
   const double t49 = t38 * t35;
   const double t50 = t39 + t49;
   const double t51 = 0.040000000000000001 * t50;
   const double t52 = t48 - t51;
-  out[0] = t46;  // static_residual[q_ankle]
   out[1] = t52;  // static_residual[q_knee]
 }
 
@@ -398,18 +398,18 @@ extern "C" void double_pendulum_plus_static_residual_jacobian(const double* q, c
   const double t12 = t10 * t11;
   const double t13 = t9 - t12;
   const double t14 = t5 - t13;
+  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
   const double t15 = p[0] * t11;
   const double t16 = p[1] * t15;
   const double t17 = t3 * t1;
   const double t18 = t4 - t17;
   const double t19 = 0.040000000000000001 * t18;
   const double t20 = t16 + t19;
+  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
+  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
   const double t21 = p[1] * p[1];
   const double t22 = t11 * t21;
   const double t23 = t19 + t22;
-  out[0] = t14;  // static_residual_jacobian[q_ankle][q_ankle]
-  out[1] = t20;  // static_residual_jacobian[q_ankle][q_knee]
-  out[2] = t20;  // static_residual_jacobian[q_knee][q_ankle]
   out[3] = t23;  // static_residual_jacobian[q_knee][q_knee]
 }
 
@@ -481,6 +481,7 @@ extern "C" void double_pendulum_plus_static_residual_dp(const double* q, const d
   const double t60 = t46 + t59;
   const double t61 = t39 * t60;
   const double t62 = t42 + t61;
+  out[0] = t62;  // static_residual_dp[q_ankle][r_c]
   const double t63 = q[1] + t48;
   const double t64 = t63 - t3;
   const double t65 = 59787.0 * t64;
@@ -505,31 +506,30 @@ extern "C" void double_pendulum_plus_static_residual_dp(const double* q, const d
   const double t84 = t65 + t83;
   const double t85 = 1.6726044123304398e-05 * t40;
   const double t86 = t84 * t85;
+  out[1] = t86;  // static_residual_dp[q_ankle][r_g]
   const double t87 = p[0] * p[4];
   const double t88 = t60 * t87;
+  out[2] = t88;  // static_residual_dp[q_ankle][K]
   const double t89 = -t40;
+  out[3] = t89;  // static_residual_dp[q_ankle][l_v]
   const double t90 = p[0] * p[2];
   const double t91 = t60 * t90;
+  out[4] = t91;  // static_residual_dp[q_ankle][active_ligament]
   const double t92 = p[1] * t39;
   const double t93 = 1.2790504329585715e-05 * t92;
   const double t94 = t38 * t93;
+  out[5] = t94;  // static_residual_dp[q_knee][r_c]
   const double t95 = 1.6726044123304398e-05 * t92;
   const double t96 = t84 * t95;
   const double t97 = t61 + t96;
+  out[6] = t97;  // static_residual_dp[q_knee][r_g]
   const double t98 = p[1] * p[4];
   const double t99 = t60 * t98;
+  out[7] = t99;  // static_residual_dp[q_knee][K]
   const double t100 = -t92;
+  out[8] = t100;  // static_residual_dp[q_knee][l_v]
   const double t101 = p[1] * p[2];
   const double t102 = t60 * t101;
-  out[0] = t62;  // static_residual_dp[q_ankle][r_c]
-  out[1] = t86;  // static_residual_dp[q_ankle][r_g]
-  out[2] = t88;  // static_residual_dp[q_ankle][K]
-  out[3] = t89;  // static_residual_dp[q_ankle][l_v]
-  out[4] = t91;  // static_residual_dp[q_ankle][active_ligament]
-  out[5] = t94;  // static_residual_dp[q_knee][r_c]
-  out[6] = t97;  // static_residual_dp[q_knee][r_g]
-  out[7] = t99;  // static_residual_dp[q_knee][K]
-  out[8] = t100;  // static_residual_dp[q_knee][l_v]
   out[9] = t102;  // static_residual_dp[q_knee][active_ligament]
 }
 
@@ -539,14 +539,14 @@ extern "C" void double_pendulum_plus_joint_positions(const double* q, const doub
                                                      const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // joint_positions[shank][x]
+  out[1] = 0.032899999999999999;  // joint_positions[shank][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.0511 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[thigh][x]
   const double t4 = 0.0511 * t1;
   const double t5 = 0.032899999999999999 + t4;
-  out[0] = 0.0;  // joint_positions[shank][x]
-  out[1] = 0.032899999999999999;  // joint_positions[shank][y]
-  out[2] = t3;  // joint_positions[thigh][x]
   out[3] = t5;  // joint_positions[thigh][y]
 }
 
@@ -556,6 +556,8 @@ extern "C" void double_pendulum_plus_point_positions(const double* q, const doub
                                                      const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = -0.0030000000000000001;  // point_positions[sole_anchor][x]
+  out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]), t3 = std::cos(q[1]);
   const double t4 = 5.0 * t2;
@@ -570,15 +572,13 @@ extern "C" void double_pendulum_plus_point_positions(const double* q, const doub
   const double t13 = 0.0001 * t12;
   const double t14 = t7 + t13;
   const double t15 = -t14;
+  out[2] = t15;  // point_positions[thigh_insert][x]
   const double t16 = t1 * t11;
   const double t17 = 0.0001 * t16;
   const double t18 = t5 * t0;
   const double t19 = 0.0030000000000000001 * t18;
   const double t20 = t19 - 0.032899999999999999;
   const double t21 = t17 - t20;
-  out[0] = -0.0030000000000000001;  // point_positions[sole_anchor][x]
-  out[1] = 0.020899999999999998;  // point_positions[sole_anchor][y]
-  out[2] = t15;  // point_positions[thigh_insert][x]
   out[3] = t21;  // point_positions[thigh_insert][y]
 }
 
@@ -587,17 +587,17 @@ extern "C" void double_pendulum_plus_point_positions(const double* q, const doub
 extern "C" void double_pendulum_plus_pulley_centers(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
-  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
-  const double t2 = 0.0511 * t0;
-  const double t3 = -t2;
-  const double t4 = 0.0511 * t1;
-  const double t5 = 0.032899999999999999 + t4;
   out[0] = 0.0;  // pulley_centers[ankle_pulley][x]
   out[1] = 0.032899999999999999;  // pulley_centers[ankle_pulley][y]
   out[2] = p[0];  // pulley_centers[ankle_pulley][r]
-  out[3] = t3;  // pulley_centers[knee_pulley][x]
-  out[4] = t5;  // pulley_centers[knee_pulley][y]
   out[5] = p[1];  // pulley_centers[knee_pulley][r]
+  const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
+  const double t2 = 0.0511 * t0;
+  const double t3 = -t2;
+  out[3] = t3;  // pulley_centers[knee_pulley][x]
+  const double t4 = 0.0511 * t1;
+  const double t5 = 0.032899999999999999 + t4;
+  out[4] = t5;  // pulley_centers[knee_pulley][y]
 }
 
 // cable_segments [3 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
@@ -605,14 +605,18 @@ extern "C" void double_pendulum_plus_pulley_centers(const double* q, const doubl
 extern "C" void double_pendulum_plus_cable_segments(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
+  out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
   const double t0 = 80.84520834544432 * p[0];
   const double t1 = -t0;
   const double t2 = std::asin(t1);
   const double t3 = 1.3258176636680326 + t2;
   const double t4 = std::sin(t3), t5 = std::cos(t3);
   const double t6 = p[0] * t4;
+  out[2] = t6;  // cable_segments[ligament/0][x1]
   const double t7 = p[0] * t5;
   const double t8 = 0.032899999999999999 - t7;
+  out[3] = t8;  // cable_segments[ligament/0][y1]
   const double t9 = p[1] - p[0];
   const double t10 = 19.569471624266146 * t9;
   const double t11 = -t10;
@@ -621,16 +625,20 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t14 = q[0] + t13;
   const double t15 = std::sin(t14), t16 = std::cos(t14);
   const double t17 = p[0] * t15;
+  out[4] = t17;  // cable_segments[ligament/1][x0]
   const double t18 = p[0] * t16;
   const double t19 = 0.032899999999999999 - t18;
+  out[5] = t19;  // cable_segments[ligament/1][y0]
   const double t20 = p[1] * t15;
   const double t21 = std::sin(q[0]), t22 = std::cos(q[0]);
   const double t23 = 0.0511 * t21;
   const double t24 = t20 - t23;
+  out[6] = t24;  // cable_segments[ligament/1][x1]
   const double t25 = 0.0511 * t22;
   const double t26 = 0.032899999999999999 + t25;
   const double t27 = p[1] * t16;
   const double t28 = t26 - t27;
+  out[7] = t28;  // cable_segments[ligament/1][y1]
   const double t29 = 65.372045046061345 * p[1];
   const double t30 = std::asin(t29);
   const double t31 = 1.7681918866447774 + t30;
@@ -639,8 +647,10 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t34 = std::sin(t33), t35 = std::cos(t33);
   const double t36 = p[1] * t34;
   const double t37 = t36 - t23;
+  out[8] = t37;  // cable_segments[ligament/2][x0]
   const double t38 = p[1] * t35;
   const double t39 = t26 - t38;
+  out[9] = t39;  // cable_segments[ligament/2][y0]
   const double t40 = std::sin(q[1]), t41 = std::cos(q[1]);
   const double t42 = 5.0 * t40;
   const double t43 = t41 + t42;
@@ -654,23 +664,13 @@ extern "C" void double_pendulum_plus_cable_segments(const double* q, const doubl
   const double t51 = 0.0001 * t50;
   const double t52 = t45 + t51;
   const double t53 = -t52;
+  out[10] = t53;  // cable_segments[ligament/2][x1]
   const double t54 = t22 * t49;
   const double t55 = 0.0001 * t54;
   const double t56 = t21 * t43;
   const double t57 = 0.0030000000000000001 * t56;
   const double t58 = t57 - 0.032899999999999999;
   const double t59 = t55 - t58;
-  out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
-  out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-  out[2] = t6;  // cable_segments[ligament/0][x1]
-  out[3] = t8;  // cable_segments[ligament/0][y1]
-  out[4] = t17;  // cable_segments[ligament/1][x0]
-  out[5] = t19;  // cable_segments[ligament/1][y0]
-  out[6] = t24;  // cable_segments[ligament/1][x1]
-  out[7] = t28;  // cable_segments[ligament/1][y1]
-  out[8] = t37;  // cable_segments[ligament/2][x0]
-  out[9] = t39;  // cable_segments[ligament/2][y0]
-  out[10] = t53;  // cable_segments[ligament/2][x1]
   out[11] = t59;  // cable_segments[ligament/2][y1]
 }
 
@@ -805,16 +805,16 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[0] = t68;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t99 = t41 - t43;
     out[0] = t69;  // com[x]
+    const double t99 = t41 - t43;
     out[1] = t99;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t100 = t43 - t40;
-    const double t101 = -t56;
-    out[0] = t100;  // com_jacobian[x][q_ankle]
     out[1] = t64;  // com_jacobian[x][q_knee]
     out[2] = t69;  // com_jacobian[y][q_ankle]
+    const double t100 = t43 - t40;
+    out[0] = t100;  // com_jacobian[x][q_ankle]
+    const double t101 = -t56;
     out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
@@ -856,6 +856,7 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     const double t127 = 1.2790504329585715e-05 * t44;
     const double t128 = t126 * t127;
     const double t129 = t68 + t128;
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
     const double t130 = q[1] + t12;
     const double t131 = t130 - t3;
     const double t132 = 59787.0 * t131;
@@ -880,30 +881,29 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     const double t151 = t132 + t150;
     const double t152 = 1.6726044123304398e-05 * t44;
     const double t153 = t151 * t152;
+    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
     const double t154 = p[0] * p[4];
     const double t155 = t31 * t154;
+    out[2] = t155;  // static_residual_dp[q_ankle][K]
     const double t156 = -t44;
+    out[3] = t156;  // static_residual_dp[q_ankle][l_v]
     const double t157 = p[0] * p[2];
     const double t158 = t31 * t157;
+    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
     const double t159 = 1.2790504329585715e-05 * t52;
     const double t160 = t126 * t159;
+    out[5] = t160;  // static_residual_dp[q_knee][r_c]
     const double t161 = 1.6726044123304398e-05 * t52;
     const double t162 = t151 * t161;
     const double t163 = t68 + t162;
+    out[6] = t163;  // static_residual_dp[q_knee][r_g]
     const double t164 = p[1] * p[4];
     const double t165 = t31 * t164;
+    out[7] = t165;  // static_residual_dp[q_knee][K]
     const double t166 = -t52;
+    out[8] = t166;  // static_residual_dp[q_knee][l_v]
     const double t167 = p[1] * p[2];
     const double t168 = t31 * t167;
-    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t155;  // static_residual_dp[q_ankle][K]
-    out[3] = t156;  // static_residual_dp[q_ankle][l_v]
-    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t160;  // static_residual_dp[q_knee][r_c]
-    out[6] = t163;  // static_residual_dp[q_knee][r_g]
-    out[7] = t165;  // static_residual_dp[q_knee][K]
-    out[8] = t166;  // static_residual_dp[q_knee][l_v]
     out[9] = t168;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
@@ -927,41 +927,41 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[10] = t85;  // cable_segments[ligament/2][x1]
+    out[11] = t91;  // cable_segments[ligament/2][y1]
     const double t169 = 1.3258176636680326 + t7;
     const double t170 = std::sin(t169), t171 = std::cos(t169);
     const double t172 = p[0] * t170;
+    out[2] = t172;  // cable_segments[ligament/0][x1]
     const double t173 = p[0] * t171;
     const double t174 = 0.032899999999999999 - t173;
+    out[3] = t174;  // cable_segments[ligament/0][y1]
     const double t175 = 1.5707963267948966 + t3;
     const double t176 = q[0] + t175;
     const double t177 = std::sin(t176), t178 = std::cos(t176);
     const double t179 = p[0] * t177;
+    out[4] = t179;  // cable_segments[ligament/1][x0]
     const double t180 = p[0] * t178;
     const double t181 = 0.032899999999999999 - t180;
+    out[5] = t181;  // cable_segments[ligament/1][y0]
     const double t182 = p[1] * t177;
     const double t183 = t182 - t70;
+    out[6] = t183;  // cable_segments[ligament/1][x1]
     const double t184 = p[1] * t178;
     const double t185 = t73 - t184;
+    out[7] = t185;  // cable_segments[ligament/1][y1]
     const double t186 = 1.7681918866447774 + t12;
     const double t187 = q[1] + t186;
     const double t188 = q[0] + t187;
     const double t189 = std::sin(t188), t190 = std::cos(t188);
     const double t191 = p[1] * t189;
     const double t192 = t191 - t70;
+    out[8] = t192;  // cable_segments[ligament/2][x0]
     const double t193 = p[1] * t190;
     const double t194 = t73 - t193;
-    out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
-    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = t172;  // cable_segments[ligament/0][x1]
-    out[3] = t174;  // cable_segments[ligament/0][y1]
-    out[4] = t179;  // cable_segments[ligament/1][x0]
-    out[5] = t181;  // cable_segments[ligament/1][y0]
-    out[6] = t183;  // cable_segments[ligament/1][x1]
-    out[7] = t185;  // cable_segments[ligament/1][y1]
-    out[8] = t192;  // cable_segments[ligament/2][x0]
     out[9] = t194;  // cable_segments[ligament/2][y0]
-    out[10] = t85;  // cable_segments[ligament/2][x1]
-    out[11] = t91;  // cable_segments[ligament/2][y1]
   }
 }
 
@@ -1187,16 +1187,16 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
     out[0] = t68;  // cable_tensions[ligament]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t99 = t41 - t43;
     out[0] = t69;  // com[x]
+    const double t99 = t41 - t43;
     out[1] = t99;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 2]
-    const double t100 = t43 - t40;
-    const double t101 = -t56;
-    out[0] = t100;  // com_jacobian[x][q_ankle]
     out[1] = t64;  // com_jacobian[x][q_knee]
     out[2] = t69;  // com_jacobian[y][q_ankle]
+    const double t100 = t43 - t40;
+    out[0] = t100;  // com_jacobian[x][q_ankle]
+    const double t101 = -t56;
     out[3] = t101;  // com_jacobian[y][q_knee]
   }
   if (double* const out = outs[9]) {  // static_residual [2 x 1]
@@ -1210,33 +1210,33 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
     out[3] = t67;  // static_residual_jacobian[q_knee][q_knee]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [2 x 5]
+    out[3] = pc[26];  // static_residual_dp[q_ankle][l_v]
+    out[8] = pc[27];  // static_residual_dp[q_knee][l_v]
     const double t102 = q[0] + pc[11];
     const double t103 = t102 - pc[12];
     const double t104 = 78183.0 * t103;
     const double t126 = t104 + pc[13];
     const double t128 = t126 * pc[14];
     const double t129 = t68 + t128;
+    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
     const double t130 = q[1] + pc[15];
     const double t131 = t130 - pc[11];
     const double t132 = 59787.0 * t131;
     const double t151 = t132 + pc[16];
     const double t153 = t151 * pc[17];
+    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
     const double t155 = t31 * pc[18];
+    out[2] = t155;  // static_residual_dp[q_ankle][K]
     const double t158 = t31 * pc[19];
+    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
     const double t160 = t126 * pc[20];
+    out[5] = t160;  // static_residual_dp[q_knee][r_c]
     const double t162 = t151 * pc[21];
     const double t163 = t68 + t162;
-    const double t165 = t31 * pc[22];
-    const double t168 = t31 * pc[23];
-    out[0] = t129;  // static_residual_dp[q_ankle][r_c]
-    out[1] = t153;  // static_residual_dp[q_ankle][r_g]
-    out[2] = t155;  // static_residual_dp[q_ankle][K]
-    out[3] = pc[26];  // static_residual_dp[q_ankle][l_v]
-    out[4] = t158;  // static_residual_dp[q_ankle][active_ligament]
-    out[5] = t160;  // static_residual_dp[q_knee][r_c]
     out[6] = t163;  // static_residual_dp[q_knee][r_g]
+    const double t165 = t31 * pc[22];
     out[7] = t165;  // static_residual_dp[q_knee][K]
-    out[8] = pc[27];  // static_residual_dp[q_knee][l_v]
+    const double t168 = t31 * pc[23];
     out[9] = t168;  // static_residual_dp[q_knee][active_ligament]
   }
   if (double* const out = outs[12]) {  // joint_positions [2 x 2]
@@ -1260,34 +1260,34 @@ extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, cons
     out[5] = p[1];  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [3 x 4]
+    out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
+    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
+    out[2] = pc[28];  // cable_segments[ligament/0][x1]
+    out[3] = pc[29];  // cable_segments[ligament/0][y1]
+    out[10] = t85;  // cable_segments[ligament/2][x1]
+    out[11] = t91;  // cable_segments[ligament/2][y1]
     const double t176 = q[0] + pc[24];
     const double t177 = std::sin(t176), t178 = std::cos(t176);
     const double t179 = p[0] * t177;
+    out[4] = t179;  // cable_segments[ligament/1][x0]
     const double t180 = p[0] * t178;
     const double t181 = 0.032899999999999999 - t180;
+    out[5] = t181;  // cable_segments[ligament/1][y0]
     const double t182 = p[1] * t177;
     const double t183 = t182 - t70;
+    out[6] = t183;  // cable_segments[ligament/1][x1]
     const double t184 = p[1] * t178;
     const double t185 = t73 - t184;
+    out[7] = t185;  // cable_segments[ligament/1][y1]
     const double t187 = q[1] + pc[25];
     const double t188 = q[0] + t187;
     const double t189 = std::sin(t188), t190 = std::cos(t188);
     const double t191 = p[1] * t189;
     const double t192 = t191 - t70;
+    out[8] = t192;  // cable_segments[ligament/2][x0]
     const double t193 = p[1] * t190;
     const double t194 = t73 - t193;
-    out[0] = -0.0030000000000000001;  // cable_segments[ligament/0][x0]
-    out[1] = 0.020899999999999998;  // cable_segments[ligament/0][y0]
-    out[2] = pc[28];  // cable_segments[ligament/0][x1]
-    out[3] = pc[29];  // cable_segments[ligament/0][y1]
-    out[4] = t179;  // cable_segments[ligament/1][x0]
-    out[5] = t181;  // cable_segments[ligament/1][y0]
-    out[6] = t183;  // cable_segments[ligament/1][x1]
-    out[7] = t185;  // cable_segments[ligament/1][y1]
-    out[8] = t192;  // cable_segments[ligament/2][x0]
     out[9] = t194;  // cable_segments[ligament/2][y0]
-    out[10] = t85;  // cable_segments[ligament/2][x1]
-    out[11] = t91;  // cable_segments[ligament/2][y1]
   }
 }
 

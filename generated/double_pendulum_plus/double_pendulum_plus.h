@@ -7,7 +7,8 @@
 //     q:   2 generalized coordinates (below)
 //     qd:  2 velocities; read only by kernels marked 'uses qd', may be null for the others
 //     p:   5 parameters (below)
-//     out: rows*cols doubles, row-major
+//     out: rows*cols doubles, row-major; it must not overlap q, qd or p (entries are
+//          stored as soon as they are computed)
 //   Kernels do not allocate, throw or touch globals; they are reentrant.
 //   double_pendulum_plus_evaluate_all(q, qd, p, outs): all kernels at once, sharing
 //     subexpressions; outs[k] is the out of kernel k (numbered below) or null to
@@ -165,6 +166,7 @@ extern "C" void double_pendulum_plus_evaluate_all(const double* q, const double*
                                                   const double* p, double* const* outs) noexcept;
 // evaluate_all in two parts: prepare once per parameter set (pc: double_pendulum_plus_npc
 // doubles, the values that depend on p alone), then evaluate_all_prepared per call
+// (the outs must not overlap pc either)
 extern "C" void double_pendulum_plus_prepare(const double* p, double* pc) noexcept;
 extern "C" void double_pendulum_plus_evaluate_all_prepared(const double* q, const double* qd,
                                                            const double* p, const double* pc,

@@ -83,6 +83,7 @@ extern "C" void human_half_body_potential_gradient(const double* q, const double
   const double t31 = t6 + t30;
   const double t32 = t5 + t31;
   const double t33 = -t32;
+  out[0] = t33;  // potential_gradient[q_a]
   const double t34 = 121131.0 * t24;
   const double t35 = t21 - t34;
   const double t36 = t2 * t35;
@@ -93,6 +94,7 @@ extern "C" void human_half_body_potential_gradient(const double* q, const double
   const double t41 = 14.622095376000001 * t40;
   const double t42 = t38 + t41;
   const double t43 = -t42;
+  out[1] = t43;  // potential_gradient[q_k]
   const double t44 = t1 * t8;
   const double t45 = t24 - t44;
   const double t46 = t2 * t45;
@@ -101,8 +103,6 @@ extern "C" void human_half_body_potential_gradient(const double* q, const double
   const double t49 = t3 * t48;
   const double t50 = t46 - t49;
   const double t51 = 63.882745113600002 * t50;
-  out[0] = t33;  // potential_gradient[q_a]
-  out[1] = t43;  // potential_gradient[q_k]
   out[2] = t51;  // potential_gradient[q_h]
 }
 
@@ -142,6 +142,7 @@ extern "C" void human_half_body_potential_hessian(const double* q, const double*
   const double t30 = t1 * t29;
   const double t31 = 0.0001318464 * t30;
   const double t32 = t23 - t31;
+  out[0] = t32;  // potential_hessian[q_a][q_a]
   const double t33 = t1 * t3;
   const double t34 = t4 - t33;
   const double t35 = 14.622095376000001 * t34;
@@ -151,6 +152,9 @@ extern "C" void human_half_body_potential_hessian(const double* q, const double*
   const double t39 = t14 - t38;
   const double t40 = 0.00052738559999999999 * t39;
   const double t41 = t35 + t40;
+  out[1] = t41;  // potential_hessian[q_a][q_k]
+  out[3] = t41;  // potential_hessian[q_k][q_a]
+  out[4] = t41;  // potential_hessian[q_k][q_k]
   const double t42 = t3 * t7;
   const double t43 = t27 - t42;
   const double t44 = t1 * t43;
@@ -159,11 +163,7 @@ extern "C" void human_half_body_potential_hessian(const double* q, const double*
   const double t47 = t0 * t46;
   const double t48 = t44 + t47;
   const double t49 = 63.882745113600002 * t48;
-  out[0] = t32;  // potential_hessian[q_a][q_a]
-  out[1] = t41;  // potential_hessian[q_a][q_k]
   out[2] = t49;  // potential_hessian[q_a][q_h]
-  out[3] = t41;  // potential_hessian[q_k][q_a]
-  out[4] = t41;  // potential_hessian[q_k][q_k]
   out[5] = t49;  // potential_hessian[q_k][q_h]
   out[6] = t49;  // potential_hessian[q_h][q_a]
   out[7] = t49;  // potential_hessian[q_h][q_k]
@@ -247,6 +247,7 @@ extern "C" void human_half_body_com(const double* q, const double* qd, const dou
   const double t31 = t8 + t30;
   const double t32 = t7 + t31;
   const double t33 = -t32;
+  out[0] = t33;  // com[x]
   const double t34 = t1 * t5;
   const double t35 = 4.9468085106382982e-06 * t34;
   const double t36 = 0.02312636170212766 * t1;
@@ -261,7 +262,6 @@ extern "C" void human_half_body_com(const double* q, const double* qd, const dou
   const double t45 = t0 * t16;
   const double t46 = 1.7872340425531915e-06 * t45;
   const double t47 = t44 - t46;
-  out[0] = t33;  // com[x]
   out[1] = t47;  // com[y]
 }
 
@@ -301,6 +301,7 @@ extern "C" void human_half_body_com_jacobian(const double* q, const double* qd, 
   const double t30 = 0.049552180851063832 * t29;
   const double t31 = t28 - t30;
   const double t32 = t13 - t31;
+  out[0] = t32;  // com_jacobian[x][q_a]
   const double t33 = t1 * t7;
   const double t34 = t33 - t29;
   const double t35 = 0.049552180851063832 * t34;
@@ -311,6 +312,7 @@ extern "C" void human_half_body_com_jacobian(const double* q, const double* qd, 
   const double t40 = 1.7872340425531915e-06 * t39;
   const double t41 = t35 + t40;
   const double t42 = -t41;
+  out[1] = t42;  // com_jacobian[x][q_k]
   const double t43 = t7 * t3;
   const double t44 = t21 - t43;
   const double t45 = t1 * t44;
@@ -319,6 +321,7 @@ extern "C" void human_half_body_com_jacobian(const double* q, const double* qd, 
   const double t48 = t0 * t47;
   const double t49 = t45 + t48;
   const double t50 = 0.21648944680851065 * t49;
+  out[2] = t50;  // com_jacobian[x][q_h]
   const double t51 = t15 * t0;
   const double t52 = 4.9468085106382982e-06 * t51;
   const double t53 = 0.02312636170212766 * t0;
@@ -333,6 +336,7 @@ extern "C" void human_half_body_com_jacobian(const double* q, const double* qd, 
   const double t62 = t53 + t61;
   const double t63 = t52 + t62;
   const double t64 = -t63;
+  out[3] = t64;  // com_jacobian[y][q_a]
   const double t65 = t7 * t0;
   const double t66 = t56 + t65;
   const double t67 = 0.049552180851063832 * t66;
@@ -341,15 +345,11 @@ extern "C" void human_half_body_com_jacobian(const double* q, const double* qd, 
   const double t70 = 1.7872340425531915e-06 * t69;
   const double t71 = t67 + t70;
   const double t72 = -t71;
+  out[4] = t72;  // com_jacobian[y][q_k]
   const double t73 = t0 * t44;
   const double t74 = t1 * t47;
   const double t75 = t73 - t74;
   const double t76 = 0.21648944680851065 * t75;
-  out[0] = t32;  // com_jacobian[x][q_a]
-  out[1] = t42;  // com_jacobian[x][q_k]
-  out[2] = t50;  // com_jacobian[x][q_h]
-  out[3] = t64;  // com_jacobian[y][q_a]
-  out[4] = t72;  // com_jacobian[y][q_k]
   out[5] = t76;  // com_jacobian[y][q_h]
 }
 
@@ -390,6 +390,7 @@ extern "C" void human_half_body_static_residual(const double* q, const double* q
   const double t31 = t6 + t30;
   const double t32 = t5 + t31;
   const double t33 = -t32;
+  out[0] = t33;  // static_residual[q_a]
   const double t34 = 121131.0 * t24;
   const double t35 = t21 - t34;
   const double t36 = t2 * t35;
@@ -400,6 +401,7 @@ extern "C" void human_half_body_static_residual(const double* q, const double* q
   const double t41 = 14.622095376000001 * t40;
   const double t42 = t38 + t41;
   const double t43 = -t42;
+  out[1] = t43;  // static_residual[q_k]
   const double t44 = t1 * t8;
   const double t45 = t24 - t44;
   const double t46 = t2 * t45;
@@ -408,8 +410,6 @@ extern "C" void human_half_body_static_residual(const double* q, const double* q
   const double t49 = t3 * t48;
   const double t50 = t46 - t49;
   const double t51 = 63.882745113600002 * t50;
-  out[0] = t33;  // static_residual[q_a]
-  out[1] = t43;  // static_residual[q_k]
   out[2] = t51;  // static_residual[q_h]
 }
 
@@ -449,6 +449,7 @@ extern "C" void human_half_body_static_residual_jacobian(const double* q, const 
   const double t30 = t1 * t29;
   const double t31 = 0.0001318464 * t30;
   const double t32 = t23 - t31;
+  out[0] = t32;  // static_residual_jacobian[q_a][q_a]
   const double t33 = t1 * t3;
   const double t34 = t4 - t33;
   const double t35 = 14.622095376000001 * t34;
@@ -458,6 +459,9 @@ extern "C" void human_half_body_static_residual_jacobian(const double* q, const 
   const double t39 = t14 - t38;
   const double t40 = 0.00052738559999999999 * t39;
   const double t41 = t35 + t40;
+  out[1] = t41;  // static_residual_jacobian[q_a][q_k]
+  out[3] = t41;  // static_residual_jacobian[q_k][q_a]
+  out[4] = t41;  // static_residual_jacobian[q_k][q_k]
   const double t42 = t3 * t7;
   const double t43 = t27 - t42;
   const double t44 = t1 * t43;
@@ -466,11 +470,7 @@ extern "C" void human_half_body_static_residual_jacobian(const double* q, const 
   const double t47 = t0 * t46;
   const double t48 = t44 + t47;
   const double t49 = 63.882745113600002 * t48;
-  out[0] = t32;  // static_residual_jacobian[q_a][q_a]
-  out[1] = t41;  // static_residual_jacobian[q_a][q_k]
   out[2] = t49;  // static_residual_jacobian[q_a][q_h]
-  out[3] = t41;  // static_residual_jacobian[q_k][q_a]
-  out[4] = t41;  // static_residual_jacobian[q_k][q_k]
   out[5] = t49;  // static_residual_jacobian[q_k][q_h]
   out[6] = t49;  // static_residual_jacobian[q_h][q_a]
   out[7] = t49;  // static_residual_jacobian[q_h][q_k]
@@ -483,11 +483,15 @@ extern "C" void human_half_body_joint_positions(const double* q, const double* q
                                                 double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // joint_positions[calf][x]
+  out[1] = 0.070000000000000007;  // joint_positions[calf][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.42599999999999999 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[thigh][x]
   const double t4 = 0.42599999999999999 * t1;
   const double t5 = 0.070000000000000007 + t4;
+  out[3] = t5;  // joint_positions[thigh][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 212.0 * t7;
   const double t9 = 213.0 + t8;
@@ -497,17 +501,13 @@ extern "C" void human_half_body_joint_positions(const double* q, const double* q
   const double t13 = 0.42399999999999999 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[4] = t15;  // joint_positions[half_trunk][x]
   const double t16 = t1 * t9;
   const double t17 = 0.002 * t16;
   const double t18 = 0.070000000000000007 + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.42399999999999999 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;  // joint_positions[calf][x]
-  out[1] = 0.070000000000000007;  // joint_positions[calf][y]
-  out[2] = t3;  // joint_positions[thigh][x]
-  out[3] = t5;  // joint_positions[thigh][y]
-  out[4] = t15;  // joint_positions[half_trunk][x]
   out[5] = t21;  // joint_positions[half_trunk][y]
 }
 
@@ -517,11 +517,19 @@ extern "C" void human_half_body_point_positions(const double* q, const double* q
                                                 double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // point_positions[ankle][x]
+  out[1] = 0.070000000000000007;  // point_positions[ankle][y]
+  out[2] = -0.050000000000000003;  // point_positions[heel][x]
+  out[3] = 0.0;  // point_positions[heel][y]
+  out[4] = 0.14999999999999999;  // point_positions[toe][x]
+  out[5] = 0.0;  // point_positions[toe][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.42599999999999999 * t0;
   const double t3 = -t2;
+  out[6] = t3;  // point_positions[knee][x]
   const double t4 = 0.42599999999999999 * t1;
   const double t5 = 0.070000000000000007 + t4;
+  out[7] = t5;  // point_positions[knee][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 212.0 * t7;
   const double t9 = 213.0 + t8;
@@ -531,12 +539,14 @@ extern "C" void human_half_body_point_positions(const double* q, const double* q
   const double t13 = 0.42399999999999999 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[8] = t15;  // point_positions[hip][x]
   const double t16 = t1 * t9;
   const double t17 = 0.002 * t16;
   const double t18 = 0.070000000000000007 + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.42399999999999999 * t19;
   const double t21 = t18 - t20;
+  out[9] = t21;  // point_positions[hip][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = t7 * t22;
   const double t25 = 405.0 * t24;
@@ -554,22 +564,12 @@ extern "C" void human_half_body_point_positions(const double* q, const double* q
   const double t37 = t30 - t36;
   const double t38 = 0.002 * t37;
   const double t39 = -t38;
+  out[10] = t39;  // point_positions[head][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 + t41;
   const double t43 = 0.002 * t42;
   const double t44 = 0.070000000000000007 - t43;
-  out[0] = 0.0;  // point_positions[ankle][x]
-  out[1] = 0.070000000000000007;  // point_positions[ankle][y]
-  out[2] = -0.050000000000000003;  // point_positions[heel][x]
-  out[3] = 0.0;  // point_positions[heel][y]
-  out[4] = 0.14999999999999999;  // point_positions[toe][x]
-  out[5] = 0.0;  // point_positions[toe][y]
-  out[6] = t3;  // point_positions[knee][x]
-  out[7] = t5;  // point_positions[knee][y]
-  out[8] = t15;  // point_positions[hip][x]
-  out[9] = t21;  // point_positions[hip][y]
-  out[10] = t39;  // point_positions[head][x]
   out[11] = t44;  // point_positions[head][y]
 }
 
@@ -636,9 +636,11 @@ extern "C" void human_half_body_mass_matrix(const double* q, const double* qd, c
                                             double* out) noexcept {
   (void)qd;
   (void)p;
+  out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
   const double t0 = std::sin(q[2]), t1 = std::cos(q[2]);
   const double t2 = 5.5221781708800002 * t1;
   const double t3 = 7.5542592901257217 + t2;
+  out[4] = t3;  // mass_matrix[q_k][q_k]
   const double t4 = 6.51200256 * t0;
   const double t5 = std::sin(q[1]), t6 = std::cos(q[1]);
   const double t7 = t4 * t5;
@@ -649,24 +651,22 @@ extern "C" void human_half_body_mass_matrix(const double* q, const double* qd, c
   const double t12 = 0.85199999999999998 * t11;
   const double t13 = t12 - 5.1541737087603199;
   const double t14 = t3 - t13;
+  out[0] = t14;  // mass_matrix[q_a][q_a]
   const double t15 = t10 - t7;
   const double t16 = 0.42599999999999999 * t15;
   const double t17 = t3 + t16;
+  out[1] = t17;  // mass_matrix[q_a][q_k]
+  out[3] = t17;  // mass_matrix[q_k][q_a]
   const double t18 = 2.7610890854400001 * t1;
   const double t19 = 3.3043417781641216 + t18;
+  out[5] = t19;  // mass_matrix[q_k][q_h]
+  out[7] = t19;  // mass_matrix[q_h][q_k]
   const double t20 = t6 * t8;
   const double t21 = t20 - t7;
   const double t22 = 0.42599999999999999 * t21;
   const double t23 = t19 + t22;
-  out[0] = t14;  // mass_matrix[q_a][q_a]
-  out[1] = t17;  // mass_matrix[q_a][q_k]
   out[2] = t23;  // mass_matrix[q_a][q_h]
-  out[3] = t17;  // mass_matrix[q_k][q_a]
-  out[4] = t3;  // mass_matrix[q_k][q_k]
-  out[5] = t19;  // mass_matrix[q_k][q_h]
   out[6] = t23;  // mass_matrix[q_h][q_a]
-  out[7] = t19;  // mass_matrix[q_h][q_k]
-  out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
 }
 
 // gravity [3 x 1]: G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m
@@ -693,6 +693,7 @@ extern "C" void human_half_body_gravity(const double* q, const double* qd, const
   const double t18 = t16 + t17;
   const double t19 = t15 * t18;
   const double t20 = t14 - t19;
+  out[0] = t20;  // gravity[q_a]
   const double t21 = t3 * t13;
   const double t22 = t4 * t15;
   const double t23 = t21 - t22;
@@ -702,13 +703,12 @@ extern "C" void human_half_body_gravity(const double* q, const double* qd, const
   const double t27 = t25 + t26;
   const double t28 = t8 * t27;
   const double t29 = t24 - t28;
+  out[1] = t29;  // gravity[q_k]
   const double t30 = t1 * t27;
   const double t31 = t0 * t23;
   const double t32 = t30 - t31;
   const double t33 = 6.51200256 * t32;
   const double t34 = -t33;
-  out[0] = t20;  // gravity[q_a]
-  out[1] = t29;  // gravity[q_k]
   out[2] = t34;  // gravity[q_h]
 }
 
@@ -789,6 +789,7 @@ extern "C" void human_half_body_bias(const double* q, const double* qd, const do
   const double t72 = t34 * t61;
   const double t73 = t71 - t72;
   const double t74 = t67 - t73;
+  out[1] = t74;  // bias[q_k]
   const double t75 = t4 * t3;
   const double t76 = t75 - t19;
   const double t77 = 6.2000000000000002 * t76;
@@ -808,9 +809,8 @@ extern "C" void human_half_body_bias(const double* q, const double* qd, const do
   const double t91 = t74 + t90;
   const double t92 = 0.69564095999999997 * t15;
   const double t93 = t91 - t92;
-  const double t94 = t72 - t71;
   out[0] = t93;  // bias[q_a]
-  out[1] = t74;  // bias[q_k]
+  const double t94 = t72 - t71;
   out[2] = t94;  // bias[q_h]
 }
 
@@ -819,6 +819,7 @@ extern "C" void human_half_body_bias(const double* q, const double* qd, const do
 extern "C" void human_half_body_coriolis_matrix(const double* q, const double* qd, const double* p,
                                                 double* out) noexcept {
   (void)p;
+  out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
   const double t0 = std::sin(q[1]), t1 = std::cos(q[1]);
   const double t2 = std::sin(q[2]), t3 = std::cos(q[2]);
   const double t4 = 0.42599999999999999 * t1;
@@ -927,6 +928,7 @@ extern "C" void human_half_body_coriolis_matrix(const double* q, const double* q
   const double t107 = t97 - t106;
   const double t108 = t82 - t107;
   const double t109 = 0.5 * t108;
+  out[0] = t109;  // coriolis_matrix[q_a][q_a]
   const double t110 = t11 * t31;
   const double t111 = t29 + t110;
   const double t112 = qd[2] * t11;
@@ -970,6 +972,7 @@ extern "C" void human_half_body_coriolis_matrix(const double* q, const double* q
   const double t150 = t148 - t149;
   const double t151 = t140 - t150;
   const double t152 = 0.5 * t151;
+  out[1] = t152;  // coriolis_matrix[q_a][q_k]
   const double t153 = t49 + t50;
   const double t154 = t153 - t48;
   const double t155 = t2 * t154;
@@ -982,24 +985,21 @@ extern "C" void human_half_body_coriolis_matrix(const double* q, const double* q
   const double t162 = t156 + t161;
   const double t163 = 0.5 * t162;
   const double t164 = -t163;
+  out[2] = t164;  // coriolis_matrix[q_a][q_h]
   const double t165 = 0.5 * t107;
   const double t166 = -t165;
+  out[3] = t166;  // coriolis_matrix[q_k][q_a]
   const double t167 = 0.5 * t150;
   const double t168 = -t167;
+  out[4] = t168;  // coriolis_matrix[q_k][q_k]
   const double t169 = 0.5 * t156;
   const double t170 = -t169;
+  out[5] = t170;  // coriolis_matrix[q_k][q_h]
   const double t171 = 0.5 * t106;
+  out[6] = t171;  // coriolis_matrix[q_h][q_a]
   const double t172 = 0.5 * t148;
   const double t173 = -t172;
-  out[0] = t109;  // coriolis_matrix[q_a][q_a]
-  out[1] = t152;  // coriolis_matrix[q_a][q_k]
-  out[2] = t164;  // coriolis_matrix[q_a][q_h]
-  out[3] = t166;  // coriolis_matrix[q_k][q_a]
-  out[4] = t168;  // coriolis_matrix[q_k][q_k]
-  out[5] = t170;  // coriolis_matrix[q_k][q_h]
-  out[6] = t171;  // coriolis_matrix[q_h][q_a]
   out[7] = t173;  // coriolis_matrix[q_h][q_k]
-  out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
 }
 
 // com_velocity [2 x 1]: total centre of mass velocity com_jacobian qd, m/s
@@ -1061,6 +1061,7 @@ extern "C" void human_half_body_com_velocity(const double* q, const double* qd, 
   const double t54 = qd[0] * t53;
   const double t55 = 3.1914893617021277e-08 * t54;
   const double t56 = t36 - t55;
+  out[0] = t56;  // com_velocity[x]
   const double t57 = t7 * t12;
   const double t58 = t6 * t8;
   const double t59 = t57 - t58;
@@ -1092,7 +1093,6 @@ extern "C" void human_half_body_com_velocity(const double* q, const double* qd, 
   const double t85 = 2.2340425531914894e-07 * t84;
   const double t86 = t76 + t85;
   const double t87 = t61 - t86;
-  out[0] = t56;  // com_velocity[x]
   out[1] = t87;  // com_velocity[y]
 }
 
@@ -1170,6 +1170,7 @@ extern "C" void human_half_body_com_bias(const double* q, const double* qd, cons
   const double t69 = 3.1914893617021277e-08 * t68;
   const double t70 = t45 - t69;
   const double t71 = t39 - t70;
+  out[0] = t71;  // com_bias[x]
   const double t72 = t2 * t32;
   const double t73 = t29 * t3;
   const double t74 = t72 + t73;
@@ -1216,7 +1217,6 @@ extern "C" void human_half_body_com_bias(const double* q, const double* qd, cons
   const double t115 = 0.21648944680851065 * t114;
   const double t116 = t109 + t115;
   const double t117 = t91 + t116;
-  out[0] = t71;  // com_bias[x]
   out[1] = t117;  // com_bias[y]
 }
 
@@ -1399,6 +1399,7 @@ extern "C" void human_half_body_angular_momentum_jacobian(const double* q, const
   const double t58 = t41 + t57;
   const double t59 = t39 + t58;
   const double t60 = t31 + t59;
+  out[0] = t60;  // angular_momentum_jacobian[q_a]
   const double t61 = 121131.0 * t17;
   const double t62 = t14 - t61;
   const double t63 = t0 * t62;
@@ -1420,6 +1421,7 @@ extern "C" void human_half_body_angular_momentum_jacobian(const double* q, const
   const double t79 = 1.4012862718848 + t78;
   const double t80 = t74 + t79;
   const double t81 = t70 + t80;
+  out[1] = t81;  // angular_momentum_jacobian[q_k]
   const double t82 = t3 * t7;
   const double t83 = t17 - t82;
   const double t84 = t0 * t83;
@@ -1435,8 +1437,6 @@ extern "C" void human_half_body_angular_momentum_jacobian(const double* q, const
   const double t94 = t89 - t93;
   const double t95 = 4.1676816383999999e-06 * t94;
   const double t96 = 1.2849999999999999 - t95;
-  out[0] = t60;  // angular_momentum_jacobian[q_a]
-  out[1] = t81;  // angular_momentum_jacobian[q_k]
   out[2] = t96;  // angular_momentum_jacobian[q_h]
 }
 
@@ -1710,6 +1710,7 @@ extern "C" void human_half_body_centroidal_angular_momentum_jacobian(const doubl
   const double t92 = t91 * t91;
   const double t93 = 3.0638297872340425e-14 * t92;
   const double t94 = t82 - t93;
+  out[0] = t94;  // centroidal_angular_momentum_jacobian[q_a]
   const double t95 = 121131.0 * t17;
   const double t96 = t14 - t95;
   const double t97 = t0 * t96;
@@ -1744,6 +1745,7 @@ extern "C" void human_half_body_centroidal_angular_momentum_jacobian(const doubl
   const double t126 = t91 * t125;
   const double t127 = 2.1446808510638298e-13 * t126;
   const double t128 = t122 - t127;
+  out[1] = t128;  // centroidal_angular_momentum_jacobian[q_k]
   const double t129 = t3 * t7;
   const double t130 = t17 - t129;
   const double t131 = t0 * t130;
@@ -1765,8 +1767,6 @@ extern "C" void human_half_body_centroidal_angular_momentum_jacobian(const doubl
   const double t147 = t142 + t146;
   const double t148 = t147 - 1.2849999999999999;
   const double t149 = t137 - t148;
-  out[0] = t94;  // centroidal_angular_momentum_jacobian[q_a]
-  out[1] = t128;  // centroidal_angular_momentum_jacobian[q_k]
   out[2] = t149;  // centroidal_angular_momentum_jacobian[q_h]
 }
 
@@ -2103,35 +2103,35 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
   if (double* const out = outs[6]) {  // cable_tensions [0 x 1]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
+    out[0] = t85;  // com[x]
     const double t283 = 0.070000000000000007 + t88;
     const double t284 = t87 + t283;
     const double t285 = t86 + t284;
     const double t286 = t285 - t89;
     const double t287 = t286 - t90;
-    out[0] = t85;  // com[x]
     out[1] = t287;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 3]
+    out[3] = t85;  // com_jacobian[y][q_a]
     const double t288 = t88 + t87;
     const double t289 = t86 + t288;
     const double t290 = t289 - t89;
     const double t291 = t90 - t290;
+    out[0] = t291;  // com_jacobian[x][q_a]
     const double t292 = 0.049552180851063832 * t91;
     const double t293 = t68 - t22;
     const double t294 = 1.7872340425531915e-06 * t293;
     const double t295 = t292 + t294;
     const double t296 = -t295;
+    out[1] = t296;  // com_jacobian[x][q_k]
     const double t297 = 0.21648944680851065 * t74;
+    out[2] = t297;  // com_jacobian[x][q_h]
     const double t298 = 0.049552180851063832 * t50;
     const double t299 = 1.7872340425531915e-06 * t47;
     const double t300 = t298 + t299;
     const double t301 = -t300;
-    const double t302 = 0.21648944680851065 * t60;
-    out[0] = t291;  // com_jacobian[x][q_a]
-    out[1] = t296;  // com_jacobian[x][q_k]
-    out[2] = t297;  // com_jacobian[x][q_h]
-    out[3] = t85;  // com_jacobian[y][q_a]
     out[4] = t301;  // com_jacobian[y][q_k]
+    const double t302 = 0.21648944680851065 * t60;
     out[5] = t302;  // com_jacobian[y][q_h]
   }
   if (double* const out = outs[9]) {  // static_residual [3 x 1]
@@ -2159,6 +2159,16 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[5] = t107;  // joint_positions[half_trunk][y]
   }
   if (double* const out = outs[12]) {  // point_positions [6 x 2]
+    out[0] = 0.0;  // point_positions[ankle][x]
+    out[1] = 0.070000000000000007;  // point_positions[ankle][y]
+    out[2] = -0.050000000000000003;  // point_positions[heel][x]
+    out[3] = 0.0;  // point_positions[heel][y]
+    out[4] = 0.14999999999999999;  // point_positions[toe][x]
+    out[5] = 0.0;  // point_positions[toe][y]
+    out[6] = t93;  // point_positions[knee][x]
+    out[7] = t95;  // point_positions[knee][y]
+    out[8] = t102;  // point_positions[hip][x]
+    out[9] = t107;  // point_positions[hip][y]
     const double t303 = 405.0 * t19;
     const double t304 = 405.0 * t5;
     const double t305 = 212.0 + t304;
@@ -2173,22 +2183,12 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t314 = t308 - t313;
     const double t315 = 0.002 * t314;
     const double t316 = -t315;
+    out[10] = t316;  // point_positions[head][x]
     const double t317 = t1 * t312;
     const double t318 = t0 * t307;
     const double t319 = t317 + t318;
     const double t320 = 0.002 * t319;
     const double t321 = 0.070000000000000007 - t320;
-    out[0] = 0.0;  // point_positions[ankle][x]
-    out[1] = 0.070000000000000007;  // point_positions[ankle][y]
-    out[2] = -0.050000000000000003;  // point_positions[heel][x]
-    out[3] = 0.0;  // point_positions[heel][y]
-    out[4] = 0.14999999999999999;  // point_positions[toe][x]
-    out[5] = 0.0;  // point_positions[toe][y]
-    out[6] = t93;  // point_positions[knee][x]
-    out[7] = t95;  // point_positions[knee][y]
-    out[8] = t102;  // point_positions[hip][x]
-    out[9] = t107;  // point_positions[hip][y]
-    out[10] = t316;  // point_positions[head][x]
     out[11] = t321;  // point_positions[head][y]
   }
   if (double* const out = outs[13]) {  // kinetic_energy [1 x 1]
@@ -2218,30 +2218,30 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     out[0] = t344;  // kinetic_energy
   }
   if (double* const out = outs[14]) {  // mass_matrix [3 x 3]
+    out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
     const double t345 = 5.5221781708800002 * t5;
     const double t346 = 7.5542592901257217 + t345;
+    out[4] = t346;  // mass_matrix[q_k][q_k]
     const double t347 = t132 - t135;
     const double t348 = 0.85199999999999998 * t347;
     const double t349 = t348 - 5.1541737087603199;
     const double t350 = t346 - t349;
+    out[0] = t350;  // mass_matrix[q_a][q_a]
     const double t351 = t135 - t132;
     const double t352 = 0.42599999999999999 * t351;
     const double t353 = t346 + t352;
+    out[1] = t353;  // mass_matrix[q_a][q_k]
+    out[3] = t353;  // mass_matrix[q_k][q_a]
     const double t354 = 2.7610890854400001 * t5;
     const double t355 = 3.3043417781641216 + t354;
+    out[5] = t355;  // mass_matrix[q_k][q_h]
+    out[7] = t355;  // mass_matrix[q_h][q_k]
     const double t356 = t3 * t133;
     const double t357 = t356 - t132;
     const double t358 = 0.42599999999999999 * t357;
     const double t359 = t355 + t358;
-    out[0] = t350;  // mass_matrix[q_a][q_a]
-    out[1] = t353;  // mass_matrix[q_a][q_k]
     out[2] = t359;  // mass_matrix[q_a][q_h]
-    out[3] = t353;  // mass_matrix[q_k][q_a]
-    out[4] = t346;  // mass_matrix[q_k][q_k]
-    out[5] = t355;  // mass_matrix[q_k][q_h]
     out[6] = t359;  // mass_matrix[q_h][q_a]
-    out[7] = t355;  // mass_matrix[q_h][q_k]
-    out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
   }
   if (double* const out = outs[15]) {  // gravity [3 x 1]
     const double t360 = t132 - 12.28284096;
@@ -2252,18 +2252,18 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t365 = t363 + t364;
     const double t366 = t137 * t365;
     const double t367 = t362 - t366;
+    out[0] = t367;  // gravity[q_a]
     const double t368 = t138 - t139;
     const double t369 = t131 * t368;
     const double t370 = t140 + t141;
     const double t371 = t134 * t370;
     const double t372 = t369 - t371;
+    out[1] = t372;  // gravity[q_k]
     const double t373 = t5 * t370;
     const double t374 = t4 * t368;
     const double t375 = t373 - t374;
     const double t376 = 6.51200256 * t375;
     const double t377 = -t376;
-    out[0] = t367;  // gravity[q_a]
-    out[1] = t372;  // gravity[q_k]
     out[2] = t377;  // gravity[q_h]
   }
   if (double* const out = outs[16]) {  // bias [3 x 1]
@@ -2307,6 +2307,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t415 = t126 * t130;
     const double t416 = t414 - t415;
     const double t417 = t410 - t416;
+    out[1] = t417;  // bias[q_k]
     const double t418 = t110 * t120;
     const double t419 = t418 - t381;
     const double t420 = 6.2000000000000002 * t419;
@@ -2326,12 +2327,12 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t434 = t417 + t433;
     const double t435 = 0.69564095999999997 * t136;
     const double t436 = t434 - t435;
-    const double t437 = t415 - t414;
     out[0] = t436;  // bias[q_a]
-    out[1] = t417;  // bias[q_k]
+    const double t437 = t415 - t414;
     out[2] = t437;  // bias[q_h]
   }
   if (double* const out = outs[17]) {  // coriolis_matrix [3 x 3]
+    out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
     const double t438 = 0.42599999999999999 * t3;
     const double t439 = qd[1] * t438;
     const double t440 = t4 * t439;
@@ -2415,6 +2416,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t518 = t508 - t517;
     const double t519 = t493 - t518;
     const double t520 = 0.5 * t519;
+    out[0] = t520;  // coriolis_matrix[q_a][q_a]
     const double t521 = t124 * t445;
     const double t522 = t130 + t521;
     const double t523 = qd[2] * t445;
@@ -2458,6 +2460,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t561 = t559 - t560;
     const double t562 = t551 - t561;
     const double t563 = 0.5 * t562;
+    out[1] = t563;  // coriolis_matrix[q_a][q_k]
     const double t564 = t125 + t126;
     const double t565 = t564 - t123;
     const double t566 = t4 * t565;
@@ -2470,24 +2473,21 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t573 = t567 + t572;
     const double t574 = 0.5 * t573;
     const double t575 = -t574;
+    out[2] = t575;  // coriolis_matrix[q_a][q_h]
     const double t576 = 0.5 * t518;
     const double t577 = -t576;
+    out[3] = t577;  // coriolis_matrix[q_k][q_a]
     const double t578 = 0.5 * t561;
     const double t579 = -t578;
+    out[4] = t579;  // coriolis_matrix[q_k][q_k]
     const double t580 = 0.5 * t567;
     const double t581 = -t580;
+    out[5] = t581;  // coriolis_matrix[q_k][q_h]
     const double t582 = 0.5 * t517;
+    out[6] = t582;  // coriolis_matrix[q_h][q_a]
     const double t583 = 0.5 * t559;
     const double t584 = -t583;
-    out[0] = t520;  // coriolis_matrix[q_a][q_a]
-    out[1] = t563;  // coriolis_matrix[q_a][q_k]
-    out[2] = t575;  // coriolis_matrix[q_a][q_h]
-    out[3] = t577;  // coriolis_matrix[q_k][q_a]
-    out[4] = t579;  // coriolis_matrix[q_k][q_k]
-    out[5] = t581;  // coriolis_matrix[q_k][q_h]
-    out[6] = t582;  // coriolis_matrix[q_h][q_a]
     out[7] = t584;  // coriolis_matrix[q_h][q_k]
-    out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
   }
   if (double* const out = outs[18]) {  // com_velocity [2 x 1]
     const double t585 = 0.21648944680851065 * t142;
@@ -2495,12 +2495,12 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t587 = t585 + t586;
     const double t588 = 3.1914893617021277e-08 * t156;
     const double t589 = t587 - t588;
+    out[0] = t589;  // com_velocity[x]
     const double t590 = 0.21648944680851065 * t157;
     const double t591 = 3.1914893617021277e-08 * t167;
     const double t592 = 2.2340425531914894e-07 * t171;
     const double t593 = t591 + t592;
     const double t594 = t590 - t593;
-    out[0] = t589;  // com_velocity[x]
     out[1] = t594;  // com_velocity[y]
   }
   if (double* const out = outs[19]) {  // com_bias [2 x 1]
@@ -2520,6 +2520,7 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t608 = 3.1914893617021277e-08 * t607;
     const double t609 = t606 - t608;
     const double t610 = t600 - t609;
+    out[0] = t610;  // com_bias[x]
     const double t611 = 969048.0 * t142;
     const double t612 = qd[0] * t145;
     const double t613 = t146 + t612;
@@ -2536,18 +2537,17 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t624 = 0.21648944680851065 * t623;
     const double t625 = t618 + t624;
     const double t626 = t616 + t625;
-    out[0] = t610;  // com_bias[x]
     out[1] = t626;  // com_bias[y]
   }
   if (double* const out = outs[20]) {  // angular_momentum [1 x 1]
     out[0] = t239;  // angular_momentum[z]
   }
   if (double* const out = outs[21]) {  // angular_momentum_jacobian [1 x 3]
+    out[1] = t264;  // angular_momentum_jacobian[q_k]
     const double t627 = t245 + t253;
     const double t628 = t243 + t627;
-    const double t629 = 1.2849999999999999 - t268;
     out[0] = t628;  // angular_momentum_jacobian[q_a]
-    out[1] = t264;  // angular_momentum_jacobian[q_k]
+    const double t629 = 1.2849999999999999 - t268;
     out[2] = t629;  // angular_momentum_jacobian[q_h]
   }
   if (double* const out = outs[22]) {  // centroidal_angular_momentum [1 x 1]
@@ -2568,12 +2568,14 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t641 = t166 * t166;
     const double t642 = 3.0638297872340425e-14 * t641;
     const double t643 = t640 - t642;
+    out[0] = t643;  // centroidal_angular_momentum_jacobian[q_a]
     const double t644 = t145 * t278;
     const double t645 = 7.1489361702127657e-14 * t644;
     const double t646 = t264 - t645;
     const double t647 = t166 * t170;
     const double t648 = 2.1446808510638298e-13 * t647;
     const double t649 = t646 - t648;
+    out[1] = t649;  // centroidal_angular_momentum_jacobian[q_k]
     const double t650 = t60 * t166;
     const double t651 = 2.0782986893617022e-07 * t650;
     const double t652 = t74 * t278;
@@ -2581,8 +2583,6 @@ extern "C" void human_half_body_evaluate_all(const double* q, const double* qd, 
     const double t654 = t268 + t653;
     const double t655 = t654 - 1.2849999999999999;
     const double t656 = t651 - t655;
-    out[0] = t643;  // centroidal_angular_momentum_jacobian[q_a]
-    out[1] = t649;  // centroidal_angular_momentum_jacobian[q_k]
     out[2] = t656;  // centroidal_angular_momentum_jacobian[q_h]
   }
   if (double* const out = outs[24]) {  // actuation_matrix [3 x 3]
@@ -2919,35 +2919,35 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
   if (double* const out = outs[6]) {  // cable_tensions [0 x 1]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
+    out[0] = t85;  // com[x]
     const double t283 = 0.070000000000000007 + t88;
     const double t284 = t87 + t283;
     const double t285 = t86 + t284;
     const double t286 = t285 - t89;
     const double t287 = t286 - t90;
-    out[0] = t85;  // com[x]
     out[1] = t287;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 3]
+    out[3] = t85;  // com_jacobian[y][q_a]
     const double t288 = t88 + t87;
     const double t289 = t86 + t288;
     const double t290 = t289 - t89;
     const double t291 = t90 - t290;
+    out[0] = t291;  // com_jacobian[x][q_a]
     const double t292 = 0.049552180851063832 * t91;
     const double t293 = t68 - t22;
     const double t294 = 1.7872340425531915e-06 * t293;
     const double t295 = t292 + t294;
     const double t296 = -t295;
+    out[1] = t296;  // com_jacobian[x][q_k]
     const double t297 = 0.21648944680851065 * t74;
+    out[2] = t297;  // com_jacobian[x][q_h]
     const double t298 = 0.049552180851063832 * t50;
     const double t299 = 1.7872340425531915e-06 * t47;
     const double t300 = t298 + t299;
     const double t301 = -t300;
-    const double t302 = 0.21648944680851065 * t60;
-    out[0] = t291;  // com_jacobian[x][q_a]
-    out[1] = t296;  // com_jacobian[x][q_k]
-    out[2] = t297;  // com_jacobian[x][q_h]
-    out[3] = t85;  // com_jacobian[y][q_a]
     out[4] = t301;  // com_jacobian[y][q_k]
+    const double t302 = 0.21648944680851065 * t60;
     out[5] = t302;  // com_jacobian[y][q_h]
   }
   if (double* const out = outs[9]) {  // static_residual [3 x 1]
@@ -2975,6 +2975,16 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     out[5] = t107;  // joint_positions[half_trunk][y]
   }
   if (double* const out = outs[12]) {  // point_positions [6 x 2]
+    out[0] = 0.0;  // point_positions[ankle][x]
+    out[1] = 0.070000000000000007;  // point_positions[ankle][y]
+    out[2] = -0.050000000000000003;  // point_positions[heel][x]
+    out[3] = 0.0;  // point_positions[heel][y]
+    out[4] = 0.14999999999999999;  // point_positions[toe][x]
+    out[5] = 0.0;  // point_positions[toe][y]
+    out[6] = t93;  // point_positions[knee][x]
+    out[7] = t95;  // point_positions[knee][y]
+    out[8] = t102;  // point_positions[hip][x]
+    out[9] = t107;  // point_positions[hip][y]
     const double t303 = 405.0 * t19;
     const double t304 = 405.0 * t5;
     const double t305 = 212.0 + t304;
@@ -2989,22 +2999,12 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t314 = t308 - t313;
     const double t315 = 0.002 * t314;
     const double t316 = -t315;
+    out[10] = t316;  // point_positions[head][x]
     const double t317 = t1 * t312;
     const double t318 = t0 * t307;
     const double t319 = t317 + t318;
     const double t320 = 0.002 * t319;
     const double t321 = 0.070000000000000007 - t320;
-    out[0] = 0.0;  // point_positions[ankle][x]
-    out[1] = 0.070000000000000007;  // point_positions[ankle][y]
-    out[2] = -0.050000000000000003;  // point_positions[heel][x]
-    out[3] = 0.0;  // point_positions[heel][y]
-    out[4] = 0.14999999999999999;  // point_positions[toe][x]
-    out[5] = 0.0;  // point_positions[toe][y]
-    out[6] = t93;  // point_positions[knee][x]
-    out[7] = t95;  // point_positions[knee][y]
-    out[8] = t102;  // point_positions[hip][x]
-    out[9] = t107;  // point_positions[hip][y]
-    out[10] = t316;  // point_positions[head][x]
     out[11] = t321;  // point_positions[head][y]
   }
   if (double* const out = outs[13]) {  // kinetic_energy [1 x 1]
@@ -3034,30 +3034,30 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     out[0] = t344;  // kinetic_energy
   }
   if (double* const out = outs[14]) {  // mass_matrix [3 x 3]
+    out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
     const double t345 = 5.5221781708800002 * t5;
     const double t346 = 7.5542592901257217 + t345;
+    out[4] = t346;  // mass_matrix[q_k][q_k]
     const double t347 = t132 - t135;
     const double t348 = 0.85199999999999998 * t347;
     const double t349 = t348 - 5.1541737087603199;
     const double t350 = t346 - t349;
+    out[0] = t350;  // mass_matrix[q_a][q_a]
     const double t351 = t135 - t132;
     const double t352 = 0.42599999999999999 * t351;
     const double t353 = t346 + t352;
+    out[1] = t353;  // mass_matrix[q_a][q_k]
+    out[3] = t353;  // mass_matrix[q_k][q_a]
     const double t354 = 2.7610890854400001 * t5;
     const double t355 = 3.3043417781641216 + t354;
+    out[5] = t355;  // mass_matrix[q_k][q_h]
+    out[7] = t355;  // mass_matrix[q_h][q_k]
     const double t356 = t3 * t133;
     const double t357 = t356 - t132;
     const double t358 = 0.42599999999999999 * t357;
     const double t359 = t355 + t358;
-    out[0] = t350;  // mass_matrix[q_a][q_a]
-    out[1] = t353;  // mass_matrix[q_a][q_k]
     out[2] = t359;  // mass_matrix[q_a][q_h]
-    out[3] = t353;  // mass_matrix[q_k][q_a]
-    out[4] = t346;  // mass_matrix[q_k][q_k]
-    out[5] = t355;  // mass_matrix[q_k][q_h]
     out[6] = t359;  // mass_matrix[q_h][q_a]
-    out[7] = t355;  // mass_matrix[q_h][q_k]
-    out[8] = 3.3043417781641216;  // mass_matrix[q_h][q_h]
   }
   if (double* const out = outs[15]) {  // gravity [3 x 1]
     const double t360 = t132 - 12.28284096;
@@ -3068,18 +3068,18 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t365 = t363 + t364;
     const double t366 = t137 * t365;
     const double t367 = t362 - t366;
+    out[0] = t367;  // gravity[q_a]
     const double t368 = t138 - t139;
     const double t369 = t131 * t368;
     const double t370 = t140 + t141;
     const double t371 = t134 * t370;
     const double t372 = t369 - t371;
+    out[1] = t372;  // gravity[q_k]
     const double t373 = t5 * t370;
     const double t374 = t4 * t368;
     const double t375 = t373 - t374;
     const double t376 = 6.51200256 * t375;
     const double t377 = -t376;
-    out[0] = t367;  // gravity[q_a]
-    out[1] = t372;  // gravity[q_k]
     out[2] = t377;  // gravity[q_h]
   }
   if (double* const out = outs[16]) {  // bias [3 x 1]
@@ -3123,6 +3123,7 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t415 = t126 * t130;
     const double t416 = t414 - t415;
     const double t417 = t410 - t416;
+    out[1] = t417;  // bias[q_k]
     const double t418 = t110 * t120;
     const double t419 = t418 - t381;
     const double t420 = 6.2000000000000002 * t419;
@@ -3142,12 +3143,12 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t434 = t417 + t433;
     const double t435 = 0.69564095999999997 * t136;
     const double t436 = t434 - t435;
-    const double t437 = t415 - t414;
     out[0] = t436;  // bias[q_a]
-    out[1] = t417;  // bias[q_k]
+    const double t437 = t415 - t414;
     out[2] = t437;  // bias[q_h]
   }
   if (double* const out = outs[17]) {  // coriolis_matrix [3 x 3]
+    out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
     const double t438 = 0.42599999999999999 * t3;
     const double t439 = qd[1] * t438;
     const double t440 = t4 * t439;
@@ -3231,6 +3232,7 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t518 = t508 - t517;
     const double t519 = t493 - t518;
     const double t520 = 0.5 * t519;
+    out[0] = t520;  // coriolis_matrix[q_a][q_a]
     const double t521 = t124 * t445;
     const double t522 = t130 + t521;
     const double t523 = qd[2] * t445;
@@ -3274,6 +3276,7 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t561 = t559 - t560;
     const double t562 = t551 - t561;
     const double t563 = 0.5 * t562;
+    out[1] = t563;  // coriolis_matrix[q_a][q_k]
     const double t564 = t125 + t126;
     const double t565 = t564 - t123;
     const double t566 = t4 * t565;
@@ -3286,24 +3289,21 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t573 = t567 + t572;
     const double t574 = 0.5 * t573;
     const double t575 = -t574;
+    out[2] = t575;  // coriolis_matrix[q_a][q_h]
     const double t576 = 0.5 * t518;
     const double t577 = -t576;
+    out[3] = t577;  // coriolis_matrix[q_k][q_a]
     const double t578 = 0.5 * t561;
     const double t579 = -t578;
+    out[4] = t579;  // coriolis_matrix[q_k][q_k]
     const double t580 = 0.5 * t567;
     const double t581 = -t580;
+    out[5] = t581;  // coriolis_matrix[q_k][q_h]
     const double t582 = 0.5 * t517;
+    out[6] = t582;  // coriolis_matrix[q_h][q_a]
     const double t583 = 0.5 * t559;
     const double t584 = -t583;
-    out[0] = t520;  // coriolis_matrix[q_a][q_a]
-    out[1] = t563;  // coriolis_matrix[q_a][q_k]
-    out[2] = t575;  // coriolis_matrix[q_a][q_h]
-    out[3] = t577;  // coriolis_matrix[q_k][q_a]
-    out[4] = t579;  // coriolis_matrix[q_k][q_k]
-    out[5] = t581;  // coriolis_matrix[q_k][q_h]
-    out[6] = t582;  // coriolis_matrix[q_h][q_a]
     out[7] = t584;  // coriolis_matrix[q_h][q_k]
-    out[8] = 0.0;  // coriolis_matrix[q_h][q_h]
   }
   if (double* const out = outs[18]) {  // com_velocity [2 x 1]
     const double t585 = 0.21648944680851065 * t142;
@@ -3311,12 +3311,12 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t587 = t585 + t586;
     const double t588 = 3.1914893617021277e-08 * t156;
     const double t589 = t587 - t588;
+    out[0] = t589;  // com_velocity[x]
     const double t590 = 0.21648944680851065 * t157;
     const double t591 = 3.1914893617021277e-08 * t167;
     const double t592 = 2.2340425531914894e-07 * t171;
     const double t593 = t591 + t592;
     const double t594 = t590 - t593;
-    out[0] = t589;  // com_velocity[x]
     out[1] = t594;  // com_velocity[y]
   }
   if (double* const out = outs[19]) {  // com_bias [2 x 1]
@@ -3336,6 +3336,7 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t608 = 3.1914893617021277e-08 * t607;
     const double t609 = t606 - t608;
     const double t610 = t600 - t609;
+    out[0] = t610;  // com_bias[x]
     const double t611 = 969048.0 * t142;
     const double t612 = qd[0] * t145;
     const double t613 = t146 + t612;
@@ -3352,18 +3353,17 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t624 = 0.21648944680851065 * t623;
     const double t625 = t618 + t624;
     const double t626 = t616 + t625;
-    out[0] = t610;  // com_bias[x]
     out[1] = t626;  // com_bias[y]
   }
   if (double* const out = outs[20]) {  // angular_momentum [1 x 1]
     out[0] = t239;  // angular_momentum[z]
   }
   if (double* const out = outs[21]) {  // angular_momentum_jacobian [1 x 3]
+    out[1] = t264;  // angular_momentum_jacobian[q_k]
     const double t627 = t245 + t253;
     const double t628 = t243 + t627;
-    const double t629 = 1.2849999999999999 - t268;
     out[0] = t628;  // angular_momentum_jacobian[q_a]
-    out[1] = t264;  // angular_momentum_jacobian[q_k]
+    const double t629 = 1.2849999999999999 - t268;
     out[2] = t629;  // angular_momentum_jacobian[q_h]
   }
   if (double* const out = outs[22]) {  // centroidal_angular_momentum [1 x 1]
@@ -3384,12 +3384,14 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t641 = t166 * t166;
     const double t642 = 3.0638297872340425e-14 * t641;
     const double t643 = t640 - t642;
+    out[0] = t643;  // centroidal_angular_momentum_jacobian[q_a]
     const double t644 = t145 * t278;
     const double t645 = 7.1489361702127657e-14 * t644;
     const double t646 = t264 - t645;
     const double t647 = t166 * t170;
     const double t648 = 2.1446808510638298e-13 * t647;
     const double t649 = t646 - t648;
+    out[1] = t649;  // centroidal_angular_momentum_jacobian[q_k]
     const double t650 = t60 * t166;
     const double t651 = 2.0782986893617022e-07 * t650;
     const double t652 = t74 * t278;
@@ -3397,8 +3399,6 @@ extern "C" void human_half_body_evaluate_all_prepared(const double* q, const dou
     const double t654 = t268 + t653;
     const double t655 = t654 - 1.2849999999999999;
     const double t656 = t651 - t655;
-    out[0] = t643;  // centroidal_angular_momentum_jacobian[q_a]
-    out[1] = t649;  // centroidal_angular_momentum_jacobian[q_k]
     out[2] = t656;  // centroidal_angular_momentum_jacobian[q_h]
   }
   if (double* const out = outs[24]) {  // actuation_matrix [3 x 3]

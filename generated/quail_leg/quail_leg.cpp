@@ -80,11 +80,13 @@ extern "C" void quail_leg_potential_gradient(const double* q, const double* qd, 
   const double t31 = t25 + t30;
   const double t32 = 0.0001 * t31;
   const double t33 = -t32;
+  out[0] = t33;  // potential_gradient[q1]
   const double t34 = t27 + t26;
   const double t35 = t0 * t34;
   const double t36 = t25 + t35;
   const double t37 = 0.0001 * t36;
   const double t38 = -t37;
+  out[1] = t38;  // potential_gradient[q2]
   const double t39 = t9 - t15;
   const double t40 = t17 * t39;
   const double t41 = t40 - t23;
@@ -95,6 +97,7 @@ extern "C" void quail_leg_potential_gradient(const double* q, const double* qd, 
   const double t46 = t42 + t45;
   const double t47 = 0.0001 * t46;
   const double t48 = -t47;
+  out[2] = t48;  // potential_gradient[q3]
   const double t49 = t11 - t13;
   const double t50 = t7 * t49;
   const double t51 = t20 + t50;
@@ -111,9 +114,6 @@ extern "C" void quail_leg_potential_gradient(const double* q, const double* qd, 
   const double t62 = t57 + t61;
   const double t63 = 0.0001 * t62;
   const double t64 = -t63;
-  out[0] = t33;  // potential_gradient[q1]
-  out[1] = t38;  // potential_gradient[q2]
-  out[2] = t48;  // potential_gradient[q3]
   out[3] = t64;  // potential_gradient[q4]
 }
 
@@ -152,10 +152,14 @@ extern "C" void quail_leg_potential_hessian(const double* q, const double* qd, c
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // potential_hessian[q1][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // potential_hessian[q1][q2]
+  out[4] = t36;  // potential_hessian[q2][q1]
+  out[5] = t36;  // potential_hessian[q2][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -165,6 +169,11 @@ extern "C" void quail_leg_potential_hessian(const double* q, const double* qd, c
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // potential_hessian[q1][q3]
+  out[6] = t45;  // potential_hessian[q2][q3]
+  out[8] = t45;  // potential_hessian[q3][q1]
+  out[9] = t45;  // potential_hessian[q3][q2]
+  out[10] = t45;  // potential_hessian[q3][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -181,17 +190,8 @@ extern "C" void quail_leg_potential_hessian(const double* q, const double* qd, c
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
-  out[0] = t32;  // potential_hessian[q1][q1]
-  out[1] = t36;  // potential_hessian[q1][q2]
-  out[2] = t45;  // potential_hessian[q1][q3]
   out[3] = t61;  // potential_hessian[q1][q4]
-  out[4] = t36;  // potential_hessian[q2][q1]
-  out[5] = t36;  // potential_hessian[q2][q2]
-  out[6] = t45;  // potential_hessian[q2][q3]
   out[7] = t61;  // potential_hessian[q2][q4]
-  out[8] = t45;  // potential_hessian[q3][q1]
-  out[9] = t45;  // potential_hessian[q3][q2]
-  out[10] = t45;  // potential_hessian[q3][q3]
   out[11] = t61;  // potential_hessian[q3][q4]
   out[12] = t61;  // potential_hessian[q4][q1]
   out[13] = t61;  // potential_hessian[q4][q2]
@@ -261,6 +261,9 @@ extern "C" void quail_leg_cable_lengths(const double* q, const double* qd, const
 extern "C" void quail_leg_cable_length_jacobian(const double* q, const double* qd, const double* p,
                                                 double* out) noexcept {
   (void)qd;
+  out[0] = p[0];  // cable_length_jacobian[q1]
+  out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
+  out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 0.017504989408989972 * t0;
   const double t3 = 0.0193659545810119 + t2;
@@ -305,9 +308,6 @@ extern "C" void quail_leg_cable_length_jacobian(const double* q, const double* q
   const double t42 = t38 / t41;
   const double t43 = t37 - t42;
   const double t44 = t18 - t43;
-  out[0] = p[0];  // cable_length_jacobian[q1]
-  out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
-  out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
   out[3] = t44;  // cable_length_jacobian[q4]
 }
 
@@ -317,6 +317,21 @@ extern "C" void quail_leg_cable_length_hessian(const double* q, const double* qd
                                                double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 215.0 * t0;
   const double t3 = 27.0 * t1;
@@ -401,21 +416,6 @@ extern "C" void quail_leg_cable_length_hessian(const double* q, const double* qd
   const double t82 = t59 * t59;
   const double t83 = t81 / t82;
   const double t84 = t65 - t83;
-  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
   out[15] = t84;  // cable_length_hessian[long/q4][q4]
 }
 
@@ -463,12 +463,12 @@ extern "C" void quail_leg_com(const double* q, const double* qd, const double* p
   const double t31 = t25 + t30;
   const double t32 = 0.0001 * t31;
   const double t33 = -t32;
+  out[0] = t33;  // com[x]
   const double t34 = t1 * t29;
   const double t35 = t24 * t0;
   const double t36 = t34 - t35;
   const double t37 = 0.0001 * t36;
   const double t38 = p[0] + t37;
-  out[0] = t33;  // com[x]
   out[1] = t38;  // com[y]
 }
 
@@ -507,10 +507,12 @@ extern "C" void quail_leg_com_jacobian(const double* q, const double* qd, const 
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // com_jacobian[x][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // com_jacobian[x][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -520,6 +522,7 @@ extern "C" void quail_leg_com_jacobian(const double* q, const double* qd, const 
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // com_jacobian[x][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -536,32 +539,29 @@ extern "C" void quail_leg_com_jacobian(const double* q, const double* qd, const 
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
+  out[3] = t61;  // com_jacobian[x][q4]
   const double t62 = t24 * t1;
   const double t63 = t0 * t29;
   const double t64 = t62 + t63;
   const double t65 = 0.0001 * t64;
   const double t66 = -t65;
+  out[4] = t66;  // com_jacobian[y][q1]
   const double t67 = t0 * t33;
   const double t68 = t62 + t67;
   const double t69 = 0.0001 * t68;
   const double t70 = -t69;
+  out[5] = t70;  // com_jacobian[y][q2]
   const double t71 = t1 * t39;
   const double t72 = t0 * t42;
   const double t73 = t71 + t72;
   const double t74 = 0.0001 * t73;
   const double t75 = -t74;
+  out[6] = t75;  // com_jacobian[y][q3]
   const double t76 = t0 * t53;
   const double t77 = t1 * t57;
   const double t78 = t76 + t77;
   const double t79 = 0.0001 * t78;
   const double t80 = -t79;
-  out[0] = t32;  // com_jacobian[x][q1]
-  out[1] = t36;  // com_jacobian[x][q2]
-  out[2] = t45;  // com_jacobian[x][q3]
-  out[3] = t61;  // com_jacobian[x][q4]
-  out[4] = t66;  // com_jacobian[y][q1]
-  out[5] = t70;  // com_jacobian[y][q2]
-  out[6] = t75;  // com_jacobian[y][q3]
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
@@ -601,6 +601,7 @@ extern "C" void quail_leg_static_residual(const double* q, const double* qd, con
   const double t32 = t26 + t31;
   const double t33 = 0.0001 * t32;
   const double t34 = t0 - t33;
+  out[0] = t34;  // static_residual[q1]
   const double t35 = 0.0047000000000000002 * p[1];
   const double t36 = t28 + t27;
   const double t37 = t1 * t36;
@@ -608,6 +609,7 @@ extern "C" void quail_leg_static_residual(const double* q, const double* qd, con
   const double t39 = 0.0001 * t38;
   const double t40 = t35 + t39;
   const double t41 = -t40;
+  out[1] = t41;  // static_residual[q2]
   const double t42 = 0.0074000000000000003 * p[1];
   const double t43 = t10 - t16;
   const double t44 = t18 * t43;
@@ -619,6 +621,7 @@ extern "C" void quail_leg_static_residual(const double* q, const double* qd, con
   const double t50 = t46 + t49;
   const double t51 = 0.0001 * t50;
   const double t52 = t42 - t51;
+  out[2] = t52;  // static_residual[q3]
   const double t53 = 0.017504989408989972 * t3;
   const double t54 = 0.0193659545810119 + t53;
   const double t55 = 0.012771661825743307 * t4;
@@ -680,9 +683,6 @@ extern "C" void quail_leg_static_residual(const double* q, const double* qd, con
   const double t111 = t106 + t110;
   const double t112 = 0.0001 * t111;
   const double t113 = t97 - t112;
-  out[0] = t34;  // static_residual[q1]
-  out[1] = t41;  // static_residual[q2]
-  out[2] = t52;  // static_residual[q3]
   out[3] = t113;  // static_residual[q4]
 }
 
@@ -720,10 +720,14 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // static_residual_jacobian[q1][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // static_residual_jacobian[q1][q2]
+  out[4] = t36;  // static_residual_jacobian[q2][q1]
+  out[5] = t36;  // static_residual_jacobian[q2][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -733,6 +737,11 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // static_residual_jacobian[q1][q3]
+  out[6] = t45;  // static_residual_jacobian[q2][q3]
+  out[8] = t45;  // static_residual_jacobian[q3][q1]
+  out[9] = t45;  // static_residual_jacobian[q3][q2]
+  out[10] = t45;  // static_residual_jacobian[q3][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -749,6 +758,12 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
+  out[3] = t61;  // static_residual_jacobian[q1][q4]
+  out[7] = t61;  // static_residual_jacobian[q2][q4]
+  out[11] = t61;  // static_residual_jacobian[q3][q4]
+  out[12] = t61;  // static_residual_jacobian[q4][q1]
+  out[13] = t61;  // static_residual_jacobian[q4][q2]
+  out[14] = t61;  // static_residual_jacobian[q4][q3]
   const double t62 = 0.017504989408989972 * t2;
   const double t63 = 0.012771661825743307 * t3;
   const double t64 = t62 - t63;
@@ -836,21 +851,6 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
   const double t146 = t144 * t145;
   const double t147 = t60 + t146;
   const double t148 = -t147;
-  out[0] = t32;  // static_residual_jacobian[q1][q1]
-  out[1] = t36;  // static_residual_jacobian[q1][q2]
-  out[2] = t45;  // static_residual_jacobian[q1][q3]
-  out[3] = t61;  // static_residual_jacobian[q1][q4]
-  out[4] = t36;  // static_residual_jacobian[q2][q1]
-  out[5] = t36;  // static_residual_jacobian[q2][q2]
-  out[6] = t45;  // static_residual_jacobian[q2][q3]
-  out[7] = t61;  // static_residual_jacobian[q2][q4]
-  out[8] = t45;  // static_residual_jacobian[q3][q1]
-  out[9] = t45;  // static_residual_jacobian[q3][q2]
-  out[10] = t45;  // static_residual_jacobian[q3][q3]
-  out[11] = t61;  // static_residual_jacobian[q3][q4]
-  out[12] = t61;  // static_residual_jacobian[q4][q1]
-  out[13] = t61;  // static_residual_jacobian[q4][q2]
-  out[14] = t61;  // static_residual_jacobian[q4][q3]
   out[15] = t148;  // static_residual_jacobian[q4][q4]
 }
 
@@ -859,6 +859,13 @@ extern "C" void quail_leg_static_residual_jacobian(const double* q, const double
 extern "C" void quail_leg_static_residual_dp(const double* q, const double* qd, const double* p,
                                              double* out) noexcept {
   (void)qd;
+  out[0] = p[1];  // static_residual_dp[q1][r_d]
+  out[1] = p[0];  // static_residual_dp[q1][F_long]
+  out[2] = 0.0;  // static_residual_dp[q2][r_d]
+  out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
+  out[4] = 0.0;  // static_residual_dp[q3][r_d]
+  out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
+  out[6] = 0.0;  // static_residual_dp[q4][r_d]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 0.017504989408989972 * t0;
   const double t3 = 0.0193659545810119 + t2;
@@ -903,13 +910,6 @@ extern "C" void quail_leg_static_residual_dp(const double* q, const double* qd, 
   const double t42 = t38 / t41;
   const double t43 = t37 - t42;
   const double t44 = t18 - t43;
-  out[0] = p[1];  // static_residual_dp[q1][r_d]
-  out[1] = p[0];  // static_residual_dp[q1][F_long]
-  out[2] = 0.0;  // static_residual_dp[q2][r_d]
-  out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
-  out[4] = 0.0;  // static_residual_dp[q3][r_d]
-  out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
-  out[6] = 0.0;  // static_residual_dp[q4][r_d]
   out[7] = t44;  // static_residual_dp[q4][F_long]
 }
 
@@ -918,11 +918,15 @@ extern "C" void quail_leg_static_residual_dp(const double* q, const double* qd, 
 extern "C" void quail_leg_joint_positions(const double* q, const double* qd, const double* p,
                                           double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // joint_positions[tarsus][x]
+  out[1] = p[0];  // joint_positions[tarsus][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[tibia][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[3] = t5;  // joint_positions[tibia][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -932,12 +936,14 @@ extern "C" void quail_leg_joint_positions(const double* q, const double* qd, con
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[4] = t15;  // joint_positions[femur][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
+  out[5] = t21;  // joint_positions[femur][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = 400.0 * t23;
   const double t25 = 511.0 + t24;
@@ -955,18 +961,12 @@ extern "C" void quail_leg_joint_positions(const double* q, const double* qd, con
   const double t37 = t30 + t36;
   const double t38 = 0.0001 * t37;
   const double t39 = -t38;
+  out[6] = t39;  // joint_positions[trunk][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 - t41;
   const double t43 = 0.0001 * t42;
   const double t44 = p[0] + t43;
-  out[0] = 0.0;  // joint_positions[tarsus][x]
-  out[1] = p[0];  // joint_positions[tarsus][y]
-  out[2] = t3;  // joint_positions[tibia][x]
-  out[3] = t5;  // joint_positions[tibia][y]
-  out[4] = t15;  // joint_positions[femur][x]
-  out[5] = t21;  // joint_positions[femur][y]
-  out[6] = t39;  // joint_positions[trunk][x]
   out[7] = t44;  // joint_positions[trunk][y]
 }
 
@@ -975,11 +975,17 @@ extern "C" void quail_leg_joint_positions(const double* q, const double* qd, con
 extern "C" void quail_leg_point_positions(const double* q, const double* qd, const double* p,
                                           double* out) noexcept {
   (void)qd;
+  out[0] = -0.02;  // point_positions[toe_rear][x]
+  out[1] = 0.0;  // point_positions[toe_rear][y]
+  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
+  out[3] = 0.0;  // point_positions[toe_front][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[4] = t3;  // point_positions[ankle][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[5] = t5;  // point_positions[ankle][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -989,12 +995,14 @@ extern "C" void quail_leg_point_positions(const double* q, const double* qd, con
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[6] = t15;  // point_positions[knee][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
+  out[7] = t21;  // point_positions[knee][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = 400.0 * t23;
   const double t25 = 511.0 + t24;
@@ -1012,11 +1020,13 @@ extern "C" void quail_leg_point_positions(const double* q, const double* qd, con
   const double t37 = t30 + t36;
   const double t38 = 0.0001 * t37;
   const double t39 = -t38;
+  out[8] = t39;  // point_positions[hip][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 - t41;
   const double t43 = 0.0001 * t42;
   const double t44 = p[0] + t43;
+  out[9] = t44;  // point_positions[hip][y]
   const double t45 = std::sin(q[3]), t46 = std::cos(q[3]);
   const double t47 = 215.0 * t45;
   const double t48 = 27.0 * t46;
@@ -1044,22 +1054,12 @@ extern "C" void quail_leg_point_positions(const double* q, const double* qd, con
   const double t70 = t64 + t69;
   const double t71 = 0.0001 * t70;
   const double t72 = -t71;
+  out[10] = t72;  // point_positions[attach_S32][x]
   const double t73 = t0 * t63;
   const double t74 = t1 * t68;
   const double t75 = t73 - t74;
   const double t76 = 0.0001 * t75;
   const double t77 = p[0] - t76;
-  out[0] = -0.02;  // point_positions[toe_rear][x]
-  out[1] = 0.0;  // point_positions[toe_rear][y]
-  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
-  out[3] = 0.0;  // point_positions[toe_front][y]
-  out[4] = t3;  // point_positions[ankle][x]
-  out[5] = t5;  // point_positions[ankle][y]
-  out[6] = t15;  // point_positions[knee][x]
-  out[7] = t21;  // point_positions[knee][y]
-  out[8] = t39;  // point_positions[hip][x]
-  out[9] = t44;  // point_positions[hip][y]
-  out[10] = t72;  // point_positions[attach_S32][x]
   out[11] = t77;  // point_positions[attach_S32][y]
 }
 
@@ -1068,11 +1068,18 @@ extern "C" void quail_leg_point_positions(const double* q, const double* qd, con
 extern "C" void quail_leg_pulley_centers(const double* q, const double* qd, const double* p,
                                          double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
+  out[1] = p[0];  // pulley_centers[toe_pulley][y]
+  out[2] = p[0];  // pulley_centers[toe_pulley][r]
+  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
+  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[3] = t3;  // pulley_centers[ankle_pulley][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[4] = t5;  // pulley_centers[ankle_pulley][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -1082,21 +1089,14 @@ extern "C" void quail_leg_pulley_centers(const double* q, const double* qd, cons
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[6] = t15;  // pulley_centers[knee_pulley][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
-  out[1] = p[0];  // pulley_centers[toe_pulley][y]
-  out[2] = p[0];  // pulley_centers[toe_pulley][r]
-  out[3] = t3;  // pulley_centers[ankle_pulley][x]
-  out[4] = t5;  // pulley_centers[ankle_pulley][y]
-  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
-  out[6] = t15;  // pulley_centers[knee_pulley][x]
   out[7] = t21;  // pulley_centers[knee_pulley][y]
-  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
 }
 
 // cable_segments [4 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
@@ -1104,6 +1104,8 @@ extern "C" void quail_leg_pulley_centers(const double* q, const double* qd, cons
 extern "C" void quail_leg_cable_segments(const double* q, const double* qd, const double* p,
                                          double* out) noexcept {
   (void)qd;
+  out[0] = -0.02;  // cable_segments[long/0][x0]
+  out[1] = 0.0;  // cable_segments[long/0][y0]
   const double t0 = p[0] * p[0];
   const double t1 = 0.00040000000000000002 + t0;
   const double t2 = std::sqrt(t1);
@@ -1113,8 +1115,10 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t6 = 0.099668652491162024 + t5;
   const double t7 = std::sin(t6), t8 = std::cos(t6);
   const double t9 = p[0] * t7;
+  out[2] = t9;  // cable_segments[long/0][x1]
   const double t10 = p[0] * t8;
   const double t11 = p[0] - t10;
+  out[3] = t11;  // cable_segments[long/0][y1]
   const double t12 = 30.3951367781155 * p[0];
   const double t13 = 0.14285714285714285 + t12;
   const double t14 = std::asin(t13);
@@ -1122,25 +1126,31 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t16 = q[0] + t15;
   const double t17 = std::sin(t16), t18 = std::cos(t16);
   const double t19 = p[0] * t17;
+  out[4] = t19;  // cable_segments[long/1][x0]
   const double t20 = p[0] * t18;
   const double t21 = p[0] - t20;
+  out[5] = t21;  // cable_segments[long/1][y0]
   const double t22 = 0.0047000000000000002 * t17;
   const double t23 = std::sin(q[0]), t24 = std::cos(q[0]);
   const double t25 = 0.032899999999999999 * t23;
   const double t26 = t22 + t25;
   const double t27 = -t26;
+  out[6] = t27;  // cable_segments[long/1][x1]
   const double t28 = 0.0047000000000000002 * t18;
   const double t29 = 0.032899999999999999 * t24;
   const double t30 = p[0] + t29;
   const double t31 = t28 + t30;
+  out[7] = t31;  // cable_segments[long/1][y1]
   const double t32 = 1.3317351505377428 + q[1];
   const double t33 = q[0] + t32;
   const double t34 = std::sin(t33), t35 = std::cos(t33);
   const double t36 = 0.0047000000000000002 * t34;
   const double t37 = t25 + t36;
   const double t38 = -t37;
+  out[8] = t38;  // cable_segments[long/2][x0]
   const double t39 = 0.0047000000000000002 * t35;
   const double t40 = t30 + t39;
+  out[9] = t40;  // cable_segments[long/2][y0]
   const double t41 = 0.0074000000000000003 * t34;
   const double t42 = std::sin(q[1]), t43 = std::cos(q[1]);
   const double t44 = 73.0 * t43;
@@ -1151,6 +1161,7 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t49 = 0.0511 * t48;
   const double t50 = t47 + t49;
   const double t51 = t41 - t50;
+  out[10] = t51;  // cable_segments[long/2][x1]
   const double t52 = t24 * t45;
   const double t53 = 0.00069999999999999999 * t52;
   const double t54 = 0.0074000000000000003 * t35;
@@ -1159,6 +1170,7 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t57 = t54 + t56;
   const double t58 = t57 - p[0];
   const double t59 = t53 - t58;
+  out[11] = t59;  // cable_segments[long/2][y1]
   const double t60 = std::sin(q[3]), t61 = std::cos(q[3]);
   const double t62 = 0.00172 * t61;
   const double t63 = 0.00021599999999999999 * t60;
@@ -1184,10 +1196,12 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t83 = std::sin(t82), t84 = std::cos(t82);
   const double t85 = 0.0074000000000000003 * t83;
   const double t86 = t85 - t50;
+  out[12] = t86;  // cable_segments[long/3][x0]
   const double t87 = 0.0074000000000000003 * t84;
   const double t88 = t56 + t87;
   const double t89 = t88 - p[0];
   const double t90 = t53 - t89;
+  out[13] = t90;  // cable_segments[long/3][y0]
   const double t91 = std::sin(q[2]), t92 = std::cos(q[2]);
   const double t93 = 215.0 * t60;
   const double t94 = 27.0 * t61;
@@ -1215,26 +1229,12 @@ extern "C" void quail_leg_cable_segments(const double* q, const double* qd, cons
   const double t116 = t110 + t115;
   const double t117 = 0.0001 * t116;
   const double t118 = -t117;
+  out[14] = t118;  // cable_segments[long/3][x1]
   const double t119 = t23 * t109;
   const double t120 = t24 * t114;
   const double t121 = t119 - t120;
   const double t122 = 0.0001 * t121;
   const double t123 = p[0] - t122;
-  out[0] = -0.02;  // cable_segments[long/0][x0]
-  out[1] = 0.0;  // cable_segments[long/0][y0]
-  out[2] = t9;  // cable_segments[long/0][x1]
-  out[3] = t11;  // cable_segments[long/0][y1]
-  out[4] = t19;  // cable_segments[long/1][x0]
-  out[5] = t21;  // cable_segments[long/1][y0]
-  out[6] = t27;  // cable_segments[long/1][x1]
-  out[7] = t31;  // cable_segments[long/1][y1]
-  out[8] = t38;  // cable_segments[long/2][x0]
-  out[9] = t40;  // cable_segments[long/2][y0]
-  out[10] = t51;  // cable_segments[long/2][x1]
-  out[11] = t59;  // cable_segments[long/2][y1]
-  out[12] = t86;  // cable_segments[long/3][x0]
-  out[13] = t90;  // cable_segments[long/3][y0]
-  out[14] = t118;  // cable_segments[long/3][x1]
   out[15] = t123;  // cable_segments[long/3][y1]
 }
 
@@ -1529,6 +1529,21 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[3] = t140;  // cable_length_jacobian[q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [4 x 4]
+    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     const double t253 = 0.000119946304 * t141;
     const double t254 = t253 / t145;
     const double t255 = 2.6284800000000001e-15 * t141;
@@ -1549,21 +1564,6 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t270 = 0.0074000000000000003 * t167;
     const double t271 = t270 / t168;
     const double t272 = t269 - t271;
-    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     out[15] = t272;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
@@ -1586,11 +1586,14 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
     const double t273 = p[0] * p[1];
     const double t274 = t273 - t37;
+    out[0] = t274;  // static_residual[q1]
     const double t275 = 0.0047000000000000002 * p[1];
     const double t276 = t42 + t275;
     const double t277 = -t276;
+    out[1] = t277;  // static_residual[q2]
     const double t278 = 0.0074000000000000003 * p[1];
     const double t279 = t278 - t52;
+    out[2] = t279;  // static_residual[q3]
     const double t280 = 46250000000.0 * t117;
     const double t281 = t280 / t121;
     const double t282 = 25000000.0 * t125;
@@ -1602,12 +1605,24 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t288 = 1.6e-13 * p[1];
     const double t289 = t287 * t288;
     const double t290 = t289 - t68;
-    out[0] = t274;  // static_residual[q1]
-    out[1] = t277;  // static_residual[q2]
-    out[2] = t279;  // static_residual[q3]
     out[3] = t290;  // static_residual[q4]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+    out[0] = t71;  // static_residual_jacobian[q1][q1]
+    out[1] = t74;  // static_residual_jacobian[q1][q2]
+    out[2] = t78;  // static_residual_jacobian[q1][q3]
+    out[3] = t83;  // static_residual_jacobian[q1][q4]
+    out[4] = t74;  // static_residual_jacobian[q2][q1]
+    out[5] = t74;  // static_residual_jacobian[q2][q2]
+    out[6] = t78;  // static_residual_jacobian[q2][q3]
+    out[7] = t83;  // static_residual_jacobian[q2][q4]
+    out[8] = t78;  // static_residual_jacobian[q3][q1]
+    out[9] = t78;  // static_residual_jacobian[q3][q2]
+    out[10] = t78;  // static_residual_jacobian[q3][q3]
+    out[11] = t83;  // static_residual_jacobian[q3][q4]
+    out[12] = t83;  // static_residual_jacobian[q4][q1]
+    out[13] = t83;  // static_residual_jacobian[q4][q2]
+    out[14] = t83;  // static_residual_jacobian[q4][q3]
     const double t291 = 11562500000000000.0 * t154;
     const double t292 = t291 / t121;
     const double t293 = 342250000.0 * t151;
@@ -1632,21 +1647,6 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t312 = t310 * t311;
     const double t313 = t82 + t312;
     const double t314 = -t313;
-    out[0] = t71;  // static_residual_jacobian[q1][q1]
-    out[1] = t74;  // static_residual_jacobian[q1][q2]
-    out[2] = t78;  // static_residual_jacobian[q1][q3]
-    out[3] = t83;  // static_residual_jacobian[q1][q4]
-    out[4] = t74;  // static_residual_jacobian[q2][q1]
-    out[5] = t74;  // static_residual_jacobian[q2][q2]
-    out[6] = t78;  // static_residual_jacobian[q2][q3]
-    out[7] = t83;  // static_residual_jacobian[q2][q4]
-    out[8] = t78;  // static_residual_jacobian[q3][q1]
-    out[9] = t78;  // static_residual_jacobian[q3][q2]
-    out[10] = t78;  // static_residual_jacobian[q3][q3]
-    out[11] = t83;  // static_residual_jacobian[q3][q4]
-    out[12] = t83;  // static_residual_jacobian[q4][q1]
-    out[13] = t83;  // static_residual_jacobian[q4][q2]
-    out[14] = t83;  // static_residual_jacobian[q4][q3]
     out[15] = t314;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
@@ -1695,36 +1695,50 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+    out[0] = -0.02;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[14] = t227;  // cable_segments[long/3][x1]
+    out[15] = t232;  // cable_segments[long/3][y1]
     const double t315 = 0.099668652491162024 + t108;
     const double t316 = std::sin(t315), t317 = std::cos(t315);
     const double t318 = p[0] * t316;
+    out[2] = t318;  // cable_segments[long/0][x1]
     const double t319 = p[0] * t317;
     const double t320 = p[0] - t319;
+    out[3] = t320;  // cable_segments[long/0][y1]
     const double t321 = 1.5707963267948966 + t86;
     const double t322 = q[0] + t321;
     const double t323 = std::sin(t322), t324 = std::cos(t322);
     const double t325 = p[0] * t323;
+    out[4] = t325;  // cable_segments[long/1][x0]
     const double t326 = p[0] * t324;
     const double t327 = p[0] - t326;
+    out[5] = t327;  // cable_segments[long/1][y0]
     const double t328 = 0.0047000000000000002 * t323;
     const double t329 = t169 + t328;
     const double t330 = -t329;
+    out[6] = t330;  // cable_segments[long/1][x1]
     const double t331 = 0.0047000000000000002 * t324;
     const double t332 = t172 + t331;
+    out[7] = t332;  // cable_segments[long/1][y1]
     const double t333 = 1.3317351505377428 + q[1];
     const double t334 = q[0] + t333;
     const double t335 = std::sin(t334), t336 = std::cos(t334);
     const double t337 = 0.0047000000000000002 * t335;
     const double t338 = t169 + t337;
     const double t339 = -t338;
+    out[8] = t339;  // cable_segments[long/2][x0]
     const double t340 = 0.0047000000000000002 * t336;
     const double t341 = t172 + t340;
+    out[9] = t341;  // cable_segments[long/2][y0]
     const double t342 = 0.0074000000000000003 * t335;
     const double t343 = t342 - t179;
+    out[10] = t343;  // cable_segments[long/2][x1]
     const double t344 = 0.0074000000000000003 * t336;
     const double t345 = t185 + t344;
     const double t346 = t345 - p[0];
     const double t347 = t182 - t346;
+    out[11] = t347;  // cable_segments[long/2][y1]
     const double t348 = 2.0761864901787344 + q[1];
     const double t349 = q[2] + t348;
     const double t350 = q[0] + t349;
@@ -1733,26 +1747,12 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t353 = std::sin(t352), t354 = std::cos(t352);
     const double t355 = 0.0074000000000000003 * t353;
     const double t356 = t355 - t179;
+    out[12] = t356;  // cable_segments[long/3][x0]
     const double t357 = 0.0074000000000000003 * t354;
     const double t358 = t185 + t357;
     const double t359 = t358 - p[0];
     const double t360 = t182 - t359;
-    out[0] = -0.02;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = t318;  // cable_segments[long/0][x1]
-    out[3] = t320;  // cable_segments[long/0][y1]
-    out[4] = t325;  // cable_segments[long/1][x0]
-    out[5] = t327;  // cable_segments[long/1][y0]
-    out[6] = t330;  // cable_segments[long/1][x1]
-    out[7] = t332;  // cable_segments[long/1][y1]
-    out[8] = t339;  // cable_segments[long/2][x0]
-    out[9] = t341;  // cable_segments[long/2][y0]
-    out[10] = t343;  // cable_segments[long/2][x1]
-    out[11] = t347;  // cable_segments[long/2][y1]
-    out[12] = t356;  // cable_segments[long/3][x0]
     out[13] = t360;  // cable_segments[long/3][y0]
-    out[14] = t227;  // cable_segments[long/3][x1]
-    out[15] = t232;  // cable_segments[long/3][y1]
   }
 }
 
@@ -2073,6 +2073,21 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[3] = t140;  // cable_length_jacobian[q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [4 x 4]
+    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     const double t253 = 0.000119946304 * t141;
     const double t254 = t253 / t145;
     const double t255 = 2.6284800000000001e-15 * t141;
@@ -2093,21 +2108,6 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t270 = 0.0074000000000000003 * t167;
     const double t271 = t270 / t168;
     const double t272 = t269 - t271;
-    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     out[15] = t272;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
@@ -2129,9 +2129,12 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
   }
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
     const double t274 = pc[3] - t37;
+    out[0] = t274;  // static_residual[q1]
     const double t276 = t42 + pc[4];
     const double t277 = -t276;
+    out[1] = t277;  // static_residual[q2]
     const double t279 = pc[5] - t52;
+    out[2] = t279;  // static_residual[q3]
     const double t280 = 46250000000.0 * t117;
     const double t281 = t280 / t121;
     const double t282 = 25000000.0 * t125;
@@ -2142,12 +2145,24 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t287 = t284 - t286;
     const double t289 = t287 * pc[6];
     const double t290 = t289 - t68;
-    out[0] = t274;  // static_residual[q1]
-    out[1] = t277;  // static_residual[q2]
-    out[2] = t279;  // static_residual[q3]
     out[3] = t290;  // static_residual[q4]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+    out[0] = t71;  // static_residual_jacobian[q1][q1]
+    out[1] = t74;  // static_residual_jacobian[q1][q2]
+    out[2] = t78;  // static_residual_jacobian[q1][q3]
+    out[3] = t83;  // static_residual_jacobian[q1][q4]
+    out[4] = t74;  // static_residual_jacobian[q2][q1]
+    out[5] = t74;  // static_residual_jacobian[q2][q2]
+    out[6] = t78;  // static_residual_jacobian[q2][q3]
+    out[7] = t83;  // static_residual_jacobian[q2][q4]
+    out[8] = t78;  // static_residual_jacobian[q3][q1]
+    out[9] = t78;  // static_residual_jacobian[q3][q2]
+    out[10] = t78;  // static_residual_jacobian[q3][q3]
+    out[11] = t83;  // static_residual_jacobian[q3][q4]
+    out[12] = t83;  // static_residual_jacobian[q4][q1]
+    out[13] = t83;  // static_residual_jacobian[q4][q2]
+    out[14] = t83;  // static_residual_jacobian[q4][q3]
     const double t291 = 11562500000000000.0 * t154;
     const double t292 = t291 / t121;
     const double t293 = 342250000.0 * t151;
@@ -2171,21 +2186,6 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t312 = t310 * pc[7];
     const double t313 = t82 + t312;
     const double t314 = -t313;
-    out[0] = t71;  // static_residual_jacobian[q1][q1]
-    out[1] = t74;  // static_residual_jacobian[q1][q2]
-    out[2] = t78;  // static_residual_jacobian[q1][q3]
-    out[3] = t83;  // static_residual_jacobian[q1][q4]
-    out[4] = t74;  // static_residual_jacobian[q2][q1]
-    out[5] = t74;  // static_residual_jacobian[q2][q2]
-    out[6] = t78;  // static_residual_jacobian[q2][q3]
-    out[7] = t83;  // static_residual_jacobian[q2][q4]
-    out[8] = t78;  // static_residual_jacobian[q3][q1]
-    out[9] = t78;  // static_residual_jacobian[q3][q2]
-    out[10] = t78;  // static_residual_jacobian[q3][q3]
-    out[11] = t83;  // static_residual_jacobian[q3][q4]
-    out[12] = t83;  // static_residual_jacobian[q4][q1]
-    out[13] = t83;  // static_residual_jacobian[q4][q2]
-    out[14] = t83;  // static_residual_jacobian[q4][q3]
     out[15] = t314;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
@@ -2234,30 +2234,44 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+    out[0] = -0.02;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[2] = pc[9];  // cable_segments[long/0][x1]
+    out[3] = pc[10];  // cable_segments[long/0][y1]
+    out[14] = t227;  // cable_segments[long/3][x1]
+    out[15] = t232;  // cable_segments[long/3][y1]
     const double t322 = q[0] + pc[8];
     const double t323 = std::sin(t322), t324 = std::cos(t322);
     const double t325 = p[0] * t323;
+    out[4] = t325;  // cable_segments[long/1][x0]
     const double t326 = p[0] * t324;
     const double t327 = p[0] - t326;
+    out[5] = t327;  // cable_segments[long/1][y0]
     const double t328 = 0.0047000000000000002 * t323;
     const double t329 = t169 + t328;
     const double t330 = -t329;
+    out[6] = t330;  // cable_segments[long/1][x1]
     const double t331 = 0.0047000000000000002 * t324;
     const double t332 = t172 + t331;
+    out[7] = t332;  // cable_segments[long/1][y1]
     const double t333 = 1.3317351505377428 + q[1];
     const double t334 = q[0] + t333;
     const double t335 = std::sin(t334), t336 = std::cos(t334);
     const double t337 = 0.0047000000000000002 * t335;
     const double t338 = t169 + t337;
     const double t339 = -t338;
+    out[8] = t339;  // cable_segments[long/2][x0]
     const double t340 = 0.0047000000000000002 * t336;
     const double t341 = t172 + t340;
+    out[9] = t341;  // cable_segments[long/2][y0]
     const double t342 = 0.0074000000000000003 * t335;
     const double t343 = t342 - t179;
+    out[10] = t343;  // cable_segments[long/2][x1]
     const double t344 = 0.0074000000000000003 * t336;
     const double t345 = t185 + t344;
     const double t346 = t345 - p[0];
     const double t347 = t182 - t346;
+    out[11] = t347;  // cable_segments[long/2][y1]
     const double t348 = 2.0761864901787344 + q[1];
     const double t349 = q[2] + t348;
     const double t350 = q[0] + t349;
@@ -2266,26 +2280,12 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t353 = std::sin(t352), t354 = std::cos(t352);
     const double t355 = 0.0074000000000000003 * t353;
     const double t356 = t355 - t179;
+    out[12] = t356;  // cable_segments[long/3][x0]
     const double t357 = 0.0074000000000000003 * t354;
     const double t358 = t185 + t357;
     const double t359 = t358 - p[0];
     const double t360 = t182 - t359;
-    out[0] = -0.02;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = pc[9];  // cable_segments[long/0][x1]
-    out[3] = pc[10];  // cable_segments[long/0][y1]
-    out[4] = t325;  // cable_segments[long/1][x0]
-    out[5] = t327;  // cable_segments[long/1][y0]
-    out[6] = t330;  // cable_segments[long/1][x1]
-    out[7] = t332;  // cable_segments[long/1][y1]
-    out[8] = t339;  // cable_segments[long/2][x0]
-    out[9] = t341;  // cable_segments[long/2][y0]
-    out[10] = t343;  // cable_segments[long/2][x1]
-    out[11] = t347;  // cable_segments[long/2][y1]
-    out[12] = t356;  // cable_segments[long/3][x0]
     out[13] = t360;  // cable_segments[long/3][y0]
-    out[14] = t227;  // cable_segments[long/3][x1]
-    out[15] = t232;  // cable_segments[long/3][y1]
   }
 }
 

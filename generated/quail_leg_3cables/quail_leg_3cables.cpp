@@ -256,6 +256,7 @@ extern "C" void quail_leg_3cables_potential_gradient(const double* q, const doub
   const double t109 = 0.0001 * t108;
   const double t110 = t78 + t109;
   const double t111 = t56 - t110;
+  out[0] = t111;  // potential_gradient[q1]
   const double t112 = 80.84520834544432 * p[6];
   const double t113 = -t112;
   const double t114 = std::asin(t113);
@@ -291,6 +292,7 @@ extern "C" void quail_leg_3cables_potential_gradient(const double* q, const doub
   const double t144 = 0.0001 * t143;
   const double t145 = t140 + t144;
   const double t146 = t128 - t145;
+  out[1] = t146;  // potential_gradient[q2]
   const double t147 = 1480000.0 * t14;
   const double t148 = 6956.0 * t19;
   const double t149 = q[2] + t25;
@@ -313,6 +315,7 @@ extern "C" void quail_leg_3cables_potential_gradient(const double* q, const doub
   const double t166 = t162 + t165;
   const double t167 = 0.0001 * t166;
   const double t168 = t158 - t167;
+  out[2] = t168;  // potential_gradient[q3]
   const double t169 = 215.0 * t0;
   const double t170 = 27.0 * t1;
   const double t171 = t169 - t170;
@@ -361,9 +364,6 @@ extern "C" void quail_leg_3cables_potential_gradient(const double* q, const doub
   const double t214 = 0.0001 * t213;
   const double t215 = t199 + t214;
   const double t216 = -t215;
-  out[0] = t111;  // potential_gradient[q1]
-  out[1] = t146;  // potential_gradient[q2]
-  out[2] = t168;  // potential_gradient[q3]
   out[3] = t216;  // potential_gradient[q4]
 }
 
@@ -409,6 +409,7 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t38 = p[1] * t37;
   const double t39 = t35 + t38;
   const double t40 = t32 + t39;
+  out[0] = t40;  // potential_hessian[q1][q1]
   const double t41 = p[0] * p[9];
   const double t42 = p[1] * t41;
   const double t43 = 0.0047000000000000002 * t42;
@@ -418,6 +419,8 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t47 = 0.0001 * t46;
   const double t48 = t43 + t47;
   const double t49 = -t48;
+  out[1] = t49;  // potential_hessian[q1][q2]
+  out[4] = t49;  // potential_hessian[q2][q1]
   const double t50 = 0.0074000000000000003 * t42;
   const double t51 = t9 - t15;
   const double t52 = t17 * t51;
@@ -429,6 +432,8 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t58 = t54 - t57;
   const double t59 = 0.0001 * t58;
   const double t60 = t50 + t59;
+  out[2] = t60;  // potential_hessian[q1][q3]
+  out[8] = t60;  // potential_hessian[q3][q1]
   const double t61 = 215.0 * t2;
   const double t62 = 27.0 * t3;
   const double t63 = t61 - t62;
@@ -491,6 +496,8 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t120 = 0.0001 * t119;
   const double t121 = t105 + t120;
   const double t122 = -t121;
+  out[3] = t122;  // potential_hessian[q1][q4]
+  out[12] = t122;  // potential_hessian[q4][q1]
   const double t123 = t25 - t45;
   const double t124 = 0.0001 * t123;
   const double t125 = p[1] * p[9];
@@ -500,17 +507,25 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t129 = p[11] * t128;
   const double t130 = t126 + t129;
   const double t131 = t124 + t130;
+  out[5] = t131;  // potential_hessian[q2][q2]
   const double t132 = 3.4780000000000002e-05 * t125;
   const double t133 = t59 - t132;
+  out[6] = t133;  // potential_hessian[q2][q3]
+  out[9] = t133;  // potential_hessian[q3][q2]
   const double t134 = 7.5199999999999999e-16 * t125;
   const double t135 = t103 * t134;
   const double t136 = t135 - t120;
+  out[7] = t136;  // potential_hessian[q2][q4]
+  out[13] = t136;  // potential_hessian[q4][q2]
   const double t137 = 5.4759999999999997e-05 * t125;
   const double t138 = t59 + t137;
+  out[10] = t138;  // potential_hessian[q3][q3]
   const double t139 = 1.1839999999999999e-15 * t125;
   const double t140 = t103 * t139;
   const double t141 = t120 + t140;
   const double t142 = -t141;
+  out[11] = t142;  // potential_hessian[q3][q4]
+  out[14] = t142;  // potential_hessian[q4][q3]
   const double t143 = t103 * t103;
   const double t144 = 2.5599999999999999e-26 * t125;
   const double t145 = t143 * t144;
@@ -602,21 +617,6 @@ extern "C" void quail_leg_3cables_potential_hessian(const double* q, const doubl
   const double t231 = t193 * t230;
   const double t232 = t120 + t231;
   const double t233 = t145 - t232;
-  out[0] = t40;  // potential_hessian[q1][q1]
-  out[1] = t49;  // potential_hessian[q1][q2]
-  out[2] = t60;  // potential_hessian[q1][q3]
-  out[3] = t122;  // potential_hessian[q1][q4]
-  out[4] = t49;  // potential_hessian[q2][q1]
-  out[5] = t131;  // potential_hessian[q2][q2]
-  out[6] = t133;  // potential_hessian[q2][q3]
-  out[7] = t136;  // potential_hessian[q2][q4]
-  out[8] = t60;  // potential_hessian[q3][q1]
-  out[9] = t133;  // potential_hessian[q3][q2]
-  out[10] = t138;  // potential_hessian[q3][q3]
-  out[11] = t142;  // potential_hessian[q3][q4]
-  out[12] = t122;  // potential_hessian[q4][q1]
-  out[13] = t136;  // potential_hessian[q4][q2]
-  out[14] = t142;  // potential_hessian[q4][q3]
   out[15] = t233;  // potential_hessian[q4][q4]
 }
 
@@ -675,6 +675,7 @@ extern "C" void quail_leg_3cables_cable_lengths(const double* q, const double* q
   const double t48 = t35 + t47;
   const double t49 = t25 + t48;
   const double t50 = t4 + t49;
+  out[0] = t50;  // cable_lengths[long]
   const double t51 = 0.000144 + t27;
   const double t52 = std::sqrt(t51);
   const double t53 = p[5] / t52;
@@ -693,6 +694,7 @@ extern "C" void quail_leg_3cables_cable_lengths(const double* q, const double* q
   const double t66 = std::sqrt(t65);
   const double t67 = t64 + t66;
   const double t68 = t61 + t67;
+  out[1] = t68;  // cable_lengths[finger]
   const double t69 = p[6] * p[6];
   const double t70 = 0.00015300000000000001 - t69;
   const double t71 = std::sqrt(t70);
@@ -706,8 +708,6 @@ extern "C" void quail_leg_3cables_cable_lengths(const double* q, const double* q
   const double t79 = q[1] + t78;
   const double t80 = p[6] * t79;
   const double t81 = t72 - t80;
-  out[0] = t50;  // cable_lengths[long]
-  out[1] = t68;  // cable_lengths[finger]
   out[2] = t81;  // cable_lengths[ankle]
 }
 
@@ -716,6 +716,15 @@ extern "C" void quail_leg_3cables_cable_lengths(const double* q, const double* q
 extern "C" void quail_leg_3cables_cable_length_jacobian(const double* q, const double* qd,
                                                         const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = p[0];  // cable_length_jacobian[long][q1]
+  out[1] = -0.0047000000000000002;  // cable_length_jacobian[long][q2]
+  out[2] = 0.0074000000000000003;  // cable_length_jacobian[long][q3]
+  out[5] = 0.0;  // cable_length_jacobian[finger][q2]
+  out[6] = 0.0;  // cable_length_jacobian[finger][q3]
+  out[7] = 0.0;  // cable_length_jacobian[finger][q4]
+  out[8] = 0.0;  // cable_length_jacobian[ankle][q1]
+  out[10] = 0.0;  // cable_length_jacobian[ankle][q3]
+  out[11] = 0.0;  // cable_length_jacobian[ankle][q4]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 215.0 * t0;
   const double t3 = 27.0 * t1;
@@ -760,20 +769,11 @@ extern "C" void quail_leg_3cables_cable_length_jacobian(const double* q, const d
   const double t42 = t38 / t41;
   const double t43 = t25 - t42;
   const double t44 = t11 - t43;
-  const double t45 = -p[5];
-  const double t46 = -p[6];
-  out[0] = p[0];  // cable_length_jacobian[long][q1]
-  out[1] = -0.0047000000000000002;  // cable_length_jacobian[long][q2]
-  out[2] = 0.0074000000000000003;  // cable_length_jacobian[long][q3]
   out[3] = t44;  // cable_length_jacobian[long][q4]
+  const double t45 = -p[5];
   out[4] = t45;  // cable_length_jacobian[finger][q1]
-  out[5] = 0.0;  // cable_length_jacobian[finger][q2]
-  out[6] = 0.0;  // cable_length_jacobian[finger][q3]
-  out[7] = 0.0;  // cable_length_jacobian[finger][q4]
-  out[8] = 0.0;  // cable_length_jacobian[ankle][q1]
+  const double t46 = -p[6];
   out[9] = t46;  // cable_length_jacobian[ankle][q2]
-  out[10] = 0.0;  // cable_length_jacobian[ankle][q3]
-  out[11] = 0.0;  // cable_length_jacobian[ankle][q4]
 }
 
 // cable_length_hessian [12 x 4]: d2l/dq2 stacked per cable (row cable/q_i), m/rad^2
@@ -782,6 +782,53 @@ extern "C" void quail_leg_3cables_cable_length_hessian(const double* q, const do
                                                        const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
+  out[16] = 0.0;  // cable_length_hessian[finger/q1][q1]
+  out[17] = 0.0;  // cable_length_hessian[finger/q1][q2]
+  out[18] = 0.0;  // cable_length_hessian[finger/q1][q3]
+  out[19] = 0.0;  // cable_length_hessian[finger/q1][q4]
+  out[20] = 0.0;  // cable_length_hessian[finger/q2][q1]
+  out[21] = 0.0;  // cable_length_hessian[finger/q2][q2]
+  out[22] = 0.0;  // cable_length_hessian[finger/q2][q3]
+  out[23] = 0.0;  // cable_length_hessian[finger/q2][q4]
+  out[24] = 0.0;  // cable_length_hessian[finger/q3][q1]
+  out[25] = 0.0;  // cable_length_hessian[finger/q3][q2]
+  out[26] = 0.0;  // cable_length_hessian[finger/q3][q3]
+  out[27] = 0.0;  // cable_length_hessian[finger/q3][q4]
+  out[28] = 0.0;  // cable_length_hessian[finger/q4][q1]
+  out[29] = 0.0;  // cable_length_hessian[finger/q4][q2]
+  out[30] = 0.0;  // cable_length_hessian[finger/q4][q3]
+  out[31] = 0.0;  // cable_length_hessian[finger/q4][q4]
+  out[32] = 0.0;  // cable_length_hessian[ankle/q1][q1]
+  out[33] = 0.0;  // cable_length_hessian[ankle/q1][q2]
+  out[34] = 0.0;  // cable_length_hessian[ankle/q1][q3]
+  out[35] = 0.0;  // cable_length_hessian[ankle/q1][q4]
+  out[36] = 0.0;  // cable_length_hessian[ankle/q2][q1]
+  out[37] = 0.0;  // cable_length_hessian[ankle/q2][q2]
+  out[38] = 0.0;  // cable_length_hessian[ankle/q2][q3]
+  out[39] = 0.0;  // cable_length_hessian[ankle/q2][q4]
+  out[40] = 0.0;  // cable_length_hessian[ankle/q3][q1]
+  out[41] = 0.0;  // cable_length_hessian[ankle/q3][q2]
+  out[42] = 0.0;  // cable_length_hessian[ankle/q3][q3]
+  out[43] = 0.0;  // cable_length_hessian[ankle/q3][q4]
+  out[44] = 0.0;  // cable_length_hessian[ankle/q4][q1]
+  out[45] = 0.0;  // cable_length_hessian[ankle/q4][q2]
+  out[46] = 0.0;  // cable_length_hessian[ankle/q4][q3]
+  out[47] = 0.0;  // cable_length_hessian[ankle/q4][q4]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 215.0 * t0;
   const double t3 = 27.0 * t1;
@@ -866,54 +913,7 @@ extern "C" void quail_leg_3cables_cable_length_hessian(const double* q, const do
   const double t82 = t59 * t59;
   const double t83 = t81 / t82;
   const double t84 = t65 - t83;
-  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
   out[15] = t84;  // cable_length_hessian[long/q4][q4]
-  out[16] = 0.0;  // cable_length_hessian[finger/q1][q1]
-  out[17] = 0.0;  // cable_length_hessian[finger/q1][q2]
-  out[18] = 0.0;  // cable_length_hessian[finger/q1][q3]
-  out[19] = 0.0;  // cable_length_hessian[finger/q1][q4]
-  out[20] = 0.0;  // cable_length_hessian[finger/q2][q1]
-  out[21] = 0.0;  // cable_length_hessian[finger/q2][q2]
-  out[22] = 0.0;  // cable_length_hessian[finger/q2][q3]
-  out[23] = 0.0;  // cable_length_hessian[finger/q2][q4]
-  out[24] = 0.0;  // cable_length_hessian[finger/q3][q1]
-  out[25] = 0.0;  // cable_length_hessian[finger/q3][q2]
-  out[26] = 0.0;  // cable_length_hessian[finger/q3][q3]
-  out[27] = 0.0;  // cable_length_hessian[finger/q3][q4]
-  out[28] = 0.0;  // cable_length_hessian[finger/q4][q1]
-  out[29] = 0.0;  // cable_length_hessian[finger/q4][q2]
-  out[30] = 0.0;  // cable_length_hessian[finger/q4][q3]
-  out[31] = 0.0;  // cable_length_hessian[finger/q4][q4]
-  out[32] = 0.0;  // cable_length_hessian[ankle/q1][q1]
-  out[33] = 0.0;  // cable_length_hessian[ankle/q1][q2]
-  out[34] = 0.0;  // cable_length_hessian[ankle/q1][q3]
-  out[35] = 0.0;  // cable_length_hessian[ankle/q1][q4]
-  out[36] = 0.0;  // cable_length_hessian[ankle/q2][q1]
-  out[37] = 0.0;  // cable_length_hessian[ankle/q2][q2]
-  out[38] = 0.0;  // cable_length_hessian[ankle/q2][q3]
-  out[39] = 0.0;  // cable_length_hessian[ankle/q2][q4]
-  out[40] = 0.0;  // cable_length_hessian[ankle/q3][q1]
-  out[41] = 0.0;  // cable_length_hessian[ankle/q3][q2]
-  out[42] = 0.0;  // cable_length_hessian[ankle/q3][q3]
-  out[43] = 0.0;  // cable_length_hessian[ankle/q3][q4]
-  out[44] = 0.0;  // cable_length_hessian[ankle/q4][q1]
-  out[45] = 0.0;  // cable_length_hessian[ankle/q4][q2]
-  out[46] = 0.0;  // cable_length_hessian[ankle/q4][q3]
-  out[47] = 0.0;  // cable_length_hessian[ankle/q4][q4]
 }
 
 // cable_tensions [3 x 1]: cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>
@@ -975,6 +975,7 @@ extern "C" void quail_leg_3cables_cable_tensions(const double* q, const double* 
   const double t52 = p[1] * p[9];
   const double t53 = 0.0001 * t52;
   const double t54 = t51 * t53;
+  out[0] = t54;  // cable_tensions[long]
   const double t55 = 0.000144 + t39;
   const double t56 = std::sqrt(t55);
   const double t57 = p[5] / t56;
@@ -996,6 +997,7 @@ extern "C" void quail_leg_3cables_cable_tensions(const double* q, const double* 
   const double t73 = t65 + t72;
   const double t74 = p[3] * p[10];
   const double t75 = t73 * t74;
+  out[1] = t75;  // cable_tensions[finger]
   const double t76 = 80.84520834544432 * p[6];
   const double t77 = -t76;
   const double t78 = std::asin(t77);
@@ -1013,8 +1015,6 @@ extern "C" void quail_leg_3cables_cable_tensions(const double* q, const double* 
   const double t90 = p[4] * p[11];
   const double t91 = t89 * t90;
   const double t92 = -t91;
-  out[0] = t54;  // cable_tensions[long]
-  out[1] = t75;  // cable_tensions[finger]
   out[2] = t92;  // cable_tensions[ankle]
 }
 
@@ -1053,12 +1053,12 @@ extern "C" void quail_leg_3cables_com(const double* q, const double* qd, const d
   const double t31 = t25 + t30;
   const double t32 = 0.0001 * t31;
   const double t33 = -t32;
+  out[0] = t33;  // com[x]
   const double t34 = t1 * t29;
   const double t35 = t24 * t0;
   const double t36 = t34 - t35;
   const double t37 = 0.0001 * t36;
   const double t38 = p[0] + t37;
-  out[0] = t33;  // com[x]
   out[1] = t38;  // com[y]
 }
 
@@ -1097,10 +1097,12 @@ extern "C" void quail_leg_3cables_com_jacobian(const double* q, const double* qd
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // com_jacobian[x][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // com_jacobian[x][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -1110,6 +1112,7 @@ extern "C" void quail_leg_3cables_com_jacobian(const double* q, const double* qd
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // com_jacobian[x][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -1126,32 +1129,29 @@ extern "C" void quail_leg_3cables_com_jacobian(const double* q, const double* qd
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
+  out[3] = t61;  // com_jacobian[x][q4]
   const double t62 = t24 * t1;
   const double t63 = t0 * t29;
   const double t64 = t62 + t63;
   const double t65 = 0.0001 * t64;
   const double t66 = -t65;
+  out[4] = t66;  // com_jacobian[y][q1]
   const double t67 = t0 * t33;
   const double t68 = t62 + t67;
   const double t69 = 0.0001 * t68;
   const double t70 = -t69;
+  out[5] = t70;  // com_jacobian[y][q2]
   const double t71 = t1 * t39;
   const double t72 = t0 * t42;
   const double t73 = t71 + t72;
   const double t74 = 0.0001 * t73;
   const double t75 = -t74;
+  out[6] = t75;  // com_jacobian[y][q3]
   const double t76 = t0 * t53;
   const double t77 = t1 * t57;
   const double t78 = t76 + t77;
   const double t79 = 0.0001 * t78;
   const double t80 = -t79;
-  out[0] = t32;  // com_jacobian[x][q1]
-  out[1] = t36;  // com_jacobian[x][q2]
-  out[2] = t45;  // com_jacobian[x][q3]
-  out[3] = t61;  // com_jacobian[x][q4]
-  out[4] = t66;  // com_jacobian[y][q1]
-  out[5] = t70;  // com_jacobian[y][q2]
-  out[6] = t75;  // com_jacobian[y][q3]
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
@@ -1268,6 +1268,7 @@ extern "C" void quail_leg_3cables_static_residual(const double* q, const double*
   const double t109 = 0.0001 * t108;
   const double t110 = t78 + t109;
   const double t111 = t56 - t110;
+  out[0] = t111;  // static_residual[q1]
   const double t112 = 80.84520834544432 * p[6];
   const double t113 = -t112;
   const double t114 = std::asin(t113);
@@ -1303,6 +1304,7 @@ extern "C" void quail_leg_3cables_static_residual(const double* q, const double*
   const double t144 = 0.0001 * t143;
   const double t145 = t140 + t144;
   const double t146 = t128 - t145;
+  out[1] = t146;  // static_residual[q2]
   const double t147 = 1480000.0 * t14;
   const double t148 = 6956.0 * t19;
   const double t149 = q[2] + t25;
@@ -1325,6 +1327,7 @@ extern "C" void quail_leg_3cables_static_residual(const double* q, const double*
   const double t166 = t162 + t165;
   const double t167 = 0.0001 * t166;
   const double t168 = t158 - t167;
+  out[2] = t168;  // static_residual[q3]
   const double t169 = 215.0 * t0;
   const double t170 = 27.0 * t1;
   const double t171 = t169 - t170;
@@ -1373,9 +1376,6 @@ extern "C" void quail_leg_3cables_static_residual(const double* q, const double*
   const double t214 = 0.0001 * t213;
   const double t215 = t199 + t214;
   const double t216 = -t215;
-  out[0] = t111;  // static_residual[q1]
-  out[1] = t146;  // static_residual[q2]
-  out[2] = t168;  // static_residual[q3]
   out[3] = t216;  // static_residual[q4]
 }
 
@@ -1421,6 +1421,7 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t38 = p[1] * t37;
   const double t39 = t35 + t38;
   const double t40 = t32 + t39;
+  out[0] = t40;  // static_residual_jacobian[q1][q1]
   const double t41 = p[0] * p[9];
   const double t42 = p[1] * t41;
   const double t43 = 0.0047000000000000002 * t42;
@@ -1430,6 +1431,8 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t47 = 0.0001 * t46;
   const double t48 = t43 + t47;
   const double t49 = -t48;
+  out[1] = t49;  // static_residual_jacobian[q1][q2]
+  out[4] = t49;  // static_residual_jacobian[q2][q1]
   const double t50 = 0.0074000000000000003 * t42;
   const double t51 = t9 - t15;
   const double t52 = t17 * t51;
@@ -1441,6 +1444,8 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t58 = t54 - t57;
   const double t59 = 0.0001 * t58;
   const double t60 = t50 + t59;
+  out[2] = t60;  // static_residual_jacobian[q1][q3]
+  out[8] = t60;  // static_residual_jacobian[q3][q1]
   const double t61 = 215.0 * t2;
   const double t62 = 27.0 * t3;
   const double t63 = t61 - t62;
@@ -1503,6 +1508,8 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t120 = 0.0001 * t119;
   const double t121 = t105 + t120;
   const double t122 = -t121;
+  out[3] = t122;  // static_residual_jacobian[q1][q4]
+  out[12] = t122;  // static_residual_jacobian[q4][q1]
   const double t123 = t25 - t45;
   const double t124 = 0.0001 * t123;
   const double t125 = p[1] * p[9];
@@ -1512,17 +1519,25 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t129 = p[11] * t128;
   const double t130 = t126 + t129;
   const double t131 = t124 + t130;
+  out[5] = t131;  // static_residual_jacobian[q2][q2]
   const double t132 = 3.4780000000000002e-05 * t125;
   const double t133 = t59 - t132;
+  out[6] = t133;  // static_residual_jacobian[q2][q3]
+  out[9] = t133;  // static_residual_jacobian[q3][q2]
   const double t134 = 7.5199999999999999e-16 * t125;
   const double t135 = t103 * t134;
   const double t136 = t135 - t120;
+  out[7] = t136;  // static_residual_jacobian[q2][q4]
+  out[13] = t136;  // static_residual_jacobian[q4][q2]
   const double t137 = 5.4759999999999997e-05 * t125;
   const double t138 = t59 + t137;
+  out[10] = t138;  // static_residual_jacobian[q3][q3]
   const double t139 = 1.1839999999999999e-15 * t125;
   const double t140 = t103 * t139;
   const double t141 = t120 + t140;
   const double t142 = -t141;
+  out[11] = t142;  // static_residual_jacobian[q3][q4]
+  out[14] = t142;  // static_residual_jacobian[q4][q3]
   const double t143 = t103 * t103;
   const double t144 = 2.5599999999999999e-26 * t125;
   const double t145 = t143 * t144;
@@ -1614,21 +1629,6 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
   const double t231 = t193 * t230;
   const double t232 = t120 + t231;
   const double t233 = t145 - t232;
-  out[0] = t40;  // static_residual_jacobian[q1][q1]
-  out[1] = t49;  // static_residual_jacobian[q1][q2]
-  out[2] = t60;  // static_residual_jacobian[q1][q3]
-  out[3] = t122;  // static_residual_jacobian[q1][q4]
-  out[4] = t49;  // static_residual_jacobian[q2][q1]
-  out[5] = t131;  // static_residual_jacobian[q2][q2]
-  out[6] = t133;  // static_residual_jacobian[q2][q3]
-  out[7] = t136;  // static_residual_jacobian[q2][q4]
-  out[8] = t60;  // static_residual_jacobian[q3][q1]
-  out[9] = t133;  // static_residual_jacobian[q3][q2]
-  out[10] = t138;  // static_residual_jacobian[q3][q3]
-  out[11] = t142;  // static_residual_jacobian[q3][q4]
-  out[12] = t122;  // static_residual_jacobian[q4][q1]
-  out[13] = t136;  // static_residual_jacobian[q4][q2]
-  out[14] = t142;  // static_residual_jacobian[q4][q3]
   out[15] = t233;  // static_residual_jacobian[q4][q4]
 }
 
@@ -1637,6 +1637,30 @@ extern "C" void quail_leg_3cables_static_residual_jacobian(const double* q, cons
 extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
+  out[4] = 0.0;  // static_residual_dp[q1][K_c]
+  out[6] = 0.0;  // static_residual_dp[q1][R_c]
+  out[8] = 0.0;  // static_residual_dp[q1][l_vc]
+  out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
+  out[15] = 0.0;  // static_residual_dp[q2][K_d]
+  out[17] = 0.0;  // static_residual_dp[q2][R_d]
+  out[19] = 0.0;  // static_residual_dp[q2][l_vd]
+  out[22] = 0.0;  // static_residual_dp[q2][active_finger]
+  out[27] = 0.0;  // static_residual_dp[q3][K_d]
+  out[28] = 0.0;  // static_residual_dp[q3][K_c]
+  out[29] = 0.0;  // static_residual_dp[q3][R_d]
+  out[30] = 0.0;  // static_residual_dp[q3][R_c]
+  out[31] = 0.0;  // static_residual_dp[q3][l_vd]
+  out[32] = 0.0;  // static_residual_dp[q3][l_vc]
+  out[34] = 0.0;  // static_residual_dp[q3][active_finger]
+  out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
+  out[39] = 0.0;  // static_residual_dp[q4][K_d]
+  out[40] = 0.0;  // static_residual_dp[q4][K_c]
+  out[41] = 0.0;  // static_residual_dp[q4][R_d]
+  out[42] = 0.0;  // static_residual_dp[q4][R_c]
+  out[43] = 0.0;  // static_residual_dp[q4][l_vd]
+  out[44] = 0.0;  // static_residual_dp[q4][l_vc]
+  out[46] = 0.0;  // static_residual_dp[q4][active_finger]
+  out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
   const double t0 = 10000.0 * p[0];
   const double t1 = 47.0 + t0;
   const double t2 = t1 * t1;
@@ -1711,6 +1735,7 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t72 = t68 - t71;
   const double t73 = p[5] * p[10];
   const double t74 = p[3] * t73;
+  out[7] = t74;  // static_residual_dp[q1][l_vd]
   const double t75 = t72 * t74;
   const double t76 = q[0] + t18;
   const double t77 = t76 - t44;
@@ -1746,9 +1771,12 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t107 = t103 * t106;
   const double t108 = t75 + t107;
   const double t109 = t55 + t108;
+  out[0] = t109;  // static_residual_dp[q1][r_d]
   const double t110 = 5.0000000000000002e-05 * t104;
   const double t111 = t52 * t110;
+  out[1] = t111;  // static_residual_dp[q1][K]
   const double t112 = -t105;
+  out[2] = t112;  // static_residual_dp[q1][l_v]
   const double t113 = p[5] / t59;
   const double t114 = std::asin(t113);
   const double t115 = 1.6506263125071337 + t114;
@@ -1765,6 +1793,7 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t126 = t121 + t125;
   const double t127 = t73 * t126;
   const double t128 = -t127;
+  out[3] = t128;  // static_residual_dp[q1][K_d]
   const double t129 = q[0] + t118;
   const double t130 = t129 - t114;
   const double t131 = 153.0 * t130;
@@ -1788,15 +1817,19 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t149 = p[3] * p[10];
   const double t150 = t126 * t149;
   const double t151 = t148 - t150;
+  out[5] = t151;  // static_residual_dp[q1][R_d]
   const double t152 = p[0] * p[1];
   const double t153 = 5.0000000000000002e-05 * t152;
   const double t154 = t52 * t153;
+  out[9] = t154;  // static_residual_dp[q1][active_long]
   const double t155 = p[3] * p[5];
   const double t156 = t126 * t155;
   const double t157 = -t156;
+  out[10] = t157;  // static_residual_dp[q1][active_finger]
   const double t158 = 7.142857142857143e-10 * t53;
   const double t159 = t103 * t158;
   const double t160 = -t159;
+  out[12] = t160;  // static_residual_dp[q2][r_d]
   const double t161 = 4418.0 * t19;
   const double t162 = 6956.0 * t36;
   const double t163 = 940000.0 * t14;
@@ -1809,7 +1842,9 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t170 = 5.0000000000000001e-09 * p[9];
   const double t171 = t169 * t170;
   const double t172 = -t171;
+  out[13] = t172;  // static_residual_dp[q2][K]
   const double t173 = 0.0047000000000000002 * t53;
+  out[14] = t173;  // static_residual_dp[q2][l_v]
   const double t174 = 80.84520834544432 * p[6];
   const double t175 = -t174;
   const double t176 = std::asin(t175);
@@ -1826,6 +1861,7 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t187 = t181 + t186;
   const double t188 = p[6] * p[11];
   const double t189 = t187 * t188;
+  out[16] = t189;  // static_residual_dp[q2][K_c]
   const double t190 = p[4] * p[11];
   const double t191 = t187 * t190;
   const double t192 = t177 - t176;
@@ -1843,13 +1879,17 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t204 = t194 + t203;
   const double t205 = p[4] * p[6];
   const double t206 = p[11] * t205;
+  out[20] = t206;  // static_residual_dp[q2][l_vc]
   const double t207 = 0.0065359477124183009 * t206;
   const double t208 = t204 * t207;
   const double t209 = t191 - t208;
+  out[18] = t209;  // static_residual_dp[q2][R_c]
   const double t210 = 5.0000000000000001e-09 * p[1];
   const double t211 = t169 * t210;
   const double t212 = -t211;
+  out[21] = t212;  // static_residual_dp[q2][active_long]
   const double t213 = t187 * t205;
+  out[23] = t213;  // static_residual_dp[q2][active_ankle]
   const double t214 = t44 - q[0];
   const double t215 = t214 - t18;
   const double t216 = 486920000.0 * t215;
@@ -1864,6 +1904,7 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t225 = 1.519756838905775e-11 * t53;
   const double t226 = t224 * t225;
   const double t227 = -t226;
+  out[24] = t227;  // static_residual_dp[q3][r_d]
   const double t228 = 1480000.0 * t14;
   const double t229 = 6956.0 * t19;
   const double t230 = q[2] + t25;
@@ -1876,9 +1917,12 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t237 = t229 + t236;
   const double t238 = t228 + t237;
   const double t239 = t170 * t238;
+  out[25] = t239;  // static_residual_dp[q3][K]
   const double t240 = 0.0074000000000000003 * t53;
   const double t241 = -t240;
+  out[26] = t241;  // static_residual_dp[q3][l_v]
   const double t242 = t210 * t238;
+  out[33] = t242;  // static_residual_dp[q3][active_long]
   const double t243 = 215.0 * t6;
   const double t244 = 27.0 * t7;
   const double t245 = t243 - t244;
@@ -1911,64 +1955,20 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
   const double t272 = t270 * t271;
   const double t273 = t103 * t272;
   const double t274 = -t273;
+  out[36] = t274;  // static_residual_dp[q4][r_d]
   const double t275 = 8.0000000000000006e-18 * p[9];
   const double t276 = t270 * t275;
   const double t277 = t52 * t276;
   const double t278 = -t277;
+  out[37] = t278;  // static_residual_dp[q4][K]
   const double t279 = 1.6e-13 * t53;
   const double t280 = t270 * t279;
+  out[38] = t280;  // static_residual_dp[q4][l_v]
   const double t281 = 8.0000000000000006e-18 * p[1];
   const double t282 = t270 * t281;
   const double t283 = t52 * t282;
   const double t284 = -t283;
-  out[0] = t109;  // static_residual_dp[q1][r_d]
-  out[1] = t111;  // static_residual_dp[q1][K]
-  out[2] = t112;  // static_residual_dp[q1][l_v]
-  out[3] = t128;  // static_residual_dp[q1][K_d]
-  out[4] = 0.0;  // static_residual_dp[q1][K_c]
-  out[5] = t151;  // static_residual_dp[q1][R_d]
-  out[6] = 0.0;  // static_residual_dp[q1][R_c]
-  out[7] = t74;  // static_residual_dp[q1][l_vd]
-  out[8] = 0.0;  // static_residual_dp[q1][l_vc]
-  out[9] = t154;  // static_residual_dp[q1][active_long]
-  out[10] = t157;  // static_residual_dp[q1][active_finger]
-  out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
-  out[12] = t160;  // static_residual_dp[q2][r_d]
-  out[13] = t172;  // static_residual_dp[q2][K]
-  out[14] = t173;  // static_residual_dp[q2][l_v]
-  out[15] = 0.0;  // static_residual_dp[q2][K_d]
-  out[16] = t189;  // static_residual_dp[q2][K_c]
-  out[17] = 0.0;  // static_residual_dp[q2][R_d]
-  out[18] = t209;  // static_residual_dp[q2][R_c]
-  out[19] = 0.0;  // static_residual_dp[q2][l_vd]
-  out[20] = t206;  // static_residual_dp[q2][l_vc]
-  out[21] = t212;  // static_residual_dp[q2][active_long]
-  out[22] = 0.0;  // static_residual_dp[q2][active_finger]
-  out[23] = t213;  // static_residual_dp[q2][active_ankle]
-  out[24] = t227;  // static_residual_dp[q3][r_d]
-  out[25] = t239;  // static_residual_dp[q3][K]
-  out[26] = t241;  // static_residual_dp[q3][l_v]
-  out[27] = 0.0;  // static_residual_dp[q3][K_d]
-  out[28] = 0.0;  // static_residual_dp[q3][K_c]
-  out[29] = 0.0;  // static_residual_dp[q3][R_d]
-  out[30] = 0.0;  // static_residual_dp[q3][R_c]
-  out[31] = 0.0;  // static_residual_dp[q3][l_vd]
-  out[32] = 0.0;  // static_residual_dp[q3][l_vc]
-  out[33] = t242;  // static_residual_dp[q3][active_long]
-  out[34] = 0.0;  // static_residual_dp[q3][active_finger]
-  out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
-  out[36] = t274;  // static_residual_dp[q4][r_d]
-  out[37] = t278;  // static_residual_dp[q4][K]
-  out[38] = t280;  // static_residual_dp[q4][l_v]
-  out[39] = 0.0;  // static_residual_dp[q4][K_d]
-  out[40] = 0.0;  // static_residual_dp[q4][K_c]
-  out[41] = 0.0;  // static_residual_dp[q4][R_d]
-  out[42] = 0.0;  // static_residual_dp[q4][R_c]
-  out[43] = 0.0;  // static_residual_dp[q4][l_vd]
-  out[44] = 0.0;  // static_residual_dp[q4][l_vc]
   out[45] = t284;  // static_residual_dp[q4][active_long]
-  out[46] = 0.0;  // static_residual_dp[q4][active_finger]
-  out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
 }
 
 // joint_positions [4 x 2]: world origin of each body frame (its joint), m
@@ -1976,11 +1976,15 @@ extern "C" void quail_leg_3cables_static_residual_dp(const double* q, const doub
 extern "C" void quail_leg_3cables_joint_positions(const double* q, const double* qd,
                                                   const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // joint_positions[tarsus][x]
+  out[1] = p[0];  // joint_positions[tarsus][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[tibia][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[3] = t5;  // joint_positions[tibia][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -1990,12 +1994,14 @@ extern "C" void quail_leg_3cables_joint_positions(const double* q, const double*
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[4] = t15;  // joint_positions[femur][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
+  out[5] = t21;  // joint_positions[femur][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = 400.0 * t23;
   const double t25 = 511.0 + t24;
@@ -2013,18 +2019,12 @@ extern "C" void quail_leg_3cables_joint_positions(const double* q, const double*
   const double t37 = t30 + t36;
   const double t38 = 0.0001 * t37;
   const double t39 = -t38;
+  out[6] = t39;  // joint_positions[trunk][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 - t41;
   const double t43 = 0.0001 * t42;
   const double t44 = p[0] + t43;
-  out[0] = 0.0;  // joint_positions[tarsus][x]
-  out[1] = p[0];  // joint_positions[tarsus][y]
-  out[2] = t3;  // joint_positions[tibia][x]
-  out[3] = t5;  // joint_positions[tibia][y]
-  out[4] = t15;  // joint_positions[femur][x]
-  out[5] = t21;  // joint_positions[femur][y]
-  out[6] = t39;  // joint_positions[trunk][x]
   out[7] = t44;  // joint_positions[trunk][y]
 }
 
@@ -2033,22 +2033,34 @@ extern "C" void quail_leg_3cables_joint_positions(const double* q, const double*
 extern "C" void quail_leg_3cables_point_positions(const double* q, const double* qd,
                                                   const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = -0.02;  // point_positions[toe_rear][x]
+  out[1] = 0.0;  // point_positions[toe_rear][y]
+  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
+  out[3] = 0.0;  // point_positions[toe_front][y]
+  out[4] = 0.012;  // point_positions[finger_lig_anchor][x]
+  out[5] = 0.0;  // point_positions[finger_lig_anchor][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[6] = t3;  // point_positions[ankle][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[7] = t5;  // point_positions[ankle][y]
   const double t6 = 0.0030000000000000001 * t1;
   const double t7 = 0.012 * t0;
   const double t8 = t6 - t7;
+  out[8] = t8;  // point_positions[finger_lig_insert][x]
   const double t9 = 0.012 * t1;
   const double t10 = 0.0030000000000000001 * t0;
   const double t11 = p[0] + t10;
   const double t12 = t9 + t11;
+  out[9] = t12;  // point_positions[finger_lig_insert][y]
   const double t13 = 0.020899999999999998 * t0;
   const double t14 = t6 - t13;
+  out[10] = t14;  // point_positions[ankle_lig_anchor][x]
   const double t15 = 0.020899999999999998 * t1;
   const double t16 = t11 + t15;
+  out[11] = t16;  // point_positions[ankle_lig_anchor][y]
   const double t17 = std::sin(q[1]), t18 = std::cos(q[1]);
   const double t19 = 73.0 * t18;
   const double t20 = 47.0 + t19;
@@ -2058,12 +2070,14 @@ extern "C" void quail_leg_3cables_point_positions(const double* q, const double*
   const double t24 = 0.0511 * t23;
   const double t25 = t22 + t24;
   const double t26 = -t25;
+  out[12] = t26;  // point_positions[knee][x]
   const double t27 = t1 * t20;
   const double t28 = 0.00069999999999999999 * t27;
   const double t29 = p[0] + t28;
   const double t30 = t0 * t17;
   const double t31 = 0.0511 * t30;
   const double t32 = t29 - t31;
+  out[13] = t32;  // point_positions[knee][y]
   const double t33 = 4.0 * t17;
   const double t34 = t18 - t33;
   const double t35 = t1 * t34;
@@ -2075,12 +2089,14 @@ extern "C" void quail_leg_3cables_point_positions(const double* q, const double*
   const double t41 = t0 * t40;
   const double t42 = 0.0001 * t41;
   const double t43 = t36 - t42;
+  out[14] = t43;  // point_positions[ankle_lig_insert][x]
   const double t44 = t0 * t34;
   const double t45 = 0.0030000000000000001 * t44;
   const double t46 = t1 * t40;
   const double t47 = 0.0001 * t46;
   const double t48 = p[0] + t47;
   const double t49 = t45 + t48;
+  out[15] = t49;  // point_positions[ankle_lig_insert][y]
   const double t50 = std::sin(q[2]), t51 = std::cos(q[2]);
   const double t52 = 400.0 * t51;
   const double t53 = 511.0 + t52;
@@ -2098,11 +2114,13 @@ extern "C" void quail_leg_3cables_point_positions(const double* q, const double*
   const double t65 = t58 + t64;
   const double t66 = 0.0001 * t65;
   const double t67 = -t66;
+  out[16] = t67;  // point_positions[hip][x]
   const double t68 = t1 * t63;
   const double t69 = t0 * t57;
   const double t70 = t68 - t69;
   const double t71 = 0.0001 * t70;
   const double t72 = p[0] + t71;
+  out[17] = t72;  // point_positions[hip][y]
   const double t73 = std::sin(q[3]), t74 = std::cos(q[3]);
   const double t75 = 215.0 * t73;
   const double t76 = 27.0 * t74;
@@ -2130,30 +2148,12 @@ extern "C" void quail_leg_3cables_point_positions(const double* q, const double*
   const double t98 = t92 + t97;
   const double t99 = 0.0001 * t98;
   const double t100 = -t99;
+  out[18] = t100;  // point_positions[attach_S32][x]
   const double t101 = t0 * t91;
   const double t102 = t1 * t96;
   const double t103 = t101 - t102;
   const double t104 = 0.0001 * t103;
   const double t105 = p[0] - t104;
-  out[0] = -0.02;  // point_positions[toe_rear][x]
-  out[1] = 0.0;  // point_positions[toe_rear][y]
-  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
-  out[3] = 0.0;  // point_positions[toe_front][y]
-  out[4] = 0.012;  // point_positions[finger_lig_anchor][x]
-  out[5] = 0.0;  // point_positions[finger_lig_anchor][y]
-  out[6] = t3;  // point_positions[ankle][x]
-  out[7] = t5;  // point_positions[ankle][y]
-  out[8] = t8;  // point_positions[finger_lig_insert][x]
-  out[9] = t12;  // point_positions[finger_lig_insert][y]
-  out[10] = t14;  // point_positions[ankle_lig_anchor][x]
-  out[11] = t16;  // point_positions[ankle_lig_anchor][y]
-  out[12] = t26;  // point_positions[knee][x]
-  out[13] = t32;  // point_positions[knee][y]
-  out[14] = t43;  // point_positions[ankle_lig_insert][x]
-  out[15] = t49;  // point_positions[ankle_lig_insert][y]
-  out[16] = t67;  // point_positions[hip][x]
-  out[17] = t72;  // point_positions[hip][y]
-  out[18] = t100;  // point_positions[attach_S32][x]
   out[19] = t105;  // point_positions[attach_S32][y]
 }
 
@@ -2162,11 +2162,24 @@ extern "C" void quail_leg_3cables_point_positions(const double* q, const double*
 extern "C" void quail_leg_3cables_pulley_centers(const double* q, const double* qd, const double* p,
                                                  double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
+  out[1] = p[0];  // pulley_centers[toe_pulley][y]
+  out[2] = p[0];  // pulley_centers[toe_pulley][r]
+  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
+  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
+  out[9] = 0.0;  // pulley_centers[finger_lig_pulley][x]
+  out[10] = p[0];  // pulley_centers[finger_lig_pulley][y]
+  out[11] = p[5];  // pulley_centers[finger_lig_pulley][r]
+  out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[3] = t3;  // pulley_centers[ankle_pulley][x]
+  out[12] = t3;  // pulley_centers[ankle_lig_pulley][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[4] = t5;  // pulley_centers[ankle_pulley][y]
+  out[13] = t5;  // pulley_centers[ankle_lig_pulley][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -2176,27 +2189,14 @@ extern "C" void quail_leg_3cables_pulley_centers(const double* q, const double* 
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[6] = t15;  // pulley_centers[knee_pulley][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
-  out[1] = p[0];  // pulley_centers[toe_pulley][y]
-  out[2] = p[0];  // pulley_centers[toe_pulley][r]
-  out[3] = t3;  // pulley_centers[ankle_pulley][x]
-  out[4] = t5;  // pulley_centers[ankle_pulley][y]
-  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
-  out[6] = t15;  // pulley_centers[knee_pulley][x]
   out[7] = t21;  // pulley_centers[knee_pulley][y]
-  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
-  out[9] = 0.0;  // pulley_centers[finger_lig_pulley][x]
-  out[10] = p[0];  // pulley_centers[finger_lig_pulley][y]
-  out[11] = p[5];  // pulley_centers[finger_lig_pulley][r]
-  out[12] = t3;  // pulley_centers[ankle_lig_pulley][x]
-  out[13] = t5;  // pulley_centers[ankle_lig_pulley][y]
-  out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
 }
 
 // cable_segments [8 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
@@ -2204,6 +2204,10 @@ extern "C" void quail_leg_3cables_pulley_centers(const double* q, const double* 
 extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* qd, const double* p,
                                                  double* out) noexcept {
   (void)qd;
+  out[0] = -0.02;  // cable_segments[long/0][x0]
+  out[1] = 0.0;  // cable_segments[long/0][y0]
+  out[16] = 0.012;  // cable_segments[finger/0][x0]
+  out[17] = 0.0;  // cable_segments[finger/0][y0]
   const double t0 = p[0] * p[0];
   const double t1 = 0.00040000000000000002 + t0;
   const double t2 = std::sqrt(t1);
@@ -2213,8 +2217,10 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t6 = 0.099668652491162024 + t5;
   const double t7 = std::sin(t6), t8 = std::cos(t6);
   const double t9 = p[0] * t7;
+  out[2] = t9;  // cable_segments[long/0][x1]
   const double t10 = p[0] * t8;
   const double t11 = p[0] - t10;
+  out[3] = t11;  // cable_segments[long/0][y1]
   const double t12 = 30.3951367781155 * p[0];
   const double t13 = 0.14285714285714285 + t12;
   const double t14 = std::asin(t13);
@@ -2222,25 +2228,31 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t16 = q[0] + t15;
   const double t17 = std::sin(t16), t18 = std::cos(t16);
   const double t19 = p[0] * t17;
+  out[4] = t19;  // cable_segments[long/1][x0]
   const double t20 = p[0] * t18;
   const double t21 = p[0] - t20;
+  out[5] = t21;  // cable_segments[long/1][y0]
   const double t22 = 0.0047000000000000002 * t17;
   const double t23 = std::sin(q[0]), t24 = std::cos(q[0]);
   const double t25 = 0.032899999999999999 * t23;
   const double t26 = t22 + t25;
   const double t27 = -t26;
+  out[6] = t27;  // cable_segments[long/1][x1]
   const double t28 = 0.0047000000000000002 * t18;
   const double t29 = 0.032899999999999999 * t24;
   const double t30 = p[0] + t29;
   const double t31 = t28 + t30;
+  out[7] = t31;  // cable_segments[long/1][y1]
   const double t32 = 1.3317351505377428 + q[1];
   const double t33 = q[0] + t32;
   const double t34 = std::sin(t33), t35 = std::cos(t33);
   const double t36 = 0.0047000000000000002 * t34;
   const double t37 = t25 + t36;
   const double t38 = -t37;
+  out[8] = t38;  // cable_segments[long/2][x0]
   const double t39 = 0.0047000000000000002 * t35;
   const double t40 = t30 + t39;
+  out[9] = t40;  // cable_segments[long/2][y0]
   const double t41 = 0.0074000000000000003 * t34;
   const double t42 = std::sin(q[1]), t43 = std::cos(q[1]);
   const double t44 = 73.0 * t43;
@@ -2251,6 +2263,7 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t49 = 0.0511 * t48;
   const double t50 = t47 + t49;
   const double t51 = t41 - t50;
+  out[10] = t51;  // cable_segments[long/2][x1]
   const double t52 = t24 * t45;
   const double t53 = 0.00069999999999999999 * t52;
   const double t54 = 0.0074000000000000003 * t35;
@@ -2259,6 +2272,7 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t57 = t54 + t56;
   const double t58 = t57 - p[0];
   const double t59 = t53 - t58;
+  out[11] = t59;  // cable_segments[long/2][y1]
   const double t60 = std::sin(q[3]), t61 = std::cos(q[3]);
   const double t62 = 0.00172 * t61;
   const double t63 = 0.00021599999999999999 * t60;
@@ -2284,10 +2298,12 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t83 = std::sin(t82), t84 = std::cos(t82);
   const double t85 = 0.0074000000000000003 * t83;
   const double t86 = t85 - t50;
+  out[12] = t86;  // cable_segments[long/3][x0]
   const double t87 = p[0] + t53;
   const double t88 = 0.0074000000000000003 * t84;
   const double t89 = t87 - t88;
   const double t90 = t89 - t56;
+  out[13] = t90;  // cable_segments[long/3][y0]
   const double t91 = std::sin(q[2]), t92 = std::cos(q[2]);
   const double t93 = 215.0 * t60;
   const double t94 = 27.0 * t61;
@@ -2315,11 +2331,13 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t116 = t110 + t115;
   const double t117 = 0.0001 * t116;
   const double t118 = -t117;
+  out[14] = t118;  // cable_segments[long/3][x1]
   const double t119 = t23 * t109;
   const double t120 = t24 * t114;
   const double t121 = t119 - t120;
   const double t122 = 0.0001 * t121;
   const double t123 = p[0] - t122;
+  out[15] = t123;  // cable_segments[long/3][y1]
   const double t124 = 0.000144 + t0;
   const double t125 = std::sqrt(t124);
   const double t126 = p[5] / t125;
@@ -2328,8 +2346,10 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t129 = std::sin(t128), t130 = std::cos(t128);
   const double t131 = p[5] * t129;
   const double t132 = -t131;
+  out[18] = t132;  // cable_segments[finger/0][x1]
   const double t133 = p[5] * t130;
   const double t134 = p[0] + t133;
+  out[19] = t134;  // cable_segments[finger/0][y1]
   const double t135 = 80.84520834544432 * p[5];
   const double t136 = -t135;
   const double t137 = std::asin(t136);
@@ -2338,19 +2358,25 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t140 = std::sin(t139), t141 = std::cos(t139);
   const double t142 = p[5] * t140;
   const double t143 = -t142;
+  out[20] = t143;  // cable_segments[finger/1][x0]
   const double t144 = p[5] * t141;
   const double t145 = p[0] + t144;
+  out[21] = t145;  // cable_segments[finger/1][y0]
   const double t146 = 0.0030000000000000001 * t24;
   const double t147 = 0.012 * t23;
   const double t148 = t146 - t147;
+  out[22] = t148;  // cable_segments[finger/1][x1]
   const double t149 = 0.012 * t24;
   const double t150 = 0.0030000000000000001 * t23;
   const double t151 = p[0] + t150;
   const double t152 = t149 + t151;
+  out[23] = t152;  // cable_segments[finger/1][y1]
   const double t153 = 0.020899999999999998 * t23;
   const double t154 = t146 - t153;
+  out[24] = t154;  // cable_segments[ankle/0][x0]
   const double t155 = 0.020899999999999998 * t24;
   const double t156 = t151 + t155;
+  out[25] = t156;  // cable_segments[ankle/0][y0]
   const double t157 = 80.84520834544432 * p[6];
   const double t158 = std::asin(t157);
   const double t159 = 1.8157749899217608 + t158;
@@ -2359,8 +2385,10 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t163 = p[6] * t161;
   const double t164 = t25 + t163;
   const double t165 = -t164;
+  out[26] = t165;  // cable_segments[ankle/0][x1]
   const double t166 = p[6] * t162;
   const double t167 = t30 + t166;
+  out[27] = t167;  // cable_segments[ankle/0][y1]
   const double t168 = -t157;
   const double t169 = std::asin(t168);
   const double t170 = 1.3258176636680326 + t169;
@@ -2370,9 +2398,11 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t175 = p[6] * t173;
   const double t176 = t25 + t175;
   const double t177 = -t176;
+  out[28] = t177;  // cable_segments[ankle/1][x0]
   const double t178 = p[6] * t174;
   const double t179 = p[0] + t178;
   const double t180 = t29 + t179;
+  out[29] = t180;  // cable_segments[ankle/1][y0]
   const double t181 = 4.0 * t42;
   const double t182 = t43 - t181;
   const double t183 = t24 * t182;
@@ -2384,43 +2414,13 @@ extern "C" void quail_leg_3cables_cable_segments(const double* q, const double* 
   const double t189 = t23 * t188;
   const double t190 = 0.0001 * t189;
   const double t191 = t184 - t190;
+  out[30] = t191;  // cable_segments[ankle/1][x1]
   const double t192 = t23 * t182;
   const double t193 = 0.0030000000000000001 * t192;
   const double t194 = t24 * t188;
   const double t195 = 0.0001 * t194;
   const double t196 = p[0] + t195;
   const double t197 = t193 + t196;
-  out[0] = -0.02;  // cable_segments[long/0][x0]
-  out[1] = 0.0;  // cable_segments[long/0][y0]
-  out[2] = t9;  // cable_segments[long/0][x1]
-  out[3] = t11;  // cable_segments[long/0][y1]
-  out[4] = t19;  // cable_segments[long/1][x0]
-  out[5] = t21;  // cable_segments[long/1][y0]
-  out[6] = t27;  // cable_segments[long/1][x1]
-  out[7] = t31;  // cable_segments[long/1][y1]
-  out[8] = t38;  // cable_segments[long/2][x0]
-  out[9] = t40;  // cable_segments[long/2][y0]
-  out[10] = t51;  // cable_segments[long/2][x1]
-  out[11] = t59;  // cable_segments[long/2][y1]
-  out[12] = t86;  // cable_segments[long/3][x0]
-  out[13] = t90;  // cable_segments[long/3][y0]
-  out[14] = t118;  // cable_segments[long/3][x1]
-  out[15] = t123;  // cable_segments[long/3][y1]
-  out[16] = 0.012;  // cable_segments[finger/0][x0]
-  out[17] = 0.0;  // cable_segments[finger/0][y0]
-  out[18] = t132;  // cable_segments[finger/0][x1]
-  out[19] = t134;  // cable_segments[finger/0][y1]
-  out[20] = t143;  // cable_segments[finger/1][x0]
-  out[21] = t145;  // cable_segments[finger/1][y0]
-  out[22] = t148;  // cable_segments[finger/1][x1]
-  out[23] = t152;  // cable_segments[finger/1][y1]
-  out[24] = t154;  // cable_segments[ankle/0][x0]
-  out[25] = t156;  // cable_segments[ankle/0][y0]
-  out[26] = t165;  // cable_segments[ankle/0][x1]
-  out[27] = t167;  // cable_segments[ankle/0][y1]
-  out[28] = t177;  // cable_segments[ankle/1][x0]
-  out[29] = t180;  // cable_segments[ankle/1][y0]
-  out[30] = t191;  // cable_segments[ankle/1][x1]
   out[31] = t197;  // cable_segments[ankle/1][y1]
 }
 
@@ -2902,13 +2902,22 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t446 = t442 + t445;
     const double t447 = t441 + t446;
     const double t448 = t440 + t447;
-    const double t449 = t110 + t116;
-    const double t450 = t44 - t40;
     out[0] = t448;  // cable_lengths[long]
+    const double t449 = t110 + t116;
     out[1] = t449;  // cable_lengths[finger]
+    const double t450 = t44 - t40;
     out[2] = t450;  // cable_lengths[ankle]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [3 x 4]
+    out[0] = p[0];  // cable_length_jacobian[long][q1]
+    out[1] = -0.0047000000000000002;  // cable_length_jacobian[long][q2]
+    out[2] = 0.0074000000000000003;  // cable_length_jacobian[long][q3]
+    out[5] = 0.0;  // cable_length_jacobian[finger][q2]
+    out[6] = 0.0;  // cable_length_jacobian[finger][q3]
+    out[7] = 0.0;  // cable_length_jacobian[finger][q4]
+    out[8] = 0.0;  // cable_length_jacobian[ankle][q1]
+    out[10] = 0.0;  // cable_length_jacobian[ankle][q3]
+    out[11] = 0.0;  // cable_length_jacobian[ankle][q4]
     const double t451 = 3.9999999999999998e-06 * t185;
     const double t452 = t451 / t63;
     const double t453 = 2.1904e-10 * t185;
@@ -2917,42 +2926,13 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t456 = t455 / t205;
     const double t457 = t454 - t456;
     const double t458 = t452 - t457;
-    const double t459 = -p[5];
-    const double t460 = -p[6];
-    out[0] = p[0];  // cable_length_jacobian[long][q1]
-    out[1] = -0.0047000000000000002;  // cable_length_jacobian[long][q2]
-    out[2] = 0.0074000000000000003;  // cable_length_jacobian[long][q3]
     out[3] = t458;  // cable_length_jacobian[long][q4]
+    const double t459 = -p[5];
     out[4] = t459;  // cable_length_jacobian[finger][q1]
-    out[5] = 0.0;  // cable_length_jacobian[finger][q2]
-    out[6] = 0.0;  // cable_length_jacobian[finger][q3]
-    out[7] = 0.0;  // cable_length_jacobian[finger][q4]
-    out[8] = 0.0;  // cable_length_jacobian[ankle][q1]
+    const double t460 = -p[6];
     out[9] = t460;  // cable_length_jacobian[ankle][q2]
-    out[10] = 0.0;  // cable_length_jacobian[ankle][q3]
-    out[11] = 0.0;  // cable_length_jacobian[ankle][q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [12 x 4]
-    const double t461 = 0.000119946304 * t305;
-    const double t462 = t461 / t316;
-    const double t463 = 2.6284800000000001e-15 * t305;
-    const double t464 = t463 / t325;
-    const double t465 = 3.9999999999999998e-06 * t282;
-    const double t466 = t465 / t63;
-    const double t467 = t464 + t466;
-    const double t468 = t462 + t467;
-    const double t469 = 2.1904e-10 * t282;
-    const double t470 = t469 / t195;
-    const double t471 = t468 - t470;
-    const double t472 = 0.0074000000000000003 * t287;
-    const double t473 = t472 / t205;
-    const double t474 = t471 - t473;
-    const double t475 = 1.6e-11 * t305;
-    const double t476 = t475 / t307;
-    const double t477 = t474 - t476;
-    const double t478 = 0.0074000000000000003 * t301;
-    const double t479 = t478 / t303;
-    const double t480 = t477 - t479;
     out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
     out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
     out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
@@ -2968,7 +2948,6 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
     out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
     out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
-    out[15] = t480;  // cable_length_hessian[long/q4][q4]
     out[16] = 0.0;  // cable_length_hessian[finger/q1][q1]
     out[17] = 0.0;  // cable_length_hessian[finger/q1][q2]
     out[18] = 0.0;  // cable_length_hessian[finger/q1][q3]
@@ -3001,32 +2980,53 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[45] = 0.0;  // cable_length_hessian[ankle/q4][q2]
     out[46] = 0.0;  // cable_length_hessian[ankle/q4][q3]
     out[47] = 0.0;  // cable_length_hessian[ankle/q4][q4]
+    const double t461 = 0.000119946304 * t305;
+    const double t462 = t461 / t316;
+    const double t463 = 2.6284800000000001e-15 * t305;
+    const double t464 = t463 / t325;
+    const double t465 = 3.9999999999999998e-06 * t282;
+    const double t466 = t465 / t63;
+    const double t467 = t464 + t466;
+    const double t468 = t462 + t467;
+    const double t469 = 2.1904e-10 * t282;
+    const double t470 = t469 / t195;
+    const double t471 = t468 - t470;
+    const double t472 = 0.0074000000000000003 * t287;
+    const double t473 = t472 / t205;
+    const double t474 = t471 - t473;
+    const double t475 = 1.6e-11 * t305;
+    const double t476 = t475 / t307;
+    const double t477 = t474 - t476;
+    const double t478 = 0.0074000000000000003 * t301;
+    const double t479 = t478 / t303;
+    const double t480 = t477 - t479;
+    out[15] = t480;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [3 x 1]
+    out[1] = t333;  // cable_tensions[finger]
     const double t481 = 0.0001 * t98;
     const double t482 = t97 * t481;
-    const double t483 = -t334;
     out[0] = t482;  // cable_tensions[long]
-    out[1] = t333;  // cable_tensions[finger]
+    const double t483 = -t334;
     out[2] = t483;  // cable_tensions[ankle]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t484 = p[0] + t32;
     out[0] = t335;  // com[x]
+    const double t484 = p[0] + t32;
     out[1] = t484;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 4]
-    const double t485 = -t256;
-    const double t486 = -t158;
-    const double t487 = -t181;
-    const double t488 = -t228;
     out[0] = t232;  // com_jacobian[x][q1]
     out[1] = t260;  // com_jacobian[x][q2]
     out[2] = t249;  // com_jacobian[x][q3]
-    out[3] = t485;  // com_jacobian[x][q4]
     out[4] = t335;  // com_jacobian[y][q1]
+    const double t485 = -t256;
+    out[3] = t485;  // com_jacobian[x][q4]
+    const double t486 = -t158;
     out[5] = t486;  // com_jacobian[y][q2]
+    const double t487 = -t181;
     out[6] = t487;  // com_jacobian[y][q3]
+    const double t488 = -t228;
     out[7] = t488;  // com_jacobian[y][q4]
   }
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
@@ -3054,6 +3054,32 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[15] = t332;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 12]
+    out[4] = 0.0;  // static_residual_dp[q1][K_c]
+    out[6] = 0.0;  // static_residual_dp[q1][R_c]
+    out[7] = t134;  // static_residual_dp[q1][l_vd]
+    out[8] = 0.0;  // static_residual_dp[q1][l_vc]
+    out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
+    out[15] = 0.0;  // static_residual_dp[q2][K_d]
+    out[17] = 0.0;  // static_residual_dp[q2][R_d]
+    out[19] = 0.0;  // static_residual_dp[q2][l_vd]
+    out[20] = t143;  // static_residual_dp[q2][l_vc]
+    out[22] = 0.0;  // static_residual_dp[q2][active_finger]
+    out[27] = 0.0;  // static_residual_dp[q3][K_d]
+    out[28] = 0.0;  // static_residual_dp[q3][K_c]
+    out[29] = 0.0;  // static_residual_dp[q3][R_d]
+    out[30] = 0.0;  // static_residual_dp[q3][R_c]
+    out[31] = 0.0;  // static_residual_dp[q3][l_vd]
+    out[32] = 0.0;  // static_residual_dp[q3][l_vc]
+    out[34] = 0.0;  // static_residual_dp[q3][active_finger]
+    out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
+    out[39] = 0.0;  // static_residual_dp[q4][K_d]
+    out[40] = 0.0;  // static_residual_dp[q4][K_c]
+    out[41] = 0.0;  // static_residual_dp[q4][R_d]
+    out[42] = 0.0;  // static_residual_dp[q4][R_c]
+    out[43] = 0.0;  // static_residual_dp[q4][l_vd]
+    out[44] = 0.0;  // static_residual_dp[q4][l_vc]
+    out[46] = 0.0;  // static_residual_dp[q4][active_finger]
+    out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
     const double t489 = 5.0000000000000002e-05 * t98;
     const double t490 = t128 * t489;
     const double t491 = p[0] * t111;
@@ -3101,11 +3127,15 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t533 = t531 * t532;
     const double t534 = t503 + t533;
     const double t535 = t490 + t534;
+    out[0] = t535;  // static_residual_dp[q1][r_d]
     const double t536 = 5.0000000000000002e-05 * t129;
     const double t537 = t128 * t536;
+    out[1] = t537;  // static_residual_dp[q1][K]
     const double t538 = -t130;
+    out[2] = t538;  // static_residual_dp[q1][l_v]
     const double t539 = t118 * t133;
     const double t540 = -t539;
+    out[3] = t540;  // static_residual_dp[q1][K_d]
     const double t541 = q[0] + t107;
     const double t542 = t541 - t103;
     const double t543 = 153.0 * t542;
@@ -3127,21 +3157,28 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t559 = 0.0065359477124183009 * t134;
     const double t560 = t558 * t559;
     const double t561 = t560 - t333;
+    out[5] = t561;  // static_residual_dp[q1][R_d]
     const double t562 = p[0] * p[1];
     const double t563 = 5.0000000000000002e-05 * t562;
     const double t564 = t128 * t563;
+    out[9] = t564;  // static_residual_dp[q1][active_long]
     const double t565 = p[3] * p[5];
     const double t566 = t118 * t565;
     const double t567 = -t566;
+    out[10] = t567;  // static_residual_dp[q1][active_finger]
     const double t568 = 7.142857142857143e-10 * t98;
     const double t569 = t531 * t568;
     const double t570 = -t569;
+    out[12] = t570;  // static_residual_dp[q2][r_d]
     const double t571 = 5.0000000000000001e-09 * p[9];
     const double t572 = t153 * t571;
     const double t573 = -t572;
+    out[13] = t573;  // static_residual_dp[q2][K]
     const double t574 = 0.0047000000000000002 * t98;
+    out[14] = t574;  // static_residual_dp[q2][l_v]
     const double t575 = p[6] * p[11];
     const double t576 = t46 * t575;
+    out[16] = t576;  // static_residual_dp[q2][K_c]
     const double t577 = t36 - t35;
     const double t578 = t577 - q[1];
     const double t579 = 153.0 * t578;
@@ -3158,10 +3195,13 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t590 = 0.0065359477124183009 * t143;
     const double t591 = t589 * t590;
     const double t592 = t334 - t591;
+    out[18] = t592;  // static_residual_dp[q2][R_c]
     const double t593 = 5.0000000000000001e-09 * p[1];
     const double t594 = t153 * t593;
     const double t595 = -t594;
+    out[21] = t595;  // static_residual_dp[q2][active_long]
     const double t596 = t46 * t142;
+    out[23] = t596;  // static_residual_dp[q2][active_ankle]
     const double t597 = t90 - q[0];
     const double t598 = t597 - t50;
     const double t599 = 486920000.0 * t598;
@@ -3176,72 +3216,32 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t608 = 1.519756838905775e-11 * t98;
     const double t609 = t607 * t608;
     const double t610 = -t609;
+    out[24] = t610;  // static_residual_dp[q3][r_d]
     const double t611 = t171 * t571;
+    out[25] = t611;  // static_residual_dp[q3][K]
     const double t612 = 0.0074000000000000003 * t98;
     const double t613 = -t612;
+    out[26] = t613;  // static_residual_dp[q3][l_v]
     const double t614 = t171 * t593;
+    out[33] = t614;  // static_residual_dp[q3][active_long]
     const double t615 = 2.4316109422492402e-20 * t98;
     const double t616 = t210 * t615;
     const double t617 = t531 * t616;
     const double t618 = -t617;
+    out[36] = t618;  // static_residual_dp[q4][r_d]
     const double t619 = 8.0000000000000006e-18 * p[9];
     const double t620 = t210 * t619;
     const double t621 = t128 * t620;
     const double t622 = -t621;
+    out[37] = t622;  // static_residual_dp[q4][K]
     const double t623 = 1.6e-13 * t98;
     const double t624 = t210 * t623;
+    out[38] = t624;  // static_residual_dp[q4][l_v]
     const double t625 = 8.0000000000000006e-18 * p[1];
     const double t626 = t210 * t625;
     const double t627 = t128 * t626;
     const double t628 = -t627;
-    out[0] = t535;  // static_residual_dp[q1][r_d]
-    out[1] = t537;  // static_residual_dp[q1][K]
-    out[2] = t538;  // static_residual_dp[q1][l_v]
-    out[3] = t540;  // static_residual_dp[q1][K_d]
-    out[4] = 0.0;  // static_residual_dp[q1][K_c]
-    out[5] = t561;  // static_residual_dp[q1][R_d]
-    out[6] = 0.0;  // static_residual_dp[q1][R_c]
-    out[7] = t134;  // static_residual_dp[q1][l_vd]
-    out[8] = 0.0;  // static_residual_dp[q1][l_vc]
-    out[9] = t564;  // static_residual_dp[q1][active_long]
-    out[10] = t567;  // static_residual_dp[q1][active_finger]
-    out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
-    out[12] = t570;  // static_residual_dp[q2][r_d]
-    out[13] = t573;  // static_residual_dp[q2][K]
-    out[14] = t574;  // static_residual_dp[q2][l_v]
-    out[15] = 0.0;  // static_residual_dp[q2][K_d]
-    out[16] = t576;  // static_residual_dp[q2][K_c]
-    out[17] = 0.0;  // static_residual_dp[q2][R_d]
-    out[18] = t592;  // static_residual_dp[q2][R_c]
-    out[19] = 0.0;  // static_residual_dp[q2][l_vd]
-    out[20] = t143;  // static_residual_dp[q2][l_vc]
-    out[21] = t595;  // static_residual_dp[q2][active_long]
-    out[22] = 0.0;  // static_residual_dp[q2][active_finger]
-    out[23] = t596;  // static_residual_dp[q2][active_ankle]
-    out[24] = t610;  // static_residual_dp[q3][r_d]
-    out[25] = t611;  // static_residual_dp[q3][K]
-    out[26] = t613;  // static_residual_dp[q3][l_v]
-    out[27] = 0.0;  // static_residual_dp[q3][K_d]
-    out[28] = 0.0;  // static_residual_dp[q3][K_c]
-    out[29] = 0.0;  // static_residual_dp[q3][R_d]
-    out[30] = 0.0;  // static_residual_dp[q3][R_c]
-    out[31] = 0.0;  // static_residual_dp[q3][l_vd]
-    out[32] = 0.0;  // static_residual_dp[q3][l_vc]
-    out[33] = t614;  // static_residual_dp[q3][active_long]
-    out[34] = 0.0;  // static_residual_dp[q3][active_finger]
-    out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
-    out[36] = t618;  // static_residual_dp[q4][r_d]
-    out[37] = t622;  // static_residual_dp[q4][K]
-    out[38] = t624;  // static_residual_dp[q4][l_v]
-    out[39] = 0.0;  // static_residual_dp[q4][K_d]
-    out[40] = 0.0;  // static_residual_dp[q4][K_c]
-    out[41] = 0.0;  // static_residual_dp[q4][R_d]
-    out[42] = 0.0;  // static_residual_dp[q4][R_c]
-    out[43] = 0.0;  // static_residual_dp[q4][l_vd]
-    out[44] = 0.0;  // static_residual_dp[q4][l_vc]
     out[45] = t628;  // static_residual_dp[q4][active_long]
-    out[46] = 0.0;  // static_residual_dp[q4][active_finger]
-    out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
   }
   if (double* const out = outs[12]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
@@ -3293,36 +3293,58 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [8 x 4]
+    out[0] = -0.02;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[14] = t422;  // cable_segments[long/3][x1]
+    out[15] = t427;  // cable_segments[long/3][y1]
+    out[16] = 0.012;  // cable_segments[finger/0][x0]
+    out[17] = 0.0;  // cable_segments[finger/0][y0]
+    out[22] = t377;  // cable_segments[finger/1][x1]
+    out[23] = t381;  // cable_segments[finger/1][y1]
+    out[24] = t383;  // cable_segments[ankle/0][x0]
+    out[25] = t385;  // cable_segments[ankle/0][y0]
+    out[30] = t396;  // cable_segments[ankle/1][x1]
+    out[31] = t402;  // cable_segments[ankle/1][y1]
     const double t629 = 0.099668652491162024 + t90;
     const double t630 = std::sin(t629), t631 = std::cos(t629);
     const double t632 = p[0] * t630;
+    out[2] = t632;  // cable_segments[long/0][x1]
     const double t633 = p[0] * t631;
     const double t634 = p[0] - t633;
+    out[3] = t634;  // cable_segments[long/0][y1]
     const double t635 = 1.5707963267948966 + t50;
     const double t636 = q[0] + t635;
     const double t637 = std::sin(t636), t638 = std::cos(t636);
     const double t639 = p[0] * t637;
+    out[4] = t639;  // cable_segments[long/1][x0]
     const double t640 = p[0] * t638;
     const double t641 = p[0] - t640;
+    out[5] = t641;  // cable_segments[long/1][y0]
     const double t642 = 0.0047000000000000002 * t637;
     const double t643 = t336 + t642;
     const double t644 = -t643;
+    out[6] = t644;  // cable_segments[long/1][x1]
     const double t645 = 0.0047000000000000002 * t638;
     const double t646 = t339 + t645;
+    out[7] = t646;  // cable_segments[long/1][y1]
     const double t647 = 1.3317351505377428 + q[1];
     const double t648 = q[0] + t647;
     const double t649 = std::sin(t648), t650 = std::cos(t648);
     const double t651 = 0.0047000000000000002 * t649;
     const double t652 = t336 + t651;
     const double t653 = -t652;
+    out[8] = t653;  // cable_segments[long/2][x0]
     const double t654 = 0.0047000000000000002 * t650;
     const double t655 = t339 + t654;
+    out[9] = t655;  // cable_segments[long/2][y0]
     const double t656 = 0.0074000000000000003 * t649;
     const double t657 = t656 - t346;
+    out[10] = t657;  // cable_segments[long/2][x1]
     const double t658 = 0.0074000000000000003 * t650;
     const double t659 = t352 + t658;
     const double t660 = t659 - p[0];
     const double t661 = t349 - t660;
+    out[11] = t661;  // cable_segments[long/2][y1]
     const double t662 = 1.9669005147612386 + q[1];
     const double t663 = q[2] + t662;
     const double t664 = t80 + t663;
@@ -3331,30 +3353,38 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t667 = std::sin(t666), t668 = std::cos(t666);
     const double t669 = 0.0074000000000000003 * t667;
     const double t670 = t669 - t346;
+    out[12] = t670;  // cable_segments[long/3][x0]
     const double t671 = 0.0074000000000000003 * t668;
     const double t672 = t350 - t671;
     const double t673 = t672 - t352;
+    out[13] = t673;  // cable_segments[long/3][y0]
     const double t674 = 2.9764439761751662 + t103;
     const double t675 = std::sin(t674), t676 = std::cos(t674);
     const double t677 = p[5] * t675;
     const double t678 = -t677;
+    out[18] = t678;  // cable_segments[finger/0][x1]
     const double t679 = p[5] * t676;
     const double t680 = p[0] + t679;
+    out[19] = t680;  // cable_segments[finger/0][y1]
     const double t681 = 1.3258176636680326 + t107;
     const double t682 = q[0] + t681;
     const double t683 = std::sin(t682), t684 = std::cos(t682);
     const double t685 = p[5] * t683;
     const double t686 = -t685;
+    out[20] = t686;  // cable_segments[finger/1][x0]
     const double t687 = p[5] * t684;
     const double t688 = p[0] + t687;
+    out[21] = t688;  // cable_segments[finger/1][y0]
     const double t689 = 1.8157749899217608 + t36;
     const double t690 = q[0] + t689;
     const double t691 = std::sin(t690), t692 = std::cos(t690);
     const double t693 = p[6] * t691;
     const double t694 = t336 + t693;
     const double t695 = -t694;
+    out[26] = t695;  // cable_segments[ankle/0][x1]
     const double t696 = p[6] * t692;
     const double t697 = t339 + t696;
+    out[27] = t697;  // cable_segments[ankle/0][y1]
     const double t698 = 1.3258176636680326 + t35;
     const double t699 = q[1] + t698;
     const double t700 = q[0] + t699;
@@ -3362,41 +3392,11 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t703 = p[6] * t701;
     const double t704 = t336 + t703;
     const double t705 = -t704;
+    out[28] = t705;  // cable_segments[ankle/1][x0]
     const double t706 = p[6] * t702;
     const double t707 = p[0] + t706;
     const double t708 = t338 + t707;
-    out[0] = -0.02;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = t632;  // cable_segments[long/0][x1]
-    out[3] = t634;  // cable_segments[long/0][y1]
-    out[4] = t639;  // cable_segments[long/1][x0]
-    out[5] = t641;  // cable_segments[long/1][y0]
-    out[6] = t644;  // cable_segments[long/1][x1]
-    out[7] = t646;  // cable_segments[long/1][y1]
-    out[8] = t653;  // cable_segments[long/2][x0]
-    out[9] = t655;  // cable_segments[long/2][y0]
-    out[10] = t657;  // cable_segments[long/2][x1]
-    out[11] = t661;  // cable_segments[long/2][y1]
-    out[12] = t670;  // cable_segments[long/3][x0]
-    out[13] = t673;  // cable_segments[long/3][y0]
-    out[14] = t422;  // cable_segments[long/3][x1]
-    out[15] = t427;  // cable_segments[long/3][y1]
-    out[16] = 0.012;  // cable_segments[finger/0][x0]
-    out[17] = 0.0;  // cable_segments[finger/0][y0]
-    out[18] = t678;  // cable_segments[finger/0][x1]
-    out[19] = t680;  // cable_segments[finger/0][y1]
-    out[20] = t686;  // cable_segments[finger/1][x0]
-    out[21] = t688;  // cable_segments[finger/1][y0]
-    out[22] = t377;  // cable_segments[finger/1][x1]
-    out[23] = t381;  // cable_segments[finger/1][y1]
-    out[24] = t383;  // cable_segments[ankle/0][x0]
-    out[25] = t385;  // cable_segments[ankle/0][y0]
-    out[26] = t695;  // cable_segments[ankle/0][x1]
-    out[27] = t697;  // cable_segments[ankle/0][y1]
-    out[28] = t705;  // cable_segments[ankle/1][x0]
     out[29] = t708;  // cable_segments[ankle/1][y0]
-    out[30] = t396;  // cable_segments[ankle/1][x1]
-    out[31] = t402;  // cable_segments[ankle/1][y1]
   }
 }
 
@@ -4065,25 +4065,16 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     const double t446 = t442 + t445;
     const double t447 = t441 + t446;
     const double t448 = t440 + t447;
-    const double t449 = t110 + pc[32];
-    const double t450 = pc[33] - t40;
     out[0] = t448;  // cable_lengths[long]
+    const double t449 = t110 + pc[32];
     out[1] = t449;  // cable_lengths[finger]
+    const double t450 = pc[33] - t40;
     out[2] = t450;  // cable_lengths[ankle]
   }
   if (double* const out = outs[4]) {  // cable_length_jacobian [3 x 4]
-    const double t451 = 3.9999999999999998e-06 * t185;
-    const double t452 = t451 / t63;
-    const double t453 = 2.1904e-10 * t185;
-    const double t454 = t453 / t195;
-    const double t455 = 0.0074000000000000003 * t201;
-    const double t456 = t455 / t205;
-    const double t457 = t454 - t456;
-    const double t458 = t452 - t457;
     out[0] = p[0];  // cable_length_jacobian[long][q1]
     out[1] = -0.0047000000000000002;  // cable_length_jacobian[long][q2]
     out[2] = 0.0074000000000000003;  // cable_length_jacobian[long][q3]
-    out[3] = t458;  // cable_length_jacobian[long][q4]
     out[4] = pc[66];  // cable_length_jacobian[finger][q1]
     out[5] = 0.0;  // cable_length_jacobian[finger][q2]
     out[6] = 0.0;  // cable_length_jacobian[finger][q3]
@@ -4092,28 +4083,17 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[9] = pc[67];  // cable_length_jacobian[ankle][q2]
     out[10] = 0.0;  // cable_length_jacobian[ankle][q3]
     out[11] = 0.0;  // cable_length_jacobian[ankle][q4]
+    const double t451 = 3.9999999999999998e-06 * t185;
+    const double t452 = t451 / t63;
+    const double t453 = 2.1904e-10 * t185;
+    const double t454 = t453 / t195;
+    const double t455 = 0.0074000000000000003 * t201;
+    const double t456 = t455 / t205;
+    const double t457 = t454 - t456;
+    const double t458 = t452 - t457;
+    out[3] = t458;  // cable_length_jacobian[long][q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [12 x 4]
-    const double t461 = 0.000119946304 * t305;
-    const double t462 = t461 / t316;
-    const double t463 = 2.6284800000000001e-15 * t305;
-    const double t464 = t463 / t325;
-    const double t465 = 3.9999999999999998e-06 * t282;
-    const double t466 = t465 / t63;
-    const double t467 = t464 + t466;
-    const double t468 = t462 + t467;
-    const double t469 = 2.1904e-10 * t282;
-    const double t470 = t469 / t195;
-    const double t471 = t468 - t470;
-    const double t472 = 0.0074000000000000003 * t287;
-    const double t473 = t472 / t205;
-    const double t474 = t471 - t473;
-    const double t475 = 1.6e-11 * t305;
-    const double t476 = t475 / t307;
-    const double t477 = t474 - t476;
-    const double t478 = 0.0074000000000000003 * t301;
-    const double t479 = t478 / t303;
-    const double t480 = t477 - t479;
     out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
     out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
     out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
@@ -4129,7 +4109,6 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
     out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
     out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
-    out[15] = t480;  // cable_length_hessian[long/q4][q4]
     out[16] = 0.0;  // cable_length_hessian[finger/q1][q1]
     out[17] = 0.0;  // cable_length_hessian[finger/q1][q2]
     out[18] = 0.0;  // cable_length_hessian[finger/q1][q3]
@@ -4162,31 +4141,52 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[45] = 0.0;  // cable_length_hessian[ankle/q4][q2]
     out[46] = 0.0;  // cable_length_hessian[ankle/q4][q3]
     out[47] = 0.0;  // cable_length_hessian[ankle/q4][q4]
+    const double t461 = 0.000119946304 * t305;
+    const double t462 = t461 / t316;
+    const double t463 = 2.6284800000000001e-15 * t305;
+    const double t464 = t463 / t325;
+    const double t465 = 3.9999999999999998e-06 * t282;
+    const double t466 = t465 / t63;
+    const double t467 = t464 + t466;
+    const double t468 = t462 + t467;
+    const double t469 = 2.1904e-10 * t282;
+    const double t470 = t469 / t195;
+    const double t471 = t468 - t470;
+    const double t472 = 0.0074000000000000003 * t287;
+    const double t473 = t472 / t205;
+    const double t474 = t471 - t473;
+    const double t475 = 1.6e-11 * t305;
+    const double t476 = t475 / t307;
+    const double t477 = t474 - t476;
+    const double t478 = 0.0074000000000000003 * t301;
+    const double t479 = t478 / t303;
+    const double t480 = t477 - t479;
+    out[15] = t480;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [3 x 1]
-    const double t482 = t97 * pc[34];
-    const double t483 = -t334;
-    out[0] = t482;  // cable_tensions[long]
     out[1] = t333;  // cable_tensions[finger]
+    const double t482 = t97 * pc[34];
+    out[0] = t482;  // cable_tensions[long]
+    const double t483 = -t334;
     out[2] = t483;  // cable_tensions[ankle]
   }
   if (double* const out = outs[7]) {  // com [2 x 1]
-    const double t484 = p[0] + t32;
     out[0] = t335;  // com[x]
+    const double t484 = p[0] + t32;
     out[1] = t484;  // com[y]
   }
   if (double* const out = outs[8]) {  // com_jacobian [2 x 4]
-    const double t485 = -t256;
-    const double t486 = -t158;
-    const double t487 = -t181;
-    const double t488 = -t228;
     out[0] = t232;  // com_jacobian[x][q1]
     out[1] = t260;  // com_jacobian[x][q2]
     out[2] = t249;  // com_jacobian[x][q3]
-    out[3] = t485;  // com_jacobian[x][q4]
     out[4] = t335;  // com_jacobian[y][q1]
+    const double t485 = -t256;
+    out[3] = t485;  // com_jacobian[x][q4]
+    const double t486 = -t158;
     out[5] = t486;  // com_jacobian[y][q2]
+    const double t487 = -t181;
     out[6] = t487;  // com_jacobian[y][q3]
+    const double t488 = -t228;
     out[7] = t488;  // com_jacobian[y][q4]
   }
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
@@ -4214,6 +4214,35 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[15] = t332;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 12]
+    out[2] = pc[68];  // static_residual_dp[q1][l_v]
+    out[4] = 0.0;  // static_residual_dp[q1][K_c]
+    out[6] = 0.0;  // static_residual_dp[q1][R_c]
+    out[7] = pc[10];  // static_residual_dp[q1][l_vd]
+    out[8] = 0.0;  // static_residual_dp[q1][l_vc]
+    out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
+    out[14] = pc[69];  // static_residual_dp[q2][l_v]
+    out[15] = 0.0;  // static_residual_dp[q2][K_d]
+    out[17] = 0.0;  // static_residual_dp[q2][R_d]
+    out[19] = 0.0;  // static_residual_dp[q2][l_vd]
+    out[20] = pc[11];  // static_residual_dp[q2][l_vc]
+    out[22] = 0.0;  // static_residual_dp[q2][active_finger]
+    out[26] = pc[70];  // static_residual_dp[q3][l_v]
+    out[27] = 0.0;  // static_residual_dp[q3][K_d]
+    out[28] = 0.0;  // static_residual_dp[q3][K_c]
+    out[29] = 0.0;  // static_residual_dp[q3][R_d]
+    out[30] = 0.0;  // static_residual_dp[q3][R_c]
+    out[31] = 0.0;  // static_residual_dp[q3][l_vd]
+    out[32] = 0.0;  // static_residual_dp[q3][l_vc]
+    out[34] = 0.0;  // static_residual_dp[q3][active_finger]
+    out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
+    out[39] = 0.0;  // static_residual_dp[q4][K_d]
+    out[40] = 0.0;  // static_residual_dp[q4][K_c]
+    out[41] = 0.0;  // static_residual_dp[q4][R_d]
+    out[42] = 0.0;  // static_residual_dp[q4][R_c]
+    out[43] = 0.0;  // static_residual_dp[q4][l_vd]
+    out[44] = 0.0;  // static_residual_dp[q4][l_vc]
+    out[46] = 0.0;  // static_residual_dp[q4][active_finger]
+    out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
     const double t490 = t128 * pc[35];
     const double t504 = q[0] + pc[2];
     const double t505 = t504 - pc[36];
@@ -4222,97 +4251,68 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     const double t533 = t531 * pc[38];
     const double t534 = pc[39] + t533;
     const double t535 = t490 + t534;
+    out[0] = t535;  // static_residual_dp[q1][r_d]
     const double t537 = t128 * pc[40];
+    out[1] = t537;  // static_residual_dp[q1][K]
     const double t539 = t118 * pc[41];
     const double t540 = -t539;
+    out[3] = t540;  // static_residual_dp[q1][K_d]
     const double t541 = q[0] + pc[42];
     const double t542 = t541 - pc[43];
     const double t543 = 153.0 * t542;
     const double t558 = t543 + pc[44];
     const double t560 = t558 * pc[45];
     const double t561 = t560 - t333;
+    out[5] = t561;  // static_residual_dp[q1][R_d]
     const double t564 = t128 * pc[46];
+    out[9] = t564;  // static_residual_dp[q1][active_long]
     const double t566 = t118 * pc[47];
     const double t567 = -t566;
+    out[10] = t567;  // static_residual_dp[q1][active_finger]
     const double t569 = t531 * pc[48];
     const double t570 = -t569;
+    out[12] = t570;  // static_residual_dp[q2][r_d]
     const double t572 = t153 * pc[49];
     const double t573 = -t572;
+    out[13] = t573;  // static_residual_dp[q2][K]
     const double t576 = t46 * pc[50];
+    out[16] = t576;  // static_residual_dp[q2][K_c]
     const double t578 = pc[51] - q[1];
     const double t579 = 153.0 * t578;
     const double t589 = t579 + pc[52];
     const double t591 = t589 * pc[53];
     const double t592 = t334 - t591;
+    out[18] = t592;  // static_residual_dp[q2][R_c]
     const double t594 = t153 * pc[54];
     const double t595 = -t594;
+    out[21] = t595;  // static_residual_dp[q2][active_long]
     const double t596 = t46 * pc[55];
+    out[23] = t596;  // static_residual_dp[q2][active_ankle]
     const double t597 = pc[36] - q[0];
     const double t598 = t597 - pc[2];
     const double t599 = 486920000.0 * t598;
     const double t607 = t599 + pc[56];
     const double t609 = t607 * pc[57];
     const double t610 = -t609;
+    out[24] = t610;  // static_residual_dp[q3][r_d]
     const double t611 = t171 * pc[49];
+    out[25] = t611;  // static_residual_dp[q3][K]
     const double t614 = t171 * pc[54];
+    out[33] = t614;  // static_residual_dp[q3][active_long]
     const double t616 = t210 * pc[58];
     const double t617 = t531 * t616;
     const double t618 = -t617;
+    out[36] = t618;  // static_residual_dp[q4][r_d]
     const double t620 = t210 * pc[59];
     const double t621 = t128 * t620;
     const double t622 = -t621;
+    out[37] = t622;  // static_residual_dp[q4][K]
     const double t624 = t210 * pc[60];
+    out[38] = t624;  // static_residual_dp[q4][l_v]
     const double t626 = t210 * pc[61];
     const double t627 = t128 * t626;
     const double t628 = -t627;
-    out[0] = t535;  // static_residual_dp[q1][r_d]
-    out[1] = t537;  // static_residual_dp[q1][K]
-    out[2] = pc[68];  // static_residual_dp[q1][l_v]
-    out[3] = t540;  // static_residual_dp[q1][K_d]
-    out[4] = 0.0;  // static_residual_dp[q1][K_c]
-    out[5] = t561;  // static_residual_dp[q1][R_d]
-    out[6] = 0.0;  // static_residual_dp[q1][R_c]
-    out[7] = pc[10];  // static_residual_dp[q1][l_vd]
-    out[8] = 0.0;  // static_residual_dp[q1][l_vc]
-    out[9] = t564;  // static_residual_dp[q1][active_long]
-    out[10] = t567;  // static_residual_dp[q1][active_finger]
-    out[11] = 0.0;  // static_residual_dp[q1][active_ankle]
-    out[12] = t570;  // static_residual_dp[q2][r_d]
-    out[13] = t573;  // static_residual_dp[q2][K]
-    out[14] = pc[69];  // static_residual_dp[q2][l_v]
-    out[15] = 0.0;  // static_residual_dp[q2][K_d]
-    out[16] = t576;  // static_residual_dp[q2][K_c]
-    out[17] = 0.0;  // static_residual_dp[q2][R_d]
-    out[18] = t592;  // static_residual_dp[q2][R_c]
-    out[19] = 0.0;  // static_residual_dp[q2][l_vd]
-    out[20] = pc[11];  // static_residual_dp[q2][l_vc]
-    out[21] = t595;  // static_residual_dp[q2][active_long]
-    out[22] = 0.0;  // static_residual_dp[q2][active_finger]
-    out[23] = t596;  // static_residual_dp[q2][active_ankle]
-    out[24] = t610;  // static_residual_dp[q3][r_d]
-    out[25] = t611;  // static_residual_dp[q3][K]
-    out[26] = pc[70];  // static_residual_dp[q3][l_v]
-    out[27] = 0.0;  // static_residual_dp[q3][K_d]
-    out[28] = 0.0;  // static_residual_dp[q3][K_c]
-    out[29] = 0.0;  // static_residual_dp[q3][R_d]
-    out[30] = 0.0;  // static_residual_dp[q3][R_c]
-    out[31] = 0.0;  // static_residual_dp[q3][l_vd]
-    out[32] = 0.0;  // static_residual_dp[q3][l_vc]
-    out[33] = t614;  // static_residual_dp[q3][active_long]
-    out[34] = 0.0;  // static_residual_dp[q3][active_finger]
-    out[35] = 0.0;  // static_residual_dp[q3][active_ankle]
-    out[36] = t618;  // static_residual_dp[q4][r_d]
-    out[37] = t622;  // static_residual_dp[q4][K]
-    out[38] = t624;  // static_residual_dp[q4][l_v]
-    out[39] = 0.0;  // static_residual_dp[q4][K_d]
-    out[40] = 0.0;  // static_residual_dp[q4][K_c]
-    out[41] = 0.0;  // static_residual_dp[q4][R_d]
-    out[42] = 0.0;  // static_residual_dp[q4][R_c]
-    out[43] = 0.0;  // static_residual_dp[q4][l_vd]
-    out[44] = 0.0;  // static_residual_dp[q4][l_vc]
     out[45] = t628;  // static_residual_dp[q4][active_long]
-    out[46] = 0.0;  // static_residual_dp[q4][active_finger]
-    out[47] = 0.0;  // static_residual_dp[q4][active_ankle]
   }
   if (double* const out = outs[12]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
@@ -4364,30 +4364,54 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [8 x 4]
+    out[0] = -0.02;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[2] = pc[71];  // cable_segments[long/0][x1]
+    out[3] = pc[72];  // cable_segments[long/0][y1]
+    out[14] = t422;  // cable_segments[long/3][x1]
+    out[15] = t427;  // cable_segments[long/3][y1]
+    out[16] = 0.012;  // cable_segments[finger/0][x0]
+    out[17] = 0.0;  // cable_segments[finger/0][y0]
+    out[18] = pc[73];  // cable_segments[finger/0][x1]
+    out[19] = pc[74];  // cable_segments[finger/0][y1]
+    out[22] = t377;  // cable_segments[finger/1][x1]
+    out[23] = t381;  // cable_segments[finger/1][y1]
+    out[24] = t383;  // cable_segments[ankle/0][x0]
+    out[25] = t385;  // cable_segments[ankle/0][y0]
+    out[30] = t396;  // cable_segments[ankle/1][x1]
+    out[31] = t402;  // cable_segments[ankle/1][y1]
     const double t636 = q[0] + pc[62];
     const double t637 = std::sin(t636), t638 = std::cos(t636);
     const double t639 = p[0] * t637;
+    out[4] = t639;  // cable_segments[long/1][x0]
     const double t640 = p[0] * t638;
     const double t641 = p[0] - t640;
+    out[5] = t641;  // cable_segments[long/1][y0]
     const double t642 = 0.0047000000000000002 * t637;
     const double t643 = t336 + t642;
     const double t644 = -t643;
+    out[6] = t644;  // cable_segments[long/1][x1]
     const double t645 = 0.0047000000000000002 * t638;
     const double t646 = t339 + t645;
+    out[7] = t646;  // cable_segments[long/1][y1]
     const double t647 = 1.3317351505377428 + q[1];
     const double t648 = q[0] + t647;
     const double t649 = std::sin(t648), t650 = std::cos(t648);
     const double t651 = 0.0047000000000000002 * t649;
     const double t652 = t336 + t651;
     const double t653 = -t652;
+    out[8] = t653;  // cable_segments[long/2][x0]
     const double t654 = 0.0047000000000000002 * t650;
     const double t655 = t339 + t654;
+    out[9] = t655;  // cable_segments[long/2][y0]
     const double t656 = 0.0074000000000000003 * t649;
     const double t657 = t656 - t346;
+    out[10] = t657;  // cable_segments[long/2][x1]
     const double t658 = 0.0074000000000000003 * t650;
     const double t659 = t352 + t658;
     const double t660 = t659 - p[0];
     const double t661 = t349 - t660;
+    out[11] = t661;  // cable_segments[long/2][y1]
     const double t662 = 1.9669005147612386 + q[1];
     const double t663 = q[2] + t662;
     const double t664 = t80 + t663;
@@ -4396,63 +4420,39 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     const double t667 = std::sin(t666), t668 = std::cos(t666);
     const double t669 = 0.0074000000000000003 * t667;
     const double t670 = t669 - t346;
+    out[12] = t670;  // cable_segments[long/3][x0]
     const double t671 = 0.0074000000000000003 * t668;
     const double t672 = t350 - t671;
     const double t673 = t672 - t352;
+    out[13] = t673;  // cable_segments[long/3][y0]
     const double t682 = q[0] + pc[63];
     const double t683 = std::sin(t682), t684 = std::cos(t682);
     const double t685 = p[5] * t683;
     const double t686 = -t685;
+    out[20] = t686;  // cable_segments[finger/1][x0]
     const double t687 = p[5] * t684;
     const double t688 = p[0] + t687;
+    out[21] = t688;  // cable_segments[finger/1][y0]
     const double t690 = q[0] + pc[64];
     const double t691 = std::sin(t690), t692 = std::cos(t690);
     const double t693 = p[6] * t691;
     const double t694 = t336 + t693;
     const double t695 = -t694;
+    out[26] = t695;  // cable_segments[ankle/0][x1]
     const double t696 = p[6] * t692;
     const double t697 = t339 + t696;
+    out[27] = t697;  // cable_segments[ankle/0][y1]
     const double t699 = q[1] + pc[65];
     const double t700 = q[0] + t699;
     const double t701 = std::sin(t700), t702 = std::cos(t700);
     const double t703 = p[6] * t701;
     const double t704 = t336 + t703;
     const double t705 = -t704;
+    out[28] = t705;  // cable_segments[ankle/1][x0]
     const double t706 = p[6] * t702;
     const double t707 = p[0] + t706;
     const double t708 = t338 + t707;
-    out[0] = -0.02;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = pc[71];  // cable_segments[long/0][x1]
-    out[3] = pc[72];  // cable_segments[long/0][y1]
-    out[4] = t639;  // cable_segments[long/1][x0]
-    out[5] = t641;  // cable_segments[long/1][y0]
-    out[6] = t644;  // cable_segments[long/1][x1]
-    out[7] = t646;  // cable_segments[long/1][y1]
-    out[8] = t653;  // cable_segments[long/2][x0]
-    out[9] = t655;  // cable_segments[long/2][y0]
-    out[10] = t657;  // cable_segments[long/2][x1]
-    out[11] = t661;  // cable_segments[long/2][y1]
-    out[12] = t670;  // cable_segments[long/3][x0]
-    out[13] = t673;  // cable_segments[long/3][y0]
-    out[14] = t422;  // cable_segments[long/3][x1]
-    out[15] = t427;  // cable_segments[long/3][y1]
-    out[16] = 0.012;  // cable_segments[finger/0][x0]
-    out[17] = 0.0;  // cable_segments[finger/0][y0]
-    out[18] = pc[73];  // cable_segments[finger/0][x1]
-    out[19] = pc[74];  // cable_segments[finger/0][y1]
-    out[20] = t686;  // cable_segments[finger/1][x0]
-    out[21] = t688;  // cable_segments[finger/1][y0]
-    out[22] = t377;  // cable_segments[finger/1][x1]
-    out[23] = t381;  // cable_segments[finger/1][y1]
-    out[24] = t383;  // cable_segments[ankle/0][x0]
-    out[25] = t385;  // cable_segments[ankle/0][y0]
-    out[26] = t695;  // cable_segments[ankle/0][x1]
-    out[27] = t697;  // cable_segments[ankle/0][y1]
-    out[28] = t705;  // cable_segments[ankle/1][x0]
     out[29] = t708;  // cable_segments[ankle/1][y0]
-    out[30] = t396;  // cable_segments[ankle/1][x1]
-    out[31] = t402;  // cable_segments[ankle/1][y1]
   }
 }
 

@@ -7,7 +7,8 @@
 //     q:   4 generalized coordinates (below)
 //     qd:  4 velocities; read only by kernels marked 'uses qd', may be null for the others
 //     p:   13 parameters (below)
-//     out: rows*cols doubles, row-major
+//     out: rows*cols doubles, row-major; it must not overlap q, qd or p (entries are
+//          stored as soon as they are computed)
 //   Kernels do not allocate, throw or touch globals; they are reentrant.
 //   quail_leg_bio4_evaluate_all(q, qd, p, outs): all kernels at once, sharing
 //     subexpressions; outs[k] is the out of kernel k (numbered below) or null to
@@ -177,6 +178,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
                                             double* const* outs) noexcept;
 // evaluate_all in two parts: prepare once per parameter set (pc: quail_leg_bio4_npc
 // doubles, the values that depend on p alone), then evaluate_all_prepared per call
+// (the outs must not overlap pc either)
 extern "C" void quail_leg_bio4_prepare(const double* p, double* pc) noexcept;
 extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const double* qd,
                                                      const double* p, const double* pc,

@@ -81,11 +81,13 @@ extern "C" void quail_leg_finger_left_potential_gradient(const double* q, const 
   const double t31 = t25 + t30;
   const double t32 = 0.0001 * t31;
   const double t33 = -t32;
+  out[0] = t33;  // potential_gradient[q1]
   const double t34 = t27 + t26;
   const double t35 = t0 * t34;
   const double t36 = t25 + t35;
   const double t37 = 0.0001 * t36;
   const double t38 = -t37;
+  out[1] = t38;  // potential_gradient[q2]
   const double t39 = t9 - t15;
   const double t40 = t17 * t39;
   const double t41 = t40 - t23;
@@ -96,6 +98,7 @@ extern "C" void quail_leg_finger_left_potential_gradient(const double* q, const 
   const double t46 = t42 + t45;
   const double t47 = 0.0001 * t46;
   const double t48 = -t47;
+  out[2] = t48;  // potential_gradient[q3]
   const double t49 = t11 - t13;
   const double t50 = t7 * t49;
   const double t51 = t20 + t50;
@@ -112,9 +115,6 @@ extern "C" void quail_leg_finger_left_potential_gradient(const double* q, const 
   const double t62 = t57 + t61;
   const double t63 = 0.0001 * t62;
   const double t64 = -t63;
-  out[0] = t33;  // potential_gradient[q1]
-  out[1] = t38;  // potential_gradient[q2]
-  out[2] = t48;  // potential_gradient[q3]
   out[3] = t64;  // potential_gradient[q4]
 }
 
@@ -153,10 +153,14 @@ extern "C" void quail_leg_finger_left_potential_hessian(const double* q, const d
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // potential_hessian[q1][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // potential_hessian[q1][q2]
+  out[4] = t36;  // potential_hessian[q2][q1]
+  out[5] = t36;  // potential_hessian[q2][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -166,6 +170,11 @@ extern "C" void quail_leg_finger_left_potential_hessian(const double* q, const d
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // potential_hessian[q1][q3]
+  out[6] = t45;  // potential_hessian[q2][q3]
+  out[8] = t45;  // potential_hessian[q3][q1]
+  out[9] = t45;  // potential_hessian[q3][q2]
+  out[10] = t45;  // potential_hessian[q3][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -182,17 +191,8 @@ extern "C" void quail_leg_finger_left_potential_hessian(const double* q, const d
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
-  out[0] = t32;  // potential_hessian[q1][q1]
-  out[1] = t36;  // potential_hessian[q1][q2]
-  out[2] = t45;  // potential_hessian[q1][q3]
   out[3] = t61;  // potential_hessian[q1][q4]
-  out[4] = t36;  // potential_hessian[q2][q1]
-  out[5] = t36;  // potential_hessian[q2][q2]
-  out[6] = t45;  // potential_hessian[q2][q3]
   out[7] = t61;  // potential_hessian[q2][q4]
-  out[8] = t45;  // potential_hessian[q3][q1]
-  out[9] = t45;  // potential_hessian[q3][q2]
-  out[10] = t45;  // potential_hessian[q3][q3]
   out[11] = t61;  // potential_hessian[q3][q4]
   out[12] = t61;  // potential_hessian[q4][q1]
   out[13] = t61;  // potential_hessian[q4][q2]
@@ -263,7 +263,10 @@ extern "C" void quail_leg_finger_left_cable_lengths(const double* q, const doubl
 extern "C" void quail_leg_finger_left_cable_length_jacobian(const double* q, const double* qd,
                                                             const double* p, double* out) noexcept {
   (void)qd;
+  out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
+  out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
   const double t0 = -p[0];
+  out[0] = t0;  // cable_length_jacobian[q1]
   const double t1 = std::sin(q[3]), t2 = std::cos(q[3]);
   const double t3 = 0.017504989408989972 * t1;
   const double t4 = 0.0193659545810119 + t3;
@@ -308,9 +311,6 @@ extern "C" void quail_leg_finger_left_cable_length_jacobian(const double* q, con
   const double t43 = t39 / t42;
   const double t44 = t38 - t43;
   const double t45 = t19 - t44;
-  out[0] = t0;  // cable_length_jacobian[q1]
-  out[1] = -0.0047000000000000002;  // cable_length_jacobian[q2]
-  out[2] = 0.0074000000000000003;  // cable_length_jacobian[q3]
   out[3] = t45;  // cable_length_jacobian[q4]
 }
 
@@ -320,6 +320,21 @@ extern "C" void quail_leg_finger_left_cable_length_hessian(const double* q, cons
                                                            const double* p, double* out) noexcept {
   (void)qd;
   (void)p;
+  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
   const double t0 = std::sin(q[3]), t1 = std::cos(q[3]);
   const double t2 = 215.0 * t0;
   const double t3 = 27.0 * t1;
@@ -404,21 +419,6 @@ extern "C" void quail_leg_finger_left_cable_length_hessian(const double* q, cons
   const double t82 = t59 * t59;
   const double t83 = t81 / t82;
   const double t84 = t65 - t83;
-  out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-  out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-  out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-  out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-  out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-  out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-  out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-  out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-  out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-  out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-  out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-  out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-  out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-  out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-  out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
   out[15] = t84;  // cable_length_hessian[long/q4][q4]
 }
 
@@ -466,12 +466,12 @@ extern "C" void quail_leg_finger_left_com(const double* q, const double* qd, con
   const double t31 = t25 + t30;
   const double t32 = 0.0001 * t31;
   const double t33 = -t32;
+  out[0] = t33;  // com[x]
   const double t34 = t1 * t29;
   const double t35 = t24 * t0;
   const double t36 = t34 - t35;
   const double t37 = 0.0001 * t36;
   const double t38 = p[0] + t37;
-  out[0] = t33;  // com[x]
   out[1] = t38;  // com[y]
 }
 
@@ -510,10 +510,12 @@ extern "C" void quail_leg_finger_left_com_jacobian(const double* q, const double
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // com_jacobian[x][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // com_jacobian[x][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -523,6 +525,7 @@ extern "C" void quail_leg_finger_left_com_jacobian(const double* q, const double
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // com_jacobian[x][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -539,32 +542,29 @@ extern "C" void quail_leg_finger_left_com_jacobian(const double* q, const double
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
+  out[3] = t61;  // com_jacobian[x][q4]
   const double t62 = t24 * t1;
   const double t63 = t0 * t29;
   const double t64 = t62 + t63;
   const double t65 = 0.0001 * t64;
   const double t66 = -t65;
+  out[4] = t66;  // com_jacobian[y][q1]
   const double t67 = t0 * t33;
   const double t68 = t62 + t67;
   const double t69 = 0.0001 * t68;
   const double t70 = -t69;
+  out[5] = t70;  // com_jacobian[y][q2]
   const double t71 = t1 * t39;
   const double t72 = t0 * t42;
   const double t73 = t71 + t72;
   const double t74 = 0.0001 * t73;
   const double t75 = -t74;
+  out[6] = t75;  // com_jacobian[y][q3]
   const double t76 = t0 * t53;
   const double t77 = t1 * t57;
   const double t78 = t76 + t77;
   const double t79 = 0.0001 * t78;
   const double t80 = -t79;
-  out[0] = t32;  // com_jacobian[x][q1]
-  out[1] = t36;  // com_jacobian[x][q2]
-  out[2] = t45;  // com_jacobian[x][q3]
-  out[3] = t61;  // com_jacobian[x][q4]
-  out[4] = t66;  // com_jacobian[y][q1]
-  out[5] = t70;  // com_jacobian[y][q2]
-  out[6] = t75;  // com_jacobian[y][q3]
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
@@ -605,6 +605,7 @@ extern "C" void quail_leg_finger_left_static_residual(const double* q, const dou
   const double t33 = 0.0001 * t32;
   const double t34 = t0 + t33;
   const double t35 = -t34;
+  out[0] = t35;  // static_residual[q1]
   const double t36 = 0.0047000000000000002 * p[1];
   const double t37 = t28 + t27;
   const double t38 = t1 * t37;
@@ -612,6 +613,7 @@ extern "C" void quail_leg_finger_left_static_residual(const double* q, const dou
   const double t40 = 0.0001 * t39;
   const double t41 = t36 + t40;
   const double t42 = -t41;
+  out[1] = t42;  // static_residual[q2]
   const double t43 = 0.0074000000000000003 * p[1];
   const double t44 = t10 - t16;
   const double t45 = t18 * t44;
@@ -623,6 +625,7 @@ extern "C" void quail_leg_finger_left_static_residual(const double* q, const dou
   const double t51 = t47 + t50;
   const double t52 = 0.0001 * t51;
   const double t53 = t43 - t52;
+  out[2] = t53;  // static_residual[q3]
   const double t54 = 0.017504989408989972 * t3;
   const double t55 = 0.0193659545810119 + t54;
   const double t56 = 0.012771661825743307 * t4;
@@ -684,9 +687,6 @@ extern "C" void quail_leg_finger_left_static_residual(const double* q, const dou
   const double t112 = t107 + t111;
   const double t113 = 0.0001 * t112;
   const double t114 = t98 - t113;
-  out[0] = t35;  // static_residual[q1]
-  out[1] = t42;  // static_residual[q2]
-  out[2] = t53;  // static_residual[q3]
   out[3] = t114;  // static_residual[q4]
 }
 
@@ -725,10 +725,14 @@ extern "C" void quail_leg_finger_left_static_residual_jacobian(const double* q, 
   const double t30 = t1 * t29;
   const double t31 = t25 - t30;
   const double t32 = 0.0001 * t31;
+  out[0] = t32;  // static_residual_jacobian[q1][q1]
   const double t33 = t27 + t26;
   const double t34 = t1 * t33;
   const double t35 = t25 - t34;
   const double t36 = 0.0001 * t35;
+  out[1] = t36;  // static_residual_jacobian[q1][q2]
+  out[4] = t36;  // static_residual_jacobian[q2][q1]
+  out[5] = t36;  // static_residual_jacobian[q2][q2]
   const double t37 = t9 - t15;
   const double t38 = t17 * t37;
   const double t39 = t38 - t23;
@@ -738,6 +742,11 @@ extern "C" void quail_leg_finger_left_static_residual_jacobian(const double* q, 
   const double t43 = t1 * t42;
   const double t44 = t40 - t43;
   const double t45 = 0.0001 * t44;
+  out[2] = t45;  // static_residual_jacobian[q1][q3]
+  out[6] = t45;  // static_residual_jacobian[q2][q3]
+  out[8] = t45;  // static_residual_jacobian[q3][q1]
+  out[9] = t45;  // static_residual_jacobian[q3][q2]
+  out[10] = t45;  // static_residual_jacobian[q3][q3]
   const double t46 = t11 - t13;
   const double t47 = t7 * t46;
   const double t48 = t20 + t47;
@@ -754,6 +763,12 @@ extern "C" void quail_leg_finger_left_static_residual_jacobian(const double* q, 
   const double t59 = t54 - t58;
   const double t60 = 0.0001 * t59;
   const double t61 = -t60;
+  out[3] = t61;  // static_residual_jacobian[q1][q4]
+  out[7] = t61;  // static_residual_jacobian[q2][q4]
+  out[11] = t61;  // static_residual_jacobian[q3][q4]
+  out[12] = t61;  // static_residual_jacobian[q4][q1]
+  out[13] = t61;  // static_residual_jacobian[q4][q2]
+  out[14] = t61;  // static_residual_jacobian[q4][q3]
   const double t62 = 0.017504989408989972 * t2;
   const double t63 = 0.012771661825743307 * t3;
   const double t64 = t62 - t63;
@@ -841,21 +856,6 @@ extern "C" void quail_leg_finger_left_static_residual_jacobian(const double* q, 
   const double t146 = t144 * t145;
   const double t147 = t60 + t146;
   const double t148 = -t147;
-  out[0] = t32;  // static_residual_jacobian[q1][q1]
-  out[1] = t36;  // static_residual_jacobian[q1][q2]
-  out[2] = t45;  // static_residual_jacobian[q1][q3]
-  out[3] = t61;  // static_residual_jacobian[q1][q4]
-  out[4] = t36;  // static_residual_jacobian[q2][q1]
-  out[5] = t36;  // static_residual_jacobian[q2][q2]
-  out[6] = t45;  // static_residual_jacobian[q2][q3]
-  out[7] = t61;  // static_residual_jacobian[q2][q4]
-  out[8] = t45;  // static_residual_jacobian[q3][q1]
-  out[9] = t45;  // static_residual_jacobian[q3][q2]
-  out[10] = t45;  // static_residual_jacobian[q3][q3]
-  out[11] = t61;  // static_residual_jacobian[q3][q4]
-  out[12] = t61;  // static_residual_jacobian[q4][q1]
-  out[13] = t61;  // static_residual_jacobian[q4][q2]
-  out[14] = t61;  // static_residual_jacobian[q4][q3]
   out[15] = t148;  // static_residual_jacobian[q4][q4]
 }
 
@@ -864,8 +864,15 @@ extern "C" void quail_leg_finger_left_static_residual_jacobian(const double* q, 
 extern "C" void quail_leg_finger_left_static_residual_dp(const double* q, const double* qd,
                                                          const double* p, double* out) noexcept {
   (void)qd;
+  out[2] = 0.0;  // static_residual_dp[q2][r_d]
+  out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
+  out[4] = 0.0;  // static_residual_dp[q3][r_d]
+  out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
+  out[6] = 0.0;  // static_residual_dp[q4][r_d]
   const double t0 = -p[1];
+  out[0] = t0;  // static_residual_dp[q1][r_d]
   const double t1 = -p[0];
+  out[1] = t1;  // static_residual_dp[q1][F_long]
   const double t2 = std::sin(q[3]), t3 = std::cos(q[3]);
   const double t4 = 0.017504989408989972 * t2;
   const double t5 = 0.0193659545810119 + t4;
@@ -910,13 +917,6 @@ extern "C" void quail_leg_finger_left_static_residual_dp(const double* q, const 
   const double t44 = t40 / t43;
   const double t45 = t39 - t44;
   const double t46 = t20 - t45;
-  out[0] = t0;  // static_residual_dp[q1][r_d]
-  out[1] = t1;  // static_residual_dp[q1][F_long]
-  out[2] = 0.0;  // static_residual_dp[q2][r_d]
-  out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
-  out[4] = 0.0;  // static_residual_dp[q3][r_d]
-  out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
-  out[6] = 0.0;  // static_residual_dp[q4][r_d]
   out[7] = t46;  // static_residual_dp[q4][F_long]
 }
 
@@ -925,11 +925,15 @@ extern "C" void quail_leg_finger_left_static_residual_dp(const double* q, const 
 extern "C" void quail_leg_finger_left_joint_positions(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // joint_positions[tarsus][x]
+  out[1] = p[0];  // joint_positions[tarsus][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[2] = t3;  // joint_positions[tibia][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[3] = t5;  // joint_positions[tibia][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -939,12 +943,14 @@ extern "C" void quail_leg_finger_left_joint_positions(const double* q, const dou
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[4] = t15;  // joint_positions[femur][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
+  out[5] = t21;  // joint_positions[femur][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = 400.0 * t23;
   const double t25 = 511.0 + t24;
@@ -962,18 +968,12 @@ extern "C" void quail_leg_finger_left_joint_positions(const double* q, const dou
   const double t37 = t30 + t36;
   const double t38 = 0.0001 * t37;
   const double t39 = -t38;
+  out[6] = t39;  // joint_positions[trunk][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 - t41;
   const double t43 = 0.0001 * t42;
   const double t44 = p[0] + t43;
-  out[0] = 0.0;  // joint_positions[tarsus][x]
-  out[1] = p[0];  // joint_positions[tarsus][y]
-  out[2] = t3;  // joint_positions[tibia][x]
-  out[3] = t5;  // joint_positions[tibia][y]
-  out[4] = t15;  // joint_positions[femur][x]
-  out[5] = t21;  // joint_positions[femur][y]
-  out[6] = t39;  // joint_positions[trunk][x]
   out[7] = t44;  // joint_positions[trunk][y]
 }
 
@@ -982,11 +982,17 @@ extern "C" void quail_leg_finger_left_joint_positions(const double* q, const dou
 extern "C" void quail_leg_finger_left_point_positions(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = -0.02;  // point_positions[toe_rear][x]
+  out[1] = 0.0;  // point_positions[toe_rear][y]
+  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
+  out[3] = 0.0;  // point_positions[toe_front][y]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[4] = t3;  // point_positions[ankle][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[5] = t5;  // point_positions[ankle][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -996,12 +1002,14 @@ extern "C" void quail_leg_finger_left_point_positions(const double* q, const dou
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[6] = t15;  // point_positions[knee][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
+  out[7] = t21;  // point_positions[knee][y]
   const double t22 = std::sin(q[2]), t23 = std::cos(q[2]);
   const double t24 = 400.0 * t23;
   const double t25 = 511.0 + t24;
@@ -1019,11 +1027,13 @@ extern "C" void quail_leg_finger_left_point_positions(const double* q, const dou
   const double t37 = t30 + t36;
   const double t38 = 0.0001 * t37;
   const double t39 = -t38;
+  out[8] = t39;  // point_positions[hip][x]
   const double t40 = t1 * t35;
   const double t41 = t0 * t29;
   const double t42 = t40 - t41;
   const double t43 = 0.0001 * t42;
   const double t44 = p[0] + t43;
+  out[9] = t44;  // point_positions[hip][y]
   const double t45 = std::sin(q[3]), t46 = std::cos(q[3]);
   const double t47 = 215.0 * t45;
   const double t48 = 27.0 * t46;
@@ -1051,22 +1061,12 @@ extern "C" void quail_leg_finger_left_point_positions(const double* q, const dou
   const double t70 = t64 + t69;
   const double t71 = 0.0001 * t70;
   const double t72 = -t71;
+  out[10] = t72;  // point_positions[attach_S32][x]
   const double t73 = t0 * t63;
   const double t74 = t1 * t68;
   const double t75 = t73 - t74;
   const double t76 = 0.0001 * t75;
   const double t77 = p[0] - t76;
-  out[0] = -0.02;  // point_positions[toe_rear][x]
-  out[1] = 0.0;  // point_positions[toe_rear][y]
-  out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
-  out[3] = 0.0;  // point_positions[toe_front][y]
-  out[4] = t3;  // point_positions[ankle][x]
-  out[5] = t5;  // point_positions[ankle][y]
-  out[6] = t15;  // point_positions[knee][x]
-  out[7] = t21;  // point_positions[knee][y]
-  out[8] = t39;  // point_positions[hip][x]
-  out[9] = t44;  // point_positions[hip][y]
-  out[10] = t72;  // point_positions[attach_S32][x]
   out[11] = t77;  // point_positions[attach_S32][y]
 }
 
@@ -1075,11 +1075,18 @@ extern "C" void quail_leg_finger_left_point_positions(const double* q, const dou
 extern "C" void quail_leg_finger_left_pulley_centers(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
+  out[1] = p[0];  // pulley_centers[toe_pulley][y]
+  out[2] = p[0];  // pulley_centers[toe_pulley][r]
+  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
+  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = 0.032899999999999999 * t0;
   const double t3 = -t2;
+  out[3] = t3;  // pulley_centers[ankle_pulley][x]
   const double t4 = 0.032899999999999999 * t1;
   const double t5 = p[0] + t4;
+  out[4] = t5;  // pulley_centers[ankle_pulley][y]
   const double t6 = std::sin(q[1]), t7 = std::cos(q[1]);
   const double t8 = 73.0 * t7;
   const double t9 = 47.0 + t8;
@@ -1089,21 +1096,14 @@ extern "C" void quail_leg_finger_left_pulley_centers(const double* q, const doub
   const double t13 = 0.0511 * t12;
   const double t14 = t11 + t13;
   const double t15 = -t14;
+  out[6] = t15;  // pulley_centers[knee_pulley][x]
   const double t16 = t1 * t9;
   const double t17 = 0.00069999999999999999 * t16;
   const double t18 = p[0] + t17;
   const double t19 = t0 * t6;
   const double t20 = 0.0511 * t19;
   const double t21 = t18 - t20;
-  out[0] = 0.0;  // pulley_centers[toe_pulley][x]
-  out[1] = p[0];  // pulley_centers[toe_pulley][y]
-  out[2] = p[0];  // pulley_centers[toe_pulley][r]
-  out[3] = t3;  // pulley_centers[ankle_pulley][x]
-  out[4] = t5;  // pulley_centers[ankle_pulley][y]
-  out[5] = 0.0047000000000000002;  // pulley_centers[ankle_pulley][r]
-  out[6] = t15;  // pulley_centers[knee_pulley][x]
   out[7] = t21;  // pulley_centers[knee_pulley][y]
-  out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
 }
 
 // cable_segments [4 x 4]: straight cable pieces (x0, y0, x1, y1) in the world, m
@@ -1111,6 +1111,8 @@ extern "C" void quail_leg_finger_left_pulley_centers(const double* q, const doub
 extern "C" void quail_leg_finger_left_cable_segments(const double* q, const double* qd,
                                                      const double* p, double* out) noexcept {
   (void)qd;
+  out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
+  out[1] = 0.0;  // cable_segments[long/0][y0]
   const double t0 = p[0] * p[0];
   const double t1 = 0.0016000000000000001 + t0;
   const double t2 = std::sqrt(t1);
@@ -1120,8 +1122,10 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t6 = std::sin(t5), t7 = std::cos(t5);
   const double t8 = p[0] * t6;
   const double t9 = -t8;
+  out[2] = t9;  // cable_segments[long/0][x1]
   const double t10 = p[0] * t7;
   const double t11 = p[0] + t10;
+  out[3] = t11;  // cable_segments[long/0][y1]
   const double t12 = 30.3951367781155 * p[0];
   const double t13 = 0.14285714285714285 - t12;
   const double t14 = std::asin(t13);
@@ -1130,25 +1134,31 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t17 = std::sin(t16), t18 = std::cos(t16);
   const double t19 = p[0] * t17;
   const double t20 = -t19;
+  out[4] = t20;  // cable_segments[long/1][x0]
   const double t21 = p[0] * t18;
   const double t22 = p[0] + t21;
+  out[5] = t22;  // cable_segments[long/1][y0]
   const double t23 = 0.0047000000000000002 * t17;
   const double t24 = std::sin(q[0]), t25 = std::cos(q[0]);
   const double t26 = 0.032899999999999999 * t24;
   const double t27 = t23 + t26;
   const double t28 = -t27;
+  out[6] = t28;  // cable_segments[long/1][x1]
   const double t29 = 0.0047000000000000002 * t18;
   const double t30 = 0.032899999999999999 * t25;
   const double t31 = p[0] + t30;
   const double t32 = t29 + t31;
+  out[7] = t32;  // cable_segments[long/1][y1]
   const double t33 = 1.3317351505377428 + q[1];
   const double t34 = q[0] + t33;
   const double t35 = std::sin(t34), t36 = std::cos(t34);
   const double t37 = 0.0047000000000000002 * t35;
   const double t38 = t26 + t37;
   const double t39 = -t38;
+  out[8] = t39;  // cable_segments[long/2][x0]
   const double t40 = 0.0047000000000000002 * t36;
   const double t41 = t31 + t40;
+  out[9] = t41;  // cable_segments[long/2][y0]
   const double t42 = 0.0074000000000000003 * t35;
   const double t43 = std::sin(q[1]), t44 = std::cos(q[1]);
   const double t45 = 73.0 * t44;
@@ -1159,6 +1169,7 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t50 = 0.0511 * t49;
   const double t51 = t48 + t50;
   const double t52 = t42 - t51;
+  out[10] = t52;  // cable_segments[long/2][x1]
   const double t53 = t25 * t46;
   const double t54 = 0.00069999999999999999 * t53;
   const double t55 = 0.0074000000000000003 * t36;
@@ -1167,6 +1178,7 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t58 = t55 + t57;
   const double t59 = t58 - p[0];
   const double t60 = t54 - t59;
+  out[11] = t60;  // cable_segments[long/2][y1]
   const double t61 = std::sin(q[3]), t62 = std::cos(q[3]);
   const double t63 = 0.00172 * t62;
   const double t64 = 0.00021599999999999999 * t61;
@@ -1192,10 +1204,12 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t84 = std::sin(t83), t85 = std::cos(t83);
   const double t86 = 0.0074000000000000003 * t84;
   const double t87 = t86 - t51;
+  out[12] = t87;  // cable_segments[long/3][x0]
   const double t88 = 0.0074000000000000003 * t85;
   const double t89 = t57 + t88;
   const double t90 = t89 - p[0];
   const double t91 = t54 - t90;
+  out[13] = t91;  // cable_segments[long/3][y0]
   const double t92 = std::sin(q[2]), t93 = std::cos(q[2]);
   const double t94 = 215.0 * t61;
   const double t95 = 27.0 * t62;
@@ -1223,26 +1237,12 @@ extern "C" void quail_leg_finger_left_cable_segments(const double* q, const doub
   const double t117 = t111 + t116;
   const double t118 = 0.0001 * t117;
   const double t119 = -t118;
+  out[14] = t119;  // cable_segments[long/3][x1]
   const double t120 = t24 * t110;
   const double t121 = t25 * t115;
   const double t122 = t120 - t121;
   const double t123 = 0.0001 * t122;
   const double t124 = p[0] - t123;
-  out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
-  out[1] = 0.0;  // cable_segments[long/0][y0]
-  out[2] = t9;  // cable_segments[long/0][x1]
-  out[3] = t11;  // cable_segments[long/0][y1]
-  out[4] = t20;  // cable_segments[long/1][x0]
-  out[5] = t22;  // cable_segments[long/1][y0]
-  out[6] = t28;  // cable_segments[long/1][x1]
-  out[7] = t32;  // cable_segments[long/1][y1]
-  out[8] = t39;  // cable_segments[long/2][x0]
-  out[9] = t41;  // cable_segments[long/2][y0]
-  out[10] = t52;  // cable_segments[long/2][x1]
-  out[11] = t60;  // cable_segments[long/2][y1]
-  out[12] = t87;  // cable_segments[long/3][x0]
-  out[13] = t91;  // cable_segments[long/3][y0]
-  out[14] = t119;  // cable_segments[long/3][x1]
   out[15] = t124;  // cable_segments[long/3][y1]
 }
 
@@ -1539,6 +1539,21 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     out[3] = t140;  // cable_length_jacobian[q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [4 x 4]
+    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     const double t255 = 0.000119946304 * t141;
     const double t256 = t255 / t145;
     const double t257 = 2.6284800000000001e-15 * t141;
@@ -1559,21 +1574,6 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t272 = 0.0074000000000000003 * t167;
     const double t273 = t272 / t168;
     const double t274 = t271 - t273;
-    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     out[15] = t274;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
@@ -1597,11 +1597,14 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t275 = p[0] * p[1];
     const double t276 = t37 + t275;
     const double t277 = -t276;
+    out[0] = t277;  // static_residual[q1]
     const double t278 = 0.0047000000000000002 * p[1];
     const double t279 = t42 + t278;
     const double t280 = -t279;
+    out[1] = t280;  // static_residual[q2]
     const double t281 = 0.0074000000000000003 * p[1];
     const double t282 = t281 - t52;
+    out[2] = t282;  // static_residual[q3]
     const double t283 = 46250000000.0 * t117;
     const double t284 = t283 / t121;
     const double t285 = 25000000.0 * t125;
@@ -1613,12 +1616,24 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t291 = 1.6e-13 * p[1];
     const double t292 = t290 * t291;
     const double t293 = t292 - t68;
-    out[0] = t277;  // static_residual[q1]
-    out[1] = t280;  // static_residual[q2]
-    out[2] = t282;  // static_residual[q3]
     out[3] = t293;  // static_residual[q4]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+    out[0] = t71;  // static_residual_jacobian[q1][q1]
+    out[1] = t74;  // static_residual_jacobian[q1][q2]
+    out[2] = t78;  // static_residual_jacobian[q1][q3]
+    out[3] = t83;  // static_residual_jacobian[q1][q4]
+    out[4] = t74;  // static_residual_jacobian[q2][q1]
+    out[5] = t74;  // static_residual_jacobian[q2][q2]
+    out[6] = t78;  // static_residual_jacobian[q2][q3]
+    out[7] = t83;  // static_residual_jacobian[q2][q4]
+    out[8] = t78;  // static_residual_jacobian[q3][q1]
+    out[9] = t78;  // static_residual_jacobian[q3][q2]
+    out[10] = t78;  // static_residual_jacobian[q3][q3]
+    out[11] = t83;  // static_residual_jacobian[q3][q4]
+    out[12] = t83;  // static_residual_jacobian[q4][q1]
+    out[13] = t83;  // static_residual_jacobian[q4][q2]
+    out[14] = t83;  // static_residual_jacobian[q4][q3]
     const double t294 = 11562500000000000.0 * t154;
     const double t295 = t294 / t121;
     const double t296 = 342250000.0 * t151;
@@ -1643,26 +1658,9 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t315 = t313 * t314;
     const double t316 = t82 + t315;
     const double t317 = -t316;
-    out[0] = t71;  // static_residual_jacobian[q1][q1]
-    out[1] = t74;  // static_residual_jacobian[q1][q2]
-    out[2] = t78;  // static_residual_jacobian[q1][q3]
-    out[3] = t83;  // static_residual_jacobian[q1][q4]
-    out[4] = t74;  // static_residual_jacobian[q2][q1]
-    out[5] = t74;  // static_residual_jacobian[q2][q2]
-    out[6] = t78;  // static_residual_jacobian[q2][q3]
-    out[7] = t83;  // static_residual_jacobian[q2][q4]
-    out[8] = t78;  // static_residual_jacobian[q3][q1]
-    out[9] = t78;  // static_residual_jacobian[q3][q2]
-    out[10] = t78;  // static_residual_jacobian[q3][q3]
-    out[11] = t83;  // static_residual_jacobian[q3][q4]
-    out[12] = t83;  // static_residual_jacobian[q4][q1]
-    out[13] = t83;  // static_residual_jacobian[q4][q2]
-    out[14] = t83;  // static_residual_jacobian[q4][q3]
     out[15] = t317;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
-    const double t318 = -p[1];
-    out[0] = t318;  // static_residual_dp[q1][r_d]
     out[1] = t111;  // static_residual_dp[q1][F_long]
     out[2] = 0.0;  // static_residual_dp[q2][r_d]
     out[3] = -0.0047000000000000002;  // static_residual_dp[q2][F_long]
@@ -1670,6 +1668,8 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     out[5] = 0.0074000000000000003;  // static_residual_dp[q3][F_long]
     out[6] = 0.0;  // static_residual_dp[q4][r_d]
     out[7] = t140;  // static_residual_dp[q4][F_long]
+    const double t318 = -p[1];
+    out[0] = t318;  // static_residual_dp[q1][r_d]
   }
   if (double* const out = outs[12]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
@@ -1707,38 +1707,52 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+    out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[14] = t227;  // cable_segments[long/3][x1]
+    out[15] = t232;  // cable_segments[long/3][y1]
     const double t319 = 3.0916342578678506 + t110;
     const double t320 = std::sin(t319), t321 = std::cos(t319);
     const double t322 = p[0] * t320;
     const double t323 = -t322;
+    out[2] = t323;  // cable_segments[long/0][x1]
     const double t324 = p[0] * t321;
     const double t325 = p[0] + t324;
+    out[3] = t325;  // cable_segments[long/0][y1]
     const double t326 = 1.5707963267948966 + t86;
     const double t327 = q[0] + t326;
     const double t328 = std::sin(t327), t329 = std::cos(t327);
     const double t330 = p[0] * t328;
     const double t331 = -t330;
+    out[4] = t331;  // cable_segments[long/1][x0]
     const double t332 = p[0] * t329;
     const double t333 = p[0] + t332;
+    out[5] = t333;  // cable_segments[long/1][y0]
     const double t334 = 0.0047000000000000002 * t328;
     const double t335 = t169 + t334;
     const double t336 = -t335;
+    out[6] = t336;  // cable_segments[long/1][x1]
     const double t337 = 0.0047000000000000002 * t329;
     const double t338 = t172 + t337;
+    out[7] = t338;  // cable_segments[long/1][y1]
     const double t339 = 1.3317351505377428 + q[1];
     const double t340 = q[0] + t339;
     const double t341 = std::sin(t340), t342 = std::cos(t340);
     const double t343 = 0.0047000000000000002 * t341;
     const double t344 = t169 + t343;
     const double t345 = -t344;
+    out[8] = t345;  // cable_segments[long/2][x0]
     const double t346 = 0.0047000000000000002 * t342;
     const double t347 = t172 + t346;
+    out[9] = t347;  // cable_segments[long/2][y0]
     const double t348 = 0.0074000000000000003 * t341;
     const double t349 = t348 - t179;
+    out[10] = t349;  // cable_segments[long/2][x1]
     const double t350 = 0.0074000000000000003 * t342;
     const double t351 = t185 + t350;
     const double t352 = t351 - p[0];
     const double t353 = t182 - t352;
+    out[11] = t353;  // cable_segments[long/2][y1]
     const double t354 = 2.0761864901787344 + q[1];
     const double t355 = q[2] + t354;
     const double t356 = q[0] + t355;
@@ -1747,26 +1761,12 @@ extern "C" void quail_leg_finger_left_evaluate_all(const double* q, const double
     const double t359 = std::sin(t358), t360 = std::cos(t358);
     const double t361 = 0.0074000000000000003 * t359;
     const double t362 = t361 - t179;
+    out[12] = t362;  // cable_segments[long/3][x0]
     const double t363 = 0.0074000000000000003 * t360;
     const double t364 = t185 + t363;
     const double t365 = t364 - p[0];
     const double t366 = t182 - t365;
-    out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = t323;  // cable_segments[long/0][x1]
-    out[3] = t325;  // cable_segments[long/0][y1]
-    out[4] = t331;  // cable_segments[long/1][x0]
-    out[5] = t333;  // cable_segments[long/1][y0]
-    out[6] = t336;  // cable_segments[long/1][x1]
-    out[7] = t338;  // cable_segments[long/1][y1]
-    out[8] = t345;  // cable_segments[long/2][x0]
-    out[9] = t347;  // cable_segments[long/2][y0]
-    out[10] = t349;  // cable_segments[long/2][x1]
-    out[11] = t353;  // cable_segments[long/2][y1]
-    out[12] = t362;  // cable_segments[long/3][x0]
     out[13] = t366;  // cable_segments[long/3][y0]
-    out[14] = t227;  // cable_segments[long/3][x1]
-    out[15] = t232;  // cable_segments[long/3][y1]
   }
 }
 
@@ -2094,6 +2094,21 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[3] = t140;  // cable_length_jacobian[q4]
   }
   if (double* const out = outs[5]) {  // cable_length_hessian [4 x 4]
+    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
+    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
+    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
+    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
+    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
+    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
+    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
+    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
+    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
+    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
+    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
+    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
+    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
+    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
+    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     const double t255 = 0.000119946304 * t141;
     const double t256 = t255 / t145;
     const double t257 = 2.6284800000000001e-15 * t141;
@@ -2114,21 +2129,6 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t272 = 0.0074000000000000003 * t167;
     const double t273 = t272 / t168;
     const double t274 = t271 - t273;
-    out[0] = 0.0;  // cable_length_hessian[long/q1][q1]
-    out[1] = 0.0;  // cable_length_hessian[long/q1][q2]
-    out[2] = 0.0;  // cable_length_hessian[long/q1][q3]
-    out[3] = 0.0;  // cable_length_hessian[long/q1][q4]
-    out[4] = 0.0;  // cable_length_hessian[long/q2][q1]
-    out[5] = 0.0;  // cable_length_hessian[long/q2][q2]
-    out[6] = 0.0;  // cable_length_hessian[long/q2][q3]
-    out[7] = 0.0;  // cable_length_hessian[long/q2][q4]
-    out[8] = 0.0;  // cable_length_hessian[long/q3][q1]
-    out[9] = 0.0;  // cable_length_hessian[long/q3][q2]
-    out[10] = 0.0;  // cable_length_hessian[long/q3][q3]
-    out[11] = 0.0;  // cable_length_hessian[long/q3][q4]
-    out[12] = 0.0;  // cable_length_hessian[long/q4][q1]
-    out[13] = 0.0;  // cable_length_hessian[long/q4][q2]
-    out[14] = 0.0;  // cable_length_hessian[long/q4][q3]
     out[15] = t274;  // cable_length_hessian[long/q4][q4]
   }
   if (double* const out = outs[6]) {  // cable_tensions [1 x 1]
@@ -2151,9 +2151,12 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
   if (double* const out = outs[9]) {  // static_residual [4 x 1]
     const double t276 = t37 + pc[3];
     const double t277 = -t276;
+    out[0] = t277;  // static_residual[q1]
     const double t279 = t42 + pc[4];
     const double t280 = -t279;
+    out[1] = t280;  // static_residual[q2]
     const double t282 = pc[5] - t52;
+    out[2] = t282;  // static_residual[q3]
     const double t283 = 46250000000.0 * t117;
     const double t284 = t283 / t121;
     const double t285 = 25000000.0 * t125;
@@ -2164,12 +2167,24 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t290 = t287 - t289;
     const double t292 = t290 * pc[6];
     const double t293 = t292 - t68;
-    out[0] = t277;  // static_residual[q1]
-    out[1] = t280;  // static_residual[q2]
-    out[2] = t282;  // static_residual[q3]
     out[3] = t293;  // static_residual[q4]
   }
   if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+    out[0] = t71;  // static_residual_jacobian[q1][q1]
+    out[1] = t74;  // static_residual_jacobian[q1][q2]
+    out[2] = t78;  // static_residual_jacobian[q1][q3]
+    out[3] = t83;  // static_residual_jacobian[q1][q4]
+    out[4] = t74;  // static_residual_jacobian[q2][q1]
+    out[5] = t74;  // static_residual_jacobian[q2][q2]
+    out[6] = t78;  // static_residual_jacobian[q2][q3]
+    out[7] = t83;  // static_residual_jacobian[q2][q4]
+    out[8] = t78;  // static_residual_jacobian[q3][q1]
+    out[9] = t78;  // static_residual_jacobian[q3][q2]
+    out[10] = t78;  // static_residual_jacobian[q3][q3]
+    out[11] = t83;  // static_residual_jacobian[q3][q4]
+    out[12] = t83;  // static_residual_jacobian[q4][q1]
+    out[13] = t83;  // static_residual_jacobian[q4][q2]
+    out[14] = t83;  // static_residual_jacobian[q4][q3]
     const double t294 = 11562500000000000.0 * t154;
     const double t295 = t294 / t121;
     const double t296 = 342250000.0 * t151;
@@ -2193,21 +2208,6 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t315 = t313 * pc[7];
     const double t316 = t82 + t315;
     const double t317 = -t316;
-    out[0] = t71;  // static_residual_jacobian[q1][q1]
-    out[1] = t74;  // static_residual_jacobian[q1][q2]
-    out[2] = t78;  // static_residual_jacobian[q1][q3]
-    out[3] = t83;  // static_residual_jacobian[q1][q4]
-    out[4] = t74;  // static_residual_jacobian[q2][q1]
-    out[5] = t74;  // static_residual_jacobian[q2][q2]
-    out[6] = t78;  // static_residual_jacobian[q2][q3]
-    out[7] = t83;  // static_residual_jacobian[q2][q4]
-    out[8] = t78;  // static_residual_jacobian[q3][q1]
-    out[9] = t78;  // static_residual_jacobian[q3][q2]
-    out[10] = t78;  // static_residual_jacobian[q3][q3]
-    out[11] = t83;  // static_residual_jacobian[q3][q4]
-    out[12] = t83;  // static_residual_jacobian[q4][q1]
-    out[13] = t83;  // static_residual_jacobian[q4][q2]
-    out[14] = t83;  // static_residual_jacobian[q4][q3]
     out[15] = t317;  // static_residual_jacobian[q4][q4]
   }
   if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
@@ -2256,31 +2256,45 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
   if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+    out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
+    out[1] = 0.0;  // cable_segments[long/0][y0]
+    out[2] = pc[11];  // cable_segments[long/0][x1]
+    out[3] = pc[12];  // cable_segments[long/0][y1]
+    out[14] = t227;  // cable_segments[long/3][x1]
+    out[15] = t232;  // cable_segments[long/3][y1]
     const double t327 = q[0] + pc[8];
     const double t328 = std::sin(t327), t329 = std::cos(t327);
     const double t330 = p[0] * t328;
     const double t331 = -t330;
+    out[4] = t331;  // cable_segments[long/1][x0]
     const double t332 = p[0] * t329;
     const double t333 = p[0] + t332;
+    out[5] = t333;  // cable_segments[long/1][y0]
     const double t334 = 0.0047000000000000002 * t328;
     const double t335 = t169 + t334;
     const double t336 = -t335;
+    out[6] = t336;  // cable_segments[long/1][x1]
     const double t337 = 0.0047000000000000002 * t329;
     const double t338 = t172 + t337;
+    out[7] = t338;  // cable_segments[long/1][y1]
     const double t339 = 1.3317351505377428 + q[1];
     const double t340 = q[0] + t339;
     const double t341 = std::sin(t340), t342 = std::cos(t340);
     const double t343 = 0.0047000000000000002 * t341;
     const double t344 = t169 + t343;
     const double t345 = -t344;
+    out[8] = t345;  // cable_segments[long/2][x0]
     const double t346 = 0.0047000000000000002 * t342;
     const double t347 = t172 + t346;
+    out[9] = t347;  // cable_segments[long/2][y0]
     const double t348 = 0.0074000000000000003 * t341;
     const double t349 = t348 - t179;
+    out[10] = t349;  // cable_segments[long/2][x1]
     const double t350 = 0.0074000000000000003 * t342;
     const double t351 = t185 + t350;
     const double t352 = t351 - p[0];
     const double t353 = t182 - t352;
+    out[11] = t353;  // cable_segments[long/2][y1]
     const double t354 = 2.0761864901787344 + q[1];
     const double t355 = q[2] + t354;
     const double t356 = q[0] + t355;
@@ -2289,26 +2303,12 @@ extern "C" void quail_leg_finger_left_evaluate_all_prepared(const double* q, con
     const double t359 = std::sin(t358), t360 = std::cos(t358);
     const double t361 = 0.0074000000000000003 * t359;
     const double t362 = t361 - t179;
+    out[12] = t362;  // cable_segments[long/3][x0]
     const double t363 = 0.0074000000000000003 * t360;
     const double t364 = t185 + t363;
     const double t365 = t364 - p[0];
     const double t366 = t182 - t365;
-    out[0] = 0.040000000000000001;  // cable_segments[long/0][x0]
-    out[1] = 0.0;  // cable_segments[long/0][y0]
-    out[2] = pc[11];  // cable_segments[long/0][x1]
-    out[3] = pc[12];  // cable_segments[long/0][y1]
-    out[4] = t331;  // cable_segments[long/1][x0]
-    out[5] = t333;  // cable_segments[long/1][y0]
-    out[6] = t336;  // cable_segments[long/1][x1]
-    out[7] = t338;  // cable_segments[long/1][y1]
-    out[8] = t345;  // cable_segments[long/2][x0]
-    out[9] = t347;  // cable_segments[long/2][y0]
-    out[10] = t349;  // cable_segments[long/2][x1]
-    out[11] = t353;  // cable_segments[long/2][y1]
-    out[12] = t362;  // cable_segments[long/3][x0]
     out[13] = t366;  // cable_segments[long/3][y0]
-    out[14] = t227;  // cable_segments[long/3][x1]
-    out[15] = t232;  // cable_segments[long/3][y1]
   }
 }
 

@@ -82,6 +82,7 @@ extern "C" void cable_arm_cable_jacobian(const double* q, const double* qd, cons
   const double t37 = t34 - t36;
   const double t38 = p[2] * t37;
   const double t39 = t23 - t38;
+  out[0] = t39;  // cable_jacobian[shoulder]
   const double t40 = p[4] * t14;
   const double t41 = t2 * t40;
   const double t42 = t8 * t9;
@@ -98,7 +99,6 @@ extern "C" void cable_arm_cable_jacobian(const double* q, const double* qd, cons
   const double t53 = t50 - t52;
   const double t54 = p[2] * t53;
   const double t55 = t44 - t54;
-  out[0] = t39;  // cable_jacobian[shoulder]
   out[1] = t55;  // cable_jacobian[elbow]
 }
 
@@ -178,6 +178,7 @@ extern "C" void cable_arm_cable_hessian(const double* q, const double* qd, const
   const double t70 = t66 * t67;
   const double t71 = t17 / t70;
   const double t72 = t69 - t71;
+  out[0] = t72;  // cable_hessian[shoulder][shoulder]
   const double t73 = p[4] * t8;
   const double t74 = t2 * t73;
   const double t75 = t3 * t14;
@@ -228,6 +229,7 @@ extern "C" void cable_arm_cable_hessian(const double* q, const double* qd, const
   const double t120 = t16 * t76;
   const double t121 = t120 / t70;
   const double t122 = t119 - t121;
+  out[1] = t122;  // cable_hessian[shoulder][elbow]
   const double t123 = 2.0 * p[4];
   const double t124 = t1 * t123;
   const double t125 = t8 * t124;
@@ -248,6 +250,7 @@ extern "C" void cable_arm_cable_hessian(const double* q, const double* qd, const
   const double t140 = p[2] * t139;
   const double t141 = t118 - t140;
   const double t142 = t141 - t121;
+  out[2] = t142;  // cable_hessian[elbow][shoulder]
   const double t143 = t76 * t76;
   const double t144 = t32 * t143;
   const double t145 = t144 / t37;
@@ -281,9 +284,6 @@ extern "C" void cable_arm_cable_hessian(const double* q, const double* qd, const
   const double t173 = t171 + t172;
   const double t174 = t143 / t70;
   const double t175 = t173 - t174;
-  out[0] = t72;  // cable_hessian[shoulder][shoulder]
-  out[1] = t122;  // cable_hessian[shoulder][elbow]
-  out[2] = t142;  // cable_hessian[elbow][shoulder]
   out[3] = t175;  // cable_hessian[elbow][elbow]
 }
 
@@ -401,22 +401,26 @@ extern "C" void cable_arm_functions(const double* q, const double* qd, const dou
   const double t4 = 2.0 + t3;
   const double t5 = std::log(t4);
   const double t6 = t2 * t5;
+  out[0] = t6;  // functions[0]
   const double t7 = 0.33333333333333331 * q[0];
   const double t8 = std::tan(t7);
   const double t9 = 0.25 * q[1];
   const double t10 = std::acos(t9);
   const double t11 = t8 - t10;
+  out[1] = t11;  // functions[1]
   const double t12 = q[0] - q[1];
   const double t13 = std::fabs(t12);
   const double t14 = q[0] * q[1];
   const double t15 = std::atan(t14);
   const double t16 = t13 + t15;
+  out[2] = t16;  // functions[2]
   const double t17 = std::sin(q[0]);
   const double t18 = 2.0 + t17;
   const double t19 = std::pow(t18, q[1]);
   const double t20 = 1.0 + t0;
   const double t21 = std::pow(t20, 0.33333333333333331);
   const double t22 = t19 + t21;
+  out[3] = t22;  // functions[3]
   const double t23 = std::sqrt(t20);
   const double t24 = t20 * t20;
   const double t25 = t23 * t24;
@@ -425,6 +429,7 @@ extern "C" void cable_arm_functions(const double* q, const double* qd, const dou
   const double t28 = t26 * t27;
   const double t29 = 1.0 / t28;
   const double t30 = t25 + t29;
+  out[4] = t30;  // functions[4]
   const double t31 = 2.0 + q[0];
   const double t32 = 1.0 / t31;
   const double t33 = 3.1415926535897931 * q[0];
@@ -444,11 +449,6 @@ extern "C" void cable_arm_functions(const double* q, const double* qd, const dou
   const double t47 = t36 + t46;
   const double t48 = t33 + t47;
   const double t49 = t32 + t48;
-  out[0] = t6;  // functions[0]
-  out[1] = t11;  // functions[1]
-  out[2] = t16;  // functions[2]
-  out[3] = t22;  // functions[3]
-  out[4] = t30;  // functions[4]
   out[5] = t49;  // functions[5]
 }
 
@@ -522,8 +522,8 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
   }
   if (double* const out = outs[1]) {  // cable_jacobian [1 x 2]
     const double t61 = t31 - t45;
-    const double t62 = t50 - t60;
     out[0] = t61;  // cable_jacobian[shoulder]
+    const double t62 = t50 - t60;
     out[1] = t62;  // cable_jacobian[elbow]
   }
   if (double* const out = outs[2]) {  // cable_hessian [2 x 2]
@@ -569,6 +569,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t102 = t24 * t25;
     const double t103 = t63 / t102;
     const double t104 = t101 - t103;
+    out[0] = t104;  // cable_hessian[shoulder][shoulder]
     const double t105 = t28 * t49;
     const double t106 = t14 * t105;
     const double t107 = 2.0 * t106;
@@ -612,6 +613,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t145 = t30 * t49;
     const double t146 = t145 / t102;
     const double t147 = t144 - t146;
+    out[1] = t147;  // cable_hessian[shoulder][elbow]
     const double t148 = 2.0 * p[4];
     const double t149 = t1 * t148;
     const double t150 = t8 * t149;
@@ -632,6 +634,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t165 = p[2] * t164;
     const double t166 = t143 - t165;
     const double t167 = t166 - t146;
+    out[2] = t167;  // cable_hessian[elbow][shoulder]
     const double t168 = t49 * t49;
     const double t169 = t70 * t168;
     const double t170 = t169 / t75;
@@ -665,9 +668,6 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t198 = t196 + t197;
     const double t199 = t168 / t102;
     const double t200 = t198 - t199;
-    out[0] = t104;  // cable_hessian[shoulder][shoulder]
-    out[1] = t147;  // cable_hessian[shoulder][elbow]
-    out[2] = t167;  // cable_hessian[elbow][shoulder]
     out[3] = t200;  // cable_hessian[elbow][elbow]
   }
   if (double* const out = outs[3]) {  // elastic_energy [1 x 1]
@@ -694,21 +694,25 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t215 = 2.0 + t214;
     const double t216 = std::log(t215);
     const double t217 = t213 * t216;
+    out[0] = t217;  // functions[0]
     const double t218 = 0.33333333333333331 * q[0];
     const double t219 = std::tan(t218);
     const double t220 = 0.25 * q[1];
     const double t221 = std::acos(t220);
     const double t222 = t219 - t221;
+    out[1] = t222;  // functions[1]
     const double t223 = q[0] - q[1];
     const double t224 = std::fabs(t223);
     const double t225 = q[0] * q[1];
     const double t226 = std::atan(t225);
     const double t227 = t224 + t226;
+    out[2] = t227;  // functions[2]
     const double t228 = 2.0 + t4;
     const double t229 = std::pow(t228, q[1]);
     const double t230 = 1.0 + t211;
     const double t231 = std::pow(t230, 0.33333333333333331);
     const double t232 = t229 + t231;
+    out[3] = t232;  // functions[3]
     const double t233 = std::sqrt(t230);
     const double t234 = t230 * t230;
     const double t235 = t233 * t234;
@@ -717,6 +721,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t238 = t236 * t237;
     const double t239 = 1.0 / t238;
     const double t240 = t235 + t239;
+    out[4] = t240;  // functions[4]
     const double t241 = 2.0 + q[0];
     const double t242 = 1.0 / t241;
     const double t243 = 3.1415926535897931 * q[0];
@@ -736,11 +741,6 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
     const double t257 = t246 + t256;
     const double t258 = t243 + t257;
     const double t259 = t242 + t258;
-    out[0] = t217;  // functions[0]
-    out[1] = t222;  // functions[1]
-    out[2] = t227;  // functions[2]
-    out[3] = t232;  // functions[3]
-    out[4] = t240;  // functions[4]
     out[5] = t259;  // functions[5]
   }
 }
@@ -829,8 +829,8 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
   }
   if (double* const out = outs[1]) {  // cable_jacobian [1 x 2]
     const double t61 = t31 - t45;
-    const double t62 = t50 - t60;
     out[0] = t61;  // cable_jacobian[shoulder]
+    const double t62 = t50 - t60;
     out[1] = t62;  // cable_jacobian[elbow]
   }
   if (double* const out = outs[2]) {  // cable_hessian [2 x 2]
@@ -874,6 +874,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t102 = t24 * t25;
     const double t103 = t63 / t102;
     const double t104 = t101 - t103;
+    out[0] = t104;  // cable_hessian[shoulder][shoulder]
     const double t105 = t28 * t49;
     const double t106 = t14 * t105;
     const double t107 = 2.0 * t106;
@@ -917,6 +918,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t145 = t30 * t49;
     const double t146 = t145 / t102;
     const double t147 = t144 - t146;
+    out[1] = t147;  // cable_hessian[shoulder][elbow]
     const double t149 = t1 * pc[3];
     const double t150 = t8 * t149;
     const double t151 = t30 * t150;
@@ -936,6 +938,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t165 = p[2] * t164;
     const double t166 = t143 - t165;
     const double t167 = t166 - t146;
+    out[2] = t167;  // cable_hessian[elbow][shoulder]
     const double t168 = t49 * t49;
     const double t169 = pc[2] * t168;
     const double t170 = t169 / t75;
@@ -968,9 +971,6 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t198 = t196 + t197;
     const double t199 = t168 / t102;
     const double t200 = t198 - t199;
-    out[0] = t104;  // cable_hessian[shoulder][shoulder]
-    out[1] = t147;  // cable_hessian[shoulder][elbow]
-    out[2] = t167;  // cable_hessian[elbow][shoulder]
     out[3] = t200;  // cable_hessian[elbow][elbow]
   }
   if (double* const out = outs[3]) {  // elastic_energy [1 x 1]
@@ -996,21 +996,25 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t215 = 2.0 + t214;
     const double t216 = std::log(t215);
     const double t217 = t213 * t216;
+    out[0] = t217;  // functions[0]
     const double t218 = 0.33333333333333331 * q[0];
     const double t219 = std::tan(t218);
     const double t220 = 0.25 * q[1];
     const double t221 = std::acos(t220);
     const double t222 = t219 - t221;
+    out[1] = t222;  // functions[1]
     const double t223 = q[0] - q[1];
     const double t224 = std::fabs(t223);
     const double t225 = q[0] * q[1];
     const double t226 = std::atan(t225);
     const double t227 = t224 + t226;
+    out[2] = t227;  // functions[2]
     const double t228 = 2.0 + t4;
     const double t229 = std::pow(t228, q[1]);
     const double t230 = 1.0 + t211;
     const double t231 = std::pow(t230, 0.33333333333333331);
     const double t232 = t229 + t231;
+    out[3] = t232;  // functions[3]
     const double t233 = std::sqrt(t230);
     const double t234 = t230 * t230;
     const double t235 = t233 * t234;
@@ -1019,6 +1023,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t238 = t236 * t237;
     const double t239 = 1.0 / t238;
     const double t240 = t235 + t239;
+    out[4] = t240;  // functions[4]
     const double t241 = 2.0 + q[0];
     const double t242 = 1.0 / t241;
     const double t243 = 3.1415926535897931 * q[0];
@@ -1038,11 +1043,6 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
     const double t257 = t246 + t256;
     const double t258 = t243 + t257;
     const double t259 = t242 + t258;
-    out[0] = t217;  // functions[0]
-    out[1] = t222;  // functions[1]
-    out[2] = t227;  // functions[2]
-    out[3] = t232;  // functions[3]
-    out[4] = t240;  // functions[4]
     out[5] = t259;  // functions[5]
   }
 }

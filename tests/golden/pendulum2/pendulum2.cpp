@@ -42,10 +42,10 @@ extern "C" void pendulum2_potential_gradient(const double* q, const double* qd, 
   const double t8 = p[1] * t7;
   const double t9 = t2 + t8;
   const double t10 = p[4] * t9;
+  out[0] = t10;  // potential_gradient[q1]
   const double t11 = p[3] * p[4];
   const double t12 = p[1] * t11;
   const double t13 = t4 * t12;
-  out[0] = t10;  // potential_gradient[q1]
   out[1] = t13;  // potential_gradient[q2]
 }
 
@@ -65,10 +65,10 @@ extern "C" void pendulum2_potential_hessian(const double* q, const double* qd, c
   const double t8 = p[1] * t7;
   const double t9 = t2 + t8;
   const double t10 = p[4] * t9;
+  out[0] = t10;  // potential_hessian[q1][q1]
   const double t11 = p[3] * p[4];
   const double t12 = p[1] * t11;
   const double t13 = t4 * t12;
-  out[0] = t10;  // potential_hessian[q1][q1]
   out[1] = t13;  // potential_hessian[q1][q2]
   out[2] = t13;  // potential_hessian[q2][q1]
   out[3] = t13;  // potential_hessian[q2][q2]
@@ -81,18 +81,18 @@ extern "C" void pendulum2_positions(const double* q, const double* qd, const dou
   (void)qd;
   const double t0 = std::sin(q[0]), t1 = std::cos(q[0]);
   const double t2 = p[2] * t0;
+  out[0] = t2;  // positions[link1][x]
   const double t3 = p[2] * t1;
   const double t4 = -t3;
+  out[1] = t4;  // positions[link1][y]
   const double t5 = q[0] + q[1];
   const double t6 = std::sin(t5), t7 = std::cos(t5);
   const double t8 = p[3] * t6;
   const double t9 = t2 + t8;
+  out[2] = t9;  // positions[link2][x]
   const double t10 = p[3] * t7;
   const double t11 = t3 + t10;
   const double t12 = -t11;
-  out[0] = t2;  // positions[link1][x]
-  out[1] = t4;  // positions[link1][y]
-  out[2] = t9;  // positions[link2][x]
   out[3] = t12;  // positions[link2][y]
 }
 
@@ -130,6 +130,7 @@ extern "C" void pendulum2_mass_matrix(const double* q, const double* qd, const d
   const double t28 = t16 + t27;
   const double t29 = t9 + t28;
   const double t30 = t7 + t29;
+  out[0] = t30;  // mass_matrix[q1][q1]
   const double t31 = t18 * t1;
   const double t32 = t14 * t31;
   const double t33 = t13 * t18;
@@ -137,10 +138,9 @@ extern "C" void pendulum2_mass_matrix(const double* q, const double* qd, const d
   const double t35 = t32 + t34;
   const double t36 = t25 + t35;
   const double t37 = t16 + t36;
-  const double t38 = t25 + t16;
-  out[0] = t30;  // mass_matrix[q1][q1]
   out[1] = t37;  // mass_matrix[q1][q2]
   out[2] = t37;  // mass_matrix[q2][q1]
+  const double t38 = t25 + t16;
   out[3] = t38;  // mass_matrix[q2][q2]
 }
 
@@ -190,12 +190,12 @@ extern "C" void pendulum2_structure(const double* q, const double* qd, const dou
                                     double* out) noexcept {
   (void)q;
   (void)qd;
-  const double t0 = p[2] * p[2];
-  const double t1 = p[4] * t0;
   out[0] = 0.0;  // structure[0][0]
   out[1] = 0.33333333333333331;  // structure[0][1]
-  out[2] = t1;  // structure[1][0]
   out[3] = 0.0;  // structure[1][1]
+  const double t0 = p[2] * p[2];
+  const double t1 = p[4] * t0;
+  out[2] = t1;  // structure[1][0]
 }
 
 // all kernels with shared subexpressions; ops: 23 add, 56 mul, 0 div, 2 sincos
@@ -231,23 +231,23 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
     const double t23 = p[1] * t15;
     const double t24 = t22 + t23;
     const double t25 = p[4] * t24;
-    const double t26 = t5 * t17;
     out[0] = t25;  // potential_gradient[q1]
+    const double t26 = t5 * t17;
     out[1] = t26;  // potential_gradient[q2]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    const double t27 = t6 * t17;
     out[0] = t12;  // potential_hessian[q1][q1]
+    const double t27 = t6 * t17;
     out[1] = t27;  // potential_hessian[q1][q2]
     out[2] = t27;  // potential_hessian[q2][q1]
     out[3] = t27;  // potential_hessian[q2][q2]
   }
   if (double* const out = outs[3]) {  // positions [2 x 2]
-    const double t28 = -t8;
-    const double t29 = -t9;
     out[0] = t14;  // positions[link1][x]
-    out[1] = t28;  // positions[link1][y]
     out[2] = t15;  // positions[link2][x]
+    const double t28 = -t8;
+    out[1] = t28;  // positions[link1][y]
+    const double t29 = -t9;
     out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
@@ -274,6 +274,7 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
     const double t50 = t38 + t49;
     const double t51 = t34 + t50;
     const double t52 = t33 + t51;
+    out[0] = t52;  // mass_matrix[q1][q1]
     const double t53 = t1 * t40;
     const double t54 = t6 * t53;
     const double t55 = t5 * t40;
@@ -281,10 +282,9 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
     const double t57 = t54 + t56;
     const double t58 = t47 + t57;
     const double t59 = t38 + t58;
-    const double t60 = t47 + t38;
-    out[0] = t52;  // mass_matrix[q1][q1]
     out[1] = t59;  // mass_matrix[q1][q2]
     out[2] = t59;  // mass_matrix[q2][q1]
+    const double t60 = t47 + t38;
     out[3] = t60;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]
@@ -312,11 +312,11 @@ extern "C" void pendulum2_evaluate_all(const double* q, const double* qd, const 
     out[0] = t81;  // kinetic_energy
   }
   if (double* const out = outs[6]) {  // structure [2 x 2]
-    const double t82 = p[4] * t19;
     out[0] = 0.0;  // structure[0][0]
     out[1] = 0.33333333333333331;  // structure[0][1]
-    out[2] = t82;  // structure[1][0]
     out[3] = 0.0;  // structure[1][1]
+    const double t82 = p[4] * t19;
+    out[2] = t82;  // structure[1][0]
   }
 }
 
@@ -377,23 +377,23 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
     const double t23 = p[1] * t15;
     const double t24 = t22 + t23;
     const double t25 = p[4] * t24;
-    const double t26 = t5 * pc[1];
     out[0] = t25;  // potential_gradient[q1]
+    const double t26 = t5 * pc[1];
     out[1] = t26;  // potential_gradient[q2]
   }
   if (double* const out = outs[2]) {  // potential_hessian [2 x 2]
-    const double t27 = t6 * pc[1];
     out[0] = t12;  // potential_hessian[q1][q1]
+    const double t27 = t6 * pc[1];
     out[1] = t27;  // potential_hessian[q1][q2]
     out[2] = t27;  // potential_hessian[q2][q1]
     out[3] = t27;  // potential_hessian[q2][q2]
   }
   if (double* const out = outs[3]) {  // positions [2 x 2]
-    const double t28 = -t8;
-    const double t29 = -t9;
     out[0] = t14;  // positions[link1][x]
-    out[1] = t28;  // positions[link1][y]
     out[2] = t15;  // positions[link2][x]
+    const double t28 = -t8;
+    out[1] = t28;  // positions[link1][y]
+    const double t29 = -t9;
     out[3] = t29;  // positions[link2][y]
   }
   if (double* const out = outs[4]) {  // mass_matrix [2 x 2]
@@ -412,6 +412,7 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
     const double t50 = t38 + t49;
     const double t51 = t34 + t50;
     const double t52 = t33 + t51;
+    out[0] = t52;  // mass_matrix[q1][q1]
     const double t53 = t1 * pc[5];
     const double t54 = t6 * t53;
     const double t55 = t5 * pc[5];
@@ -419,10 +420,9 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
     const double t57 = t54 + t56;
     const double t58 = t47 + t57;
     const double t59 = t38 + t58;
-    const double t60 = t47 + t38;
-    out[0] = t52;  // mass_matrix[q1][q1]
     out[1] = t59;  // mass_matrix[q1][q2]
     out[2] = t59;  // mass_matrix[q2][q1]
+    const double t60 = t47 + t38;
     out[3] = t60;  // mass_matrix[q2][q2]
   }
   if (double* const out = outs[5]) {  // kinetic_energy [1 x 1]

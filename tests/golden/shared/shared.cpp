@@ -38,8 +38,8 @@ extern "C" void shared_k3(const double* q, const double* qd, const double* p,
   const double t0 = q[0] + q[1];
   const double t1 = std::sin(t0);
   const double t2 = t1 * t1;
-  const double t3 = q[1] * q[1];
   out[0] = t2;  // k3[0]
+  const double t3 = q[1] * q[1];
   out[1] = t3;  // k3[1]
 }
 
@@ -59,8 +59,8 @@ extern "C" void shared_evaluate_all(const double* q, const double* qd, const dou
   }
   if (double* const out = outs[2]) {  // k3 [1 x 2]
     const double t4 = t1 * t1;
-    const double t5 = q[1] * q[1];
     out[0] = t4;  // k3[0]
+    const double t5 = q[1] * q[1];
     out[1] = t5;  // k3[1]
   }
 }
@@ -88,8 +88,8 @@ extern "C" void shared_evaluate_all_prepared(const double* q, const double* qd, 
   }
   if (double* const out = outs[2]) {  // k3 [1 x 2]
     const double t4 = t1 * t1;
-    const double t5 = q[1] * q[1];
     out[0] = t4;  // k3[0]
+    const double t5 = q[1] * q[1];
     out[1] = t5;  // k3[1]
   }
 }
