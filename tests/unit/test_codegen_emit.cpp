@@ -171,6 +171,41 @@ TEST(CodegenEmit, SourceMapsEntriesToNamesAndWritesZerosDirectly) {
   EXPECT_NE(src.find(" = std::cos(q[0]);"), std::string::npos);
 }
 
+// Each entry is stored right after the declaration of its value (frees its register; the
+// header then asks for outputs that do not overlap the inputs): the nearest line above a
+// store of a temporary that is not itself a store declares that temporary, unless the store
+// opens an evaluate_all section (the value came from the shared code before it).
+TEST(CodegenEmit, StoresFollowTheirValues) {
+  int checked = 0, opening = 0;
+  for (const KernelSet& ks : fixtures()) {
+    std::istringstream lines(emit_model(ks).source);
+    std::string line, last_code;
+    bool section_start = false;
+    while (std::getline(lines, line)) {
+      const size_t eq = line.find("] = t");
+      if (line.find("if (double* const out = outs[") != std::string::npos) {
+        section_start = true;
+      } else if (line.find("out[") != std::string::npos && eq != std::string::npos) {
+        const std::string temp = line.substr(eq + 4, line.find(';', eq) - eq - 4);
+        if (section_start) {
+          ++opening;
+        } else {
+          EXPECT_NE(last_code.find(" " + temp + " = "), std::string::npos)
+              << ks.model << ": '" << line << "' after '" << last_code << "'";
+          ++checked;
+        }
+      } else if (line.find("const double ") != std::string::npos) {
+        last_code = line;
+        section_start = false;
+      } else if (line.find("out[") == std::string::npos) {
+        last_code.clear();  // a new function: its first store of a temporary must follow it
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(opening, 0);
+}
+
 TEST(CodegenEmit, EvaluateAllSkipsNullOutputsAndAcceptsNullQd) {
   std::string src = emit_model(testing::pendulum_set()).source;
   EXPECT_NE(src.find("if (double* const out = outs[6]) {  // structure [2 x 2]"),
