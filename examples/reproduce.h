@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace sinew {
 
@@ -21,5 +22,14 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt);
 // Chevallereau, Wenger, Aoustin et al., leg design with linear actuation (2021): attachment
 // points of the eight three-motor architectures optimised over the desired motions.
 int reproduce_linear_motor(const ReproduceOptions& opt);
+
+// One entry per paper: `sinew reproduce NAME` and `reproduce all` (in this order) read this
+// table, so adding a paper is one entry here and its folder in examples/.
+struct Reproduction {
+  const char* name;  // the CLI's NAME, also OUT/<name>.json and OUT/<name>/ under `all`
+  const char* doc;   // one line for --help
+  int (*run)(const ReproduceOptions&);
+};
+const std::vector<Reproduction>& reproductions();
 
 }  // namespace sinew

@@ -3,7 +3,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <utility>
+#include <string>
+#include <vector>
 
 #include "compiler/cli/commands.h"
 #include "examples/reproduce.h"
@@ -17,10 +18,14 @@ Command add_reproduce(CLI::App& app) {
     bool no_plots = false;
   };
   auto o = std::make_shared<Opts>();
+  std::vector<std::string> names = {"all"};
+  std::string help = "which paper: all";
+  for (const Reproduction& r : reproductions()) {
+    names.push_back(r.name);
+    help += std::string(", ") + r.name + " (" + r.doc + ")";
+  }
   CLI::App* sub = app.add_subcommand("reproduce", "reproduce a paper's analyses");
-  sub->add_option("paper", o->paper, "which paper")
-      ->required()
-      ->check(CLI::IsMember({"all", "bird-leg", "four-bar-kinematics", "linear-motor"}));
+  sub->add_option("paper", o->paper, help)->required()->check(CLI::IsMember(names));
   sub->add_option("--json", o->r.json, "write the results as JSON to FILE (not with all)");
   sub->add_option("--out", o->r.out,
                   "write CSV tables and figures to DIR (all: DIR/<paper>/ and DIR/<paper>.json, "
@@ -28,23 +33,18 @@ Command add_reproduce(CLI::App& app) {
   sub->add_flag("--no-plots", o->no_plots, "tables only, no figures");
   return {sub, [o] {
             o->r.plots = !o->no_plots;
-            if (o->paper == "four-bar-kinematics") return reproduce_four_bar_kinematics(o->r);
-            if (o->paper == "bird-leg") return reproduce_bird_leg(o->r);
-            if (o->paper == "linear-motor") return reproduce_linear_motor(o->r);
+            for (const Reproduction& r : reproductions())
+              if (o->paper == r.name) return r.run(o->r);
             // all: each paper's JSON to OUT/<paper>.json, its tables and figures to OUT/<paper>/
             const std::string out = o->r.out.empty() ? "out" : o->r.out;
             int status = 0;
-            for (const auto& [name, run] :
-                 {std::pair<std::string, int (*)(const ReproduceOptions&)>{"bird-leg",
-                                                                          reproduce_bird_leg},
-                  {"four-bar-kinematics", reproduce_four_bar_kinematics},
-                  {"linear-motor", reproduce_linear_motor}}) {
+            for (const Reproduction& paper : reproductions()) {
               ReproduceOptions r = o->r;
-              r.json = out + "/" + name + ".json";
-              r.out = out + "/" + name;
+              r.json = out + "/" + paper.name + ".json";
+              r.out = out + "/" + paper.name;
               std::filesystem::create_directories(r.out);
-              std::cout << "\n==== sinew reproduce " << name << " ====\n" << std::flush;
-              status |= run(r);
+              std::cout << "\n==== sinew reproduce " << paper.name << " ====\n" << std::flush;
+              status |= paper.run(r);
             }
             return status;
           }};

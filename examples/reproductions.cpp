@@ -1,0 +1,17 @@
+// The table of paper reproductions behind `sinew reproduce`.
+#include "examples/reproduce.h"
+
+namespace sinew {
+
+const std::vector<Reproduction>& reproductions() {
+  static const std::vector<Reproduction> table = {
+      {"bird-leg", "quail leg held by ligaments: equilibria, sweeps, stability", reproduce_bird_leg},
+      {"four-bar-kinematics", "crossed four-bar knee: ICR and actuated angle over flexion",
+       reproduce_four_bar_kinematics},
+      {"linear-motor", "leg with linear motors: attachment design of eight architectures",
+       reproduce_linear_motor},
+  };
+  return table;
+}
+
+}  // namespace sinew
