@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.20)
+# Release is -O2 without debug info: the code of RelWithDebInfo (same numbers, bit for bit) in a
+# fraction of its build time (docs/build.md). Set before project() so that it is the default.
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C flags of Release builds")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C++ flags of Release builds")
 project(sinew VERSION 0.1.0 LANGUAGES C CXX)
 
 # Sinew: spec (YAML) -> GiNaC -> optimised C++ kernels -> runtime solvers.
@@ -11,12 +15,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  set(CMAKE_BUILD_TYPE Release)
 endif()
 
 option(SINEW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SINEW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SINEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SINEW_PCH "Precompile the heavy third-party headers (GiNaC, Eigen, JSON, GoogleTest)" ON)
 option(SINEW_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only, docs/fuzzing.md)" OFF)
 
 if(SINEW_SANITIZE)
@@ -37,6 +42,16 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunl
 
 set(SINEW_WARNINGS -Wall -Wextra -Wpedantic)
 
+# Precompiled headers: GiNaC, Eigen, nlohmann/json, CLI11 and GoogleTest are most of what every
+# file parses; a target's header set is parsed once per target instead of once per file.
+function(sinew_precompile target)
+  if(SINEW_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+set(SINEW_STD_HEADERS <algorithm> <cmath> <functional> <map> <memory> <sstream> <stdexcept>
+                      <string> <vector>)
+
 # The source tree is the include root: #include "compiler/spec/spec_doc.h".
 # Generated kernels are compiled with -Werror in tests/ (gcc and clang), see tests/CMakeLists.txt.
 
@@ -50,6 +65,7 @@ target_link_libraries(sinew_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 # runtime/dynamics/simulate.cpp integrates with CVODE; the SUNDIALS headers stay private.
 target_link_libraries(sinew_runtime PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
                       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+sinew_precompile(sinew_runtime <Eigen/Dense> ${SINEW_STD_HEADERS})
 
 # ---- compiler: spec -> Mechanism -> SymbolicModel -> KernelSet -> C++ ---------------
 file(GLOB_RECURSE SINEW_COMPILER_SRC CONFIGURE_DEPENDS compiler/*.cpp)
@@ -62,6 +78,8 @@ target_compile_definitions(sinew_compiler PUBLIC
   SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(sinew_compiler PUBLIC sinew_runtime PkgConfig::GINAC yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt)
+sinew_precompile(sinew_compiler <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
+                 ${SINEW_STD_HEADERS})
 
 # ---- generated kernels of the specs in specs/ (committed; tests regenerate and diff) -
 file(GLOB SINEW_GENERATED_SRC CONFIGURE_DEPENDS generated/*/*.cpp)
@@ -76,12 +94,16 @@ file(GLOB_RECURSE SINEW_EXAMPLES_SRC CONFIGURE_DEPENDS examples/*.cpp)
 add_library(sinew_examples STATIC ${SINEW_EXAMPLES_SRC})
 target_compile_options(sinew_examples PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated)
+sinew_precompile(sinew_examples <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
+                 ${SINEW_STD_HEADERS})
 
 # ---- the command-line program ---------------------------------------------------------
 file(GLOB SINEW_CLI_SRC CONFIGURE_DEPENDS compiler/cli/*.cpp)
 add_executable(sinew ${SINEW_CLI_SRC})
 target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler CLI11::CLI11)
+sinew_precompile(sinew <CLI/CLI.hpp> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
+                 ${SINEW_STD_HEADERS})
 
 # MuJoCo (libmujoco-dev) for the programs that check or time against it. Debian 12's
 # mujoco target names /usr/include/libqhull_r/, which only libqhull-dev provides (not a

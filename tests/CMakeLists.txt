@@ -1,20 +1,71 @@
-# One GoogleTest executable per file in tests/unit/ (test_<area>_<topic>.cpp), so a broken
-# area does not stop the others from building. Tests find the source tree through
-# SINEW_SOURCE_DIR (specs, generated/, tests/error/).
+# The GoogleTest suite: one executable per area, made of the files tests/unit/test_<word>_*.cpp
+# whose first word maps to that area below (a new file joins its area by its name alone).
+# Each executable links the whole of Sinew once, so fewer executables means fewer of the
+# slowest build steps; gtest_discover_tests still makes one CTest test per test case, so a
+# failure names its test. Tests find the source tree through SINEW_SOURCE_DIR (specs,
+# generated/, tests/error/).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# first word of the file name -> executable
+set(SINEW_TEST_AREAS
+  spec=test_spec
+  codegen=test_codegen generated=test_codegen
+  model=test_model kernels=test_model motors=test_model biped=test_model
+  dynamics=test_dynamics
+  runtime=test_runtime parallel=test_runtime
+  cli=test_cli
+  reproduce=test_reproduce linear=test_reproduce)
+
 file(GLOB SINEW_TEST_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+set(SINEW_TEST_EXES "")
 foreach(src ${SINEW_TEST_SRC})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_compile_options(${name} PRIVATE ${SINEW_WARNINGS})
-  target_compile_definitions(${name} PRIVATE SINEW_BINARY_DIR="${CMAKE_BINARY_DIR}"
-                             SINEW_SINEW_EXE="$<TARGET_FILE:sinew>")
-  target_link_libraries(${name} PRIVATE sinew_examples sinew_compiler sinew_generated
+  get_filename_component(file ${src} NAME_WE)
+  string(REGEX REPLACE "^test_([a-z0-9]+).*" "\\1" word ${file})
+  set(exe "")
+  foreach(pair ${SINEW_TEST_AREAS})
+    if(pair MATCHES "^${word}=(.*)$")
+      set(exe ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  if(exe STREQUAL "")
+    message(FATAL_ERROR "tests/unit/${file}.cpp: no test area for '${word}': name the file "
+                        "test_<area>_<topic>.cpp with an area of SINEW_TEST_AREAS in "
+                        "tests/CMakeLists.txt, or add one there")
+  endif()
+  list(APPEND SINEW_TEST_SRC_${exe} ${src})
+  list(APPEND SINEW_TEST_EXES ${exe})
+endforeach()
+list(REMOVE_DUPLICATES SINEW_TEST_EXES)
+
+# Where tests keep the shared objects the JIT compiles. The sanitizer build points this at the
+# main build's cache (.ci/sanitize): the spawned compiler is not instrumented, so compiling the
+# same kernels again would test nothing new.
+set(SINEW_TEST_CACHE "${CMAKE_BINARY_DIR}/test-cache" CACHE PATH
+    "kernel cache of the tests (JIT-compiled shared objects)")
+
+# The test executables share one precompiled header, made with their own flags.
+function(sinew_test_settings target)
+  target_compile_options(${target} PRIVATE ${SINEW_WARNINGS})
+  target_compile_definitions(${target} PRIVATE SINEW_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                             SINEW_SINEW_EXE="$<TARGET_FILE:sinew>"
+                             SINEW_TEST_CACHE_DIR="${SINEW_TEST_CACHE}")
+  target_link_libraries(${target} PRIVATE sinew_examples sinew_compiler sinew_generated
                         GTest::gtest GTest::gtest_main)
+endfunction()
+add_library(sinew_test_pch OBJECT unit/pch.cpp)
+sinew_test_settings(sinew_test_pch)
+sinew_precompile(sinew_test_pch <gtest/gtest.h> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
+                 <filesystem> <fstream> <random> ${SINEW_STD_HEADERS})
+
+foreach(name ${SINEW_TEST_EXES})
+  add_executable(${name} ${SINEW_TEST_SRC_${name}})
+  sinew_test_settings(${name})
+  if(SINEW_PCH)
+    target_precompile_headers(${name} REUSE_FROM sinew_test_pch)
+  endif()
   add_dependencies(${name} sinew)
-  if(name MATCHES "^test_dynamics_mujoco")  # compares with MuJoCo (libmujoco-dev)
+  if(name STREQUAL "test_dynamics")  # test_dynamics_mujoco compares with MuJoCo (libmujoco-dev)
     sinew_link_mujoco(${name})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -4,7 +4,8 @@
 // the tests assert their text, the element they name and line:column.
 //
 // JIT compiles cost seconds, so every run shares one kernel cache (XDG_CACHE_HOME) under the
-// build tree: ctest runs each test in its own process, and later runs start warm.
+// test cache (SINEW_TEST_CACHE_DIR, tests/CMakeLists.txt): ctest runs each test in its own
+// process, and later runs, and the sanitizer build's run, start warm.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -60,7 +61,7 @@ class Cli : public ::testing::Test {
     const fs::path out = tmp_ / "stdout.txt", err = tmp_ / "stderr.txt";
     const std::string cmd =
         "cd " + quote(SINEW_SOURCE_DIR) +
-        " && XDG_CACHE_HOME=" + quote(std::string(SINEW_BINARY_DIR) + "/test_cli_cache") + " " +
+        " && XDG_CACHE_HOME=" + quote(std::string(SINEW_TEST_CACHE_DIR) + "/cli") + " " +
         quote(SINEW_SINEW_EXE) + " " + args + " >" + quote(out.string()) + " 2>" +
         quote(err.string());
     const int raw = std::system(cmd.c_str());

@@ -42,7 +42,7 @@ void expect_close(const Mat& a, const Mat& b, double tol, const std::string& wha
 
 std::shared_ptr<KernelModel> jit(const KernelSet& ks) {
   JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
   jo.extra_flags = {"-O0"};  // the kernels are checked, not timed: compile quickly
   return jit_compile(ks, jo);
 }

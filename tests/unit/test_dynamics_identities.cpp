@@ -54,7 +54,7 @@ std::unique_ptr<Compiled> compile(const TestModel& t) {
   c->mech = to_mechanism(t);
   c->ks = dynamics_kernels(c->mech);
   JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
   jo.extra_flags = {"-O0"};  // the kernels are checked, not timed: compile quickly
   c->gen = jit_compile(c->ks, jo);
   return c;

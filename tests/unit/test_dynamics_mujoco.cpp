@@ -127,7 +127,7 @@ void compare(const TestModel& t, unsigned seed) {
   const Mechanism mech = to_mechanism(t);
   const KernelSet ks = dynamics_kernels(mech);
   JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
   jo.extra_flags = {"-O0"};  // the kernels are checked, not timed: compile quickly
   const std::shared_ptr<KernelModel> sm = jit_compile(ks, jo);
   compare_kernels(*sm, mech, t, seed);

@@ -79,7 +79,7 @@ TEST(DynamicsNlpDerivatives, AgreeWithDifferencesOfTheirKernels) {
   opt.nlp_derivatives = true;
   const KernelSet ks = derive_kernels(build_model(mech, opt));
   JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
   jo.extra_flags = {"-O0"};
   const std::shared_ptr<KernelModel> gen = jit_compile(ks, jo);
   const InterpretedModel interp(ks);

@@ -33,7 +33,7 @@ KernelSet kernels(const Mechanism& mech, DynamicsFormulation f) {
 
 std::shared_ptr<KernelModel> jit(const KernelSet& ks) {
   JitOptions jo;
-  jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+  jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
   jo.extra_flags = {"-O0"};
   return jit_compile(ks, jo);
 }

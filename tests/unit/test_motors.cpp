@@ -60,7 +60,7 @@ class Motors : public ::testing::Test {
     mech_ = new Mechanism(parse_mechanism(kLegSpec, "leg_motors.yaml"));
     ks_ = new KernelSet(derive_kernels(build_model(*mech_)));
     JitOptions jo;
-    jo.cache_dir = std::string(SINEW_BINARY_DIR) + "/jit-cache";
+    jo.cache_dir = std::string(SINEW_TEST_CACHE_DIR) + "/jit";
     jo.extra_flags = {"-O0"};
     model_ = jit_compile(*ks_, jo);
   }

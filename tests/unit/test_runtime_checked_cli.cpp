@@ -48,7 +48,7 @@ class CheckedCli : public ::testing::Test {
     const fs::path out = tmp_ / "stdout.txt", err = tmp_ / "stderr.txt";
     const std::string cmd =
         "cd " + quote(SINEW_SOURCE_DIR) + " && XDG_CACHE_HOME=" +
-        quote(std::string(SINEW_BINARY_DIR) + "/test_runtime_checked_cli_cache") + " " +
+        quote(std::string(SINEW_TEST_CACHE_DIR) + "/checked_cli") + " " +
         quote(SINEW_SINEW_EXE) + " " + args + " >" + quote(out.string()) + " 2>" +
         quote(err.string());
     const int raw = std::system(cmd.c_str());
