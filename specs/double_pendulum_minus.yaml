@@ -43,7 +43,7 @@ cables:
   - name: ligament
     path:
       - {point: sole_anchor}
-      - {pulley: ankle_pulley, side: left}
-      - {pulley: knee_pulley, side: right}
+      - {pulley: ankle_pulley, side: left, wrap: always}
+      - {pulley: knee_pulley, side: right, wrap: always}
       - {point: thigh_insert}
     model: {elastic: {stiffness: K, rest_length: l_v, tension_only: true}}

@@ -73,20 +73,20 @@ cables:
   - name: long
     path:
       - {point: toe_rear}                       # runs along the toes, under the toe pulley
-      - {pulley: toe_pulley, side: right}
-      - {pulley: ankle_pulley, side: left}
-      - {pulley: knee_pulley, side: right}
+      - {pulley: toe_pulley, side: right, wrap: always}
+      - {pulley: ankle_pulley, side: left, wrap: always}
+      - {pulley: knee_pulley, side: right, wrap: always}
       - {point: attach_S32}
     model: {elastic: {stiffness: K, rest_length: l_v, tension_only: true}}
   - name: finger
     path:
       - {point: finger_lig_anchor}
-      - {pulley: finger_lig_pulley, side: left}   # the paper's s_d = -1
+      - {pulley: finger_lig_pulley, side: left, wrap: always}   # the paper's s_d = -1
       - {point: finger_lig_insert}
     model: {elastic: {stiffness: K_d, rest_length: l_vd, tension_only: true}}
   - name: ankle
     path:
       - {point: ankle_lig_anchor}
-      - {pulley: ankle_lig_pulley, side: left}    # the paper's s_c = -1
+      - {pulley: ankle_lig_pulley, side: left, wrap: always}    # the paper's s_c = -1
       - {point: ankle_lig_insert}
     model: {elastic: {stiffness: K_c, rest_length: l_vc, tension_only: true}}

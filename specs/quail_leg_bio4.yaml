@@ -72,26 +72,26 @@ cables:
   - name: da          # finger-ankle (yellow): l_da0 + r_d q1 - r_c q2  (eq 46)
     path:
       - {point: toe_rear}
-      - {pulley: toe_pulley, side: right}
-      - {pulley: ankle_pulley, side: left}
+      - {pulley: toe_pulley, side: right, wrap: always}
+      - {pulley: ankle_pulley, side: left, wrap: always}
       - {point: da_insert}
     model: {elastic: {stiffness: K_da, rest_length: l_vda, tension_only: true}}
   - name: ak          # ankle-knee (green): l_ak0 - r_c q2 - r_g2 q3  (eq 47)
     path:
       - {point: ak_anchor}
-      - {pulley: ankle_pulley, side: left}
-      - {pulley: knee_pulley_ak, side: left}
+      - {pulley: ankle_pulley, side: left, wrap: always}
+      - {pulley: knee_pulley_ak, side: left, wrap: always}
       - {point: ak_insert}
     model: {elastic: {stiffness: K_ak, rest_length: l_vak, tension_only: true}}
   - name: kh          # knee-hip (blue), right of the knee: l_kh0 + r_g q3 + l_4(q4)  (eq 48)
     path:
       - {point: kh_anchor}
-      - {pulley: knee_pulley, side: right}
+      - {pulley: knee_pulley, side: right, wrap: always}
       - {point: attach_S32}
     model: {elastic: {stiffness: K_kh, rest_length: l_vkh, tension_only: true}}
   - name: kh2         # knee-hip (blue), left of the knee: l_kh20 - r_g q3 + ...(q4)  (eq 49)
     path:
       - {point: kh2_anchor}
-      - {pulley: knee_pulley, side: left}
+      - {pulley: knee_pulley, side: left, wrap: always}
       - {point: attach_S32}
     model: {elastic: {stiffness: K_kh2, rest_length: l_vkh2, tension_only: true}}

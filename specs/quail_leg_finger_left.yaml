@@ -67,8 +67,8 @@ cables:
   - name: long
     path:
       - {point: toe_front}                      # runs along the toes, under the toe pulley
-      - {pulley: toe_pulley, side: left}
-      - {pulley: ankle_pulley, side: left}
-      - {pulley: knee_pulley, side: right}
+      - {pulley: toe_pulley, side: left, wrap: always}
+      - {pulley: ankle_pulley, side: left, wrap: always}
+      - {pulley: knee_pulley, side: right, wrap: always}
       - {point: attach_S32}
     model: inextensible

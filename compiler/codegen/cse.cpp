@@ -158,6 +158,8 @@ static double evaluate(Fn fn, double x, double y) {
       return std::sqrt(x);
     case Fn::Pow:
       return std::pow(x, y);
+    case Fn::Step:
+      return x > 0 ? 1.0 : 0.0;
   }
   SINEW_ASSERT(false, "evaluate: unknown Fn");
 }

@@ -247,6 +247,7 @@ class Printer {
       case Op::Neg:
         return "-" + operand(in.a);
       case Op::Call:
+        if (in.fn == Fn::Step) return "(" + operand(in.a) + " > 0.0 ? 1.0 : 0.0)";
         return std::string("std::") + fn_name(in.fn) + "(" + operand(in.a) +
                (in.b >= 0 ? ", " + operand(in.b) : std::string()) + ")";
       case Op::Const:

@@ -33,6 +33,8 @@ const char* fn_name(Fn fn) {
       return "sqrt";
     case Fn::Pow:
       return "pow";
+    case Fn::Step:
+      return "step";
   }
   SINEW_ASSERT(false, "fn_name: unknown Fn");
 }

@@ -18,7 +18,9 @@
 namespace sinew::codegen {
 
 enum class Op { Const, Input, Add, Sub, Mul, Div, Neg, Call };
-enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Exp, Log, Abs, Sqrt, Pow };
+// Step: 1.0 for an argument > 0, else 0.0 (selects a cable's active path; emitted as a
+// comparison, not a call).
+enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Exp, Log, Abs, Sqrt, Pow, Step };
 enum class InputKind { Q, Qd, P };
 
 struct Instr {

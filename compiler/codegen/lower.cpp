@@ -10,6 +10,7 @@
 
 #include "compiler/codegen/cse.h"
 #include "compiler/diagnostics.h"
+#include "compiler/model/positive_step.h"
 
 namespace sinew::codegen {
 namespace {
@@ -475,7 +476,7 @@ class Lowerer {
         {GiNaC::tan_SERIAL::serial, Fn::Tan},   {GiNaC::asin_SERIAL::serial, Fn::Asin},
         {GiNaC::acos_SERIAL::serial, Fn::Acos}, {GiNaC::atan_SERIAL::serial, Fn::Atan},
         {GiNaC::exp_SERIAL::serial, Fn::Exp},   {GiNaC::log_SERIAL::serial, Fn::Log},
-        {GiNaC::abs_SERIAL::serial, Fn::Abs}};
+        {GiNaC::abs_SERIAL::serial, Fn::Abs},   {positive_step_SERIAL::serial, Fn::Step}};
     const auto& f = ex_to<GiNaC::function>(e);
     unsigned serial = f.get_serial();
     if (serial == GiNaC::atan2_SERIAL::serial)
@@ -484,7 +485,7 @@ class Lowerer {
       if (s == serial) return b_.call(fn, lower(e.op(0)));
     SINEW_ASSERT(false, "unsupported function '" + f.get_name() + "' in '" + str(e) + "'" +
                             where() +
-                            " (supported: sin cos tan asin acos atan atan2 exp log abs sqrt pow)");
+                            " (supported: sin cos tan asin acos atan atan2 exp log abs sqrt pow positive_step)");
   }
 
   const KernelSet& ks_;

@@ -102,6 +102,12 @@ struct Pulley {
 // is the +x side. right = the cable turns counter-clockwise around the centre.
 enum class Side { Left, Right };
 
+// Whether a wrap may leave its pulley. WhenTouching: the cable touches the pulley only while
+// its wrap angle is positive; otherwise that part of the path is the straight segment past
+// it. Always: the cable follows the arc for any wrap angle, negative ones included (the
+// linear wrap terms of the papers' models).
+enum class WrapMode { WhenTouching, Always };
+
 struct PathElement {
   enum class Kind { Attach, Wrap };
   Kind kind = Kind::Attach;
@@ -110,6 +116,7 @@ struct PathElement {
   std::string point;         // Attach: named point it came from, if any
   int pulley = -1;           // Wrap: pulley id
   Side side = Side::Right;   // Wrap
+  WrapMode wrap = WrapMode::WhenTouching;  // Wrap
   SourceLoc loc;
 };
 
@@ -177,6 +184,10 @@ struct Coordinate {
   std::string unit;               // "rad" or "m"
   SourceLoc loc;
   bool actuated = false;          // a joint actuator applies a generalized force here
+  // the joint's range for this coordinate (spec 'range'), rad or m; none: unbounded
+  bool has_range = false;
+  double range_lo = 0, range_hi = 0;
+  SourceLoc range_loc;
 };
 
 struct Mechanism {

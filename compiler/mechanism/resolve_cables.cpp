@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<std::string> kPulleyKeys = {"name", "body", "center", "radius"};
 const std::vector<std::string> kCableKeys = {"name", "path", "model"};
-const std::vector<std::string> kPathKeys = {"attach", "at", "point", "pulley", "side"};
+const std::vector<std::string> kPathKeys = {"attach", "at", "point", "pulley", "side", "wrap"};
 const std::vector<std::string> kElasticKeys = {"stiffness", "rest_length", "tension_only"};
 const std::vector<std::string> kSpringKeys = {"name", "from", "to", "stiffness", "rest_length"};
 
@@ -76,6 +76,10 @@ PathElement Resolver::read_path_element(const YAML::Node& node, size_t index,
   if (map.has("side") && !map.has("pulley"))
     throw UserError(loc(map.get("side")), element, "'side' belongs to pulley wraps only",
                     "remove 'side' or make the element {pulley: <name>, side: left|right}");
+  if (map.has("wrap") && !map.has("pulley"))
+    throw UserError(loc(map.get("wrap")), element, "'wrap' belongs to pulley wraps only",
+                    "remove 'wrap' or make the element {pulley: <name>, side: left|right, "
+                    "wrap: when_touching|always}");
   if (map.has("at") && !map.has("attach"))
     throw UserError(loc(map.get("at")), element, "'at' belongs to 'attach' elements only",
                     "a named point already has its position; write {attach: <body>, at: ...}");
@@ -108,6 +112,16 @@ PathElement Resolver::read_path_element(const YAML::Node& node, size_t index,
     if (side != "left" && side != "right")
       throw UserError(loc(sn), element, "unknown side '" + side + "'", "use left or right");
     e.side = side == "left" ? Side::Left : Side::Right;
+    if (map.has("wrap")) {
+      const YAML::Node wn = map.get("wrap");
+      const std::string wrap = read_string(wn, file(), element, "wrap");
+      if (wrap != "when_touching" && wrap != "always")
+        throw UserError(loc(wn), element, "unknown wrap '" + wrap + "'",
+                        "use when_touching (the cable leaves the pulley when its wrap angle "
+                        "is not positive; the default) or always (it follows the arc for any "
+                        "wrap angle)");
+      e.wrap = wrap == "always" ? WrapMode::Always : WrapMode::WhenTouching;
+    }
   }
   return e;
 }

@@ -30,8 +30,8 @@ const char* joint_type_name(JointType type) {
 namespace detail {
 namespace {
 
-const std::vector<std::string> kJointKeys = {"name",   "type",  "at",       "axis",
-                                             "offset", "names", "rotation", "actuated"};
+const std::vector<std::string> kJointKeys = {"name",  "type",     "at",       "axis", "offset",
+                                             "names", "rotation", "actuated", "range"};
 
 const JointType kJointTypes[] = {JointType::Revolute, JointType::Prismatic, JointType::Fixed,
                                  JointType::PlanarFloating, JointType::Free};
@@ -85,6 +85,12 @@ GiNaC::matrix rotation_about(const Vec& k, const GiNaC::ex& angle) {
     for (unsigned j = 0; j < 3; ++j)
       r(i, j) = (i == j ? c : GiNaC::ex(0)) + (1 - c) * k[i] * k[j] + s * cross(i, j);
   return r;
+}
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out << std::setprecision(6) << v;
+  return out.str();
 }
 
 const char* kRotationHint =
@@ -222,10 +228,63 @@ Joint Resolver::read_joint(const BodyDraft& d) {
     j.coord = static_cast<int>(m_.coords.size());
     for (size_t i = 0; i < d.coord_names.size(); ++i)
       m_.coords.push_back(
-          Coordinate{d.coord_names[i], d.id, coordinate_unit(j.type, i), loc(d.coord_nodes[i])});
+          Coordinate{d.coord_names[i], d.id, coordinate_unit(j.type, i), loc(d.coord_nodes[i]),
+                     false, false, 0, 0, {}});
   }
   read_joint_actuation(jm, j);
+  read_joint_range(jm, j);
   return j;
+}
+
+// ---- ranges ---------------------------------------------------------------------------------
+// 'range: [lo, hi]' (one coordinate), or for a joint with several coordinates a mapping from
+// coordinate roles or names to [lo, hi]: range: {theta: [-1, 1], y: [0, 2]}.
+void Resolver::read_joint_range(const MapReader& jm, const Joint& j) {
+  if (!jm.has("range")) return;
+  const YAML::Node node = jm.get("range");
+  const std::string& element = jm.element();
+  const char* pair_hint = "write range: [lo, hi] with lo < hi (rad, or m for a prismatic joint)";
+  if (j.type == JointType::Fixed)
+    throw UserError(loc(node), element, "a fixed joint has no coordinate to give a range",
+                    "remove 'range', or give the joint a moving type (revolute, prismatic, ...)");
+  auto read_pair = [&](const YAML::Node& pair, int coord) {
+    if (!pair.IsSequence() || pair.size() != 2)
+      throw UserError(loc(pair), element, "a range is two numbers, found " + describe(pair),
+                      pair_hint);
+    const double lo = values_.value(expr(pair[0], element, "range lower bound"));
+    const double hi = values_.value(expr(pair[1], element, "range upper bound"));
+    Coordinate& c = m_.coords[coord];
+    if (!(lo < hi))
+      throw UserError(loc(pair), element,
+                      "range of '" + c.name + "' is empty: lower bound " + format_number(lo) +
+                          " is not below upper bound " + format_number(hi),
+                      "write [lo, hi] with lo < hi");
+    c.has_range = true;
+    c.range_lo = lo;
+    c.range_hi = hi;
+    c.range_loc = loc(pair);
+  };
+  const size_t n = static_cast<size_t>(joint_dofs(j.type));
+  if (n == 1) return read_pair(node, j.coord);
+  const std::vector<std::string>& roles = coordinate_roles(j.type);
+  std::vector<std::string> candidates = roles;
+  for (size_t i = 0; i < n; ++i) candidates.push_back(m_.coords[j.coord + i].name);
+  if (!node.IsMap())
+    throw UserError(loc(node), element,
+                    "the range of " + type_phrase(j.type) + " is given per coordinate",
+                    "write range: {" + roles.back() + ": [lo, hi], ...} with some of: " +
+                        join(candidates));
+  for (const auto& item : node) {
+    const std::string s = read_string(item.first, file(), element, "range coordinate");
+    size_t k = 0;
+    while (k < n && s != m_.coords[j.coord + k].name) ++k;
+    if (k == n) k = static_cast<size_t>(std::find(roles.begin(), roles.end(), s) - roles.begin());
+    if (k == n)
+      throw UserError(loc(item.first), element,
+                      "joint '" + j.name + "' has no coordinate '" + s + "'",
+                      did_you_mean(s, candidates) + "give ranges for some of: " + join(candidates));
+    read_pair(item.second, j.coord + static_cast<int>(k));
+  }
 }
 
 // Planar: revolute joints turn about z ("z" or "-z"); prismatic ones slide along a direction

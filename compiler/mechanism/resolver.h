@@ -115,6 +115,7 @@ class Resolver {
   // ---- joints, coordinates, actuators (resolve_joints.cpp) ----
   MapReader open_joint(const MapReader& body) const;  // the body's 'joint:' mapping
   void scan_joint(BodyDraft& d, std::set<std::string>& joint_names);
+  void read_joint_range(const MapReader& jm, const Joint& j);
   JointType joint_type(const MapReader& joint) const;
   Joint read_joint(const BodyDraft& d);
   Vec read_axis(const MapReader& jm, JointType type);

@@ -107,6 +107,25 @@ KernelSet derive_kernels(const SymbolicModel& m,
   add("cable_tensions", "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>",
       column(m.cable_tension), cable_names);
 
+  // wrap angles, only where a wrap may leave its pulley: the analyses read them to tell
+  // which candidate path is active and to warn on a switch (cable_geometry.cpp)
+  bool lift_off = false;
+  for (const CableGeometry& c : m.cables) lift_off = lift_off || c.lift_off;
+  if (lift_off) {
+    std::vector<ex> angles;
+    std::vector<std::string> names;
+    for (size_t i = 0; i < nc; ++i)
+      for (size_t k = 0; k < mech.cables[i].path.size(); ++k)
+        if (mech.cables[i].path[k].kind == PathElement::Kind::Wrap) {
+          angles.push_back(m.cables[i].wrap_angles[k]);
+          names.push_back(cable_names[i] + "/" + mech.pulleys[mech.cables[i].path[k].pulley].name);
+        }
+    add("cable_wrap_angles",
+        "wrap angle of each wrapped pulley, rad: > 0 while the cable touches it, <= 0 (the "
+        "angle it would have if laid over it) where it has left",
+        column(angles), names);
+  }
+
   // centre of mass
   add("com", dim == 2 ? "total centre of mass (x, y), m" : "total centre of mass (x, y, z), m",
       column(m.com), axes);

@@ -1,4 +1,5 @@
 #include "compiler/model/differentiate.h"
+#include "compiler/model/positive_step.h"
 
 namespace sinew {
 
@@ -62,6 +63,8 @@ class Differentiator {
       return (x * dy - y * dx) / (x * x + y * y);
     }
     if (e.nops() != 1) return e.diff(x_);
+    // selects a cable's active path: constant between switches (positive_step.h)
+    if (serial == positive_step_SERIAL::serial) return 0;
     const ex& a = e.op(0);
     const ex da = d(a);
     if (da.is_zero()) return 0;

@@ -56,11 +56,20 @@ struct CableSegment {
   Vec start, end;       // world tangent points, m (for drawing)
 };
 
+// With lift-off (a wrap: when_touching in the path) every quantity is the sum over the
+// candidate paths of its 0/1 condition times the candidate's value (cable_geometry.cpp).
 struct CableGeometry {
+  // one per pair of consecutive path elements; under lift-off the piece leaving element k
+  // on the active path (a point where the cable has left pulley k)
   std::vector<CableSegment> segments;
   std::vector<GiNaC::ex> wraps;        // per path element: r * wrap angle (0 at the ends), m
+  // per path element: wrap angle, rad (0 at attachments). A pulley the cable has left gets
+  // the angle it would have if laid over it, <= 0: positive exactly while touching.
+  std::vector<GiNaC::ex> wrap_angles;
   std::vector<double> reference_wrap;  // wrap angle at reference_q, rad (report/checks)
   GiNaC::ex length;                    // total length l(q), m
+  bool lift_off = false;               // some wrap is when_touching
+  GiNaC::ex states = 1;                // sum of the candidates' conditions: 1 (a check)
 };
 
 struct SymbolicModel {

@@ -23,6 +23,7 @@ inline double ir_call(Fn fn, double a, double b) {
     case Fn::Abs: return std::fabs(a);
     case Fn::Sqrt: return std::sqrt(a);
     case Fn::Pow: return std::pow(a, b);
+    case Fn::Step: return a > 0 ? 1.0 : 0.0;
   }
   return NAN;
 }

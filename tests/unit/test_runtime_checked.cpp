@@ -202,7 +202,7 @@ pulleys:
   - {name: hub, body: ground, center: [0, 0.1], radius: r}
 cables:
   - name: cord
-    path: [{attach: ground, at: [0, 0.2]}, {pulley: hub, side: right}, {point: tip}]
+    path: [{attach: ground, at: [0, 0.2]}, {pulley: hub, side: right, wrap: always}, {point: tip}]
 )";
 
 TEST(RuntimeChecked, AttachmentInsideAPulleyThroughTheInterpretedBackend) {
