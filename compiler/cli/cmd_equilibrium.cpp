@@ -5,6 +5,7 @@
 // equilibrium, 3 when the solve did not converge or gives no physical equilibrium.
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <memory>
 
 #include "compiler/cli/cli_util.h"
@@ -18,7 +19,7 @@ namespace {
 struct Opts {
   std::string spec, guess;
   std::vector<std::string> set, cable;
-  bool json = false;
+  bool json = false, respect_ranges = false;
 };
 
 constexpr int kNoEquilibrium = 3;
@@ -41,6 +42,15 @@ void print_text(const StaticSession& s, const EquilibriumResult& r) {
   if (const auto& sup = s.statics->info().support_x)
     std::cout << ", x " << (r.com_over_support.value_or(false) ? "over" : "NOT over")
               << " the support [" << (*sup)[0] << ", " << (*sup)[1] << "]";
+  for (const ActiveBound& b : r.active_bounds)
+    std::cout << "\n" << b.coordinate << " held at its " << b.side << " bound " << b.value
+              << " (the stop exerts " << format_number(b.reaction) << ")";
+  if (r.q_solver.size() > 0) std::cout << "\n(angles wrapped for reading; as solved:" << [&] {
+      std::ostringstream o;
+      o << std::setprecision(10);
+      for (int i = 0; i < r.q_solver.size(); ++i) o << ' ' << r.q_solver[i];
+      return o.str();
+    }() << ")";
   std::cout << "\nresidual = " << format_number(r.residual) << ", iterations = " << r.iterations
             << "\n"
             << r.message << '\n';
@@ -53,7 +63,18 @@ int run(const Opts& o) {
       o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
 
   EquilibriumResult r;
-  if (m.inextensible_cables().empty()) {
+  if (o.respect_ranges && !s.ranges.any())
+    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+              << " has a range; solving without bounds\n";
+  if (o.respect_ranges && s.ranges.any()) {
+    EquilibriumInput in;
+    in.p = s.p;
+    in.target_lengths = m.inextensible_cables().empty() ? Eigen::VectorXd(0)
+                                                        : held_lengths(s, o.cable);
+    if (m.inextensible_cables().empty() && !o.cable.empty()) held_lengths(s, o.cable);
+    in.q0 = q0;
+    r = solve_bounded_equilibrium(m, in, s.ranges);
+  } else if (m.inextensible_cables().empty()) {
     if (!o.cable.empty()) held_lengths(s, o.cable);  // reports the unknown or elastic cable
     std::cerr << "sinew: " << m.kernels().name()
               << " has no inextensible cable: solving for a critical point of the potential\n";
@@ -66,6 +87,7 @@ int run(const Opts& o) {
     in.F0 = tension_guess(s, q0, s.p);
     r = solve_equilibrium(m, in);
   }
+  review_equilibrium(s, q0, r);
   for (const std::string& w : r.warnings) std::cerr << "sinew: warning: " << w << '\n';
   if (!r.converged)
     std::cerr << "sinew: no equilibrium found: " << r.message << '\n';
@@ -91,6 +113,9 @@ Command add_equilibrium(CLI::App& app) {
                   "its length at reference_q)");
   sub->add_option("--guess", o->guess,
                   "initial configuration, comma-separated (default: reference_q)");
+  sub->add_flag("--respect-ranges", o->respect_ranges,
+                "solve with the joints' ranges as bounds (a local minimum of the potential "
+                "on the box, SLSQP) and report the coordinates held at a bound");
   sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");
   return {sub, [o] { return run(*o); }};
 }

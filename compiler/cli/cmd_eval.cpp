@@ -86,6 +86,8 @@ int run_eval(const EvalArgs& o, const Session& s, std::ostream& out, std::ostrea
     }
   }
   err << "sinew: " << m.name() << "." << o.kernel << " (" << m.backend() << ")\n";
+  const std::vector<std::string> warnings = switch_warnings(s, in.q, s.p);
+  for (const std::string& w : warnings) err << "sinew: warning: " << w << '\n';
 
   if (o.json) {
     nlohmann::json v;
@@ -98,6 +100,7 @@ int run_eval(const EvalArgs& o, const Session& s, std::ostream& out, std::ostrea
                                         value.begin() + (r + 1) * sh.cols));
     }
     nlohmann::json j = {{"kernel", o.kernel}, {"shape", {sh.rows, sh.cols}}, {"value", v}};
+    if (!warnings.empty()) j["warnings"] = warnings;
     out << j.dump() << '\n';
     return 0;
   }

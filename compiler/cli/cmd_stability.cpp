@@ -138,12 +138,29 @@ int run(const Opts& o) {
                  "residual| = "
               << format_number(residual) << "); the verdict is about H at q only\n";
 
+  // the joint ranges and the lift-off switches: the verdict is about q as given
+  std::vector<std::string> warnings;
+  {
+    const std::vector<double> qv(q.data(), q.data() + q.size()),
+        pv(s.p.data(), s.p.data() + s.p.size());
+    warnings = switch_warnings(s.session, qv, pv);
+  }
+  const Eigen::VectorXd q_report = wrap_for_report(s.ranges, q, s.reference_q);
+  const std::vector<std::string> outside = outside_ranges(s.ranges, q_report);
+  for (const std::string& w : warnings) std::cerr << "sinew: warning: " << w << '\n';
+  for (const std::string& o : outside)
+    std::cerr << "sinew: not a valid configuration: " << o << '\n';
+
   std::vector<std::string> order_names;
   for (int i : st.order) order_names.push_back(s.q_names()[i]);
   if (o.json) {
     nlohmann::json j = to_json(st);
     j["coordinates"] = s.q_names();
-    j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+    j["q"] = std::vector<double>(q_report.data(), q_report.data() + q_report.size());
+    if (q_report != q) j["q_given"] = std::vector<double>(q.data(), q.data() + q.size());
+    j["valid"] = outside.empty();
+    if (!outside.empty()) j["outside_range"] = outside;
+    j["warnings"] = warnings;
     j["order_names"] = order_names;
     j["min_eigenvalue"] = st.min_eigenvalue;
     j["hessian"] = matrix_rows(H);
@@ -166,6 +183,7 @@ int run(const Opts& o) {
   std::cout << "eigenvalues:";
   for (int i = 0; i < st.eigenvalues.size(); ++i) std::cout << ' ' << st.eigenvalues[i];
   std::cout << '\n' << (st.stable ? "stable: " : "NOT stable: ") << st.message << '\n';
+  for (const std::string& o : outside) std::cout << "NOT a valid configuration: " << o << '\n';
   return 0;
 }
 

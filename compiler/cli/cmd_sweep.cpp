@@ -343,6 +343,27 @@ int run(const Opts& o) {
       stability = false;
     }
   if (stability) add_stability(s, stiffness, r);
+  // ranges, wrapped angles, full turns and lift-off switches, point by point
+  int outside = 0, on_switch = 0, turned = 0;
+  for (SweepPoint& pt : r.points) {
+    const size_t before = pt.equilibrium.warnings.size();
+    review_equilibrium(s, base.q0, pt.equilibrium);
+    outside += pt.equilibrium.outside_range.empty() ? 0 : 1;
+    for (size_t w = before; w < pt.equilibrium.warnings.size(); ++w) {
+      const std::string& text = pt.equilibrium.warnings[w];
+      on_switch += text.find("lift-off switch") != std::string::npos;
+      turned += text.find("full turn") != std::string::npos;
+    }
+  }
+  if (outside)
+    std::cerr << "sinew: warning: " << outside
+              << " point(s) lie outside the joint ranges (\"outside_range\" in the JSON)\n";
+  if (on_switch)
+    std::cerr << "sinew: warning: " << on_switch
+              << " point(s) sit on a cable's lift-off switch (see the points' warnings)\n";
+  if (turned)
+    std::cerr << "sinew: warning: at " << turned
+              << " point(s) a coordinate turned more than a full turn from the start\n";
 
   std::cerr << "sinew: " << method << " sweep of " << qty.name << ": " << r.points.size()
             << " points, " << r.limit_points.size() << " limit point(s), " << r.branch_points.size()

@@ -1,6 +1,8 @@
 #include "compiler/cli/session.h"
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace sinew::cli {
 
@@ -46,6 +48,31 @@ Session open_session(const std::string& path, const std::map<std::string, double
     if (i >= 0) s.p[i] = value;
   }
   return s;
+}
+
+std::vector<std::string> switch_warnings(const Session& s, const std::vector<double>& q,
+                                         const std::vector<double>& p, double tol) {
+  const KernelModel& m = *s.model;
+  const int k = m.find("cable_wrap_angles");
+  if (k < 0) return {};
+  std::vector<double> angle(static_cast<size_t>(m.shape(k).size()));
+  m.eval(k, q.data(), nullptr, p.data(), angle.data());
+  std::vector<std::string> names;  // the kernel's rows: every wrap, cables in spec order
+  const Mechanism& mech = *s.spec.mech;
+  for (const Cable& c : mech.cables)
+    for (const PathElement& e : c.path)
+      if (e.kind == PathElement::Kind::Wrap) names.push_back(c.name + "' on pulley '" +
+                                                             mech.pulleys[e.pulley].name);
+  std::vector<std::string> out;
+  for (size_t i = 0; i < angle.size() && i < names.size(); ++i)
+    if (std::isfinite(angle[i]) && std::fabs(angle[i]) <= tol) {
+      std::ostringstream w;
+      w << "cable '" << names[i] << "' is on its lift-off switch (wrap angle " << angle[i]
+        << " rad): the cable is about to leave or meet the pulley, the length is C1 there but "
+           "its curvature jumps, so stiffness and stability hold on one side only";
+      out.push_back(w.str());
+    }
+  return out;
 }
 
 ModelLabels labels_of(const KernelSet& ks) {

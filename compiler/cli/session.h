@@ -38,6 +38,13 @@ std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
 // (runtime/checked_eval.h).
 ModelLabels labels_of(const KernelSet& ks);
 
+// Warnings for a configuration on a lift-off switch: every wrap (cable_wrap_angles, models
+// with a wrap: when_touching) whose angle is within tol rad of 0, where the cable is about
+// to leave or meet its pulley and the length's curvature (the stiffness) jumps. Empty for
+// models without the kernel or with a non-finite angle.
+std::vector<std::string> switch_warnings(const Session& s, const std::vector<double>& q,
+                                         const std::vector<double>& p, double tol = 1e-6);
+
 // ---- sinew eval (cmd_eval.cpp) ----------------------------------------------------------
 // The command line of `sinew eval`, split from running it so that the argument fuzzer
 // (fuzz/fuzz_eval_args.cpp) can drive the same parsing and checks on a fixed model.

@@ -1,6 +1,7 @@
 #include "compiler/cli/static_session.h"
 
 #include <iostream>
+#include <limits>
 
 #include "compiler/cli/cli_util.h"
 #include "compiler/mechanism/expr.h"
@@ -64,7 +65,42 @@ StaticSession open_static_session(const std::string& path, const std::vector<std
   s.reference_q = Eigen::VectorXd::Zero(s.statics->nq());
   for (int i = 0; i < s.statics->nq() && i < static_cast<int>(ref.size()); ++i)
     s.reference_q[i] = ref[i];
+  const int nq = s.statics->nq();
+  const double inf = std::numeric_limits<double>::infinity();
+  s.ranges.lo = Eigen::VectorXd::Constant(nq, -inf);
+  s.ranges.hi = Eigen::VectorXd::Constant(nq, inf);
+  s.ranges.angle.assign(static_cast<size_t>(nq), false);
+  s.ranges.names = s.q_names();
+  for (int i = 0; i < nq && i < static_cast<int>(s.mech().coords.size()); ++i) {
+    const Coordinate& c = s.mech().coords[i];
+    s.ranges.angle[i] = c.unit == "rad";
+    if (c.has_range) s.ranges.lo[i] = c.range_lo, s.ranges.hi[i] = c.range_hi;
+  }
   return s;
+}
+
+void review_equilibrium(const StaticSession& s, const Eigen::VectorXd& start,
+                        EquilibriumResult& r) {
+  if (r.q.size() != s.statics->nq()) return;
+  for (const std::string& w : full_turn_warnings(s.ranges, start, r.q)) r.warnings.push_back(w);
+  const std::vector<double> q(r.q.data(), r.q.data() + r.q.size()),
+      p(r.p.data(), r.p.data() + r.p.size());
+  if (r.p.size() == s.statics->np())
+    for (const std::string& w : switch_warnings(s.session, q, p)) r.warnings.push_back(w);
+  const Eigen::VectorXd wrapped = wrap_for_report(s.ranges, r.q, s.reference_q);
+  if (wrapped != r.q) {
+    r.q_solver = r.q;
+    r.q = wrapped;
+  }
+  if (!r.converged) return;
+  r.outside_range = outside_ranges(s.ranges, r.q);
+  if (!r.outside_range.empty()) {
+    r.valid = false;
+    std::string list;
+    for (const std::string& o : r.outside_range) list += (list.empty() ? "" : "; ") + o;
+    r.message += "; outside the joint ranges: " + list +
+                 " (--respect-ranges solves with the ranges as bounds)";
+  }
 }
 
 Eigen::VectorXd parse_configuration(const StaticSession& s, const std::string& text,

@@ -13,6 +13,7 @@
 
 #include "compiler/cli/session.h"
 #include "runtime/analysis/equilibrium.h"
+#include "runtime/analysis/joint_ranges.h"
 #include "runtime/analysis/static_model.h"
 
 namespace sinew::cli {
@@ -28,6 +29,7 @@ struct StaticSession {
   Eigen::VectorXd p;                  // np kernel parameters, --set applied
   Eigen::VectorXd reference_q;        // nq, the spec's reference_q (zeros when not given)
   std::map<std::string, double> set;  // the --set assignments as given
+  JointRanges ranges;                 // the joints' 'range' per coordinate (+-inf: none)
 
   const Mechanism& mech() const { return *session.spec.mech; }
   const KernelModel& kernels() const { return *session.model; }
@@ -71,6 +73,13 @@ Eigen::MatrixXd cable_stiffness(const StaticSession& s, const std::map<int, doub
 // with forces of the right size instead of 0.
 Eigen::VectorXd tension_guess(const StaticSession& s, const Eigen::VectorXd& q0,
                               const Eigen::VectorXd& p);
+
+// What every analysis says about a configuration it reports: the angles wrapped for
+// reading (wrap_for_report; q_solver keeps the solver's values when they differ), a
+// coordinate outside its range makes the result invalid (outside_range, message), an angle
+// more than a full turn from `start` and a wrap on its lift-off switch are warnings.
+void review_equilibrium(const StaticSession& s, const Eigen::VectorXd& start,
+                        EquilibriumResult& r);
 
 // The equilibrium as JSON: result_json's shape plus "coordinates" (names of q). When the
 // solve did not converge, "q" is null and the last iterate is under "last_iterate".

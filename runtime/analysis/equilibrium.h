@@ -64,6 +64,14 @@ struct CableTension {
   bool slack = false;  // removed by the solver because it would push
 };
 
+// A coordinate held on a bound of its joint range (solve_bounded_equilibrium).
+struct ActiveBound {
+  std::string coordinate;
+  std::string side;     // "lower" or "upper"
+  double value = 0;     // the bound, rad or m
+  double reaction = 0;  // what the stop exerts on the coordinate, N*m (or N)
+};
+
 struct EquilibriumResult {
   Eigen::VectorXd q;                      // nq
   std::vector<CableTension> tensions;     // every cable, spec order
@@ -77,6 +85,10 @@ struct EquilibriumResult {
   std::vector<std::string> warnings;
   std::vector<std::string> slack_cables;  // tension-only cables the solver removed
   Eigen::VectorXd p;                      // p at the solution: F_ filled, active_ as used
+  // Filled where the caller knows the joint ranges (joint_ranges.h, the command line):
+  std::vector<std::string> outside_range;  // "q1 = 2.1 rad is outside its range [..]"
+  std::vector<ActiveBound> active_bounds;  // bounded solve: coordinates held at a bound
+  Eigen::VectorXd q_solver;  // q as the solver left it, when q above is wrapped (else empty)
 };
 
 // Solves for q and the inextensible cables' tensions. Never throws on non-convergence (see

@@ -31,6 +31,18 @@ nlohmann::json to_json(const EquilibriumResult& r) {
   j["message"] = r.message;
   j["warnings"] = r.warnings;
   j["slack_cables"] = r.slack_cables;
+  // only where ranges or wrapping played a part, so other documents keep their shape
+  if (!r.outside_range.empty()) j["outside_range"] = r.outside_range;
+  if (!r.active_bounds.empty()) {
+    nlohmann::json b = nlohmann::json::array();
+    for (const ActiveBound& a : r.active_bounds)
+      b.push_back({{"coordinate", a.coordinate},
+                   {"side", a.side},
+                   {"value", number(a.value)},
+                   {"reaction", number(a.reaction)}});
+    j["active_bounds"] = b;
+  }
+  if (r.q_solver.size() > 0) j["q_solver"] = array(r.q_solver);
   return j;
 }
 

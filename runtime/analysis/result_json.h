@@ -2,7 +2,9 @@
 // command line write:
 //   equilibrium: {"q", "tensions" {cable: N}, "com" [x, y], "com_over_support" (bool or
 //                 null when unknown), "residual", "iterations", "converged", "valid",
-//                 "message", "warnings", "slack_cables"}
+//                 "message", "warnings", "slack_cables"; where they apply "outside_range"
+//                 [text], "active_bounds" [{"coordinate", "side", "value", "reaction"}],
+//                 "q_solver" (q before the angles were wrapped)}
 //   stability:   {"minors", "order", "eigenvalues", "stable", "symmetric", "message"}
 //   sweep:       {"quantity", "points": [equilibrium + "value" (+ "stable", "min_eigenvalue")],
 //                 "limit_points", "branch_points": [{"value", "x", "after_point"}],

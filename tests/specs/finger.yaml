@@ -3,17 +3,18 @@
 # q2 axis) to the distal link. At q = 0 the links stand upright and the cable runs straight
 # up along x = r, touching both pulleys with wrap angle 0: the wrap angle on p0 is q1 and on
 # p1 is q2 while both touch. For q1 < 0 or q2 < 0 the cable leaves that pulley (wrap:
-# when_touching, the default). Gravity along -x pulls the finger towards q > 0.
+# when_touching, the default). The finger hangs: gravity is along +y (the drawings turn it
+# upside down), so q = 0 is its rest without the cable; the stretched flexor pulls it to q < 0.
 model: finger
 planar: true
-gravity: [-9.81, 0]
+gravity: [0, 9.81]
 reference_q: [0.3, 0.3]
 parameters:
   r: 0.008
   l1: 0.05
   l2: 0.04
-  K: {value: 2000, unit: N/m}
-  l_v: {value: 0.121, unit: m}
+  K: {value: 200, unit: N/m}
+  l_v: {value: 0.118, unit: m}
 bodies:
   - name: proximal
     parent: ground
