@@ -77,21 +77,8 @@ json run_json(const std::string& args, int status) {
   }
 }
 
-// the finger with 'range: [0, 1.6]' on both joints and K symbolic (for a sweep)
-std::string finger_with_ranges() {
-  std::string yaml = read_file(fs::path(SINEW_SOURCE_DIR) / "tests/specs/finger.yaml");
-  auto replace = [&](const std::string& a, const std::string& b) {
-    const size_t at = yaml.find(a);
-    EXPECT_NE(at, std::string::npos) << a;
-    if (at != std::string::npos) yaml.replace(at, a.size(), b);
-  };
-  replace("joint: {name: q1}", "joint: {name: q1, range: [0, 1.6]}");
-  replace("joint: {name: q2, at: [0, l1]}", "joint: {name: q2, at: [0, l1], range: [0, 1.6]}");
-  replace("K: {value: 200, unit: N/m}", "K: {value: 200, unit: N/m, symbolic: true}");
-  const fs::path path = g_tmp / "finger_ranges.yaml";
-  std::ofstream(path) << yaml;
-  return quote(path.string());
-}
+// the finger with range [0, 1.6] rad on both joints and K symbolic (for a sweep)
+std::string finger_with_ranges() { return "tests/specs/finger_ranges.yaml"; }
 
 constexpr const char* kFinger = "tests/specs/finger.yaml";
 // the finger at q = 0: l = 0.03 + l1 + l2 = 0.12 m, rest length 0.118 m, K = 200 N/m, r = 8 mm
