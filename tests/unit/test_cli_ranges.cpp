@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "compiler/mechanism/resolve.h"
 #include "runtime/analysis/joint_ranges.h"
 
 namespace {
@@ -197,6 +198,26 @@ TEST(JointRanges, WrapForReportMovesAnglesByWholeTurnsOnly) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0], "a = 2 rad is outside its range [-0.5, 1.5]");
   EXPECT_EQ(full_turn_warnings(r, ref, q).size(), 2u);  // a and b, by about two turns
+}
+
+TEST(JointRanges, AFloatingJointTakesRangesPerCoordinateByRoleOrName) {
+  const Mechanism m = parse_mechanism(R"(model: m
+planar: true
+parameters:
+  h: 0.3
+bodies:
+  - name: torso
+    parent: ground
+    joint: {name: base, type: planar_floating, names: [bx, by, bth],
+            range: {theta: [-1, 1], by: [0, 2 * h]}}
+)",
+                                      "floating.yaml");
+  ASSERT_EQ(m.coords.size(), 3u);
+  EXPECT_FALSE(m.coords[0].has_range);
+  EXPECT_TRUE(m.coords[1].has_range);
+  EXPECT_DOUBLE_EQ(m.coords[1].range_hi, 0.6);  // an expression of a parameter
+  EXPECT_TRUE(m.coords[2].has_range);
+  EXPECT_DOUBLE_EQ(m.coords[2].range_lo, -1.0);
 }
 
 }  // namespace
