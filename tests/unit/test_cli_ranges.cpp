@@ -85,7 +85,8 @@ constexpr const char* kFinger = "tests/specs/finger.yaml";
 // the finger at q = 0: l = 0.03 + l1 + l2 = 0.12 m, rest length 0.118 m, K = 200 N/m, r = 8 mm
 constexpr double kTensionAtZero = 200 * (0.12 - 0.118), kR = 0.008;
 
-TEST(CliRanges, FingerEquilibriumIsTheBowstringAndIsValidWithoutRanges) {
+// (one test per spec: each test process JIT-compiles its spec once, in its own cache)
+TEST(CliRanges, FingerEquilibriumIsTheBowstringAndEvalWarnsOnASwitch) {
   const json j = run_json(std::string("equilibrium ") + kFinger + " --json", 0);
   EXPECT_TRUE(j.at("valid").get<bool>());
   EXPECT_FALSE(j.contains("outside_range"));
@@ -102,9 +103,17 @@ TEST(CliRanges, FingerEquilibriumIsTheBowstringAndIsValidWithoutRanges) {
   const double ty = 0.05 * std::cos(q1) + kR * std::sin(a) + 0.04 * std::cos(a);
   const json l = run_json(std::string("eval ") + kFinger + " cable_lengths --json --q " + at, 0);
   EXPECT_NEAR(l.at("value")[0].get<double>(), std::hypot(tx - kR, ty + 0.03), 1e-12);
+
+  // eval warns on a switch (q1 = 0: the wrap angle on p0), not off it
+  const json e = run_json(std::string("eval ") + kFinger + " cable_lengths --q 0,0.3 --json", 0);
+  ASSERT_TRUE(e.contains("warnings"));
+  EXPECT_NE(e.at("warnings")[0].get<std::string>().find("'p0'"), std::string::npos);
+  EXPECT_FALSE(
+      run_json(std::string("eval ") + kFinger + " cable_lengths --q 0.2,0.3 --json", 0)
+          .contains("warnings"));
 }
 
-TEST(CliRanges, OutsideARangeIsNotValidAndNamesTheCoordinate) {
+TEST(CliRanges, OutsideARangeIsNotValidAndRespectRangesHoldsTheJointsOnTheirStops) {
   const std::string spec = finger_with_ranges();
   const Outcome r = sinew("equilibrium " + spec + " --json");
   EXPECT_EQ(r.status, 3) << r.err;
@@ -122,37 +131,35 @@ TEST(CliRanges, OutsideARangeIsNotValidAndNamesTheCoordinate) {
                           0);
   EXPECT_FALSE(s.at("valid").get<bool>());
   EXPECT_EQ(s.at("outside_range").size(), 1u);
-}
 
-TEST(CliRanges, RespectRangesHoldsBothJointsOnTheirStopsWithTheCableTorque) {
-  const json j = run_json("equilibrium " + finger_with_ranges() + " --respect-ranges --json", 0);
-  EXPECT_TRUE(j.at("valid").get<bool>()) << j.dump();
-  EXPECT_NEAR(j.at("q")[0].get<double>(), 0, 1e-9);
-  EXPECT_NEAR(j.at("q")[1].get<double>(), 0, 1e-9);
-  EXPECT_NEAR(j.at("tensions").at("flexor").get<double>(), kTensionAtZero, 1e-9);
-  ASSERT_EQ(j.at("active_bounds").size(), 2u) << j.dump();
-  for (const json& b : j.at("active_bounds")) {
-    EXPECT_EQ(b.at("side"), "lower");
+  // --respect-ranges: both joints on their stops, carrying the cable's torque
+  const json b = run_json("equilibrium " + finger_with_ranges() + " --respect-ranges --json", 0);
+  EXPECT_TRUE(b.at("valid").get<bool>()) << b.dump();
+  EXPECT_NEAR(b.at("q")[0].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(b.at("q")[1].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(b.at("tensions").at("flexor").get<double>(), kTensionAtZero, 1e-9);
+  ASSERT_EQ(b.at("active_bounds").size(), 2u) << b.dump();
+  for (const json& a : b.at("active_bounds")) {
+    EXPECT_EQ(a.at("side"), "lower");
     // at q = 0 both wraps are 0 and the moment arms are r: the stop carries T r
-    EXPECT_NEAR(b.at("reaction").get<double>(), kTensionAtZero * kR, 1e-9) << b.dump();
+    EXPECT_NEAR(a.at("reaction").get<double>(), kTensionAtZero * kR, 1e-9) << a.dump();
   }
   // on both lift-off switches: said
-  std::string warnings = j.at("warnings").dump();
+  const std::string warnings = b.at("warnings").dump();
   EXPECT_NE(warnings.find("pulley 'p0' is on its lift-off switch"), std::string::npos);
   EXPECT_NE(warnings.find("pulley 'p1' is on its lift-off switch"), std::string::npos);
-}
 
-TEST(CliRanges, SweepReportsEveryPointOutsideTheRange) {
-  const Outcome r = sinew("sweep " + finger_with_ranges() +
+  // a sweep reports every point outside the range
+  const Outcome sw = sinew("sweep " + finger_with_ranges() +
                           " --vary K=100:300:3 --method natural --json -");
-  const json j = json::parse(r.out);
-  ASSERT_EQ(j.at("points").size(), 4u) << r.err;
-  for (const json& p : j.at("points")) {
+  const json sj = json::parse(sw.out);
+  ASSERT_EQ(sj.at("points").size(), 4u) << sw.err;
+  for (const json& p : sj.at("points")) {
     EXPECT_FALSE(p.at("valid").get<bool>());
     ASSERT_TRUE(p.contains("outside_range")) << p.dump();
     EXPECT_EQ(p.at("outside_range")[0].get<std::string>().rfind("q2 = ", 0), 0u);
   }
-  EXPECT_NE(r.err.find("4 point(s) lie outside the joint ranges"), std::string::npos) << r.err;
+  EXPECT_NE(sw.err.find("4 point(s) lie outside the joint ranges"), std::string::npos) << sw.err;
 }
 
 TEST(CliRanges, ALongCableOnTheQuailLegIsReportedWrappedAndTheTurnsAreSaid) {
@@ -167,15 +174,6 @@ TEST(CliRanges, ALongCableOnTheQuailLegIsReportedWrappedAndTheTurnsAreSaid) {
     EXPECT_NEAR(turns, std::round(turns), 1e-9);
   }
   EXPECT_NE(j.at("warnings").dump().find("more than a full turn"), std::string::npos);
-}
-
-TEST(CliRanges, EvalWarnsOnASwitch) {
-  const json j = run_json(std::string("eval ") + kFinger + " cable_lengths --q 0,0.3 --json", 0);
-  ASSERT_TRUE(j.contains("warnings"));
-  EXPECT_NE(j.at("warnings")[0].get<std::string>().find("'p0'"), std::string::npos);
-  EXPECT_FALSE(
-      run_json(std::string("eval ") + kFinger + " cable_lengths --q 0.2,0.3 --json", 0)
-          .contains("warnings"));
 }
 
 TEST(JointRanges, WrapForReportMovesAnglesByWholeTurnsOnly) {
