@@ -40,6 +40,7 @@ POSE_STYLES = {
 SERIES_STYLES = ("line", "points", "dashed")
 POSE_LAYOUTS = ("overlay", "grid")
 GRID_MAX_COLS = 4
+LEGEND_INSIDE_MAX = 4  # a panel legend with more entries goes outside, right of the axes
 
 
 class InputError(Exception):
@@ -348,7 +349,10 @@ def figure_poses(fig_node, title):
         fig.tight_layout()
         return fig
 
-    rows = math.ceil(len(poses) / GRID_MAX_COLS)
+    columns = fig_node.number("columns")
+    if columns is not None and (columns != int(columns) or not 1 <= columns <= GRID_MAX_COLS):
+        fig_node.fail(f"must be a whole number from 1 to {GRID_MAX_COLS}", "columns")
+    rows = math.ceil(len(poses) / (int(columns) if columns else GRID_MAX_COLS))
     cols = math.ceil(len(poses) / rows)  # balance: 5 poses -> 2 x 3, not 4 + 1
     panel_w = 6.8 / cols if cols > 1 else 3.0
     panel_h = min(max(panel_w * aspect, 1.5), 4.0)
@@ -427,7 +431,10 @@ def draw_panel(ax, node):
     ax.grid(True, which="major")
     ax.set_axisbelow(True)
     ax.tick_params(direction="out", length=3)
-    if labelled > 1:
+    if labelled > LEGEND_INSIDE_MAX:
+        # many entries would cover the curves: put them beside the axes
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    elif labelled > 1:
         ax.legend(loc="best")
 
 

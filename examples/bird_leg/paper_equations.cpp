@@ -15,6 +15,18 @@ double l4(double q4, bool printed_eq6) {
   return std::sqrt(la * la - r_g * r_g) + r_g * a4;
 }
 
+double dl4_eq14(double q4) {
+  const double c = std::cos(q4), s = std::sin(q4);
+  const double la = std::sqrt(l_c * l_c + L_at * L_at + l_at * l_at - 2 * l_c * l_at * c -
+                              2 * l_c * L_at * s);                        // eq 5
+  const double dla = (2 * l_c * l_at * s - 2 * l_c * L_at * c) / (2 * la);  // eq 16
+  const double U = l_c - l_at * c - L_at * s, V = -l_at * s + L_at * c;  // eq 15
+  const double dU = l_at * s - L_at * c, dV = -l_at * c - L_at * s;      // eq 17
+  const double da4 = (dV * U - dU * V) / (U * U + V * V) -
+                     r_g / (la * std::sqrt(la * la - r_g * r_g)) * dla;  // eq 17
+  return la / std::sqrt(la * la - r_g * r_g) * dla + r_g * da4;         // eq 14
+}
+
 static double variable_length_rd(const Eigen::Vector4d& q, double rd, bool printed_eq6) {
   return rd * q[0] - r_c * q[1] + r_g * q[2] + l4(q[3], printed_eq6);
 }
@@ -31,7 +43,7 @@ static double y_com(const Eigen::Vector4d& q, double rd) {
 }
 
 Equilibrium solve_eq18(double length, const Eigen::Vector4d& q0, double F0, double finger_radius,
-                       bool printed_eq6) {
+                       bool printed_eq6, Derivative derivative) {
   const double h = 1e-7;
   auto grad = [&](auto f, const Eigen::Vector4d& q) {
     Eigen::Vector4d g;
@@ -51,7 +63,9 @@ Equilibrium solve_eq18(double length, const Eigen::Vector4d& q0, double F0, doub
   sys.n = 5;
   sys.residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F) {
     const Eigen::Vector4d q = x.head<4>();
-    F.head<4>() = grad(y, q) + x[4] * grad(l, q);
+    Eigen::Vector4d dl = grad(l, q);
+    if (derivative == Derivative::printed_eq14_17) dl[3] = dl4_eq14(q[3]);
+    F.head<4>() = grad(y, q) + x[4] * dl;
     F[4] = l(q) - length;
   };
   sys.jacobian = [&](const Eigen::VectorXd& x, Eigen::MatrixXd& J) {

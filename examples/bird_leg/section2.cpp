@@ -82,6 +82,17 @@ void section2(Report& r) {
     r.row("qe[" + std::to_string(i + 1) + "] (rad)", kPaperQe[i], e.eq.q[i],
           "printed eqs re-solved: " + std::to_string(pe.q[i]));
   r.row("Fe / mg", kPaperFe, e.F, "printed eqs re-solved: " + std::to_string(pe.F));
+  // eq 17 as printed is the derivative of the corrected a_4: with it in the gradient and the
+  // printed eq 6 in the length, eq 18 no longer gives the paper's numbers
+  const paper::Equilibrium pe17 = paper::solve_eq18(kPaperLmeas, kMeasuredQ, 0.5, paper::r_d,
+                                                    true, paper::Derivative::printed_eq14_17);
+  r.row("Fe / mg, printed eqs with eq 14-17 for dl4/dq4", kPaperFe,
+        pe17.converged ? pe17.F : kNaN, "eq 17 differentiates the corrected eq 6");
+  r.json["printed_eqs"] = {{"l_meas", paper::variable_length(kMeasuredQ)},
+                           {"qe", to_std(pe.q)},
+                           {"Fe", pe.F},
+                           {"Fe_with_eq14_17", pe17.converged ? nlohmann::json(pe17.F)
+                                                              : nlohmann::json(nullptr)}};
   r.row("x_CoM(qe) (m), over the toes", 0.0, e.eq.com.x(), "paper: 'very close to zero'");
   r.json["qe"] = to_std(e.eq.q);
   r.json["Fe"] = e.F;
@@ -95,22 +106,34 @@ void section2(Report& r) {
   // ---- Fig. 6: four other cable lengths ---------------------------------------------------
   nlohmann::json fig6 = nlohmann::json::array();
   nlohmann::json fig6_poses = nlohmann::json::array();
+  nlohmann::json printed_fig6 = nlohmann::json::array();
   for (int c = 0; c < 4; ++c) {
-    const double target = L_meas + (kFig6Length[c] - kPaperLmeas);
-    const Solved s = solve(leg, p, target, e.eq.q, e.F);
+    // the paper's offsets from its measured length, applied to ours: l - l0 = l_meas + dl
+    const double length = l_meas + (kFig6Length[c] - kPaperLmeas);
+    const Solved s = solve(leg, p, L_meas + (length - l_meas), e.eq.q, e.F);
     if (!s.eq.valid) r.failures.push_back("fig 6 case " + std::to_string(c) + ": " + s.eq.message);
-    fig6.push_back({{"length", kFig6Length[c]}, {"qe", to_std(s.eq.q)}, {"Fe", s.F}});
+    const std::string tag(1, static_cast<char>('a' + c));
+    fig6.push_back({{"case", tag},
+                    {"length", length},
+                    {"paper_length", kFig6Length[c]},
+                    {"qe", to_std(s.eq.q)},
+                    {"Fe", s.F},
+                    {"paper_Fe", kFig6F[c]}});
     const paper::Equilibrium pc = paper::solve_eq18(kFig6Length[c], kPaperQe, kFig6F[c]);
-    r.row("Fig 6" + std::string(1, static_cast<char>('a' + c)) + " F/mg (l-l0 = " +
-              std::to_string(kFig6Length[c]).substr(0, 6) + ")",
+    printed_fig6.push_back(pc.F);
+    r.row("Fig 6" + tag + " F/mg (paper l-l0 = " + std::to_string(kFig6Length[c]).substr(0, 6) +
+              ", ours " + std::to_string(length).substr(0, 6) + ")",
           kFig6F[c], s.F, "printed eqs re-solved: " + std::to_string(pc.F));
-    fig6_poses.push_back(pose_json(leg, s.eq.q, s.eq.p,
-                                   "(" + std::string(1, static_cast<char>('a' + c)) +
-                                       ") l-l0 = " + std::to_string(kFig6Length[c]).substr(0, 6) +
-                                       ", F/mg = " + std::to_string(s.F).substr(0, 6)));
+    nlohmann::json pose = pose_json(leg, s.eq.q, s.eq.p,
+                                    "(" + tag + ") l-l0 = " + std::to_string(length).substr(0, 6));
+    pose["text"] = "F/mg = " + std::to_string(s.F).substr(0, 5) + " (paper " +
+                   std::to_string(kFig6F[c]).substr(0, 5) + ")";
+    fig6_poses.push_back(pose);
   }
+  r.json["printed_eqs"]["fig6_Fe"] = printed_fig6;
   r.json["fig6"] = fig6;
   r.figures.push_back({{"id", "fig06_equilibria"}, {"kind", "poses"}, {"layout", "grid"},
+                       {"columns", 2},  // two heading lines per panel: too wide for four
                        {"title", "Equilibria for four cable lengths (Fig. 6)"},
                        {"poses", fig6_poses}});
 
@@ -124,9 +147,11 @@ void section2(Report& r) {
     double paper_F = pe.F;
     const int steps = 40;
     for (int i = 0; i <= steps; ++i) {
+      // the paper's l - l0 from 0.044 to 0.064; both models are solved at the same change
+      // from their own measured length, which is the figure's abscissa
       const double len = 0.044 + (0.064 - 0.044) * i / steps;
       const Solved s = solve(leg, p, L_meas + (len - kPaperLmeas), guess_q, guess_F);
-      x.push_back(len);
+      x.push_back(1000 * (len - kPaperLmeas));  // mm: metres crowd the ticks
       const bool ok = s.eq.valid;
       for (int j = 0; j < 4; ++j) q[j].push_back(ok ? s.eq.q[j] : kNaN);
       xcom.push_back(ok ? s.eq.com.x() : kNaN);
@@ -142,13 +167,13 @@ void section2(Report& r) {
       for (int j = 0; j < 4; ++j) pq[j].push_back(pp.converged ? pp.q[j] : kNaN);
       pF.push_back(pp.converged ? pp.F : kNaN);
       if (pp.converged) paper_guess = pp.q, paper_F = pp.F;
-      csv.push_back({len, q[0].back(), q[1].back(), q[2].back(), q[3].back(), xcom.back(),
+      csv.push_back({len - kPaperLmeas, l_meas + (len - kPaperLmeas), len, q[0].back(), q[1].back(), q[2].back(), q[3].back(), xcom.back(),
                      F.back(), minors[0].back(), minors[1].back(), minors[2].back(),
                      minors[3].back(), pq[0].back(), pq[1].back(), pq[2].back(), pq[3].back(),
                      pF.back()});
     }
     r.table("fig07_vs_cable_length",
-            {"l_minus_l0", "q1", "q2", "q3", "q4", "x_com", "F_over_mg", "minor1_K20000",
+            {"l_minus_l_meas", "l_minus_l0", "paper_l_minus_l0", "q1", "q2", "q3", "q4", "x_com", "F_over_mg", "minor1_K20000",
              "minor2_K20000", "minor3_K20000", "minor4_K20000", "paper_eq_q1", "paper_eq_q2",
              "paper_eq_q3", "paper_eq_q4", "paper_eq_F"},
             csv);
@@ -156,7 +181,7 @@ void section2(Report& r) {
     for (int j = 0; j < 4; ++j) {  // each coordinate and its printed-eq twin in one colour
       const std::string colour = "C" + std::to_string(j);
       nlohmann::json a = series("q" + std::to_string(j + 1), x, q[j]);
-      nlohmann::json b = series("q" + std::to_string(j + 1) + " (paper's printed eqs)", x, pq[j],
+      nlohmann::json b = series("q" + std::to_string(j + 1) + " (printed eqs)", x, pq[j],
                                 "dashed");
       a["color"] = b["color"] = colour;
       angles["series"].push_back(a);
@@ -167,11 +192,11 @@ void section2(Report& r) {
                                                                       "dashed")}}};
     for (int c = 0; c < 4; ++c)
       force["markers"].push_back(
-          {{"x", kFig6Length[c]}, {"y", kFig6F[c]}, {"label", c == 0 ? "paper Fig. 6" : ""}});
+          {{"x", 1000 * (kFig6Length[c] - kPaperLmeas)}, {"y", kFig6F[c]}, {"label", c == 0 ? "paper Fig. 6" : ""}});
     r.figures.push_back(
         {{"id", "fig07_vs_cable_length"}, {"kind", "curves"},
          {"title", "Equilibrium, CoM projection and cable force vs cable length (Fig. 7)"},
-         {"xlabel", "l - l0 (m)"},
+         {"xlabel", "l - l_meas (mm), l_meas: the length at the measured q"},
          {"panels",
           {angles,
            {{"ylabel", "x_CoM (m)"}, {"series", {series("x_CoM", x, xcom)}}, {"hlines", {0.0}}},
@@ -183,7 +208,7 @@ void section2(Report& r) {
                     {"hlines", {0.0}}});
     r.figures.push_back({{"id", "fig07b_minors_vs_cable_length"}, {"kind", "curves"},
                          {"title", "Leading principal minors of the Hessian, K = 20000 (sec 2.7)"},
-                         {"xlabel", "l - l0 (m)"}, {"panels", mp}});
+                         {"xlabel", "l - l_meas (mm)"}, {"panels", mp}});
   }
 
   // ---- 2.7: stability -------------------------------------------------------------------

@@ -167,9 +167,50 @@ void section3(Report& r) {
     csv.push_back({dl, q[0].back(), q[1].back(), q[2].back(), q[3].back(), F[0].back(),
                    F[1].back(), F[2].back(), minors[0].back(), minors[1].back(),
                    minors[2].back(), minors[3].back(), xcom.back()});
-    for (double shown : {-0.005, -0.003, -0.001, 0.0002})
-      if (ok && std::fabs(dl - shown) < 1e-9)
-        poses.push_back(pose_json(leg, pt.eq.q, pt.eq.p, "dl = " + std::to_string(shown).substr(0, 7)));
+    const double shown[4] = {-0.005, -0.003, -0.001, 0.001};  // the paper's Fig. 16 a)-d)
+    for (int c = 0; c < 4; ++c)
+      if (ok && std::fabs(dl - shown[c]) < 1e-9)
+        poses.push_back(pose_json(leg, pt.eq.q, pt.eq.p,
+                                  "(" + std::string(1, static_cast<char>('a' + c)) +
+                                      ") dl = " + std::to_string(shown[c]).substr(0, 6)));
+  }
+  {
+    // Fig. 16 d) is the sweep's last point, dl = +0.001. Where the taut equilibria end on
+    // the way there, bisect for the end and report the forces at it: the one that falls
+    // to zero is why there is no panel d) at the paper's dl.
+    const Point& d = pts[steps];
+    r.row("sec 3.3 Fig 16 d) dl = +0.001: taut equilibrium (1 = yes)", 1, d.ok ? 1 : 0,
+          d.ok ? "" : "no equilibrium with all three cables taut: see the next rows");
+    r.json["sec3"]["fig16d_taut"] = d.ok;
+    int last = zero;
+    while (last < steps && pts[last + 1].ok) ++last;
+    if (last < steps && pts[last].ok) {
+      double lo = -0.005 + 0.006 * last / steps, hi = -0.005 + 0.006 * (last + 1) / steps;
+      EquilibriumResult at_lo = pts[last].eq;
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const EquilibriumResult t = solve_critical_point(sm, leg.with(p, "l_v", lv0 + mid), at_lo.q);
+        bool taut = t.valid && t.slack_cables.empty();
+        for (const auto& ten : t.tensions) taut = taut && ten.tension > 0;
+        if (taut) lo = mid, at_lo = t;
+        else hi = mid;
+      }
+      int weakest = 0;
+      for (int j = 1; j < 3; ++j)
+        if (at_lo.tensions[j].tension < at_lo.tensions[weakest].tension) weakest = j;
+      r.row("sec 3.3 largest dl with the three cables taut (m)", 0.001, lo,
+            "the '" + cables[weakest] + "' force falls to 0 there");
+      r.json["sec3"]["taut_dl_max"] = lo;
+      if (!d.ok) {  // panel d) at the last taut equilibrium instead of the paper's +0.001
+        nlohmann::json pose = pose_json(leg, at_lo.q, at_lo.p,
+                                        "(d) dl = " + std::to_string(lo).substr(0, 8));
+        pose["text"] = "taut limit (paper: 0.001)";
+        poses.push_back(pose);
+      }
+      r.json["sec3"]["taut_dl_max_slack_cable"] = cables[weakest];
+      r.json["sec3"]["taut_dl_max_F"] = {at_lo.tensions[0].tension, at_lo.tensions[1].tension,
+                                         at_lo.tensions[2].tension};
+    }
   }
   r.table("fig13_three_ligaments_vs_rest_length",
           {"dl_v", "q1", "q2", "q3", "q4", "F_long", "F_finger", "F_ankle", "minor_q4",

@@ -3,7 +3,8 @@
 //  - the equilibrium closest to the Fig. 5 posture (absolute angles) with every ligament
 //    force >= 5 % of the weight (sec 4.1)
 //  - the smallest identical stiffness that makes the Hessian positive definite (sec 4.2),
-//    and the paper's remark that half of it on the two knee-hip ligaments also works
+//    and the paper's remark that half of it on the two knee-hip ligaments also works, checked
+//    at the paper's K = 60000 with the threshold of that split
 #include <cmath>
 #include <limits>
 
@@ -66,14 +67,21 @@ void section4(Report& r) {
   r.row("sec 4.2 smallest identical stiffness (N/m)", kPaperKmin, ms.exists ? ms.k : kNaN,
         "paper: K > 60000");
   const double K = ms.exists ? ms.k : kNaN;
-  // half on the knee-hip pair at 1.01 K_min: A + 1.01 K (B - B_kh / 2)
-  const StabilityResult half = analyse_stability(A + 1.01 * K * (B - 0.5 * B_kh));
-  r.row("sec 4.2 half stiffness on kh, kh2 still stable (1 = yes)", 1, half.stable ? 1 : 0,
+  // "A 2 times lower stiffness on K_kh = K_kh2 is also acceptable", read at the paper's
+  // stiffness: K on da and ak, K/2 on kh and kh2, i.e. A + K (B - B_kh / 2). Its threshold
+  // is the smallest K that makes that matrix positive definite.
+  const StabilityResult half = analyse_stability(A + kPaperKmin * (B - 0.5 * B_kh));
+  const MinStiffnessResult half_min = min_stiffness_for_definiteness(A, B - 0.5 * B_kh);
+  r.row("sec 4.2 K = 60000, K/2 on kh, kh2: stable (1 = yes)", 1, half.stable ? 1 : 0,
         "paper: 'also acceptable'");
+  r.row("sec 4.2 smallest K with K/2 on kh, kh2 (N/m)", kNaN,
+        half_min.exists ? half_min.k : kNaN, "");
   r.json["sec4"] = {{"qe", to_std(ce.q)},
                     {"F", to_std(ce.forces)},
                     {"K_min_identical", ms.exists ? nlohmann::json(ms.k) : nlohmann::json(nullptr)},
-                    {"half_knee_hip_stable", half.stable},
+                    {"half_knee_hip_stable_at_K60000", half.stable},
+                    {"K_min_half_knee_hip",
+                     half_min.exists ? nlohmann::json(half_min.k) : nlohmann::json(nullptr)},
                     {"objective", ce.objective}};
 
   // the elastic model with K = 1.5 K_min and rest lengths l - F/K keeps qe and is stable

@@ -6,6 +6,7 @@
 // lengths, finds every taut equilibrium from a grid of starts, and counts the stable ones.
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "examples/bird_leg/bird_leg.h"
 #include "runtime/analysis/equilibrium.h"
@@ -52,11 +53,16 @@ ScanResult scan(const std::string& spec) {
               const StabilityResult st = analyse_stability(sm.potential_hessian(e.q, e.p));
               if (st.stable) ++out.positive_definite;
               nlohmann::json& ex = st.stable ? out.example_stable : out.example_unstable;
-              if (ex.is_null())
-                ex = pose_json(leg, e.q, e.p,
-                               std::string(st.stable ? "stable" : "unstable") +
-                                   ": r_c = " + std::to_string(rc) + ", K = " +
-                                   std::to_string(static_cast<int>(K)));
+              if (ex.is_null()) {
+                ex = pose_json(leg, e.q, e.p, st.stable ? "stable" : "unstable");
+                std::ostringstream text;  // second heading line: short enough for a panel
+                text << "r_c = " << rc * 1000 << " mm, K = " << K << " N/m";
+                ex["text"] = text.str();
+                // the thigh's only named point is the ligament's insertion, 15 mm up: draw
+                // the bone on to the hip, where the mass sits (the spec's com)
+                const nlohmann::json knee = ex["joints"].back(), hip = ex["com"];
+                ex["lines"].push_back({knee[0], knee[1], hip[0], hip[1]});
+              }
             }
         }
   return out;
@@ -81,7 +87,7 @@ void section5(Report& r) {
     for (const nlohmann::json* ex : {&s.example_stable, &s.example_unstable})
       if (!ex->is_null()) {
         nlohmann::json pose = *ex;
-        pose["label"] = "s_c = " + std::string(key == "plus" ? "+1, " : "-1, ") +
+        pose["label"] = "s_c = " + std::string(key == "plus" ? "+1: " : "-1: ") +
                         pose["label"].get<std::string>();
         poses.push_back(pose);
       }

@@ -5,6 +5,14 @@
 // report the knee angle (tibia relative to femur), the transmission ratio d(knee)/d(alpha)
 // and the instantaneous centre of rotation (ICR) of the tibia relative to the femur.
 //
+// Table 1's bars make a Grashof linkage whose shortest bar is the one on the femur (CD): a
+// drag-link, which closes at every alpha_1 and has no dead point (checked over a full turn:
+// the loop Jacobian's smallest singular value is printed). What ends the knee's range is
+// geometric, not kinematic: the bars BC and AD stop crossing (their crossing point reaches a
+// pivot, C or D). The sweep reports the range over which the bars cross, the events that end
+// it (found by bisection), and where the crossing point of the bar lines (the ICR) leaves
+// bar AD, which is where an earlier version stopped and called a dead point.
+//
 // The ICR is computed twice, independently: geometrically, as the intersection of the bar
 // lines BC and AD (Kennedy's theorem for a four-bar whose ground link is the femur), and
 // kinematically, as the point of the tibia with zero velocity for a loop-consistent velocity
@@ -13,6 +21,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,8 +60,25 @@ struct KneeSample {
   double ratio = 0;         // d(knee)/d(alpha)
   Eigen::Vector2d icr;      // ICR of the tibia in the femur frame (origin at the hip), m
   double icr_check = 0;     // |geometric ICR - kinematic ICR|, m
+  double jacobian_sigma = 0;  // smallest singular value of the loop Jacobian (tibia, bar BC), m
   Eigen::Vector2d A, B, C, D;  // linkage points in the femur frame, m
   Eigen::VectorXd q;
+};
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Signed areas whose zeros end or change the crossed configuration, m^2. The bars BC and AD
+// cross (as segments) while line BC separates A from D and line AD separates B from C.
+struct Sides {
+  double A_BC, D_BC, B_AD, C_AD;
+  explicit Sides(const KneeSample& s)
+      : A_BC(cross2(s.C - s.B, s.A - s.B)), D_BC(cross2(s.C - s.B, s.D - s.B)),
+        B_AD(cross2(s.D - s.A, s.B - s.A)), C_AD(cross2(s.D - s.A, s.C - s.A)) {}
+  bool icr_on_ad() const { return A_BC * D_BC < 0; }  // bar lines meet between A and D
+  bool icr_on_bc() const { return B_AD * C_AD < 0; }  // ... and between B and C
+  bool bars_cross() const { return icr_on_ad() && icr_on_bc(); }
 };
 
 class KneeSweep {
@@ -67,8 +93,8 @@ class KneeSweep {
     options_.solver.tol = 1e-13;
   }
 
-  // The assembled knee at alpha, starting Newton from `guess`; nullopt at a dead point or
-  // where the loop cannot close.
+  // The assembled knee at alpha, starting Newton from `guess`; nullopt where the loop does
+  // not close or its Jacobian is singular (a dead point: none for this drag-link).
   std::optional<KneeSample> at(double alpha, Eigen::VectorXd guess) const {
     guess[ia_] = alpha;
     const AssemblyResult r = assemble(dm_, guess, p_, independent_, {}, options_);
@@ -78,11 +104,11 @@ class KneeSweep {
     s.q = r.q;
     s.knee = r.q[ia_] + r.q[it_];
     fill_points(s);
-    if (!crossed(s)) return std::nullopt;  // jumped to the open branch of the linkage
     // loop-consistent velocity with alpha_dot = 1, the other independent coordinates held
     const Eigen::MatrixXd J = dm_.constraint_jacobian(r.q, p_).topRows(2);
     Eigen::Matrix2d Jd;
     Jd << J(0, it_), J(0, ib_), J(1, it_), J(1, ib_);
+    s.jacobian_sigma = Jd.jacobiSvd().singularValues().minCoeff();
     const Eigen::Vector2d dep = Jd.fullPivLu().solve(-J.col(ia_));
     Eigen::VectorXd qd = Eigen::VectorXd::Zero(dm_.nq());
     qd[ia_] = 1;
@@ -123,14 +149,6 @@ class KneeSweep {
     s.B = world_point(s.q, 1);
     s.C = world_point(s.q, 2);
     s.D = world_point(s.q, 3);
-  }
-  static double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() * b.y() - a.y() * b.x();
-  }
-  // the bars BC and AD cross: A and D lie on opposite sides of the line BC
-  static bool crossed(const KneeSample& s) {
-    const double a = cross(s.C - s.B, s.A - s.B), d = cross(s.C - s.B, s.D - s.B);
-    return a * d < 0;
   }
   static Eigen::Vector2d bar_intersection(const KneeSample& s) {
     // B + u (C - B) = A + w (D - A)
@@ -187,22 +205,99 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
   const DynamicModel dm(*m.kernels, dynamic_model_info(*m.mech));
   const KneeSweep sweep(m, dm);
 
-  // sweep alpha both ways from the extended knee, continuing each solution from the last
+  // Grashof class of Table 1's bars (s + l against p + q, and which bar is the shortest)
+  auto bar = [&](const char* name) {  // the spec folds these into the kernels: read its values
+    const int i = m.mech->find_param(name);
+    if (i < 0) throw std::runtime_error(std::string("four_bar_biped.yaml has no '") + name + "'");
+    return m.mech->params[i].value;
+  };
+  const std::pair<const char*, double> bars[4] = {{"AB (tibia)", bar("l_a")},
+                                                  {"BC", bar("l_b")},
+                                                  {"CD (femur)", bar("l_c")},
+                                                  {"AD (actuated)", bar("l_d")}};
+  const auto [shortest, longest] = std::minmax_element(
+      std::begin(bars), std::end(bars), [](const auto& a, const auto& b) { return a.second < b.second; });
+  double sum = 0;
+  for (const auto& b : bars) sum += b.second;
+  const double s_plus_l = shortest->second + longest->second, p_plus_q = sum - s_plus_l;
+  std::string grashof;
+  if (s_plus_l > p_plus_q) grashof = "non-Grashof (triple rocker: every bar stops at dead points)";
+  else if (s_plus_l == p_plus_q) grashof = "change point (s + l = p + q)";
+  else if (shortest == &bars[2]) grashof = "Grashof drag-link (double crank): the shortest bar is the femur's, AD and BC turn fully, no dead point";
+  else if (shortest == &bars[0]) grashof = "Grashof double rocker (the shortest bar is the tibia's)";
+  else grashof = "Grashof crank-rocker (the shortest bar is pivoted on the femur)";
+
+  // Sweep alpha both ways from the extended knee over a full turn, continuing each solution
+  // from the last. The kept samples are those where the bars cross (the crossed
+  // configuration); each sign change of a side function is an event, located by bisection.
   const double step = 0.5 / kDeg;
+  struct Event {
+    double alpha, knee;
+    std::string what;
+  };
   std::vector<KneeSample> samples;
   std::vector<std::string> ends;
+  std::vector<Event> events;
+  double min_sigma = 1e9, icr_on_ad[2] = {0, 0}, folded_alpha = std::nan("");
+  Event crossed_end[2] = {{0, 0, ""}, {0, 0, ""}};  // where the bars stop crossing, each way
+  int assembled = 0, tried = 0;
+  const char* const reasons[4] = {
+      "A on line BC (the bar lines meet at A)",
+      "D on line BC: B, C, D aligned, the bar lines meet at pivot D",
+      "B on line AD (the bar lines meet at B)",
+      "C on line AD: D, A, C aligned, the bar lines meet at pivot C"};
+  auto side_values = [](const KneeSample& s) {
+    const Sides d(s);
+    return std::array<double, 4>{d.A_BC, d.D_BC, d.B_AD, d.C_AD};
+  };
   for (int dir : {-1, 1}) {
     std::vector<KneeSample> branch;
     Eigen::VectorXd guess = sweep.reference();
-    for (int k = dir < 0 ? 1 : 0; k * step <= M_PI; ++k) {
+    std::optional<KneeSample> last;
+    bool crossing = true, on_ad = true;
+    for (int k = dir < 0 ? 1 : 0; k * step <= 2 * M_PI + 1e-12; ++k) {
+      ++tried;
       const std::optional<KneeSample> s = sweep.at(dir * k * step, guess);
       if (!s) {
         ends.push_back("alpha_1 = " + std::to_string(dir * k * step * kDeg) +
-                       " deg: the loop no longer closes on the crossed branch (dead point)");
+                       " deg: the loop does not close (dead point)");
         break;
       }
+      ++assembled;
+      min_sigma = std::min(min_sigma, s->jacobian_sigma);
+      if (last && std::isnan(folded_alpha) && std::abs(s->knee) >= M_PI)
+        folded_alpha = s->alpha;  // the tibia's axis turns past the femur's
+      if (last) {
+        const auto a = side_values(*last), b = side_values(*s);
+        for (int f = 0; f < 4; ++f) {
+          if ((a[f] < 0) == (b[f] < 0)) continue;
+          // bisection on alpha for the zero of side function f
+          double lo = last->alpha, hi = s->alpha;
+          KneeSample at_lo = *last;
+          for (int it = 0; it < 50; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            const std::optional<KneeSample> t = sweep.at(mid, at_lo.q);
+            if (!t) break;
+            if ((side_values(*t)[f] < 0) == (a[f] < 0)) lo = mid, at_lo = *t;
+            else hi = mid;
+          }
+          events.push_back({at_lo.alpha, at_lo.knee, reasons[f]});
+        }
+      }
+      if (crossing && !Sides(*s).bars_cross()) {
+        crossing = false;
+        crossed_end[dir > 0] = events.back();
+        ends.push_back("alpha_1 = " + std::to_string(events.back().alpha * kDeg) +
+                       " deg, knee " + std::to_string(events.back().knee * kDeg) +
+                       " deg: the bars stop crossing (" + events.back().what + ")");
+      }
+      if (on_ad && !Sides(*s).icr_on_ad()) {
+        on_ad = false;
+        icr_on_ad[dir > 0] = events.back().alpha;
+      }
+      if (crossing) branch.push_back(*s);
       guess = s->q;
-      branch.push_back(*s);
+      last = s;
     }
     if (dir < 0) std::reverse(branch.begin(), branch.end());
     samples.insert(samples.end(), branch.begin(), branch.end());
@@ -211,6 +306,8 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
     std::cerr << "sinew: four-bar-kinematics: the knee does not assemble at the reference\n";
     return 1;
   }
+  std::sort(events.begin(), events.end(),
+            [](const Event& a, const Event& b) { return a.alpha < b.alpha; });
 
   double check = 0, knee_lo = 1e9, knee_hi = -1e9;
   for (const KneeSample& s : samples) {
@@ -235,10 +332,24 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
               << std::setw(12) << std::setprecision(3) << s.ratio << std::setprecision(2)
               << std::setw(10) << s.icr.x() * 1000 << std::setw(10) << s.icr.y() * 1000 << "\n";
   }
-  std::cout << "\nalpha_1 range [" << samples.front().alpha * kDeg << ", "
-            << samples.back().alpha * kDeg << "] deg, knee range [" << knee_lo * kDeg << ", "
-            << knee_hi * kDeg << "] deg (" << samples.size() << " assembled configurations)\n";
+  std::cout << "\ncrossed configuration (the bars cross): alpha_1 in [" << crossed_end[0].alpha * kDeg
+            << ", " << crossed_end[1].alpha * kDeg << "] deg, knee in [" << crossed_end[0].knee * kDeg
+            << ", " << crossed_end[1].knee * kDeg << "] deg (" << samples.size()
+            << " configurations in the table, knee " << knee_lo * kDeg << " to " << knee_hi * kDeg
+            << " deg)\n";
   for (const std::string& e : ends) std::cout << "end: " << e << "\n";
+  std::cout << "linkage: " << grashof << " (s + l = " << s_plus_l * 1000 << " mm, p + q = "
+            << p_plus_q * 1000 << " mm); assembled at " << assembled << " of " << tried
+            << " values of alpha_1 over a full turn each way, smallest singular value of the "
+               "loop Jacobian "
+            << min_sigma * 1000 << " mm\n";
+  std::cout << "the bar lines meet on bar AD (ICR between A and D) for alpha_1 in ["
+            << icr_on_ad[0] * kDeg << ", " << icr_on_ad[1] * kDeg
+            << "] deg; the tibia's axis folds onto the femur's (knee -180 deg) at alpha_1 = "
+            << folded_alpha * kDeg << " deg\n";
+  for (const Event& e : events)
+    std::cout << "event: alpha_1 = " << e.alpha * kDeg << " deg, knee " << e.knee * kDeg
+              << " deg: " << e.what << "\n";
   std::cout << "ICR at full extension: (" << extended.icr.x() * 1000 << ", "
             << extended.icr.y() * 1000 << ") mm, " << (extended.C.y() - extended.icr.y()) * 1000
             << " mm below the femur's line CD, " << (extended.icr.y() - extended.A.y()) * 1000
@@ -254,9 +365,29 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
   const nlohmann::json result = {
       {"paper", "four-bar-kinematics"},
       {"spec", "specs/four_bar_biped.yaml"},
-      {"alpha_range_deg", {samples.front().alpha * kDeg, samples.back().alpha * kDeg}},
-      {"knee_range_deg", {knee_lo * kDeg, knee_hi * kDeg}},
+      {"alpha_range_deg", {crossed_end[0].alpha * kDeg, crossed_end[1].alpha * kDeg}},
+      {"knee_range_deg", {crossed_end[0].knee * kDeg, crossed_end[1].knee * kDeg}},
+      {"knee_range_reason", "the bars BC and AD cross between these ends; at each end their "
+                            "crossing point reaches a femur pivot (C or D). The loop closes "
+                            "beyond: not a dead point"},
       {"ends", ends},
+      {"grashof", {{"class", grashof},
+                   {"shortest", shortest->first},
+                   {"longest", longest->first},
+                   {"s_plus_l_m", s_plus_l},
+                   {"p_plus_q_m", p_plus_q}}},
+      {"full_turn", {{"tried", tried},
+                     {"assembled", assembled},
+                     {"min_loop_jacobian_singular_value_m", min_sigma}}},
+      {"icr_on_ad_alpha_deg", {icr_on_ad[0] * kDeg, icr_on_ad[1] * kDeg}},
+      {"knee_folded_alpha_deg", std::isnan(folded_alpha) ? nlohmann::json(nullptr)
+                                                          : nlohmann::json(folded_alpha * kDeg)},
+      {"events", [&] {
+         nlohmann::json a = nlohmann::json::array();
+         for (const Event& e : events)
+           a.push_back({{"alpha_deg", e.alpha * kDeg}, {"knee_deg", e.knee * kDeg}, {"what", e.what}});
+         return a;
+       }()},
       {"icr_extended_mm", {extended.icr.x() * 1000, extended.icr.y() * 1000}},
       {"icr_check_max_m", check},
       {"samples", table}};

@@ -19,6 +19,7 @@
 
 #include "examples/bird_leg/paper_equations.h"
 #include "examples/reproduce.h"
+#include "tests/unit/doc_quotes.h"
 
 namespace sinew {
 namespace {
@@ -66,9 +67,12 @@ TEST_F(BirdLeg, EquilibriumSolvesThePapersCorrectedClosedForm) {
   ASSERT_TRUE(hand.converged);
   EXPECT_LT((hand.q - qe).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_NEAR(hand.F, Fe, 1e-6);
-  // Fig. 6 lengths too
+  // Fig. 6 lengths too: `length` is the l - l0 solved, the paper's offset from its measured
+  // length applied to ours; `paper_length` is the paper's label
   for (const auto& c : j()["fig6"]) {
-    const double len = c["length"].get<double>() - 0.0523 + j()["l_meas"].get<double>();
+    const double len = c["length"].get<double>();
+    EXPECT_NEAR(len, c["paper_length"].get<double>() - 0.0523 + j()["l_meas"].get<double>(),
+                1e-15);
     const paper::Equilibrium h = paper::solve_eq18(len, vec4(c["qe"]), c["Fe"].get<double>(),
                                                    paper::r_d, false);
     ASSERT_TRUE(h.converged);
@@ -94,6 +98,22 @@ TEST_F(BirdLeg, PrintedEquationsGiveThePapersNumbers) {
   // and the measured configuration's length with the printed eq 6 is the paper's 0.0523
   EXPECT_NEAR(paper::variable_length(Eigen::Vector4d(0.0493, -0.5055, 1.1088, -1.4057)), 0.0523,
               1e-4);
+}
+
+TEST_F(BirdLeg, Eq17DifferentiatesTheCorrectedEq6) {
+  // eq 14-17 as printed against central differences of eq 9, with eq 6 corrected and printed
+  for (double q4 : {-1.9, -1.65, -1.4, -1.0}) {
+    const double h = 1e-6;
+    const double corrected = (paper::l4(q4 + h, false) - paper::l4(q4 - h, false)) / (2 * h);
+    const double printed = (paper::l4(q4 + h, true) - paper::l4(q4 - h, true)) / (2 * h);
+    EXPECT_NEAR(paper::dl4_eq14(q4), corrected, 1e-9) << q4;
+    EXPECT_GT(std::fabs(paper::dl4_eq14(q4) - printed), 1e-4) << q4;
+  }
+  // and with eq 17 in the gradient, eq 18 misses the paper's Fe = 0.6268 by far more than the
+  // printed digits allow
+  const double F17 = j()["printed_eqs"]["Fe_with_eq14_17"].get<double>();
+  EXPECT_GT(std::fabs(F17 - 0.6268), 0.03);
+  EXPECT_NEAR(j()["printed_eqs"]["Fe"].get<double>(), 0.6268, 5e-3);
 }
 
 TEST_F(BirdLeg, KminIsEq29And30AtTheEquilibrium) {
@@ -138,6 +158,94 @@ TEST_F(BirdLeg, FourLigamentsRespectTheForceBoundAndStiffen) {
   ASSERT_FALSE(s["K_min_identical"].is_null());
   EXPECT_GT(s["K_min_identical"].get<double>(), 1e4);
   EXPECT_LT(s["K_min_identical"].get<double>(), 2e5);
+}
+
+TEST_F(BirdLeg, HalfKneeHipStiffnessAtThePapersK) {
+  // the threshold with K/2 on kh, kh2 lies between the identical-stiffness one and 2x it (the
+  // knee-hip pair then has half the stiffness), and the paper's K = 60000 is above it here
+  const auto& s = j()["sec4"];
+  const double k_half = s["K_min_half_knee_hip"].get<double>(),
+               k_all = s["K_min_identical"].get<double>();
+  EXPECT_GE(k_half, k_all * (1 - 1e-9));
+  EXPECT_LE(k_half, 2 * k_all * (1 + 1e-9));
+  EXPECT_EQ(s["half_knee_hip_stable_at_K60000"].get<bool>(), k_half < 60000);
+}
+
+TEST_F(BirdLeg, Fig16dEndsWhereALigamentGoesSlack) {
+  const auto& s = j()["sec3"];
+  ASSERT_TRUE(s.contains("taut_dl_max"));
+  // at the bisected end one force is (numerically) zero and the others are positive
+  const auto& F = s["taut_dl_max_F"];
+  int zero = 0;
+  for (const auto& f : F) {
+    EXPECT_GE(f.get<double>(), -1e-9);
+    zero += f.get<double>() < 1e-5;
+  }
+  EXPECT_EQ(zero, 1);
+  EXPECT_LT(s["taut_dl_max"].get<double>(), 0.001);
+  EXPECT_FALSE(s["fig16d_taut"].get<bool>());
+}
+
+// The numbers docs/paper-errata.md quotes from this reproduction, read from its JSON.
+TEST_F(BirdLeg, ErrataQuoteTheReproduction) {
+  namespace dq = doc_quotes;
+  const std::string doc = dq::read_doc("docs/paper-errata.md");
+  ASSERT_FALSE(doc.empty());
+  const auto& pe = j()["printed_eqs"];
+  dq::expect_quotes(doc, "l − l0 = " + dq::fixed(pe["l_meas"], 5) + " at the measured q");
+  dq::expect_quotes(doc, "qe = " + dq::vector(pe["qe"], 4) + " with Fe = " +
+                             dq::fixed(pe["Fe"], 4) + " mg");
+  std::string printed_fig6 = "the Fig. 6 forces ";
+  for (int c = 0; c < 4; ++c)
+    printed_fig6 += dq::fixed(pe["fig6_Fe"][c], 4) + (c < 2 ? ", " : c == 2 ? " and " : "");
+  dq::expect_quotes(doc, printed_fig6);
+  dq::expect_quotes(doc, "Fe = " + dq::fixed(pe["Fe_with_eq14_17"], 4) + " mg, against the paper's");
+  dq::expect_quotes(doc, "qe = " + dq::vector(j()["qe"], 4) + " with Fe = " +
+                             dq::fixed(j()["Fe"], 4) + " mg");
+  dq::expect_quotes(doc, "l − l0 = " + dq::fixed(j()["l_meas"], 5) + " at the measured q (l0");
+  const double Fe = j()["Fe"].get<double>();
+  dq::expect_quotes(doc, "Fe by " + std::to_string(static_cast<int>(std::lround(100 * (Fe / 0.6268 - 1)))) +
+                             " % (" + dq::fixed(Fe, 4) + " against 0.6268 mg)");
+  double dmin = 1e9, dmax = 0;
+  for (const auto& c : j()["fig6"]) {
+    const double d = c["Fe"].get<double>() - c["paper_Fe"].get<double>();
+    dmin = std::min(dmin, d), dmax = std::max(dmax, d);
+  }
+  dq::expect_quotes(doc, "the Fig. 6 forces by " + dq::fixed(dmin, 3) + " to " +
+                             dq::fixed(dmax, 3) + " mg");
+  for (int c = 0; c < 4; ++c) {
+    const auto& f = j()["fig6"][c];
+    dq::expect_quotes(doc, "| " + f["case"].get<std::string>() + " | " +
+                               dq::fixed(f["paper_length"], 4) + " | " + dq::fixed(f["length"], 4) +
+                               " | " + dq::fixed(f["paper_Fe"], 4) + " | " +
+                               dq::fixed(pe["fig6_Fe"][c], 4) + " | " + dq::fixed(f["Fe"], 4) +
+                               " |");
+  }
+  dq::expect_quotes(doc, "K_min of eq 29–30 (" + dq::fixed(j()["K_min"], 0) + " against 18262 N/m)");
+  const auto& s4 = j()["sec4"];
+  dq::expect_quotes(doc, "qe = " + dq::vector(s4["qe"], 4) + " and");
+  dq::expect_quotes(doc, "F = " + dq::vector(s4["F"], 3) + " mg");
+  char k[32];
+  std::snprintf(k, sizeof k, "%.2fe4 N/m", s4["K_min_identical"].get<double>() / 1e4);
+  dq::expect_quotes(doc, "smallest identical stiffness at that point is " + std::string(k));
+  std::snprintf(k, sizeof k, "%.2fe4 N/m", s4["K_min_half_knee_hip"].get<double>() / 1e4);
+  dq::expect_quotes(doc, "The smallest K with K/2 on the knee–hip pair is " + std::string(k));
+  dq::expect_quotes(doc, std::string(s4["half_knee_hip_stable_at_K60000"].get<bool>()
+                                         ? "the Hessian is positive definite"
+                                         : "the Hessian is not positive definite"));
+  const auto& s3 = j()["sec3"];
+  dq::expect_quotes(doc, s3["taut_dl_max_slack_cable"].get<std::string>() +
+                             " ligament's force falls to zero at dl = +" +
+                             dq::fixed(s3["taut_dl_max"], 6) + " m");
+  dq::expect_quotes(doc, "Sinew scans " +
+                             std::to_string(j()["sec5"]["plus"]["parameter_sets"].get<int>()) +
+                             " parameter sets per route");
+  for (const char* route : {"plus", "minus"}) {
+    const auto& r5 = j()["sec5"][route];
+    dq::expect_quotes(doc, "**" + std::to_string(r5["positive_definite"].get<int>()) + " of " +
+                               std::to_string(r5["cases"].get<int>()) + "** (s_c = " +
+                               (std::string(route) == "plus" ? "+1)" : "−1)"));
+  }
 }
 
 TEST_F(BirdLeg, SingleBiarticularLigamentNeverStabilisesTheDoublePendulum) {
