@@ -98,6 +98,7 @@ int reproduce_bird_leg(const ReproduceOptions& opt) {
   }
   const std::pair<const char*, void (*)(Report&)> sections[] = {
       {"section 2: one long cable", section2},
+      {"section 2.4.1: attachment at S031", section2_s031},
       {"section 3: two added ligaments", section3},
       {"section 4: four bio-inspired ligaments", section4},
       {"section 5: double pendulum, both routings", section5},

@@ -43,6 +43,7 @@ std::vector<double> to_std(const Eigen::VectorXd& v);
 Eigen::MatrixXd absolute_angles(int n);
 
 void section2(Report& r);  // one long cable: equilibrium, sweeps, stability (sec 2.1-2.7)
+void section2_s031(Report& r);  // the same cable attached at S031 (sec 2.4.1, qualitative)
 void section3(Report& r);  // two added single-joint ligaments (sec 3)
 void section4(Report& r);  // four bio-inspired ligaments (sec 4)
 void section5(Report& r);  // double pendulum, both routings (sec 5)

@@ -53,8 +53,8 @@ Eigen::Vector4d vec4(const nlohmann::json& a) {
 TEST_F(BirdLeg, RunsCleanly) {
   EXPECT_EQ(status_, 0);
   EXPECT_TRUE(j()["failures"].empty()) << j()["failures"].dump(1);
-  for (const char* key : {"l_meas", "qe", "Fe", "fig6", "K_min", "minors_K20000", "sec3", "sec4",
-                          "sec5"})
+  for (const char* key : {"l_meas", "qe", "Fe", "fig6", "K_min", "minors_K20000", "sec2_4_1",
+                          "sec3", "sec4", "sec5"})
     EXPECT_TRUE(j().contains(key)) << key;
 }
 
@@ -186,6 +186,26 @@ TEST_F(BirdLeg, Fig16dEndsWhereALigamentGoesSlack) {
   EXPECT_FALSE(s["fig16d_taut"].get<bool>());
 }
 
+TEST_F(BirdLeg, S031GivesGreaterVariations) {
+  // sec 2.4.1: S031 is closer to the hip (halfway to S032 in specs/quail_leg_s031.yaml); the
+  // paper's statements: the CoM a bit below the knee and behind it in both cases, and greater
+  // angular and force variations with the cable length for S031
+  const auto& s = j()["sec2_4_1"];
+  const auto &a = s["S031"], &b = s["S032"];
+  EXPECT_NEAR(a["attachment_from_hip_m"].get<double>(), b["attachment_from_hip_m"].get<double>() / 2,
+              1e-15);
+  for (const auto* c : {&a, &b}) {
+    EXPECT_GT((*c)["com_below_knee"].get<double>(), 0);
+    EXPECT_LT((*c)["com_below_knee"].get<double>(), 0.02);  // "a bit"
+    EXPECT_GT((*c)["com_behind_knee"].get<double>(), 0);
+  }
+  EXPECT_GT(a["dF_dl"].get<double>(), b["dF_dl"].get<double>());
+  for (int i = 0; i < 4; ++i)
+    EXPECT_GT(std::fabs(a["dq_dl"][i].get<double>()), std::fabs(b["dq_dl"][i].get<double>())) << i;
+  // the S032 entry is sec 2.4's equilibrium
+  EXPECT_LT((vec4(b["qe"]) - vec4(j()["qe"])).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 // The numbers docs/paper-errata.md quotes from this reproduction, read from its JSON.
 TEST_F(BirdLeg, ErrataQuoteTheReproduction) {
   namespace dq = doc_quotes;
@@ -222,6 +242,24 @@ TEST_F(BirdLeg, ErrataQuoteTheReproduction) {
                                " |");
   }
   dq::expect_quotes(doc, "K_min of eq 29–30 (" + dq::fixed(j()["K_min"], 0) + " against 18262 N/m)");
+  const auto& s241 = j()["sec2_4_1"];
+  dq::expect_quotes(doc, "S031: qe = " + dq::vector(s241["S031"]["qe"], 4) + ", Fe = " +
+                             dq::fixed(s241["S031"]["Fe"], 4) + " mg; S032: Fe = " +
+                             dq::fixed(s241["S032"]["Fe"], 4) + " mg");
+  dq::expect_quotes(doc, "the CoM is " + dq::fixed(1000 * s241["S031"]["com_below_knee"].get<double>(), 1) +
+                             " mm (S031) and " +
+                             dq::fixed(1000 * s241["S032"]["com_below_knee"].get<double>(), 1) +
+                             " mm (S032) below the knee, " +
+                             dq::fixed(1000 * s241["S031"]["com_behind_knee"].get<double>(), 1) +
+                             " mm and " +
+                             dq::fixed(1000 * s241["S032"]["com_behind_knee"].get<double>(), 1) +
+                             " mm behind it");
+  dq::expect_quotes(doc, "dF/dl is " + dq::fixed(s241["S031"]["dF_dl"], 1) + " (S031) against " +
+                             dq::fixed(s241["S032"]["dF_dl"], 1) + " (S032)");
+  dq::expect_quotes(doc, dq::fixed(1000 * s241["S031"]["attachment_from_hip_m"].get<double>(), 1) +
+                             " mm from the hip instead of " +
+                             dq::fixed(1000 * s241["S032"]["attachment_from_hip_m"].get<double>(), 1) +
+                             " mm");
   const auto& s4 = j()["sec4"];
   dq::expect_quotes(doc, "qe = " + dq::vector(s4["qe"], 4) + " and");
   dq::expect_quotes(doc, "F = " + dq::vector(s4["F"], 3) + " mg");
