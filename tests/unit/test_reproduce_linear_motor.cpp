@@ -5,21 +5,48 @@
 // best) is checked too: with our D it must still hold.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "examples/reproduce.h"
+#include "tests/unit/doc_quotes.h"
 
 namespace sinew {
 namespace {
 
-TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
-  const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
-  ReproduceOptions opt;
-  opt.json = json;
-  ASSERT_EQ(reproduce_linear_motor(opt), 0);
-  nlohmann::json r;
-  std::ifstream(json) >> r;
+// one run of the reproduction (several seconds) for every test of this file
+class ReproduceLinearMotor : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
+    ReproduceOptions opt;
+    opt.json = json;
+    status_ = reproduce_linear_motor(opt);
+    std::ifstream f(json);
+    r_ = new nlohmann::json(nlohmann::json::parse(f));
+  }
+  static void TearDownTestSuite() { delete r_; }
+  static inline int status_ = -1;
+  static inline nlohmann::json* r_ = nullptr;
+};
+
+std::string printf_string(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string joined(const nlohmann::json& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n.get<std::string>();
+  return s;
+}
+
+TEST_F(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
+  ASSERT_EQ(status_, 0);
+  const nlohmann::json& r = *r_;
   for (const char* j : {"ankle", "knee", "hip"}) EXPECT_GT(r["max_torque"][j].get<double>(), 30);
   ASSERT_EQ(r["architectures"].size(), 8u);
   double best_c1 = 1e300;
@@ -45,6 +72,60 @@ TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
   // a joint driven by one motor alone needs at least its peak torque / 0.1 m: architecture 1
   EXPECT_NEAR(r["architectures"][0]["C1"].get<double>(),
               r["max_torque"]["ankle"].get<double>() / 0.1, 1.0);
+}
+
+// docs/linear_motor.md's two result tables and the numbers its text quotes with them, formatted
+// from the JSON as the doc prints them (bold marks in the doc are ignored)
+TEST_F(ReproduceLinearMotor, DocQuotesTheReproduction) {
+  ASSERT_EQ(status_, 0);
+  const nlohmann::json& r = *r_;
+  namespace dq = doc_quotes;
+  std::string doc = dq::read_doc("docs/linear_motor.md");
+  ASSERT_FALSE(doc.empty());
+  for (size_t i = doc.find("**"); i != std::string::npos; i = doc.find("**", i)) doc.erase(i, 2);
+  double max_speed3 = 0, max_speed4 = 0, sigma_lo = 1e9, sigma_hi = 0;
+  for (const auto& a : r["architectures"]) {
+    dq::expect_quotes(doc, "| " + std::to_string(a["number"].get<int>()) + " | " + joined(a["motors"]) +
+                               " | " + dq::fixed(a["C1"], 1) + " | " + dq::fixed(a["lower_bound"], 0) +
+                               " | " + dq::fixed(a["above_bound_percent"], 0) + "% | " +
+                               dq::fixed(a["C2"].get<double>() / 1e5, 2) + " | " +
+                               printf_string("%g", a["paper"]["C1"]) + " | " +
+                               printf_string("%g", a["paper"]["C2"].get<double>() / 1e5) + " |");
+    for (const auto& m : a["per_motor"]) max_speed3 = std::max(max_speed3, m["max_speed"].get<double>());
+  }
+  for (const auto& a : r["redundant"]["architectures"]) {
+    const bool ls = a["distribution"] == "least squares";
+    std::string per_c1, per_c2;
+    for (const auto& m : a["per_motor"]) {
+      per_c1 += (per_c1.empty() ? "" : " / ") + dq::fixed(m["C1"], 0);
+      per_c2 += (per_c2.empty() ? "" : " / ") + dq::fixed(m["C2"].get<double>() / 1e5, 2);
+      max_speed4 = std::max(max_speed4, m["max_speed"].get<double>());
+    }
+    sigma_lo = std::min(sigma_lo, a["min_sigma3"].get<double>());
+    sigma_hi = std::max(sigma_hi, a["min_sigma3"].get<double>());
+    dq::expect_quotes(
+        doc, "| R" + std::to_string(a["number"].get<int>()) + " | " + joined(a["motors"]) + " | " +
+                 (ls ? "LS" : "MM") + " | " + dq::fixed(a["C1"], 1) +
+                 (ls ? " (" + dq::fixed(a["minimax_C1_same_design"], 1) + ")" : "") + " | " + per_c1 +
+                 " | " + dq::fixed(a["lower_bound"], 0) + " | " +
+                 dq::fixed(a["above_bound_percent"], 0) + "% | " +
+                 dq::fixed(a["C2"].get<double>() / 1e5, 2) + " | " + per_c2 + " | " +
+                 a["start"]["from_architecture"].get<std::string>() + " |");
+  }
+  const auto& t = r["max_torque"];
+  dq::expect_quotes(doc, "Peak torques: ankle " + dq::fixed(t["ankle"], 1) + " N m, knee " +
+                             dq::fixed(t["knee"], 1) + " N m, hip " + dq::fixed(t["hip"], 1) + " N m");
+  dq::expect_quotes(doc, "checks): at most " + dq::fixed(max_speed3, 2) + " m/s");
+  dq::expect_quotes(doc, "Motor speeds are at most " + dq::fixed(max_speed4, 2) + " m/s in every row");
+  dq::expect_quotes(doc, "`min_sigma3`: " + dq::fixed(sigma_lo, 3) + "–" + dq::fixed(sigma_hi, 3) + " m");
+  const auto& best = r["redundant"]["best"];
+  dq::expect_quotes(doc, "reaches its lower bound, " + dq::fixed(best["C1"], 1) + " N");
+  dq::expect_quotes(doc, "That is " + dq::fixed(-best["C1_change_percent"].get<double>(), 0) +
+                             "% below the best three-motor design (architecture " +
+                             std::to_string(best["three_motor"]["number"].get<int>()) + ", " +
+                             dq::fixed(best["three_motor"]["C1"], 1) + " N)");
+  dq::expect_quotes(doc, "M_h needs " + dq::fixed(r["architectures"][0]["per_motor"][2]["C1"], 1) +
+                             " N alone");
 }
 
 }  // namespace
