@@ -21,6 +21,7 @@
 #include "examples/common/report_files.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
+#include "examples/linear_motor/paper_heuristic.h"
 #include "examples/linear_motor/redundancy.h"
 #include "examples/reproduce.h"
 #include "generated/registry.h"
@@ -333,6 +334,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       {"paper", "linear-motor"},
       {"max_torque", {{"ankle", peak[0]}, {"knee", peak[1]}, {"hip", peak[2]}}},
       {"architectures", archs},
+      {"heuristic", linear_motor::paper_heuristic_json()},
       {"seconds", seconds}};
   if (best >= 0) {
     nlohmann::json bm = nlohmann::json::array();
