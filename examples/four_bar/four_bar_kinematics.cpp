@@ -11,7 +11,7 @@
 // geometric, not kinematic: the bars BC and AD stop crossing (their crossing point reaches a
 // pivot, C or D). The sweep reports the range over which the bars cross, the events that end
 // it (found by bisection), and where the crossing point of the bar lines (the ICR) leaves
-// bar AD, which is where an earlier version stopped and called a dead point.
+// bar AD (further out in flexion: the bars have stopped crossing by then).
 //
 // The ICR is computed twice, independently: geometrically, as the intersection of the bar
 // lines BC and AD (Kennedy's theorem for a four-bar whose ground link is the femur), and
