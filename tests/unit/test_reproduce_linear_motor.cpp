@@ -16,22 +16,6 @@
 namespace sinew {
 namespace {
 
-// one run of the reproduction (several seconds) for every test of this file
-class ReproduceLinearMotor : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
-    ReproduceOptions opt;
-    opt.json = json;
-    status_ = reproduce_linear_motor(opt);
-    std::ifstream f(json);
-    r_ = new nlohmann::json(nlohmann::json::parse(f));
-  }
-  static void TearDownTestSuite() { delete r_; }
-  static inline int status_ = -1;
-  static inline nlohmann::json* r_ = nullptr;
-};
-
 std::string printf_string(const char* format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
@@ -44,9 +28,16 @@ std::string joined(const nlohmann::json& names) {
   return s;
 }
 
-TEST_F(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
-  ASSERT_EQ(status_, 0);
-  const nlohmann::json& r = *r_;
+void expect_doc_quotes_the_reproduction(const nlohmann::json& r);
+
+// one test: the reproduction takes several seconds, and ctest runs each test in its own process
+TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
+  const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
+  ReproduceOptions opt;
+  opt.json = json;
+  ASSERT_EQ(reproduce_linear_motor(opt), 0);
+  nlohmann::json r;
+  std::ifstream(json) >> r;
   for (const char* j : {"ankle", "knee", "hip"}) EXPECT_GT(r["max_torque"][j].get<double>(), 30);
   ASSERT_EQ(r["architectures"].size(), 8u);
   double best_c1 = 1e300;
@@ -72,13 +63,13 @@ TEST_F(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
   // a joint driven by one motor alone needs at least its peak torque / 0.1 m: architecture 1
   EXPECT_NEAR(r["architectures"][0]["C1"].get<double>(),
               r["max_torque"]["ankle"].get<double>() / 0.1, 1.0);
+  expect_doc_quotes_the_reproduction(r);
 }
 
 // docs/linear_motor.md's two result tables and the numbers its text quotes with them, formatted
 // from the JSON as the doc prints them (bold marks in the doc are ignored)
-TEST_F(ReproduceLinearMotor, DocQuotesTheReproduction) {
-  ASSERT_EQ(status_, 0);
-  const nlohmann::json& r = *r_;
+void expect_doc_quotes_the_reproduction(const nlohmann::json& r) {
+  SCOPED_TRACE("docs/linear_motor.md");
   namespace dq = doc_quotes;
   std::string doc = dq::read_doc("docs/linear_motor.md");
   ASSERT_FALSE(doc.empty());
