@@ -64,8 +64,8 @@ cables:
   - name: long
     path:
       - {point: toe_rear}                       # runs along the toes, under the toe pulley
-      - {pulley: toe_pulley, side: right}
-      - {pulley: ankle_pulley, side: left}
-      - {pulley: knee_pulley, side: right}
+      - {pulley: toe_pulley, side: right, wrap: always}
+      - {pulley: ankle_pulley, side: left, wrap: always}
+      - {pulley: knee_pulley, side: right, wrap: always}
       - {point: attach_S31}
     model: inextensible
