@@ -23,6 +23,10 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt);
 // points of the eight three-motor architectures optimised over the desired motions.
 int reproduce_linear_motor(const ReproduceOptions& opt);
 
+// Vukobratovic & Frank, on the stability of biped locomotion: the compensating-mass biped's
+// repeatable half-steps, their monodromy, and the operating diagram over (T, alpha_m).
+int reproduce_vukobratovic(const ReproduceOptions& opt);
+
 // One entry per paper: `sinew reproduce NAME` and `reproduce all` (in this order) read this
 // table, so adding a paper is one entry here and its folder in examples/.
 struct Reproduction {

@@ -10,6 +10,9 @@ const std::vector<Reproduction>& reproductions() {
        reproduce_four_bar_kinematics},
       {"linear-motor", "leg with linear motors: attachment design of eight architectures",
        reproduce_linear_motor},
+      {"vukobratovic",
+       "compensating-mass biped: repeatable half-steps, monodromy, operating diagram",
+       reproduce_vukobratovic},
   };
   return table;
 }

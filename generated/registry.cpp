@@ -4,6 +4,7 @@
 // Regenerate all with: for s in specs/*.yaml; do build/sinew compile $s -o generated; done
 // tests/unit/test_generated_fresh.cpp checks they match the specs and that this list is
 // complete.
+#include "generated/compensating_mass_biped/compensating_mass_biped.h"
 #include "generated/double_pendulum_minus/double_pendulum_minus.h"
 #include "generated/double_pendulum_plus/double_pendulum_plus.h"
 #include "generated/four_bar_biped/four_bar_biped.h"
@@ -18,6 +19,7 @@
 
 namespace {
 const sinew_model_info* (*const kModels[])(void) = {
+    compensating_mass_biped_model_info,
     double_pendulum_minus_model_info,
     double_pendulum_plus_model_info,
     four_bar_biped_model_info,

@@ -177,6 +177,12 @@ struct Coordinate {
   std::string unit;               // "rad" or "m"
   SourceLoc loc;
   bool actuated = false;          // a joint actuator applies a generalized force here
+  // Rheonomic coordinate (the joint's `prescribed:`): q(t) is this expression of the time
+  // symbol Mechanism::time and the parameters; empty (is_zero() and !prescribed) otherwise.
+  // Whether the program is driven (actuated) or must be met by the free coordinates
+  // (unactuated) decides which equations the reduced model keeps (docs/spec.md).
+  bool prescribed = false;
+  GiNaC::ex program = 0;          // q(t), rad or m
 };
 
 struct Mechanism {
@@ -199,6 +205,15 @@ struct Mechanism {
   std::vector<double> reference_q;  // configuration used to fix branch choices (wrap
                                     // angle offsets, atan2 cuts); zeros if not given
   SourceLoc loc;
+  // time, s: the only symbol besides parameters that a `prescribed:` expression may use.
+  // Becomes the last kernel parameter p[np-1] ("t") when a coordinate is prescribed.
+  GiNaC::symbol time{"t"};
+
+  bool has_prescribed() const {
+    for (const Coordinate& c : coords)
+      if (c.prescribed) return true;
+    return false;
+  }
 
   // numeric value of an expression at the parameter defaults (throws if not numeric)
   double value_of(const GiNaC::ex& e) const;

@@ -60,6 +60,7 @@ Mechanism Resolver::run() {
   read_loops();
   read_contacts();
   read_actuators();
+  check_prescribed();
   read_motors();
   read_reference_q();
   read_support();

@@ -30,8 +30,9 @@ const char* joint_type_name(JointType type) {
 namespace detail {
 namespace {
 
-const std::vector<std::string> kJointKeys = {"name",   "type",  "at",       "axis",
-                                             "offset", "names", "rotation", "actuated"};
+const std::vector<std::string> kJointKeys = {"name",     "type",    "at",
+                                             "axis",     "offset",  "names",
+                                             "rotation", "actuated", "prescribed"};
 
 const JointType kJointTypes[] = {JointType::Revolute, JointType::Prismatic, JointType::Fixed,
                                  JointType::PlanarFloating, JointType::Free};
@@ -225,7 +226,74 @@ Joint Resolver::read_joint(const BodyDraft& d) {
           Coordinate{d.coord_names[i], d.id, coordinate_unit(j.type, i), loc(d.coord_nodes[i])});
   }
   read_joint_actuation(jm, j);
+  read_joint_program(jm, j);
   return j;
+}
+
+// 'prescribed: <expression of t and parameters>': the coordinate is a given function of
+// time (rheonomic). Checked here: one-coordinate joints only, no name but parameters and t,
+// and a finite real value, rate and acceleration at t = 0 and the parameter defaults.
+void Resolver::read_joint_program(const MapReader& jm, const Joint& j) {
+  if (!jm.has("prescribed")) return;
+  const YAML::Node node = jm.get("prescribed");
+  const std::string& element = jm.element();
+  if (joint_dofs(j.type) != 1)
+    throw UserError(loc(node), element, "'prescribed' does not apply to " + type_phrase(j.type),
+                    "prescribe a revolute or prismatic joint's coordinate; split a floating "
+                    "joint into single-coordinate joints to prescribe some of its coordinates");
+  if (scope_.symbols.count("t"))
+    throw UserError(loc(node), element,
+                    "'prescribed' uses t for time, but a parameter is named 't'",
+                    "rename the parameter 't' (e.g. t_step): in a program t is the time, s");
+  if (!node.IsScalar() || node.Scalar().empty())
+    throw UserError(loc(node), element,
+                    "'prescribed' must be an expression of t and parameters, found " +
+                        describe(node),
+                    "write e.g. prescribed: alpha_m/2*(1 - cos(omega*t))");
+  ExprScope scope = scope_;
+  scope.symbols["t"] = m_.time;
+  GiNaC::exmap at_zero = defaults_;
+  at_zero[m_.time] = 0;
+  const GiNaC::ex program = exact_numbers(parse_expr(node.Scalar(), scope, loc(node), element,
+                                                     &at_zero));
+  const char* what[] = {"value", "rate", "acceleration"};
+  GiNaC::ex d = program;
+  for (int k = 0; k < 3; ++k, d = d.diff(m_.time)) {
+    double v = 0;
+    if (!real_value(d, at_zero, &v))
+      throw UserError(loc(node), element,
+                      std::string("the program's ") + what[k] + " is not a finite real number at "
+                          "t = 0 and the parameter defaults",
+                      "a program must be twice differentiable from t = 0 on: check divisions by "
+                      "t, square roots and logarithms");
+  }
+  Coordinate& c = m_.coords[j.coord];
+  c.prescribed = true;
+  c.program = program;
+  if (!prescribed_at_) prescribed_at_ = loc(node);
+}
+
+// With prescribed coordinates the reduced equations are the rows of the unactuated
+// coordinates (no unknown force acts there) solved for the accelerations of the free ones:
+// the two sets must have the same size.
+void Resolver::check_prescribed() const {
+  if (!prescribed_at_) return;
+  std::vector<std::string> rows, unknowns;
+  for (const Coordinate& c : m_.coords) {
+    if (!c.actuated) rows.push_back(c.name);
+    if (!c.prescribed) unknowns.push_back(c.name);
+  }
+  if (!m_.loops.empty())
+    throw UserError(*prescribed_at_, "model '" + m_.name + "'",
+                    "prescribed coordinates are not supported together with 'loops'",
+                    "open the loop into a tree, or remove 'prescribed'");
+  if (rows.size() != unknowns.size())
+    throw UserError(
+        *prescribed_at_, "model '" + m_.name + "'",
+        "the reduced equations of motion need as many unactuated coordinates (equations: " +
+            join(rows) + ") as free coordinates (unknowns: " + join(unknowns) + ")",
+        "a driven program is 'actuated: true'; a free coordinate whose force is unknown "
+        "(a motor that keeps a balance) is 'actuated' too");
 }
 
 // Planar: revolute joints turn about z ("z" or "-z"); prismatic ones slide along a direction

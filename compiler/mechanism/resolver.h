@@ -10,6 +10,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -122,6 +123,8 @@ class Resolver {
                   const std::string& what);
   GiNaC::matrix read_rotation(const YAML::Node& node, const std::string& element);
   void read_joint_actuation(const MapReader& jm, const Joint& j);
+  void read_joint_program(const MapReader& jm, const Joint& j);  // 'prescribed:'
+  void check_prescribed() const;
   void read_actuators();
 
   // ---- pulleys, cables, springs (resolve_cables.cpp) ----
@@ -149,7 +152,8 @@ class Resolver {
   ValueReader values_;
   std::vector<BodyDraft> drafts_;                       // in spec order
   std::map<std::string, std::string> coordinate_body_;  // coordinate name -> body name
-  std::map<int, SourceLoc> actuated_at_;  // coordinate -> the joint's 'actuated' that set it
+  std::map<int, SourceLoc> actuated_at_;
+  std::optional<SourceLoc> prescribed_at_;  // the first 'prescribed:' of the spec  // coordinate -> the joint's 'actuated' that set it
   Mechanism m_;
 };
 

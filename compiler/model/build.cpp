@@ -40,6 +40,13 @@ void setup_parameters(SymbolicModel& m, ParameterMode mode) {
     m.p_units.push_back(inext ? "N" : "1");
     m.p_defaults.push_back(inext ? 0.0 : 1.0);
   }
+  // time, last: the input of the reduced (rheonomic) kernels of prescribed coordinates
+  if (m.mech->has_prescribed()) {
+    m.p.push_back(m.mech->time);
+    m.p_names.push_back("t");
+    m.p_units.push_back("s");
+    m.p_defaults.push_back(0.0);
+  }
 }
 
 void build_cables(SymbolicModel& m) {
@@ -94,6 +101,7 @@ void build_energy(SymbolicModel& m) {
 // DynamicsMode::Auto: the mechanism declares something only a dynamic model uses
 bool wants_dynamics(const Mechanism& mech) {
   if (mech.dim == 3 || !mech.loops.empty() || !mech.contacts.empty()) return true;
+  if (mech.has_prescribed()) return true;
   for (const Coordinate& c : mech.coords)
     if (c.actuated) return true;
   for (const Body& b : mech.bodies)

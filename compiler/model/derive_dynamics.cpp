@@ -151,7 +151,8 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
   // whatever has to be differentiated further (GiNaC cannot differentiate the recursive
   // kernels: they are made of Let temporaries).
   const bool lagrangian = !m.recursive_dynamics;
-  const bool need_lagrangian = lagrangian || m.nlp_derivatives;
+  const bool prescribed = m.mech->has_prescribed();
+  const bool need_lagrangian = lagrangian || m.nlp_derivatives || prescribed;
   ex t_lagrange;
   matrix mm_lagrange;
   std::vector<ex> h_lagrange(m.q.size());
@@ -209,6 +210,8 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
              : m.wants("coriolis_matrix") ? coriolis(m, mm_lagrange)
                                           : matrix(),
              qn, qn, true);
+
+  if (prescribed) derive_prescribed(m, ks, mm_lagrange, h_lagrange);
 
   if (!momentum) {  // not requested (BuildOptions::kernels): known, not derived
     for (const char* name :

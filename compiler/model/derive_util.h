@@ -35,6 +35,11 @@ void add_kernel(KernelSet& ks, std::string name, std::string doc, GiNaC::matrix 
 // angular momentum (derive_dynamics.cpp). Needs m.dynamics.
 void derive_dynamics(const SymbolicModel& m, KernelSet& ks);
 
+// Reduced kernels of prescribed (rheonomic) coordinates from the Lagrangian M and h
+// (derive_prescribed.cpp); called by derive_dynamics when the mechanism has any.
+void derive_prescribed(const SymbolicModel& m, KernelSet& ks, const GiNaC::matrix& mm,
+                       const std::vector<GiNaC::ex>& h);
+
 // Linear motors: lengths, lever arms, their parameter derivatives (derive_motors.cpp);
 // nothing without motors.
 void derive_motors(const SymbolicModel& m, KernelSet& ks);

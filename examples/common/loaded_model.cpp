@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <stdexcept>
+
 #include "compiler/mechanism/resolve.h"
 #include "compiler/pipeline.h"
 #include "generated/registry.h"
@@ -15,8 +17,16 @@ Eigen::VectorXd LoadedModel::defaults() const {
 
 Eigen::VectorXd LoadedModel::with(Eigen::VectorXd p, const std::string& name,
                                   double value) const {
-  p[statics->param(name)] = value;
+  p[param(name)] = value;
   return p;
+}
+
+int LoadedModel::param(const std::string& name) const {
+  const int j = kernels->find_param(name);
+  if (j < 0)
+    throw std::invalid_argument("model '" + kernels->name() + "' has no parameter '" + name +
+                                "' (parameters: " + join_names(kernels->p_names()) + ")");
+  return j;
 }
 
 StaticModelInfo static_model_info(const Mechanism& mech) {
@@ -42,7 +52,9 @@ LoadedModel load_model(const std::string& path, bool prefer_linked) {
     const CompiledSpec spec = compile_spec(path);
     m.kernels = make_model(spec, Backend::Jit);
   }
-  m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.mech));
+  // the static view is planar (its com is 2 x 1); spatial models go without it
+  if (m.mech->dim == 2)
+    m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.mech));
   return m;
 }
 

@@ -18,12 +18,13 @@ namespace sinew {
 struct LoadedModel {
   std::unique_ptr<Mechanism> mech;
   std::shared_ptr<KernelModel> kernels;
-  std::unique_ptr<StaticModel> statics;
+  std::unique_ptr<StaticModel> statics;  // planar models only (null for spatial ones)
 
   Eigen::VectorXd defaults() const;  // the kernel parameter defaults
   // p with the named entries set; throws std::invalid_argument on an unknown name
   Eigen::VectorXd with(Eigen::VectorXd p, const std::string& name, double value) const;
-  int param(const std::string& name) const { return statics->param(name); }
+  // index of a kernel parameter; throws std::invalid_argument naming the known ones
+  int param(const std::string& name) const;
 };
 
 // Cable names and kinds, tension-only flags and the support interval of a mechanism.

@@ -1,0 +1,100 @@
+#include "examples/vukobratovic/gait.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sinew::vukobratovic {
+
+std::string biped_spec_path() {
+  return std::string(SINEW_SOURCE_DIR) + "/specs/compensating_mass_biped.yaml";
+}
+
+Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
+  const Mechanism& mech = *model_.mech;
+  std::vector<int> free, prescribed;
+  for (size_t i = 0; i < mech.coords.size(); ++i)
+    (mech.coords[i].prescribed ? prescribed : free).push_back(static_cast<int>(i));
+  reduced_ = std::make_unique<ReducedModel>(*model_.kernels, free, prescribed);
+  iT_ = model_.param("T");
+  ialpha_ = model_.param("alpha_m");
+  isag_ = model_.param("sag");
+  ilat_ = model_.param("lat");
+  for (const Body& body : mech.bodies) mass_ += mech.value_of(body.mass);
+  leg_ = mech.value_of(mech.params[mech.find_param("l")].definition);
+  g_ = -mech.value_of(mech.gravity[2]);
+}
+
+Eigen::VectorXd Biped::params(double T, double alpha_m, double t) const {
+  Eigen::VectorXd p = model_.defaults();
+  p[iT_] = T;
+  p[ialpha_] = alpha_m;
+  const double side = t < T / 2 ? 1.0 : -1.0;
+  p[isag_] = side;
+  p[ilat_] = side;
+  p[reduced_->time_param()] = t;
+  return p;
+}
+
+VectorField Biped::half_step(double T, double alpha_m) const {
+  return reduced_->field([this, T, alpha_m](double t) { return params(T, alpha_m, t); },
+                         {T / 2});
+}
+
+Eigen::MatrixXd Biped::mirror() {
+  return Eigen::Vector4d(1, -1, 1, -1).asDiagonal();
+}
+
+Eigen::VectorXd forcing_guess(const Biped& b, double T, double alpha_m) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  const int n = 8;
+  for (int i = 0; i < n; ++i) {
+    const double t = T / 2 * (i + 0.5) / n;
+    Eigen::VectorXd qdd;
+    if (b.reduced().acceleration(t, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                 b.params(T, alpha_m, t), qdd))
+      mean += qdd / n;
+  }
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(4);
+  x0[1] = -mean[1] * T * T / 8;
+  x0[2] = -mean[0] * T / 4;
+  return x0;
+}
+
+GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0, int n,
+                     const FlowOptions& opt) {
+  GaitMeasures g;
+  std::vector<double> times;
+  for (int i = 0; i < n; ++i) times.push_back(T * i / (n - 1));
+  // sample just before T/2 with part 1's parameters: the flow is continuous there, the
+  // reaction is not (the support changes)
+  const Flow flow = integrate_flow(b.half_step(T, alpha_m), 0, T, x0, false, opt, times);
+  if (!flow.ok) throw std::runtime_error("measure: " + flow.message);
+  g.min_normal = INFINITY;
+  for (const FlowSample& s : flow.samples) {
+    const Eigen::VectorXd q = s.x.head(2), qd = s.x.tail(2);
+    Eigen::VectorXd qdd;
+    const Eigen::VectorXd p = b.params(T, alpha_m, s.t);
+    if (!b.reduced().acceleration(s.t, q, qd, p, qdd))
+      throw std::runtime_error("measure: singular reduced mass matrix");
+    const Eigen::VectorXd a = b.reduced().com_acceleration(s.t, q, qd, qdd, p);
+    const Eigen::Vector3d r = b.total_mass() * (a - Eigen::Vector3d(0, 0, -b.gravity()));
+    g.t.push_back(s.t);
+    g.psi.push_back(q[0]);
+    g.theta.push_back(q[1]);
+    g.psi_dot.push_back(qd[0]);
+    g.theta_dot.push_back(qd[1]);
+    g.rx.push_back(r[0]);
+    g.ry.push_back(r[1]);
+    g.rz.push_back(r[2]);
+    const double mu = std::hypot(r[0], r[1]) / r[2];
+    g.mu.push_back(mu);
+    g.psi_range = std::max(g.psi_range, std::abs(q[0]));
+    g.theta_range = std::max(g.theta_range, std::abs(q[1]));
+    g.friction = std::max(g.friction, r[2] > 0 ? mu : INFINITY);
+    g.min_normal = std::min(g.min_normal, r[2]);
+  }
+  g.speed = 2 * b.leg_length() * std::sin(alpha_m / 2) / T;
+  return g;
+}
+
+}  // namespace sinew::vukobratovic

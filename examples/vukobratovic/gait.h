@@ -1,0 +1,69 @@
+// The compensating-mass biped of Vukobratovic & Frank, Appendix I
+// (examples/vukobratovic/compensating_mass_biped.yaml): its half-step as a vector field of
+// the lever angles, the repeatability (half-step symmetry) conditions, and what a found
+// gait requires (friction, angle ranges, speed).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "examples/common/loaded_model.h"
+#include "runtime/analysis/periodic_orbit.h"
+#include "runtime/dynamics/reduced_model.h"
+
+namespace sinew::vukobratovic {
+
+// specs/compensating_mass_biped.yaml in the source tree
+std::string biped_spec_path();
+
+class Biped {
+ public:
+  // the generated kernels linked into the program (generated/compensating_mass_biped)
+  explicit Biped(const std::string& spec_path);
+
+  // x = (psi, theta, psi', theta') over one half-step [0, T] of the program with largest
+  // leg angle alpha_m: part 1 (support on the rear foot) before T/2, part 2 after
+  VectorField half_step(double T, double alpha_m) const;
+  // the kernel parameters at time t of the half-step
+  Eigen::VectorXd params(double T, double alpha_m, double t) const;
+  // the mirror of the state, y -> -y: (psi, -theta, psi', -theta')
+  static Eigen::MatrixXd mirror();
+
+  const ReducedModel& reduced() const { return *reduced_; }
+  const LoadedModel& model() const { return model_; }
+  double total_mass() const { return mass_; }
+  double leg_length() const { return leg_; }
+  double gravity() const { return g_; }
+
+ private:
+  LoadedModel model_;
+  std::unique_ptr<ReducedModel> reduced_;
+  int iT_ = -1, ialpha_ = -1, isag_ = -1, ilat_ = -1;
+  double mass_ = 0, leg_ = 0, g_ = 0;
+};
+
+// A starting guess for the repeatable half-step from the forcing alone: with the lever's
+// acceleration a_k of part 1 at rest (x = 0) and -a_k in part 2, the symmetry conditions of
+// a double integrator give psi'_0 = -a_psi T/4 and theta_0 = -a_theta T^2/8.
+Eigen::VectorXd forcing_guess(const Biped& b, double T, double alpha_m);
+
+// What a half-step requires, from samples of the flow
+struct GaitMeasures {
+  double psi_range = 0;      // max |psi| over the half-step, rad
+  double theta_range = 0;    // max |theta|, rad
+  double friction = 0;       // max |R_xy| / R_z of the ground reaction at the support, -
+  double min_normal = 0;     // min R_z, N (> 0: the foot stays on the ground)
+  double speed = 0;          // mean forward speed 2 l sin(alpha_m/2) / T, m/s
+  std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz;  // the samples
+};
+
+// Samples the half-step from x0 (n samples) and evaluates the reactions: the resultant
+// of the ground forces m (a_com - g) is carried by the support foot (the sliding foot is
+// unloaded), so the friction it needs is |R_xy| / R_z.
+GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0,
+                     int n = 201, const FlowOptions& opt = {});
+
+}  // namespace sinew::vukobratovic

@@ -1,0 +1,214 @@
+#include "runtime/analysis/periodic_orbit.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sinew {
+namespace {
+
+struct FlowData {
+  const VectorField* field = nullptr;
+  bool sensitivity = false;
+  Eigen::VectorXd x, f;
+  Eigen::MatrixXd J;
+};
+
+// y = (x, vec(S)) with S column-major; y' = (f, J S)
+int flow_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  FlowData& d = *static_cast<FlowData*>(data);
+  const int n = d.field->n;
+  const double* yv = N_VGetArrayPointer(y);
+  double* out = N_VGetArrayPointer(ydot);
+  d.x = Eigen::Map<const Eigen::VectorXd>(yv, n);
+  if (!d.field->eval(t, d.x, d.f, d.sensitivity ? &d.J : nullptr)) return 1;  // recoverable
+  if (!d.f.allFinite()) return 1;
+  Eigen::Map<Eigen::VectorXd>(out, n) = d.f;
+  if (d.sensitivity) {
+    Eigen::Map<const Eigen::MatrixXd> S(yv + n, n, n);
+    Eigen::Map<Eigen::MatrixXd>(out + n, n, n) = d.J * S;
+  }
+  return 0;
+}
+
+struct Cvode {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = nullptr;
+  ~Cvode() {
+    if (mem) CVodeFree(&mem);
+    if (ls) SUNLinSolFree(ls);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+// CVODE's messages go to the Flow's message, not to stderr: a failing trial step of
+// Newton is an expected event
+void quiet(int, const char*, const char*, char*, void*) {}
+
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : "?";
+  free(name);
+  return s;
+}
+
+}  // namespace
+
+Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen::VectorXd& x0,
+                    bool sensitivity, const FlowOptions& opt,
+                    const std::vector<double>& sample_times) {
+  Flow out;
+  const int n = field.n;
+  if (x0.size() != n) throw std::invalid_argument("integrate_flow: x0 has the wrong size");
+  const int ny = sensitivity ? n + n * n : n;
+  FlowData data;
+  data.field = &field;
+  data.sensitivity = sensitivity;
+  data.J = Eigen::MatrixXd::Zero(n, n);
+  Cvode cv;
+  if (SUNContext_Create(nullptr, &cv.ctx) != 0) throw std::runtime_error("SUNContext_Create");
+  cv.y = N_VNew_Serial(ny, cv.ctx);
+  double* y = N_VGetArrayPointer(cv.y);
+  Eigen::Map<Eigen::VectorXd>(y, n) = x0;
+  if (sensitivity) Eigen::Map<Eigen::MatrixXd>(y + n, n, n).setIdentity();
+  // Adams: the fields here are smooth and not stiff; Newton iteration with a dense
+  // difference-quotient Jacobian of the augmented system
+  cv.mem = CVodeCreate(CV_ADAMS, cv.ctx);
+  auto check = [&](int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string("integrate_flow: ") + what + ": " +
+                                           flag_name(flag));
+  };
+  check(CVodeInit(cv.mem, flow_rhs, t0, cv.y), "CVodeInit");
+  check(CVodeSetErrHandlerFn(cv.mem, quiet, nullptr), "CVodeSetErrHandlerFn");
+  check(CVodeSStolerances(cv.mem, opt.rtol, opt.atol), "CVodeSStolerances");
+  check(CVodeSetUserData(cv.mem, &data), "CVodeSetUserData");
+  cv.A = SUNDenseMatrix(ny, ny, cv.ctx);
+  cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
+  check(CVodeSetLinearSolver(cv.mem, cv.ls, cv.A), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
+
+  // stops: the breaks inside (t0, t1), then t1; samples are interpolated by CVODE
+  std::vector<double> stops;
+  for (double b : field.breaks)
+    if (b > t0 && b < t1) stops.push_back(b);
+  std::sort(stops.begin(), stops.end());
+  stops.push_back(t1);
+  size_t next_sample = 0;
+  auto record = [&](double t) {
+    out.samples.push_back({t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(cv.y), n)});
+  };
+  while (next_sample < sample_times.size() && sample_times[next_sample] <= t0) {
+    record(t0);
+    ++next_sample;
+  }
+  double t = t0;
+  for (double stop : stops) {
+    check(CVodeSetStopTime(cv.mem, stop), "CVodeSetStopTime");
+    while (t < stop) {
+      const double target =
+          next_sample < sample_times.size() && sample_times[next_sample] < stop
+              ? sample_times[next_sample]
+              : stop;
+      const int flag = CVode(cv.mem, target, cv.y, &t, CV_NORMAL);
+      if (flag < 0) {
+        out.message = "CVODE failed at t = " + std::to_string(t) + ": " + flag_name(flag);
+        long steps = 0;
+        CVodeGetNumSteps(cv.mem, &steps);
+        out.steps += steps;
+        return out;
+      }
+      if (next_sample < sample_times.size() && t >= sample_times[next_sample] - 1e-14) {
+        record(t);
+        ++next_sample;
+      }
+    }
+    long steps = 0;
+    CVodeGetNumSteps(cv.mem, &steps);
+    out.steps += steps;
+    if (stop < t1) check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit");
+  }
+  while (next_sample < sample_times.size()) {  // at t1 exactly
+    record(t1);
+    ++next_sample;
+  }
+  out.x = Eigen::Map<const Eigen::VectorXd>(y, n);
+  if (sensitivity) out.S = Eigen::Map<const Eigen::MatrixXd>(y + n, n, n);
+  out.ok = out.x.allFinite();
+  if (!out.ok) out.message = "the flow left the finite numbers";
+  return out;
+}
+
+Eigen::VectorXcd sorted_eigenvalues(const Eigen::MatrixXd& a) {
+  Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  std::vector<std::complex<double>> v(ev.data(), ev.data() + ev.size());
+  std::stable_sort(v.begin(), v.end(), [](const auto& x, const auto& y) {
+    return std::abs(x) > std::abs(y);
+  });
+  for (Eigen::Index i = 0; i < ev.size(); ++i) ev[i] = v[static_cast<size_t>(i)];
+  return ev;
+}
+
+Orbit find_orbit(const VectorField& field, double t0, double T, const Eigen::MatrixXd& D,
+                 const Eigen::VectorXd& guess, const OrbitOptions& opt) {
+  Orbit o;
+  o.x0 = guess;
+  Flow flow = integrate_flow(field, t0, t0 + T, o.x0, true, opt.flow);
+  if (!flow.ok) {
+    o.message = "the first flow failed: " + flow.message;
+    return o;
+  }
+  Eigen::VectorXd r = flow.x - D * o.x0;
+  o.residual = r.lpNorm<Eigen::Infinity>();
+  while (o.residual > opt.tol && o.iterations < opt.max_iterations) {
+    ++o.iterations;
+    const Eigen::MatrixXd J = flow.S - D;
+    Eigen::VectorXd dx = J.colPivHouseholderQr().solve(-r);
+    const double size = dx.lpNorm<Eigen::Infinity>();
+    if (!dx.allFinite()) {
+      o.message = "singular Newton matrix S - D";
+      break;
+    }
+    if (size > opt.max_step) dx *= opt.max_step / size;
+    // halve until the residual decreases (or give up after 20 halvings)
+    bool accepted = false;
+    for (int k = 0; k < 20 && !accepted; ++k, dx /= 2) {
+      const Eigen::VectorXd x = o.x0 + dx;
+      Flow trial = integrate_flow(field, t0, t0 + T, x, true, opt.flow);
+      if (!trial.ok) continue;
+      const Eigen::VectorXd rt = trial.x - D * x;
+      const double res = rt.lpNorm<Eigen::Infinity>();
+      if (res < o.residual || res <= opt.tol) {
+        o.x0 = x;
+        flow = std::move(trial);
+        r = rt;
+        o.residual = res;
+        accepted = true;
+      }
+    }
+    o.history.push_back(o.residual);
+    if (!accepted) {
+      o.message = "no Newton step decreases the residual";
+      break;
+    }
+  }
+  o.converged = o.residual <= opt.tol;
+  if (!o.converged && o.message.empty())
+    o.message = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
+  o.xT = flow.x;
+  o.S = flow.S;
+  o.monodromy = D * flow.S;
+  o.eigenvalues = sorted_eigenvalues(o.monodromy);
+  return o;
+}
+
+}  // namespace sinew
