@@ -98,3 +98,61 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
 }
 
 }  // namespace sinew::vukobratovic
+
+#include <chrono>
+
+#include "runtime/parallel_for.h"
+
+namespace sinew::vukobratovic {
+
+Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
+                          const std::vector<double>& alpha_m, unsigned threads,
+                          const OrbitOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  Diagram d;
+  d.T = T;
+  d.alpha_m = alpha_m;
+  d.at.assign(T.size(), std::vector<DiagramPoint>(alpha_m.size()));
+  parallel_for(T.size(), threads, [&](size_t i) {
+    Eigen::VectorXd neighbour;  // the last converged x0 of this row
+    for (size_t j = 0; j < alpha_m.size(); ++j) {
+      DiagramPoint& pt = d.at[i][j];
+      const VectorField field = b.half_step(T[i], alpha_m[j]);
+      std::vector<Eigen::VectorXd> guesses;
+      if (neighbour.size()) guesses.push_back(neighbour);
+      guesses.push_back(forcing_guess(b, T[i], alpha_m[j]));
+      for (const Eigen::VectorXd& guess : guesses) {
+        const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, opt);
+        pt.iterations += o.iterations;
+        if (!o.converged) {
+          pt.message = o.message;
+          continue;
+        }
+        pt.converged = true;
+        pt.message.clear();
+        pt.x0 = o.x0;
+        pt.residual = o.residual;
+        pt.max_eigenvalue = std::abs(o.eigenvalues[0]);
+        try {
+          pt.measures = measure(b, T[i], alpha_m[j], o.x0, 61, opt.flow);
+        } catch (const std::exception& e) {
+          pt.converged = false;
+          pt.message = e.what();
+          continue;
+        }
+        for (auto* v : {&pt.measures.t, &pt.measures.psi, &pt.measures.theta,
+                        &pt.measures.psi_dot, &pt.measures.theta_dot, &pt.measures.mu,
+                        &pt.measures.rx, &pt.measures.ry, &pt.measures.rz})
+          v->clear();
+        neighbour = o.x0;
+        break;
+      }
+    }
+  });
+  for (const auto& row : d.at)
+    for (const DiagramPoint& p : row) d.converged += p.converged;
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+}  // namespace sinew::vukobratovic

@@ -67,3 +67,32 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
                      int n = 201, const FlowOptions& opt = {});
 
 }  // namespace sinew::vukobratovic
+
+namespace sinew::vukobratovic {
+
+// One repeatable half-step of the operating diagram, or a point where Newton failed
+struct DiagramPoint {
+  bool converged = false;
+  std::string message;        // why not
+  Eigen::VectorXd x0;         // initial state (psi, theta, psi', theta')
+  double residual = 0;        // |x(T) - D x0|_inf
+  int iterations = 0;
+  double max_eigenvalue = 0;  // largest |eigenvalue| of the half-step monodromy
+  GaitMeasures measures;      // sampled at 61 points (series dropped)
+};
+
+struct Diagram {
+  std::vector<double> T, alpha_m;
+  std::vector<std::vector<DiagramPoint>> at;  // at[i][j]: T[i], alpha_m[j]
+  double seconds = 0;
+  int converged = 0;
+};
+
+// Solve every grid point: each row (one T) marches up in alpha_m from its converged
+// neighbour (continuation), falling back to forcing_guess; rows run in parallel on
+// `threads` threads (0: all). A point that does not converge stays marked as such.
+Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
+                          const std::vector<double>& alpha_m, unsigned threads = 0,
+                          const OrbitOptions& opt = {});
+
+}  // namespace sinew::vukobratovic

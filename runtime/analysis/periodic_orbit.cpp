@@ -2,8 +2,7 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,13 +38,11 @@ int flow_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
 struct Cvode {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
-  SUNMatrix A = nullptr;
-  SUNLinearSolver ls = nullptr;
+  SUNNonlinearSolver nls = nullptr;
   void* mem = nullptr;
   ~Cvode() {
     if (mem) CVodeFree(&mem);
-    if (ls) SUNLinSolFree(ls);
-    if (A) SUNMatDestroy(A);
+    if (nls) SUNNonlinSolFree(nls);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -81,8 +78,8 @@ Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen:
   double* y = N_VGetArrayPointer(cv.y);
   Eigen::Map<Eigen::VectorXd>(y, n) = x0;
   if (sensitivity) Eigen::Map<Eigen::MatrixXd>(y + n, n, n).setIdentity();
-  // Adams: the fields here are smooth and not stiff; Newton iteration with a dense
-  // difference-quotient Jacobian of the augmented system
+  // Adams with fixed-point iteration: the fields here are smooth and not stiff, and a
+  // Newton iteration would need the Jacobian of the augmented system (n + n^2 unknowns)
   cv.mem = CVodeCreate(CV_ADAMS, cv.ctx);
   auto check = [&](int flag, const char* what) {
     if (flag < 0) throw std::runtime_error(std::string("integrate_flow: ") + what + ": " +
@@ -92,9 +89,8 @@ Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen:
   check(CVodeSetErrHandlerFn(cv.mem, quiet, nullptr), "CVodeSetErrHandlerFn");
   check(CVodeSStolerances(cv.mem, opt.rtol, opt.atol), "CVodeSStolerances");
   check(CVodeSetUserData(cv.mem, &data), "CVodeSetUserData");
-  cv.A = SUNDenseMatrix(ny, ny, cv.ctx);
-  cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
-  check(CVodeSetLinearSolver(cv.mem, cv.ls, cv.A), "CVodeSetLinearSolver");
+  cv.nls = SUNNonlinSol_FixedPoint(cv.y, 0, cv.ctx);
+  check(CVodeSetNonlinearSolver(cv.mem, cv.nls), "CVodeSetNonlinearSolver");
   check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
 
   // stops: the breaks inside (t0, t1), then t1; samples are interpolated by CVODE
@@ -179,9 +175,9 @@ Orbit find_orbit(const VectorField& field, double t0, double T, const Eigen::Mat
       break;
     }
     if (size > opt.max_step) dx *= opt.max_step / size;
-    // halve until the residual decreases (or give up after 20 halvings)
+    // halve until the residual decreases
     bool accepted = false;
-    for (int k = 0; k < 20 && !accepted; ++k, dx /= 2) {
+    for (int k = 0; k <= opt.max_halvings && !accepted; ++k, dx /= 2) {
       const Eigen::VectorXd x = o.x0 + dx;
       Flow trial = integrate_flow(field, t0, t0 + T, x, true, opt.flow);
       if (!trial.ok) continue;

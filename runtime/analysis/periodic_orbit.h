@@ -61,6 +61,7 @@ struct OrbitOptions {
   int max_iterations = 30;
   double tol = 1e-8;         // on |x(T) - D x0|_inf
   double max_step = 0.5;     // largest Newton step, |dx|_inf (steps are scaled down to it)
+  int max_halvings = 8;      // of a step that does not decrease the residual
   FlowOptions flow;
 };
 
