@@ -10,6 +10,7 @@ struct ReproduceOptions {
   std::string json;   // write the results here ("" = don't)
   std::string out;    // write tables (CSV) and figures here ("" = don't)
   bool plots = true;  // draw figures when out is set
+  bool quick = false;  // reduced sweeps (a test of the JSON contract); only some papers heed it
 };
 
 // Chevallereau & Abourachid, "Modeling of bird leg" (2021), sections 2-5.

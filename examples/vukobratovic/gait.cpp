@@ -90,7 +90,7 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
     g.mu.push_back(mu);
     g.psi_range = std::max(g.psi_range, std::abs(q[0]));
     g.theta_range = std::max(g.theta_range, std::abs(q[1]));
-    g.friction = std::max(g.friction, r[2] > 0 ? mu : INFINITY);
+    if (r[2] > 0) g.friction = std::max(g.friction, mu);  // lift-off: see min_normal
     g.min_normal = std::min(g.min_normal, r[2]);
   }
   g.speed = 2 * b.leg_length() * std::sin(alpha_m / 2) / T;

@@ -54,8 +54,8 @@ Eigen::VectorXd forcing_guess(const Biped& b, double T, double alpha_m);
 struct GaitMeasures {
   double psi_range = 0;      // max |psi| over the half-step, rad
   double theta_range = 0;    // max |theta|, rad
-  double friction = 0;       // max |R_xy| / R_z of the ground reaction at the support, -
-  double min_normal = 0;     // min R_z, N (> 0: the foot stays on the ground)
+  double friction = 0;       // max |R_xy| / R_z of the ground reaction where R_z > 0, -
+  double min_normal = 0;     // min R_z, N (<= 0: the foot would lift off, infeasible)
   double speed = 0;          // mean forward speed 2 l sin(alpha_m/2) / T, m/s
   std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz;  // the samples
 };

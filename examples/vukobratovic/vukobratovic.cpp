@@ -173,7 +173,8 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
       {"six_dof_body", {{"done", false}, {"reason", "Appendix II is not reproduced"}}}};
 
   // ---- 3. operating diagram ------------------------------------------------------------
-  const std::vector<double> Ts = linspace(0.4, 1.2, 50), As = linspace(0.05, 1.0, 50);
+  const int n = opt.quick ? 4 : 50;
+  const std::vector<double> Ts = linspace(0.4, 1.2, n), As = linspace(0.05, 1.0, n);
   OrbitOptions diagram_opt;
   diagram_opt.tol = 5e-8;
   diagram_opt.max_iterations = 15;  // the flow error times |lambda| ~ 20 at T = 1.6 s sets the floor
@@ -325,7 +326,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   }
   {  // Figs. AI.4 and AI.5: friction and angle ranges against alpha_m for a few T
     json fp = json::array(), pp = json::array(), tp = json::array();
-    for (size_t i = 0; i < Ts.size(); i += 12) {
+    for (size_t i = 0; i < Ts.size(); i += opt.quick ? 1 : 12) {
       std::vector<double> f, pr, tr;
       for (size_t j = 0; j < As.size(); ++j) {
         const DiagramPoint& p = d.at[i][j];
