@@ -113,42 +113,70 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
   d.T = T;
   d.alpha_m = alpha_m;
   d.at.assign(T.size(), std::vector<DiagramPoint>(alpha_m.size()));
+  // Newton from each guess in turn; the point keeps the first orbit found
+  auto solve = [&](size_t i, size_t j, const std::vector<Eigen::VectorXd>& guesses) {
+    DiagramPoint& pt = d.at[i][j];
+    const VectorField field = b.half_step(T[i], alpha_m[j]);
+    for (const Eigen::VectorXd& guess : guesses) {
+      const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, opt);
+      pt.iterations += o.iterations;
+      if (!o.converged) {
+        pt.message = o.message;
+        continue;
+      }
+      try {
+        pt.measures = measure(b, T[i], alpha_m[j], o.x0, 61, opt.flow);
+      } catch (const std::exception& e) {
+        pt.message = e.what();
+        continue;
+      }
+      pt.converged = true;
+      pt.message.clear();
+      pt.x0 = o.x0;
+      pt.residual = o.residual;
+      pt.max_eigenvalue = std::abs(o.eigenvalues[0]);
+      for (auto* v : {&pt.measures.t, &pt.measures.psi, &pt.measures.theta,
+                      &pt.measures.psi_dot, &pt.measures.theta_dot, &pt.measures.mu,
+                      &pt.measures.rx, &pt.measures.ry, &pt.measures.rz})
+        v->clear();
+      return;
+    }
+  };
+  // pass 1, rows in parallel: march up in alpha_m from the last converged point
   parallel_for(T.size(), threads, [&](size_t i) {
-    Eigen::VectorXd neighbour;  // the last converged x0 of this row
+    Eigen::VectorXd neighbour;
     for (size_t j = 0; j < alpha_m.size(); ++j) {
-      DiagramPoint& pt = d.at[i][j];
-      const VectorField field = b.half_step(T[i], alpha_m[j]);
       std::vector<Eigen::VectorXd> guesses;
       if (neighbour.size()) guesses.push_back(neighbour);
       guesses.push_back(forcing_guess(b, T[i], alpha_m[j]));
-      for (const Eigen::VectorXd& guess : guesses) {
-        const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, opt);
-        pt.iterations += o.iterations;
-        if (!o.converged) {
-          pt.message = o.message;
-          continue;
-        }
-        pt.converged = true;
-        pt.message.clear();
-        pt.x0 = o.x0;
-        pt.residual = o.residual;
-        pt.max_eigenvalue = std::abs(o.eigenvalues[0]);
-        try {
-          pt.measures = measure(b, T[i], alpha_m[j], o.x0, 61, opt.flow);
-        } catch (const std::exception& e) {
-          pt.converged = false;
-          pt.message = e.what();
-          continue;
-        }
-        for (auto* v : {&pt.measures.t, &pt.measures.psi, &pt.measures.theta,
-                        &pt.measures.psi_dot, &pt.measures.theta_dot, &pt.measures.mu,
-                        &pt.measures.rx, &pt.measures.ry, &pt.measures.rz})
-          v->clear();
-        neighbour = o.x0;
-        break;
-      }
+      solve(i, j, guesses);
+      if (d.at[i][j].converged) neighbour = d.at[i][j].x0;
     }
   });
+  // pass 2: a point that failed tries its converged neighbours in T and alpha_m (rows above
+  // and below were not available in pass 1); repeated while it finds new orbits
+  for (bool found = true; found;) {
+    found = false;
+    for (size_t i = 0; i < T.size(); ++i)
+      for (size_t j = 0; j < alpha_m.size(); ++j) {
+        if (d.at[i][j].converged) continue;
+        std::vector<Eigen::VectorXd> guesses;
+        const int di[] = {-1, 1, 0, 0}, dj[] = {0, 0, -1, 1};
+        for (int k = 0; k < 4; ++k) {
+          const long ii = static_cast<long>(i) + di[k], jj = static_cast<long>(j) + dj[k];
+          if (ii < 0 || jj < 0 || ii >= static_cast<long>(T.size()) ||
+              jj >= static_cast<long>(alpha_m.size()))
+            continue;
+          const DiagramPoint& n = d.at[static_cast<size_t>(ii)][static_cast<size_t>(jj)];
+          if (n.converged) guesses.push_back(n.x0);
+        }
+        // only when a neighbour has converged since this point's last try
+        if (static_cast<int>(guesses.size()) <= d.at[i][j].tried_neighbours) continue;
+        d.at[i][j].tried_neighbours = static_cast<int>(guesses.size());
+        solve(i, j, guesses);
+        found = found || d.at[i][j].converged;
+      }
+  }
   for (const auto& row : d.at)
     for (const DiagramPoint& p : row) d.converged += p.converged;
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -79,6 +79,7 @@ struct DiagramPoint {
   int iterations = 0;
   double max_eigenvalue = 0;  // largest |eigenvalue| of the half-step monodromy
   GaitMeasures measures;      // sampled at 61 points (series dropped)
+  int tried_neighbours = 0;   // converged neighbours at the last retry (operating_diagram)
 };
 
 struct Diagram {
@@ -90,7 +91,8 @@ struct Diagram {
 
 // Solve every grid point: each row (one T) marches up in alpha_m from its converged
 // neighbour (continuation), falling back to forcing_guess; rows run in parallel on
-// `threads` threads (0: all). A point that does not converge stays marked as such.
+// `threads` threads (0: all). Then every failed point retries from its converged
+// neighbours in both directions. A point that still does not converge stays marked.
 Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
                           const std::vector<double>& alpha_m, unsigned threads = 0,
                           const OrbitOptions& opt = {});

@@ -176,8 +176,11 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   const int n = opt.quick ? 4 : 50;
   const std::vector<double> Ts = linspace(0.4, 1.2, n), As = linspace(0.05, 1.0, n);
   OrbitOptions diagram_opt;
+  // looser than the listed orbits (1e-8): the flow error times |lambda| (up to ~15 at
+  // T = 1.2 s) sets the floor of the residual. A looser flow (rtol 1e-9) was measured to be
+  // no faster and to converge at 39 fewer points.
   diagram_opt.tol = 5e-8;
-  diagram_opt.max_iterations = 15;  // the flow error times |lambda| ~ 20 at T = 1.6 s sets the floor
+  diagram_opt.max_iterations = 15;
   const Diagram d = operating_diagram(b, Ts, As, 0, diagram_opt);
   std::cout << "operating diagram " << Ts.size() << " x " << As.size() << ": " << d.converged
             << " converged, " << d.seconds << " s\n";
@@ -330,7 +333,8 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
       std::vector<double> f, pr, tr;
       for (size_t j = 0; j < As.size(); ++j) {
         const DiagramPoint& p = d.at[i][j];
-        f.push_back(p.converged ? p.measures.friction : NAN);
+        // where the foot would lift off (R_z <= 0) the ratio means nothing: a gap
+        f.push_back(p.converged && p.measures.min_normal > 0 ? p.measures.friction : NAN);
         pr.push_back(p.converged ? p.measures.psi_range * kDeg : NAN);
         tr.push_back(p.converged ? p.measures.theta_range * kDeg : NAN);
       }
@@ -348,10 +352,10 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
     };
     figures.push_back({{"id", "figAI4_friction"},
                        {"kind", "curves"},
-                       {"title", "Required friction coefficient"},
+                       {"title", "Required friction coefficient (gaps: the foot would lift off)"},
                        {"xlabel", "alpha_m (deg)"},
                        {"panels", {{{"ylabel", "mu required"}, {"hlines", {kMu}},
-                                    {"series", nulls(fp)}}}}});
+                                    {"logy", true}, {"series", nulls(fp)}}}}});
     figures.push_back({{"id", "figAI5_angle_ranges"},
                        {"kind", "curves"},
                        {"title", "Angle ranges of the compensating lever"},
@@ -377,7 +381,9 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
     ser.push_back({{"x", ix}, {"y", iy}, {"label", "outside the limits"}, {"style", "points"},
                    {"color", "0.75"}});
     ser.push_back({{"x", nx}, {"y", ny}, {"label", "no convergence"}, {"style", "points"},
-                   {"color", "C3"}});
+                   {"color", "#d62728"}});
+    const char* speed_colors[] = {"#1f77b4", "#9467bd", "#8c564b", "#17becf"};
+    int speed_index = 0;
     for (double v : {0.1, 0.2, 0.3, 0.4}) {  // T = 2 l sin(alpha/2) / v
       std::vector<double> x;
       for (double a : As) x.push_back(a * kDeg);
@@ -390,7 +396,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
         yy.push_back(T >= Ts.front() && T <= Ts.back() ? json(T) : json(nullptr));
       }
       s["y"] = yy;
-      s["color"] = "0.3";
+      s["color"] = speed_colors[speed_index++];
       ser.push_back(s);
     }
     figures.push_back({{"id", "figAI6_operating_diagram"},
