@@ -177,7 +177,8 @@ std::string summarize(const Mechanism& m) {
   for (size_t i = 0; i < m.coords.size(); ++i)
     out << "  q[" << i << "] " << m.coords[i].name << " (" << m.coords[i].unit << ")  joint of "
         << m.bodies[m.coords[i].body].name << "  reference " << number(m.reference_q[i])
-        << (m.coords[i].actuated ? "  [actuated]" : "") << "\n";
+        << (m.coords[i].actuated ? "  [actuated]" : "")
+        << (m.coords[i].prescribed ? "  prescribed " + text(m.coords[i].program) : "") << "\n";
   print_parameters(m, out);
   print_bodies(m, out);
   out << "pulleys:\n";
