@@ -142,15 +142,25 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
       return;
     }
   };
-  // pass 1, rows in parallel: march up in alpha_m from the last converged point
+  // pass 1, rows in parallel: march up in alpha_m from the last converged points
   parallel_for(T.size(), threads, [&](size_t i) {
-    Eigen::VectorXd neighbour;
+    Eigen::VectorXd neighbour, before;  // the last two converged x0 of this row
+    size_t at = 0, at_before = 0;       // and their columns
     for (size_t j = 0; j < alpha_m.size(); ++j) {
       std::vector<Eigen::VectorXd> guesses;
+      if (before.size()) {  // secant predictor along the row (x0 is smooth in alpha_m)
+        const double s = (alpha_m[j] - alpha_m[at]) / (alpha_m[at] - alpha_m[at_before]);
+        guesses.push_back(neighbour + s * (neighbour - before));
+      }
       if (neighbour.size()) guesses.push_back(neighbour);
       guesses.push_back(forcing_guess(b, T[i], alpha_m[j]));
       solve(i, j, guesses);
-      if (d.at[i][j].converged) neighbour = d.at[i][j].x0;
+      if (d.at[i][j].converged) {
+        before = neighbour;
+        at_before = at;
+        neighbour = d.at[i][j].x0;
+        at = j;
+      }
     }
   });
   // pass 2: a point that failed tries its converged neighbours in T and alpha_m (rows above
