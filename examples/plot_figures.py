@@ -428,7 +428,11 @@ def draw_panel(ax, node):
     ax.set_axisbelow(True)
     ax.tick_params(direction="out", length=3)
     if labelled > 1:
-        ax.legend(loc="best")
+        if node.string("legend", "best", choices=("best", "outside")) == "outside":
+            # right of the axes, so it hides no data (the tight bounding box keeps it)
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+        else:
+            ax.legend(loc="best")
 
 
 def figure_curves(fig_node, title):

@@ -296,17 +296,17 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
                        {"kind", "curves"},
                        {"title", "Repeatable steps: lever angles over a full step"},
                        {"xlabel", "psi (deg)"},
-                       {"panels", {{{"ylabel", "theta (deg)"}, {"series", a}}}}});
+                       {"panels", {{{"ylabel", "theta (deg)"}, {"legend", "outside"}, {"series", a}}}}});
     figures.push_back({{"id", "figAI3_psi_phase"},
                        {"kind", "curves"},
                        {"title", "Phase portrait of psi over a full step"},
                        {"xlabel", "psi (deg)"},
-                       {"panels", {{{"ylabel", "psi' (deg/s)"}, {"series", bpan}}}}});
+                       {"panels", {{{"ylabel", "psi' (deg/s)"}, {"legend", "outside"}, {"series", bpan}}}}});
     figures.push_back({{"id", "figAI3_theta_phase"},
                        {"kind", "curves"},
                        {"title", "Phase portrait of theta over a full step"},
                        {"xlabel", "theta (deg)"},
-                       {"panels", {{{"ylabel", "theta' (deg/s)"}, {"series", cpan}}}}});
+                       {"panels", {{{"ylabel", "theta' (deg/s)"}, {"legend", "outside"}, {"series", cpan}}}}});
   }
   {  // the drift of a perturbed start, against |lambda|^k
     std::vector<double> pred;
@@ -403,7 +403,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
                        {"kind", "curves"},
                        {"title", "Operating diagram (|theta| <= 6, |psi| <= 12 deg, mu <= 0.9)"},
                        {"xlabel", "alpha_m (deg)"},
-                       {"panels", {{{"ylabel", "T (s)"}, {"series", ser}}}}});
+                       {"panels", {{{"ylabel", "T (s)"}, {"legend", "outside"}, {"series", ser}}}}});
   }
   if (!write_figures(opt.out, "vukobratovic", result["paper"], figures, opt.plots)) return 1;
   return 0;
