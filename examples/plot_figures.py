@@ -431,11 +431,14 @@ def draw_panel(ax, node):
     ax.grid(True, which="major")
     ax.set_axisbelow(True)
     ax.tick_params(direction="out", length=3)
-    if labelled > LEGEND_INSIDE_MAX:
-        # many entries would cover the curves: put them beside the axes
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    elif labelled > 1:
-        ax.legend(loc="best")
+    if labelled > 1:
+        outside = node.string("legend", "best", choices=("best", "outside")) == "outside"
+        if outside or labelled > LEGEND_INSIDE_MAX:
+            # beside the axes, so it hides no data (the tight bounding box keeps it); many
+            # entries inside would cover the curves
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+        else:
+            ax.legend(loc="best")
 
 
 def figure_curves(fig_node, title):

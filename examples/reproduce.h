@@ -10,6 +10,7 @@ struct ReproduceOptions {
   std::string json;   // write the results here ("" = don't)
   std::string out;    // write tables (CSV) and figures here ("" = don't)
   bool plots = true;  // draw figures when out is set
+  bool quick = false;  // reduced sweeps (a test of the JSON contract); only some papers heed it
 };
 
 // Chevallereau & Abourachid, "Modeling of bird leg" (2021), sections 2-5.
@@ -22,6 +23,10 @@ int reproduce_four_bar_kinematics(const ReproduceOptions& opt);
 // Chevallereau, Wenger, Aoustin et al., leg design with linear actuation (2021): attachment
 // points of the eight three-motor architectures optimised over the desired motions.
 int reproduce_linear_motor(const ReproduceOptions& opt);
+
+// Vukobratovic & Frank, on the stability of biped locomotion: the compensating-mass biped's
+// repeatable half-steps, their monodromy, and the operating diagram over (T, alpha_m).
+int reproduce_vukobratovic(const ReproduceOptions& opt);
 
 // One entry per paper: `sinew reproduce NAME` and `reproduce all` (in this order) read this
 // table, so adding a paper is one entry here and its folder in examples/.
