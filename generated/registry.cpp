@@ -15,7 +15,6 @@
 #include "generated/quail_leg_3cables/quail_leg_3cables.h"
 #include "generated/quail_leg_bio4/quail_leg_bio4.h"
 #include "generated/quail_leg_finger_left/quail_leg_finger_left.h"
-#include "generated/quail_leg_s031/quail_leg_s031.h"
 #include "generated/revolute_knee_biped/revolute_knee_biped.h"
 
 namespace {
@@ -31,7 +30,6 @@ const sinew_model_info* (*const kModels[])(void) = {
     quail_leg_3cables_model_info,
     quail_leg_bio4_model_info,
     quail_leg_finger_left_model_info,
-    quail_leg_s031_model_info,
     revolute_knee_biped_model_info,
 };
 }  // namespace

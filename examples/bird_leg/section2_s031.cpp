@@ -1,6 +1,9 @@
 // Section 2.4.1 of the bird-leg paper: the long ligament attached at S031 instead of S032
 // (Figs 8-9). The paper gives no coordinates for S031, only that it is closer to the hip;
-// specs/quail_leg_s031.yaml takes it halfway between the hip and S032 (its header says why).
+// examples/bird_leg/quail_leg_s031.yaml takes it halfway between the hip and S032 (its header
+// says why). The spec is JIT-compiled, not one of specs/: the compiler's output for it depends
+// on GiNaC's address-seeded hash ordering (two byte-different, equal-valued kernel sources
+// across runs), so it cannot be a committed generated model until that is fixed.
 // This is a qualitative reproduction: it checks the paper's statements, not its numbers.
 //  - Fig. 8: the equilibrium for the cable length at the measured configuration
 //  - Fig. 9: equilibria as the cable length changes, against S032's: the paper says S031
@@ -43,7 +46,7 @@ nlohmann::json series(const std::string& label, const std::vector<double>& x,
 }  // namespace
 
 void section2_s031(Report& r) {
-  Leg legs[2] = {{load_model(spec_path("quail_leg_s031")), {}, 0},
+  Leg legs[2] = {{load_model(std::string(SINEW_SOURCE_DIR) + "/examples/bird_leg/quail_leg_s031.yaml"), {}, 0},
                  {load_model(spec_path("quail_leg")), {}, 0}};
   const std::string names[2] = {"S031", "S032"};
   EquilibriumResult eq[2];

@@ -187,7 +187,7 @@ TEST_F(BirdLeg, Fig16dEndsWhereALigamentGoesSlack) {
 }
 
 TEST_F(BirdLeg, S031GivesGreaterVariations) {
-  // sec 2.4.1: S031 is closer to the hip (halfway to S032 in specs/quail_leg_s031.yaml); the
+  // sec 2.4.1: S031 is closer to the hip (halfway to S032 in examples/bird_leg/quail_leg_s031.yaml); the
   // paper's statements: the CoM a bit below the knee and behind it in both cases, and greater
   // angular and force variations with the cable length for S031
   const auto& s = j()["sec2_4_1"];
