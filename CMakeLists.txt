@@ -97,11 +97,25 @@ target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated)
 sinew_precompile(sinew_examples <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
                  ${SINEW_STD_HEADERS})
 
+# ---- the embedded-readiness checker of generated kernels (libclang, libclang-14-dev) -----
+# Its own library so that only the program, `sinew compile --check` and its tests link
+# libclang; the libclang include path stays private (its header has no libclang type).
+find_library(SINEW_LIBCLANG NAMES clang-14 clang HINTS /usr/lib/llvm-14/lib REQUIRED)
+find_path(SINEW_LIBCLANG_INCLUDE clang-c/Index.h HINTS /usr/lib/llvm-14/include REQUIRED)
+add_library(sinew_embedded_check STATIC tools/embedded_check/embedded_check.cpp)
+target_include_directories(sinew_embedded_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinew_embedded_check SYSTEM PRIVATE ${SINEW_LIBCLANG_INCLUDE})
+target_compile_options(sinew_embedded_check PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew_embedded_check PRIVATE ${SINEW_LIBCLANG} nlohmann_json::nlohmann_json)
+add_executable(sinew-embedded-check tools/embedded_check/main.cpp)
+target_compile_options(sinew-embedded-check PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew-embedded-check PRIVATE sinew_embedded_check)
+
 # ---- the command-line program ---------------------------------------------------------
 file(GLOB SINEW_CLI_SRC CONFIGURE_DEPENDS compiler/cli/*.cpp)
 add_executable(sinew ${SINEW_CLI_SRC})
 target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
-target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler CLI11::CLI11)
+target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler sinew_embedded_check CLI11::CLI11)
 sinew_precompile(sinew <CLI/CLI.hpp> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
                  ${SINEW_STD_HEADERS})
 

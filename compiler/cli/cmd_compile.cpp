@@ -27,6 +27,7 @@
 #include "compiler/diagnostics.h"
 #include "compiler/model/derive.h"
 #include "compiler/pipeline.h"
+#include "tools/embedded_check/embedded_check.h"
 
 namespace sinew::cli {
 
@@ -162,7 +163,7 @@ class Progress {
 Command add_compile(CLI::App& app) {
   struct Opts {
     std::string spec, out = "generated", params = "spec", dynamics = "auto";
-    bool progress = false, nlp_derivatives = false, vector_trig = false;
+    bool progress = false, nlp_derivatives = false, vector_trig = false, check = false;
     std::vector<std::string> kernels;
     double max_memory = default_memory_limit_mib();
   };
@@ -191,6 +192,12 @@ Command add_compile(CLI::App& app) {
                 "the generated source is compiled with -mavx2 -mfma, glibc's libmvec with "
                 "-mavx2 -DSINEW_LIBMVEC -lmvec, one std::sin/std::cos pair at a time otherwise; "
                 "sums and products regrouped so the terms ready first go first (docs/codegen.md)");
+  sub->add_flag("--check", o->check,
+                "parse the written .h and .cpp with libclang and prove them embedded-ready (no "
+                "heap, exceptions, recursion, mutable globals, calls outside <cmath> and the "
+                "file, unbounded loops) and their operation counts equal to the .json's; a "
+                "broken rule is printed as file:line:col and is exit status 1 "
+                "(docs/embedded_check.md)");
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
                 "stderr is a terminal)");
@@ -248,6 +255,21 @@ Command add_compile(CLI::App& app) {
         const double s = seconds_since(t0);
         std::cerr << "sinew: wrote " << o->out << "/" << ks.model << "/ (" << ks.kernels.size()
                   << " kernels, " << s << " s)\n";
+        if (!o->check) return 0;
+        progress.begin("checking the generated files (libclang)");
+        const std::vector<std::string> problems = embedded::check_model_dir(o->out, ks.model);
+        progress.done("checked the generated files");
+        for (const std::string& p : problems) std::cerr << p << "\n";
+        if (!problems.empty()) {
+          std::cerr << "sinew: " << o->out << "/" << ks.model << "/ is not embedded-ready ("
+                    << problems.size() << " problems)\n";
+          return 1;
+        }
+        std::cerr << "sinew: " << o->out << "/" << ks.model
+                  << "/ is embedded-ready (every rule holds; "
+                  << (o->vector_trig ? "operation counts not compared: --vector-trig"
+                                     : "operation counts equal the .json's")
+                  << ")\n";
         return 0;
       }};
 }
