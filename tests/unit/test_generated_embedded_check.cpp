@@ -40,8 +40,8 @@ TEST(GeneratedEmbeddedCheck, EveryCommittedModelIsEmbeddedReadyAndItsCountsAgree
 
 TEST(GeneratedEmbeddedCheck, CountsAreTheSidecarsNumbers) {
   // one kernel read by hand: potential of double_pendulum_plus (its ops comment in the .cpp)
-  const embedded::FileReport r = embedded::check_file(
-      kRoot + "/generated/double_pendulum_plus/double_pendulum_plus.cpp");
+  const embedded::FileReport r =
+      embedded::check_file(kRoot + "/generated/double_pendulum_plus/double_pendulum_plus.cpp");
   const embedded::FlopCount& c = r.functions.at("double_pendulum_plus_potential");
   EXPECT_EQ(c.add, 22);
   EXPECT_EQ(c.mul, 17);
@@ -89,8 +89,8 @@ TEST(GeneratedEmbeddedCheck, EachBadSourceIsRejectedByItsRuleAtItsLine) {
     EXPECT_EQ(v[0].str().rfind(dir + "/" + f + ":" + std::to_string(line) + ":", 0), 0u)
         << v[0].str();
   }
-  EXPECT_EQ(rules, (std::set<std::string>{"heap", "exceptions", "recursion", "global", "call",
-                                          "loop"}));
+  EXPECT_EQ(rules,
+            (std::set<std::string>{"heap", "exceptions", "recursion", "global", "call", "loop"}));
 }
 
 TEST(GeneratedEmbeddedCheck, GoodSourceCountsFollowTheCompilersRules) {

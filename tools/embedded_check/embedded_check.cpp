@@ -55,33 +55,54 @@ bool deeply_const(CXType t) {
 // <cmath>: the functions a kernel may call besides those defined in its own file.
 const std::set<std::string>& cmath_names() {
   static const std::set<std::string> names = {
-      "sin",   "cos",   "tan",   "asin",  "acos",  "atan",      "atan2", "sinh",  "cosh",
-      "tanh",  "asinh", "acosh", "atanh", "exp",   "exp2",      "expm1", "log",   "log2",
-      "log10", "log1p", "pow",   "sqrt",  "cbrt",  "hypot",     "fabs",  "abs",   "fmin",
-      "fmax",  "fma",   "floor", "ceil",  "round", "trunc",     "fmod",  "copysign",
-      "rint",  "nearbyint", "remainder"};
+      "sin",   "cos",  "tan",      "asin",  "acos",      "atan",     "atan2", "sinh",
+      "cosh",  "tanh", "asinh",    "acosh", "atanh",     "exp",      "exp2",  "expm1",
+      "log",   "log2", "log10",    "log1p", "pow",       "sqrt",     "cbrt",  "hypot",
+      "fabs",  "abs",  "fmin",     "fmax",  "fma",       "floor",    "ceil",  "round",
+      "trunc", "fmod", "copysign", "rint",  "nearbyint", "remainder"};
   return names;
 }
 const std::set<std::string>& heap_functions() {
-  static const std::set<std::string> names = {"malloc", "calloc", "realloc", "free",
-                                              "aligned_alloc", "posix_memalign", "strdup",
-                                              "make_unique", "make_shared"};
+  static const std::set<std::string> names = {"malloc", "calloc",        "realloc",
+                                              "free",   "aligned_alloc", "posix_memalign",
+                                              "strdup", "make_unique",   "make_shared"};
   return names;
 }
 // std templates and typedefs that own heap memory
 const std::set<std::string>& heap_types() {
-  static const std::set<std::string> names = {
-      "vector", "deque",  "list", "forward_list", "map", "multimap", "set", "multiset",
-      "unordered_map", "unordered_set", "unordered_multimap", "unordered_multiset",
-      "basic_string", "string", "wstring", "u16string", "u32string", "stack", "queue",
-      "priority_queue", "unique_ptr", "shared_ptr", "weak_ptr", "function", "any",
-      "valarray", "allocator"};
+  static const std::set<std::string> names = {"vector",
+                                              "deque",
+                                              "list",
+                                              "forward_list",
+                                              "map",
+                                              "multimap",
+                                              "set",
+                                              "multiset",
+                                              "unordered_map",
+                                              "unordered_set",
+                                              "unordered_multimap",
+                                              "unordered_multiset",
+                                              "basic_string",
+                                              "string",
+                                              "wstring",
+                                              "u16string",
+                                              "u32string",
+                                              "stack",
+                                              "queue",
+                                              "priority_queue",
+                                              "unique_ptr",
+                                              "shared_ptr",
+                                              "weak_ptr",
+                                              "function",
+                                              "any",
+                                              "valarray",
+                                              "allocator"};
   return names;
 }
 
 bool in_std(CXCursor c) {
-  for (CXCursor p = clang_getCursorSemanticParent(c); !clang_Cursor_isNull(p) &&
-                                                      p.kind != CXCursor_TranslationUnit;
+  for (CXCursor p = clang_getCursorSemanticParent(c);
+       !clang_Cursor_isNull(p) && p.kind != CXCursor_TranslationUnit;
        p = clang_getCursorSemanticParent(p))
     if (p.kind == CXCursor_Namespace && str(clang_getCursorSpelling(p)) == "std") return true;
   return false;
@@ -98,17 +119,17 @@ class Walker {
     file_ = clang_getFile(tu_, report_.file.c_str());
     size_t size = 0;
     clang_getFileContents(tu_, file_, &size);
-    const CXSourceRange all = clang_getRange(clang_getLocationForOffset(tu_, file_, 0),
-                                             clang_getLocationForOffset(tu_, file_,
-                                                                        static_cast<unsigned>(size)));
+    const CXSourceRange all =
+        clang_getRange(clang_getLocationForOffset(tu_, file_, 0),
+                       clang_getLocationForOffset(tu_, file_, static_cast<unsigned>(size)));
     CXToken* tokens = nullptr;
     unsigned n = 0;
     clang_tokenize(tu_, all, &tokens, &n);
     tokens_.reserve(n);
     for (unsigned i = 0; i < n; ++i) {
       unsigned off = 0;
-      clang_getSpellingLocation(clang_getTokenLocation(tu_, tokens[i]), nullptr, nullptr,
-                                nullptr, &off);
+      clang_getSpellingLocation(clang_getTokenLocation(tu_, tokens[i]), nullptr, nullptr, nullptr,
+                                &off);
       tokens_.push_back({off, str(clang_getTokenSpelling(tu_, tokens[i]))});
     }
     clang_disposeTokens(tu_, tokens, n);
@@ -296,10 +317,9 @@ class Walker {
 
   void check_variable(CXCursor c) {
     const CXCursor parent = clang_getCursorSemanticParent(c);
-    const bool namespace_scope = parent.kind == CXCursor_TranslationUnit ||
-                                 parent.kind == CXCursor_Namespace ||
-                                 parent.kind == CXCursor_StructDecl ||
-                                 parent.kind == CXCursor_ClassDecl;
+    const bool namespace_scope =
+        parent.kind == CXCursor_TranslationUnit || parent.kind == CXCursor_Namespace ||
+        parent.kind == CXCursor_StructDecl || parent.kind == CXCursor_ClassDecl;
     const bool local_static = !namespace_scope && clang_Cursor_getStorageClass(c) == CX_SC_Static;
     if ((namespace_scope || local_static) && !deeply_const(clang_getCursorType(c)))
       violation(c, "global",
@@ -318,8 +338,9 @@ class Walker {
     if (callee.kind == CXCursor_Constructor) {
       // an aggregate or a plain value built in place allocates nothing
       if (clang_isPODType(clang_getCursorType(c))) return;
-      violation(c, "call", "constructor of '" + str(clang_getTypeSpelling(clang_getCursorType(c))) +
-                               "': kernels build only plain values");
+      violation(c, "call",
+                "constructor of '" + str(clang_getTypeSpelling(clang_getCursorType(c))) +
+                    "': kernels build only plain values");
       return;
     }
     if (heap_functions().count(name) || name.rfind("operator new", 0) == 0 ||
@@ -403,10 +424,10 @@ class Walker {
     }
     // the body must not write the counter
     std::function<void(CXCursor)> writes = [&](CXCursor x) {
-      const bool assign = x.kind == CXCursor_CompoundAssignOperator ||
-                          (x.kind == CXCursor_BinaryOperator && binary_op(x) == "=") ||
-                          (x.kind == CXCursor_UnaryOperator &&
-                           (unary_op(x) == "++" || unary_op(x) == "--"));
+      const bool assign =
+          x.kind == CXCursor_CompoundAssignOperator ||
+          (x.kind == CXCursor_BinaryOperator && binary_op(x) == "=") ||
+          (x.kind == CXCursor_UnaryOperator && (unary_op(x) == "++" || unary_op(x) == "--"));
       if (assign) {
         const std::vector<CXCursor> k = children(x);
         if (!k.empty() && k[0].kind == CXCursor_DeclRefExpr &&
@@ -497,9 +518,9 @@ FileReport check_file(const std::string& path, const std::vector<std::string>& e
   for (const std::string& a : args) argv.push_back(a.c_str());
   CXIndex index = clang_createIndex(0, 0);
   CXTranslationUnit tu = nullptr;
-  const CXErrorCode err = clang_parseTranslationUnit2(
-      index, path.c_str(), argv.data(), static_cast<int>(argv.size()), nullptr, 0,
-      CXTranslationUnit_KeepGoing, &tu);
+  const CXErrorCode err =
+      clang_parseTranslationUnit2(index, path.c_str(), argv.data(), static_cast<int>(argv.size()),
+                                  nullptr, 0, CXTranslationUnit_KeepGoing, &tu);
   if (err != CXError_Success || !tu) {
     report.violations.push_back({path, 0, 0, "parse", "libclang could not parse the file"});
     clang_disposeIndex(index);
@@ -511,8 +532,8 @@ FileReport check_file(const std::string& path, const std::vector<std::string>& e
       CXFile f;
       unsigned line = 0, col = 0;
       clang_getSpellingLocation(clang_getDiagnosticLocation(d), &f, &line, &col, nullptr);
-      report.violations.push_back(
-          {f ? str(clang_getFileName(f)) : path, line, col, "parse", str(clang_getDiagnosticSpelling(d))});
+      report.violations.push_back({f ? str(clang_getFileName(f)) : path, line, col, "parse",
+                                   str(clang_getDiagnosticSpelling(d))});
     }
     clang_disposeDiagnostic(d);
   }
