@@ -6,6 +6,7 @@
 //   sinew stability SPEC --q ... [--order ...] [--stiffness CABLE=K]... [--json]
 //   sinew sweep SPEC --vary NAME=FROM:TO:STEPS [--json FILE] [--plot FILE.png]
 //   sinew reproduce bird-leg [--json FILE] [--out DIR]
+//   sinew verify SPEC [--states N] [--seed S] [--json]
 // (docs/cli.md)
 // User errors print "file:line:col: error: element: message" and a hint, exit status 1;
 // a numerical domain error (runtime/checked_eval.h) prints its element and configuration, 3.
