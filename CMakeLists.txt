@@ -73,9 +73,9 @@ list(FILTER SINEW_COMPILER_SRC EXCLUDE REGEX "compiler/cli/")
 add_library(sinew_compiler STATIC ${SINEW_COMPILER_SRC})
 target_include_directories(sinew_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinew_compiler PRIVATE ${SINEW_WARNINGS})
-target_compile_definitions(sinew_compiler PUBLIC
-  SINEW_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+# No path of the source tree reaches the program (compiler/program_files.h); only tests/ and
+# bench/ get SINEW_SOURCE_DIR.
+target_compile_definitions(sinew_compiler PUBLIC SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(sinew_compiler PUBLIC sinew_runtime PkgConfig::GINAC yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt)
 sinew_precompile(sinew_compiler <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
@@ -104,6 +104,21 @@ target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler CLI11::CLI11)
 sinew_precompile(sinew <CLI/CLI.hpp> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
                  ${SINEW_STD_HEADERS})
+
+# ---- the program's run-time files and `cmake --install build --prefix P` -------------------
+# The program reads specs/ (the reproductions) and examples/plot_figures.py from share/sinew/
+# next to itself (compiler/program_files.h): P/bin/sinew reads P/share/sinew/. The build tree
+# has the same layout, linked to the source tree so that an edited spec is read at once.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/sinew/examples)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/specs ${CMAKE_BINARY_DIR}/share/sinew/specs
+     SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/examples/plot_figures.py
+     ${CMAKE_BINARY_DIR}/share/sinew/examples/plot_figures.py SYMBOLIC)
+install(TARGETS sinew RUNTIME DESTINATION bin)
+install(TARGETS sinew_runtime ARCHIVE DESTINATION lib)
+install(DIRECTORY runtime/ DESTINATION include/sinew/runtime FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY specs/ DESTINATION share/sinew/specs FILES_MATCHING PATTERN "*.yaml")
+install(FILES examples/plot_figures.py DESTINATION share/sinew/examples)
 
 # MuJoCo (libmujoco-dev) for the programs that check or time against it. Debian 12's
 # mujoco target names /usr/include/libqhull_r/, which only libqhull-dev provides (not a

@@ -19,9 +19,7 @@ add_library(sinew_fuzz_core STATIC ${SINEW_COMPILER_SRC} ${SINEW_RUNTIME_SRC}
             ${CMAKE_SOURCE_DIR}/compiler/cli/cli_util.cpp)
 target_include_directories(sinew_fuzz_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(sinew_fuzz_core PRIVATE ${SINEW_FUZZ_FLAGS})
-target_compile_definitions(sinew_fuzz_core PUBLIC
-  SINEW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+target_compile_definitions(sinew_fuzz_core PUBLIC SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(sinew_fuzz_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen
                       nlohmann_json::nlohmann_json fmt::fmt NLopt::nlopt CLI11::CLI11
                       SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense

@@ -48,6 +48,7 @@ set(SINEW_TEST_CACHE "${CMAKE_BINARY_DIR}/test-cache" CACHE PATH
 function(sinew_test_settings target)
   target_compile_options(${target} PRIVATE ${SINEW_WARNINGS})
   target_compile_definitions(${target} PRIVATE SINEW_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                             SINEW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SINEW_SINEW_EXE="$<TARGET_FILE:sinew>"
                              SINEW_TEST_CACHE_DIR="${SINEW_TEST_CACHE}")
   target_link_libraries(${target} PRIVATE sinew_examples sinew_compiler sinew_generated

@@ -27,6 +27,7 @@
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/cli/static_session.h"
+#include "compiler/program_files.h"
 #include "runtime/analysis/continuation.h"
 #include "runtime/analysis/result_json.h"
 
@@ -250,7 +251,7 @@ void plot(const nlohmann::json& figures, const std::string& png) {
   const fs::path dir = tmpl;
   std::ofstream(dir / "figures.json") << figures.dump(1) << '\n';
   const std::string cmd = "/usr/bin/python3 " +
-                          quote(std::string(SINEW_SOURCE_DIR) + "/examples/plot_figures.py") + " " +
+                          quote(data_file("examples/plot_figures.py")) + " " +
                           quote((dir / "figures.json").string()) + " " + quote(dir.string());
   const int status =
       std::system((cmd + " >" + quote((dir / "log.txt").string()) + " 2>&1").c_str());

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "compiler/program_files.h"
 #include "examples/bird_leg/bird_leg.h"
 #include "examples/common/report_files.h"
 #include "examples/reproduce.h"
@@ -20,7 +21,7 @@ namespace sinew {
 namespace bird_leg {
 
 std::string spec_path(const std::string& name) {
-  return std::string(SINEW_SOURCE_DIR) + "/specs/" + name + ".yaml";
+  return data_file("specs/" + name + ".yaml");
 }
 
 std::vector<double> to_std(const Eigen::VectorXd& v) {

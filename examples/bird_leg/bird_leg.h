@@ -37,7 +37,7 @@ struct Report {
 // the paper's measured configuration (sec 2.4) and printed results
 inline const Eigen::Vector4d kMeasuredQ(0.0493, -0.5055, 1.1088, -1.4057);
 
-std::string spec_path(const std::string& name);  // SINEW_SOURCE_DIR/specs/<name>.yaml
+std::string spec_path(const std::string& name);  // specs/<name>.yaml of the program (compiler/program_files.h)
 std::vector<double> to_std(const Eigen::VectorXd& v);
 // lower-triangular ones: absolute segment angles from relative joint angles
 Eigen::MatrixXd absolute_angles(int n);

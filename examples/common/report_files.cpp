@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "compiler/program_files.h"
+
 namespace sinew {
 
 bool write_json_file(const std::string& path, const nlohmann::json& doc) {
@@ -25,8 +27,8 @@ bool write_figures(const std::string& dir, const std::string& paper, const std::
                       << '\n';
   std::cerr << "sinew: wrote " << path << '\n';
   if (!draw) return true;
-  const std::string cmd = "/usr/bin/python3 '" + std::string(SINEW_SOURCE_DIR) +
-                          "/examples/plot_figures.py' '" + path + "' '" + dir + "'";
+  const std::string cmd = "/usr/bin/python3 '" + data_file("examples/plot_figures.py") + "' '" +
+                          path + "' '" + dir + "'";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "sinew: drawing the figures failed (needs /usr/bin/python3 with "
                  "python3-matplotlib); the tables are written\n";

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/program_files.h"
 #include "examples/common/loaded_model.h"
 #include "examples/common/report_files.h"
 #include "examples/reproduce.h"
@@ -200,7 +201,7 @@ nlohmann::json linkage_pose(const KneeSample& s, const std::vector<KneeSample>& 
 }  // namespace
 
 int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
-  const std::string spec = std::string(SINEW_SOURCE_DIR) + "/specs/four_bar_biped.yaml";
+  const std::string spec = data_file("specs/four_bar_biped.yaml");
   const LoadedModel m = load_model(spec);
   const DynamicModel dm(*m.kernels, dynamic_model_info(*m.mech));
   const KneeSweep sweep(m, dm);

@@ -1,5 +1,7 @@
 #include "examples/linear_motor/motions.h"
 
+#include "compiler/program_files.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -92,7 +94,7 @@ void one_leg(const LegAngles& leg, const double th[3], Eigen::Vector3d& q, Eigen
 }
 
 std::string spec_path(const std::string& model) {
-  return std::string(SINEW_SOURCE_DIR) + "/specs/" + model + ".yaml";
+  return data_file("specs/" + model + ".yaml");
 }
 
 double model_mass(const Mechanism& mech) {
