@@ -3,11 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "compiler/program_files.h"
+
 namespace sinew::vukobratovic {
 
-std::string biped_spec_path() {
-  return std::string(SINEW_SOURCE_DIR) + "/specs/compensating_mass_biped.yaml";
-}
+std::string biped_spec_path() { return data_file("specs/compensating_mass_biped.yaml"); }
 
 Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
   const Mechanism& mech = *model_.mech;
