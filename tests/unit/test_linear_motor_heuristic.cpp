@@ -65,7 +65,9 @@ TEST(LinearMotorHeuristic, Eq29HasTheWrongSign) {
   }
   // the case study of sec 5.3 wants r_ak ~ +1 (Fig. 14); the exact eq 25 gives it at the
   // paper's heuristic design, the printed eq 29 gives about -1
-  for (const auto& r : paper_heuristic_json()["table3_case_study"]["ratios"]) {
+  const nlohmann::json heuristic = paper_heuristic_json();  // a range-for over a member of
+                                                           // a temporary would dangle
+  for (const auto& r : heuristic["table3_case_study"]["ratios"]) {
     EXPECT_GT(r["eq25_exact"].get<double>(), 0.9) << r.dump();
     EXPECT_LT(r["eq29_printed"].get<double>(), -0.9) << r.dump();
   }
