@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/unit/cli_process.h"
 #include "examples/common/loaded_model.h"
 #include "runtime/analysis/continuation.h"
 #include "runtime/analysis/equilibrium.h"
@@ -40,50 +41,12 @@ constexpr const char* k3CablesRest = "--set l_v=0.17639 --set l_vd=0.0304 --set 
 constexpr const char* kMeasuredQ = "0.0493,-0.5055,1.1088,-1.4057";  // paper, sec 2.4
 constexpr double kTol = 1e-9;
 
-fs::path g_tmp;  // the private cache and scratch directory of this program
+const fs::path& g_tmp = sinew::testing::cli_scratch();  // scratch and JIT cache
 
-class TempCache : public ::testing::Environment {
- public:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "sinew-cli-analyses-XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
-    g_tmp = tmpl;
-    ASSERT_EQ(setenv("XDG_CACHE_HOME", (g_tmp / "cache").c_str(), 1), 0);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(g_tmp, ec);
-  }
-};
-const auto* const g_env = ::testing::AddGlobalTestEnvironment(new TempCache);
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-  bool err_has(const std::string& text) const { return err.find(text) != std::string::npos; }
-};
-
-// `sinew <args>` in the source tree, stdout and stderr captured separately.
-Outcome sinew(const std::string& args) {
-  const fs::path out = g_tmp / "stdout.txt", err = g_tmp / "stderr.txt";
-  const std::string cmd = "cd " + quote(SINEW_SOURCE_DIR) + " && " + quote(SINEW_SINEW_EXE) + " " +
-                          args + " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
+using sinew::testing::Outcome;
+using sinew::testing::quote;
+using sinew::testing::read_file;
+inline Outcome sinew(const std::string& args) { return sinew::testing::run_sinew(args); }
 
 // The one JSON document on stdout (json::parse rejects anything after it but white space).
 json parse(const Outcome& r) {

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/unit/cli_process.h"
 #include "compiler/mechanism/resolve.h"
 #include "runtime/analysis/joint_ranges.h"
 
@@ -24,48 +25,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace sinew;
 
-fs::path g_tmp;
+const fs::path& g_tmp = sinew::testing::cli_scratch();  // scratch and JIT cache
 
-class TempCache : public ::testing::Environment {
- public:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "sinew-cli-ranges-XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
-    g_tmp = tmpl;
-    ASSERT_EQ(setenv("XDG_CACHE_HOME", (g_tmp / "cache").c_str(), 1), 0);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(g_tmp, ec);
-  }
-};
-const auto* const g_env = ::testing::AddGlobalTestEnvironment(new TempCache);
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-Outcome sinew(const std::string& args) {
-  const fs::path out = g_tmp / "stdout.txt", err = g_tmp / "stderr.txt";
-  const std::string cmd = "cd " + quote(SINEW_SOURCE_DIR) + " && " + quote(SINEW_SINEW_EXE) + " " +
-                          args + " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
+using sinew::testing::Outcome;
+using sinew::testing::quote;
+using sinew::testing::read_file;
+inline Outcome sinew(const std::string& args) { return sinew::testing::run_sinew(args); }
 
 json run_json(const std::string& args, int status) {
   const Outcome r = sinew(args);
