@@ -16,6 +16,7 @@
 #include "generated/quail_leg_bio4/quail_leg_bio4.h"
 #include "generated/quail_leg_finger_left/quail_leg_finger_left.h"
 #include "generated/revolute_knee_biped/revolute_knee_biped.h"
+#include "generated/vukobratovic_6dof_biped/vukobratovic_6dof_biped.h"
 
 namespace {
 const sinew_model_info* (*const kModels[])(void) = {
@@ -31,6 +32,7 @@ const sinew_model_info* (*const kModels[])(void) = {
     quail_leg_bio4_model_info,
     quail_leg_finger_left_model_info,
     revolute_knee_biped_model_info,
+    vukobratovic_6dof_biped_model_info,
 };
 }  // namespace
 

@@ -9,7 +9,10 @@
 //   3. the operating diagram over (T, alpha_m) (Figs. AI.4-AI.6): required friction, angle
 //      ranges of psi and theta, the feasible region bounded by theta_max, psi_max and
 //      mu = 0.9, and curves of constant speed.
-// Appendix II (the 6-DOF body with control laws and disturbances) is not reproduced.
+//   4. Appendix II (examples/vukobratovic/appendix2.cpp): the 6-DOF body on two massless
+//      legs under the control laws 1-6 (specs/vukobratovic_6dof_biped.yaml), a longitudinal
+//      impulse, a step up and a hole; body, body path and stationary-gait stability and the
+//      disturbance capability.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -20,6 +23,7 @@
 
 #include "examples/common/report_files.h"
 #include "examples/reproduce.h"
+#include "examples/vukobratovic/body6.h"
 #include "examples/vukobratovic/gait.h"
 
 namespace sinew {
@@ -91,7 +95,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   std::cerr << "sinew: vukobratovic: " << b.model().kernels->backend() << ", total mass "
             << b.total_mass() << " kg\n";
   json result;
-  result["paper"] = "Vukobratovic & Frank, On the stability of biped locomotion (Appendix I)";
+  result["paper"] = "Vukobratovic & Frank, On the stability of biped locomotion (Appendices I, II)";
   result["spec"] = "specs/compensating_mass_biped.yaml";
   result["limits"] = {{"theta_max", kThetaMax}, {"psi_max", kPsiMax}, {"mu", kMu}};
 
@@ -157,6 +161,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
             << dev.back() << " after " << dev.size() - 1 << " half-steps; growth "
             << growth << " per half-step, |lambda|max = "
             << std::abs(ref.orbit.eigenvalues[0]) << "\n";
+  json a2_figures = json::array(), a2_table = json::array();  // Appendix II (appendix2.cpp)
   std::vector<double> steps_axis;
   for (size_t k = 0; k < dev.size(); ++k) steps_axis.push_back(static_cast<double>(k));
   result["disturbances"] = {
@@ -170,7 +175,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
         {"largest_monodromy_eigenvalue", std::abs(ref.orbit.eigenvalues[0])},
         {"steps_to_recover", nullptr},
         {"recovers", false}}},
-      {"six_dof_body", {{"done", false}, {"reason", "Appendix II is not reproduced"}}}};
+      {"six_dof_body", reproduce_appendix2(opt.quick, a2_figures, a2_table)}};
 
   // ---- 3. operating diagram ------------------------------------------------------------
   const int n = opt.quick ? 4 : 50;
@@ -265,6 +270,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   row("(5) converges in a domain of (T, alpha_m); the working diagram is bounded by theta_max, "
       "psi_max and mu = 0.9",
       s4.str(), d.converged > 0 && feasible_count > 0);
+  for (const json& r : a2_table) table.push_back(r);
   result["table"] = table;
 
   if (!opt.json.empty() && !write_json_file(opt.json, result)) return 1;
@@ -405,6 +411,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
                        {"xlabel", "alpha_m (deg)"},
                        {"panels", {{{"ylabel", "T (s)"}, {"legend", "outside"}, {"series", ser}}}}});
   }
+  for (const json& f : a2_figures) figures.push_back(f);
   if (!write_figures(opt.out, "vukobratovic", result["paper"], figures, opt.plots)) return 1;
   return 0;
 }

@@ -113,7 +113,8 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   }
 }
 
-// One root function per contact: the height of a free contact, the normal force of a held one.
+// One root function per contact: the height of a free contact, the normal force of a held
+// one; then one per hook.
 int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
   auto& ph = *static_cast<Phase*>(data);
   const int n = ph.n(), dim = ph.model.contact_dim();
@@ -124,6 +125,8 @@ int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     for (int c = 0; c < ph.model.ncontacts(); ++c) g[c] = pos(c, dim - 1);
     const std::vector<double> N = ph.normals(t, q, qd);
     for (size_t i = 0; i < N.size(); ++i) g[ph.active.active[i]] = N[i];
+    for (size_t h = 0; h < ph.opt.hooks.size(); ++h)
+      g[ph.model.ncontacts() + static_cast<int>(h)] = ph.opt.hooks[h].guard(t, q, qd);
     return 0;
   } catch (...) {
     ph.error = std::current_exception();
@@ -201,6 +204,11 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
                     const ContactSet& initial_contacts, const std::vector<double>& output_times,
                     const SimulationOptions& opt, const Controller& controller) {
   const int n = model.nq(), nc = model.ncontacts(), dim = model.contact_dim();
+  const int nh = static_cast<int>(opt.hooks.size());
+  for (const EventHook& h : opt.hooks)
+    if (!h.guard || !h.action || h.direction < -1 || h.direction > 1)
+      throw std::invalid_argument("simulate: event hook '" + h.name +
+                                  "' needs a guard, an action and a direction in {-1, 0, 1}");
   if (q0.size() != n || qd0.size() != n || p.size() != model.np())
     throw std::invalid_argument("simulate: q0, qd0, p have sizes " + std::to_string(q0.size()) +
                                 ", " + std::to_string(qd0.size()) + ", " +
@@ -246,10 +254,11 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
   cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
   cv.check(CVodeSetLinearSolver(cv.mem, cv.ls, cv.A), "CVodeSetLinearSolver");
   cv.check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
-  if (nc > 0) {
-    cv.check(CVodeRootInit(cv.mem, nc, roots), "CVodeRootInit");
-    std::vector<int> downward(nc, -1);
-    cv.check(CVodeSetRootDirection(cv.mem, downward.data()), "CVodeSetRootDirection");
+  if (nc + nh > 0) {
+    cv.check(CVodeRootInit(cv.mem, nc + nh, roots), "CVodeRootInit");
+    std::vector<int> direction(nc, -1);
+    for (const EventHook& h : opt.hooks) direction.push_back(h.direction);
+    cv.check(CVodeSetRootDirection(cv.mem, direction.data()), "CVodeSetRootDirection");
   }
   if (opt.stabilisation == Stabilisation::Projection)
     cv.check(CVodeSetProjFn(cv.mem, projection), "CVodeSetProjFn");
@@ -315,8 +324,34 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
         return stop("CVODE failed at t = " + format_number(t) + ": " + flag_name(flag));
       }
       if (flag != CV_ROOT_RETURN) continue;
-      std::vector<int> found(nc, 0);
+      std::vector<int> found(nc + nh, 0);
       CVodeGetRootInfo(cv.mem, found.data());
+      for (int h = 0; h < nh; ++h) {  // the caller's events first: a switch moves the feet
+        if (found[nc + h] == 0) continue;
+        if (static_cast<int>(tr.events.size()) >= opt.max_events) {
+          count();
+          return stop("stopped at t = " + format_number(t) + ": more than " +
+                      std::to_string(opt.max_events) + " events");
+        }
+        SimulationEvent e;
+        e.kind = SimulationEvent::Kind::Hook;
+        e.t = t;
+        e.hook = h;
+        e.before = e.after = ph.active.active;
+        e.kinetic_before = model.kinetic_energy(q, qd, p);
+        const bool go_on = opt.hooks[h].action(t, q, qd);
+        if (q.size() != n || qd.size() != n)
+          throw std::invalid_argument("simulate: event hook '" + opt.hooks[h].name +
+                                      "' changed the size of q or qd");
+        e.kinetic_after = model.kinetic_energy(q, qd, p);
+        e.message = "event '" + opt.hooks[h].name + "' at t = " + format_number(t);
+        tr.events.push_back(e);
+        if (!go_on) {
+          count();
+          sample();
+          return stop("stopped by event '" + opt.hooks[h].name + "' at t = " + format_number(t));
+        }
+      }
       for (int c = 0; c < nc; ++c) {
         if (found[c] == 0) continue;
         if (static_cast<int>(tr.events.size()) >= opt.max_events) {

@@ -13,6 +13,9 @@
 // all-lift-off end, or from the all-stay end with ImpactPreference::Stay);
 // an active contact's normal force crossing 0 downward is a lift-off. After every event
 // the integrator restarts, and contacts that would pull are released one at a time.
+// The caller's own events (SimulationOptions::hooks: a support switch of massless legs, a
+// push, a fall) are root functions of (t, q, qd) found by the same rootfinding; their
+// action may change the state and whatever discrete state the controller reads.
 #pragma once
 
 #include <Eigen/Dense>
@@ -34,6 +37,18 @@ enum class ImpactPreference { LiftOff, Stay };
 using Controller =
     std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
 
+// A discrete event of the caller's: CVODE locates guard(t, q, qd) crossing 0 in
+// `direction` (-1 downward, +1 upward, 0 either), then action(t, q, qd) runs at the root;
+// it may change q and qd (an impulse) and the caller's discrete state (which foot
+// supports, where: read by the Controller), and returning false ends the run there
+// (Trajectory::completed stays false). The integrator restarts after it.
+struct EventHook {
+  std::string name;  // in the event message: "event 'switch' at t = 0.52"
+  std::function<double(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> guard;
+  int direction = -1;
+  std::function<bool(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd)> action;
+};
+
 struct SimulationOptions {
   Integrator integrator = Integrator::Bdf;
   Stabilisation stabilisation = Stabilisation::Projection;  // needs Integrator::Bdf
@@ -46,6 +61,7 @@ struct SimulationOptions {
   DynamicsOptions dynamics;
   // Called at every output sample with (t, q, qd); returning false stops the run.
   std::function<bool(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> progress;
+  std::vector<EventHook> hooks;        // the caller's events, after the contacts' roots
 };
 
 struct TrajectorySample {
@@ -58,10 +74,11 @@ struct TrajectorySample {
 };
 
 struct SimulationEvent {
-  enum class Kind { Impact, LiftOff };
+  enum class Kind { Impact, LiftOff, Hook };
   Kind kind = Kind::Impact;
   double t = 0;                       // s
   int contact = -1;                   // the contact touching down / lifting off
+  int hook = -1;                      // Kind::Hook: index into SimulationOptions::hooks
   std::vector<int> before, after;     // active contacts
   double kinetic_before = 0, kinetic_after = 0;  // J
   std::string message;  // "impact of 'foot' at t = 0.452: contacts now 'foot' (outcome 1 of 1)"

@@ -58,8 +58,41 @@ TEST(ReproduceVukobratovic, JsonContractOnAReducedGrid) {
   ASSERT_TRUE(r.contains("disturbances"));
   EXPECT_FALSE(r["disturbances"]["simplified_model"]["recovers"].get<bool>());
   EXPECT_GT(r["disturbances"]["simplified_model"]["growth_per_half_step"].get<double>(), 1.0);
+  // Appendix II: three disturbances of the walking 6-DOF body, each with its per-step gait
+  // factors, steps to recover under the three notions and a capability by bisection
+  const auto& six = r["disturbances"]["six_dof_body"];
+  EXPECT_TRUE(six["undisturbed"]["completed"].get<bool>());
+  EXPECT_GE(six["undisturbed"]["per_step"].size(), 20u);
+  ASSERT_EQ(six["cases"].size(), 3u);
+  for (const auto& c : six["cases"]) {
+    for (const char* k : {"name", "magnitude", "per_step", "steps_to_recover", "capability"})
+      ASSERT_TRUE(c.contains(k)) << k;
+    EXPECT_TRUE(c["completed"].get<bool>()) << c["name"];
+    EXPECT_GE(c["per_step"].size(), 20u);
+    for (const char* k : {"step_time", "step_length", "mean_velocity", "duty_factor", "stride",
+                          "cycle_time", "phasing", "max_abs_pitch", "max_abs_roll"})
+      EXPECT_TRUE(c["per_step"][12].contains(k)) << k;
+    for (const char* k : {"body", "path", "gait"}) {
+      const int n = c["steps_to_recover"][k];
+      EXPECT_GE(n, 1) << c["name"] << " " << k;  // recovers, after the disturbed step
+      EXPECT_LE(n, 8) << c["name"] << " " << k;
+    }
+    const double cap = c["capability"]["value"];
+    EXPECT_GE(cap, std::abs(c["magnitude"].get<double>()) /
+                       (c["name"] == "impulse" ? six["v_d"].get<double>() : 1.0) - 1e-12);  // the case itself
+    EXPECT_TRUE(c["capability"]["bounded"].get<bool>());
+    EXPECT_FALSE(c["capability"]["limit"].get<std::string>().empty());
+  }
   ASSERT_TRUE(r.contains("table"));
-  for (const auto& row : r["table"]) EXPECT_TRUE(row["agrees"].get<bool>()) << row.dump();
+  // the one statement we measure to differ: the paper's constant foot placement (laws 5-6)
+  // does not walk this body (docs/vukobratovic.md)
+  int differs = 0;
+  for (const auto& row : r["table"]) {
+    const bool placement = row["paper"].get<std::string>().rfind("laws 5-6", 0) == 0;
+    differs += placement;
+    EXPECT_EQ(row["agrees"].get<bool>(), !placement) << row.dump();
+  }
+  EXPECT_EQ(differs, 1);
 }
 
 }  // namespace
