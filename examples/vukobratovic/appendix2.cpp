@@ -128,7 +128,7 @@ json reproduce_appendix2(bool quick, json& figures, json& table) {
   cases[2].name = "hole";
   cases[2].description = "a hole of 20 % of the leg length under one step";
   cases[2].d = {Disturbance::Kind::Ground, kDisturb, 0, -0.2 * P.l0};
-  const int iters = quick ? 2 : 12;
+  const int iters = quick ? 0 : 12;  // quick: the case itself and the upper end only
   json jc = json::array();
   for (Case& c : cases) {
     c.w = b.walk(kSteps, c.d);
