@@ -98,6 +98,32 @@ TEST(DynamicsFreeBody, LegWrenchMovesTheBodyAsNewtonEulerSays) {
   EXPECT_LT((Ldot - expected).norm(), 1e-5 * expected.norm());
 }
 
+TEST(DynamicsFreeBody, LegWrenchBalancesTheMasslessLegAndDoesItsVirtualWork) {
+  // at a tilted, moving state with leg 2 in support: the leg is in equilibrium, (foot - hip)
+  // x F + M u = tau with the twist M = tau . u; F . u is the leg force F_l; and the
+  // generalized force does the virtual work of F at the hip and tau: Q . qd = F . v_hip +
+  // tau . omega, v_hip by a difference of the hip's position along qd
+  const Body6& b = body();
+  const VectorXd q = state({0.3, -0.05, 0.93, 0.05, 0.04, -0.03});
+  const VectorXd qd = state({0.5, -0.1, 0.05, 0.2, -0.3, 0.4});
+  vukobratovic::Support s;
+  s.leg = 1;
+  s.foot = Vector3d(0.4, -0.15, 0.0);
+  const vukobratovic::LegWrench w = b.control(s, q, qd);
+  const Vector3d u = (w.hip - s.foot).normalized();
+  EXPECT_LT(((s.foot - w.hip).cross(w.force) + w.torque.dot(u) * u - w.torque).norm(),
+            1e-10 * w.torque.norm());
+  EXPECT_NEAR(w.force.dot(u), w.F_l, 1e-9 * std::abs(w.F_l));
+  EXPECT_GT(w.force.z(), 0);
+  auto hip = [&](const VectorXd& x) {
+    return Vector3d(x.head<3>() + Body6::rotation(x) * b.hip_body(1));
+  };
+  const double h = 1e-6;
+  const Vector3d v_hip = (hip(q + h * qd) - hip(q - h * qd)) / (2 * h);
+  const double power = w.force.dot(v_hip) + w.torque.dot(omega(q, qd));
+  EXPECT_NEAR(w.Q.dot(qd), power, 1e-6 * std::abs(power) + 1e-9);
+}
+
 TEST(DynamicsFreeBody, HookFindsTheFallTimeAndAppliesItsImpulse) {
   // free fall from z0 at rest: the hook z = z1 fires at sqrt(2 (z0 - z1) / g); its action
   // reverses the vertical velocity, so the body is back at z0 at rest at twice that time
