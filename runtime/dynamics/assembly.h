@@ -40,4 +40,18 @@ AssemblyResult assemble(const DynamicModel& model, const Eigen::VectorXd& q0,
                         const Eigen::VectorXd& p, const std::vector<int>& independent,
                         const ContactSet& on_ground = {}, const AssemblyOptions& options = {});
 
+// A contact point held at a given world position (all contact_dim coordinates), e.g. the
+// toe a foot rotates about.
+struct PinnedContact {
+  int contact = -1;
+  Eigen::VectorXd at;  // contact_dim, m
+};
+
+// As above, with the points of `pinned` also held at their positions (dim rows each, after
+// the loop rows and the heights of on_ground).
+AssemblyResult assemble(const DynamicModel& model, const Eigen::VectorXd& q0,
+                        const Eigen::VectorXd& p, const std::vector<int>& independent,
+                        const ContactSet& on_ground, const std::vector<PinnedContact>& pinned,
+                        const AssemblyOptions& options = {});
+
 }  // namespace sinew
