@@ -144,6 +144,7 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
       dim == 2 ? std::vector<std::string>{"z"} : std::vector<std::string>{"x", "y", "z"};
   const bool momentum = m.wants("com_velocity") || m.wants("com_bias") ||
                         m.wants("angular_momentum") || m.wants("angular_momentum_jacobian") ||
+                        m.wants("angular_momentum_bias") || m.wants("total_mass") ||
                         m.wants("centroidal_angular_momentum") ||
                         m.wants("centroidal_angular_momentum_jacobian");
 
@@ -215,8 +216,9 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
 
   if (!momentum) {  // not requested (BuildOptions::kernels): known, not derived
     for (const char* name :
-         {"com_velocity", "com_bias", "angular_momentum", "angular_momentum_jacobian",
-          "centroidal_angular_momentum", "centroidal_angular_momentum_jacobian"})
+         {"total_mass", "com_velocity", "com_bias", "angular_momentum",
+          "angular_momentum_jacobian", "angular_momentum_bias", "centroidal_angular_momentum",
+          "centroidal_angular_momentum_jacobian"})
       ks.available.push_back(name);
     return;
   }
@@ -238,6 +240,15 @@ void derive_dynamics(const SymbolicModel& m, KernelSet& ks) {
              column(l_origin), rot_axes, {}, true);
   add_kernel(ks, "angular_momentum_jacobian", "d angular_momentum / d qd, kg m^2 (per unit qd)",
              jacobian(l_origin, m.qd), rot_axes, qn);
+  // The momentum about a fixed point P is L_O - P x M cdot: with total_mass, com_jacobian and
+  // com_bias these give it and its rate along a path (the toe phase of runtime/gait).
+  std::vector<ex> l_bias;
+  for (const ex& l : l_origin) l_bias.push_back(time_derivative(l, m));
+  add_kernel(ks, "angular_momentum_bias",
+             "d(angular_momentum_jacobian)/dt qd: angular momentum rate = "
+             "angular_momentum_jacobian qdd + angular_momentum_bias, kg m^2/s^2",
+             column(l_bias), rot_axes, {}, true);
+  add_kernel(ks, "total_mass", "total mass, kg", column({m.total_mass}));
   // about the CoM: L_G = L_O - M c x cdot
   std::vector<ex> l_com = l_origin;
   if (dim == 2) {

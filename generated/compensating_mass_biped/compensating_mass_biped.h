@@ -136,15 +136,21 @@
 //        d angular_momentum / d qd, kg m^2 (per unit qd)
 //        rows: x, y, z
 //        cols: roll, pitch, stance_hip, swing_hip, psi, theta
-//   31: centroidal_angular_momentum [3 x 1], uses qd
+//   31: angular_momentum_bias [3 x 1], uses qd
+//        d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+//        + angular_momentum_bias, kg m^2/s^2
+//        rows: x, y, z
+//   32: total_mass [1 x 1]
+//        total mass, kg
+//   33: centroidal_angular_momentum [3 x 1], uses qd
 //        angular momentum about the centre of mass, world frame, kg m^2/s
 //        rows: x, y, z
-//   32: centroidal_angular_momentum_jacobian [3 x 6]
+//   34: centroidal_angular_momentum_jacobian [3 x 6]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
 //        m^2
 //        rows: x, y, z
 //        cols: roll, pitch, stance_hip, swing_hip, psi, theta
-//   33: actuation_matrix [6 x 4]
+//   35: actuation_matrix [6 x 4]
 //        B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1
 //        rows: roll, pitch, stance_hip, swing_hip, psi, theta
 //        cols: stance_hip, swing_hip, psi, theta
@@ -277,6 +283,14 @@ extern "C" void compensating_mass_biped_angular_momentum(const double* q, const 
 extern "C" void compensating_mass_biped_angular_momentum_jacobian(const double* q, const double* qd,
                                                                   const double* p,
                                                                   double* out) noexcept;
+// [3 x 1] d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+// + angular_momentum_bias, kg m^2/s^2
+extern "C" void compensating_mass_biped_angular_momentum_bias(const double* q, const double* qd,
+                                                              const double* p,
+                                                              double* out) noexcept;
+// [1 x 1] total mass, kg
+extern "C" void compensating_mass_biped_total_mass(const double* q, const double* qd,
+                                                   const double* p, double* out) noexcept;
 // [3 x 1] angular momentum about the centre of mass, world frame, kg m^2/s
 extern "C" void compensating_mass_biped_centroidal_angular_momentum(const double* q,
                                                                     const double* qd,

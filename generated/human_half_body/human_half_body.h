@@ -92,15 +92,21 @@
 //        d angular_momentum / d qd, kg m^2 (per unit qd)
 //        rows: z
 //        cols: q_a, q_k, q_h
-//   22: centroidal_angular_momentum [1 x 1], uses qd
+//   22: angular_momentum_bias [1 x 1], uses qd
+//        d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+//        + angular_momentum_bias, kg m^2/s^2
+//        rows: z
+//   23: total_mass [1 x 1]
+//        total mass, kg
+//   24: centroidal_angular_momentum [1 x 1], uses qd
 //        angular momentum about the centre of mass, world frame, kg m^2/s
 //        rows: z
-//   23: centroidal_angular_momentum_jacobian [1 x 3]
+//   25: centroidal_angular_momentum_jacobian [1 x 3]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
 //        m^2
 //        rows: z
 //        cols: q_a, q_k, q_h
-//   24: actuation_matrix [3 x 3]
+//   26: actuation_matrix [3 x 3]
 //        B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1
 //        rows: q_a, q_k, q_h
 //        cols: q_a, q_k, q_h
@@ -200,6 +206,13 @@ extern "C" void human_half_body_angular_momentum(const double* q, const double* 
 // [1 x 3] d angular_momentum / d qd, kg m^2 (per unit qd)
 extern "C" void human_half_body_angular_momentum_jacobian(const double* q, const double* qd,
                                                           const double* p, double* out) noexcept;
+// [1 x 1] d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+// + angular_momentum_bias, kg m^2/s^2
+extern "C" void human_half_body_angular_momentum_bias(const double* q, const double* qd,
+                                                      const double* p, double* out) noexcept;
+// [1 x 1] total mass, kg
+extern "C" void human_half_body_total_mass(const double* q, const double* qd, const double* p,
+                                           double* out) noexcept;
 // [1 x 1] angular momentum about the centre of mass, world frame, kg m^2/s
 extern "C" void human_half_body_centroidal_angular_momentum(const double* q, const double* qd,
                                                             const double* p, double* out) noexcept;

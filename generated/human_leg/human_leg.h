@@ -95,26 +95,32 @@
 //        d angular_momentum / d qd, kg m^2 (per unit qd)
 //        rows: z
 //        cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
-//   22: centroidal_angular_momentum [1 x 1], uses qd
+//   22: angular_momentum_bias [1 x 1], uses qd
+//        d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+//        + angular_momentum_bias, kg m^2/s^2
+//        rows: z
+//   23: total_mass [1 x 1]
+//        total mass, kg
+//   24: centroidal_angular_momentum [1 x 1], uses qd
 //        angular momentum about the centre of mass, world frame, kg m^2/s
 //        rows: z
-//   23: centroidal_angular_momentum_jacobian [1 x 6]
+//   25: centroidal_angular_momentum_jacobian [1 x 6]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
 //        m^2
 //        rows: z
 //        cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
-//   24: contact_positions [2 x 2]
+//   26: contact_positions [2 x 2]
 //        world position of each contact point, m
 //        rows: heel_2, toe_2
 //        cols: x, y
-//   25: contact_jacobian [4 x 6]
+//   27: contact_jacobian [4 x 6]
 //        d/dq of the rows above, m per unit q
 //        rows: heel_2/x, heel_2/y, toe_2/x, toe_2/y
 //        cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
-//   26: contact_bias [4 x 1], uses qd
+//   28: contact_bias [4 x 1], uses qd
 //        d/dt(contact_jacobian) qd: second time derivative = J qdd + this, m/s^2
 //        rows: heel_2/x, heel_2/y, toe_2/x, toe_2/y
-//   27: actuation_matrix [6 x 6]
+//   29: actuation_matrix [6 x 6]
 //        B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1
 //        rows: q_a, q_k, q_h, hip_2, knee_2, ankle_2
 //        cols: q_a, q_k, q_h, hip_2, knee_2, ankle_2
@@ -214,6 +220,13 @@ extern "C" void human_leg_angular_momentum(const double* q, const double* qd, co
 // [1 x 6] d angular_momentum / d qd, kg m^2 (per unit qd)
 extern "C" void human_leg_angular_momentum_jacobian(const double* q, const double* qd,
                                                     const double* p, double* out) noexcept;
+// [1 x 1] d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+// + angular_momentum_bias, kg m^2/s^2
+extern "C" void human_leg_angular_momentum_bias(const double* q, const double* qd, const double* p,
+                                                double* out) noexcept;
+// [1 x 1] total mass, kg
+extern "C" void human_leg_total_mass(const double* q, const double* qd, const double* p,
+                                     double* out) noexcept;
 // [1 x 1] angular momentum about the centre of mass, world frame, kg m^2/s
 extern "C" void human_leg_centroidal_angular_momentum(const double* q, const double* qd,
                                                       const double* p, double* out) noexcept;
