@@ -10,38 +10,54 @@ namespace sinew {
 
 namespace {
 
-// Phi rows: the loops, then the height of each contact on the ground; with their names.
+// Phi rows: the loops, then the height of each contact on the ground, then dim rows per
+// pinned contact (its position minus the target); with their names.
 struct Closure {
   const DynamicModel& model;
   const Eigen::VectorXd& p;
   const ContactSet& ground;
+  const std::vector<PinnedContact>& pinned;
 
+  int rows() const {
+    return model.nloop_rows() + static_cast<int>(ground.active.size()) +
+           model.contact_dim() * static_cast<int>(pinned.size());
+  }
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const {
-    const int m = model.nloop_rows(), dim = model.contact_dim();
-    Eigen::VectorXd F(m + static_cast<int>(ground.active.size()));
+    const int m = model.nloop_rows(), dim = model.contact_dim(),
+              ng = static_cast<int>(ground.active.size());
+    Eigen::VectorXd F(rows());
     F.head(m) = model.constraints(q, p);
-    if (!ground.active.empty()) {
+    if (ng > 0 || !pinned.empty()) {
       const Eigen::MatrixXd pos = model.contact_positions(q, p);
-      for (size_t i = 0; i < ground.active.size(); ++i)
-        F[m + static_cast<int>(i)] = pos(ground.active[i], dim - 1);
+      for (int i = 0; i < ng; ++i) F[m + i] = pos(ground.active[i], dim - 1);
+      for (size_t i = 0; i < pinned.size(); ++i)
+        F.segment(m + ng + dim * static_cast<int>(i), dim) =
+            pos.row(pinned[i].contact).transpose() - pinned[i].at;
     }
     return F;
   }
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const {
-    const int m = model.nloop_rows(), dim = model.contact_dim();
-    Eigen::MatrixXd J(m + static_cast<int>(ground.active.size()), model.nq());
+    const int m = model.nloop_rows(), dim = model.contact_dim(),
+              ng = static_cast<int>(ground.active.size());
+    Eigen::MatrixXd J(rows(), model.nq());
     J.topRows(m) = model.constraint_jacobian(q, p);
-    if (!ground.active.empty()) {
+    if (ng > 0 || !pinned.empty()) {
       const Eigen::MatrixXd Jc = model.contact_jacobian(q, p);
-      for (size_t i = 0; i < ground.active.size(); ++i)
-        J.row(m + static_cast<int>(i)) = Jc.row(dim * ground.active[i] + dim - 1);
+      for (int i = 0; i < ng; ++i) J.row(m + i) = Jc.row(dim * ground.active[i] + dim - 1);
+      for (size_t i = 0; i < pinned.size(); ++i)
+        J.middleRows(m + ng + dim * static_cast<int>(i), dim) =
+            Jc.middleRows(dim * pinned[i].contact, dim);
     }
     return J;
   }
   std::string row_name(int i) const {
-    const int m = model.nloop_rows();
-    return i < m ? model.constraint_name(i)
-                 : "height of '" + model.contact_name(ground.active[i - m]) + "'";
+    const int m = model.nloop_rows(), ng = static_cast<int>(ground.active.size()),
+              dim = model.contact_dim();
+    if (i < m) return model.constraint_name(i);
+    if (i < m + ng) return "height of '" + model.contact_name(ground.active[i - m]) + "'";
+    const int k = (i - m - ng) / dim, axis = (i - m - ng) % dim;
+    return std::string(1, "xyz"[axis]) + " of pinned '" +
+           model.contact_name(pinned[k].contact) + "'";
   }
 };
 
@@ -50,8 +66,23 @@ struct Closure {
 AssemblyResult assemble(const DynamicModel& model, const Eigen::VectorXd& q0,
                         const Eigen::VectorXd& p, const std::vector<int>& independent,
                         const ContactSet& on_ground, const AssemblyOptions& options) {
+  return assemble(model, q0, p, independent, on_ground, {}, options);
+}
+
+AssemblyResult assemble(const DynamicModel& model, const Eigen::VectorXd& q0,
+                        const Eigen::VectorXd& p, const std::vector<int>& independent,
+                        const ContactSet& on_ground, const std::vector<PinnedContact>& pinned,
+                        const AssemblyOptions& options) {
   const int n = model.nq();
   model.check(on_ground);
+  for (const PinnedContact& pc : pinned) {
+    model.check(ContactSet{{pc.contact}});
+    if (pc.at.size() != model.contact_dim())
+      throw std::invalid_argument("assemble: pinned contact '" + model.contact_name(pc.contact) +
+                                  "' has a target of " + std::to_string(pc.at.size()) +
+                                  " coordinates, contact_dim = " +
+                                  std::to_string(model.contact_dim()));
+  }
   std::vector<int> dep;
   for (int i = 0; i < n; ++i)
     if (std::find(independent.begin(), independent.end(), i) == independent.end())
@@ -60,8 +91,8 @@ AssemblyResult assemble(const DynamicModel& model, const Eigen::VectorXd& q0,
     if (i < 0 || i >= n)
       throw std::invalid_argument("assemble: independent coordinate " + std::to_string(i) +
                                   " out of range (nq = " + std::to_string(n) + ")");
-  const Closure cl{model, p, on_ground};
-  const int ne = model.nloop_rows() + static_cast<int>(on_ground.active.size());
+  const Closure cl{model, p, on_ground, pinned};
+  const int ne = cl.rows();
   const int nd = static_cast<int>(dep.size());
   auto full = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd q = q0;

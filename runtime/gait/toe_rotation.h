@@ -103,7 +103,8 @@ class ToeRotation {
   // The path point at s: assembles the dependent coordinates starting from q_guess (n; its
   // independent entries are ignored) and computes dq/ds, d2q/ds2, I, dI/ds, sigmadot.
   // sdot, sddot, t, V, qd, qdd are left 0 / empty. Check result.assembly.converged.
-  ToePoint at(double s, const PathFunction& path, const Eigen::VectorXd& q_guess) const;
+  ToePoint at(double s, const PathFunction& path, const Eigen::VectorXd& q_guess,
+              const AssemblyOptions& assembly = {}) const;
 
   // The whole phase from s = 0 with sdot(0) = sdot0 > 0: V by RK4 in s together with the
   // time t(s) = int ds / sdot; sdot from eq 28 and sddot from eq 29 at every sample.
@@ -111,7 +112,8 @@ class ToeRotation {
                      const ToePhaseOptions& options = {}) const;
 
   // sdot(0) giving the phase a duration: the sdot0 with integrate(...).duration == duration,
-  // by secant iterations on 1/sdot0 (duration decreases with sdot0). NaN when not bracketed.
+  // by Illinois regula falsi on 1/sdot0 (the duration decreases with sdot0 and diverges where
+  // the walker stalls short of s = 1). NaN when no sdot0 gives that duration.
   // (For gaits where the toe phase's time is fixed rather than its initial velocity.)
   double sdot0_for_duration(const PathFunction& path, double duration,
                             const Eigen::VectorXd& q_guess,
