@@ -362,6 +362,19 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
         }
         e.kinetic_after = model.kinetic_energy(q, qd, p);
         tr.events.push_back(e);
+        const auto& stops = opt.stop_after_impact_of;
+        if (e.kind == SimulationEvent::Kind::Impact &&
+            std::find(stops.begin(), stops.end(), c) != stops.end()) {
+          tr.stopped_at_event = static_cast<int>(tr.events.size()) - 1;
+          release_pulling();
+          count();
+          sample();
+          tr.message = "stopped after the " + e.message + "; " +
+                       std::to_string(tr.samples.size()) + " samples, " +
+                       std::to_string(tr.events.size()) + " events, " +
+                       std::to_string(tr.steps) + " steps";
+          return tr;
+        }
       }
       release_pulling();
       count();

@@ -43,6 +43,9 @@ struct SimulationOptions {
   long max_steps = 5000000;            // CVODE steps over the whole run
   int max_events = 1000;
   ImpactPreference impact_preference = ImpactPreference::LiftOff;  // when both are consistent
+  // Stop right after an impact of one of these contacts (the step of a walker): the last
+  // sample is the post-impact state, Trajectory::stopped_at_event that impact.
+  std::vector<int> stop_after_impact_of;
   DynamicsOptions dynamics;
   // Called at every output sample with (t, q, qd); returning false stops the run.
   std::function<bool(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> progress;
@@ -71,6 +74,7 @@ struct Trajectory {
   std::vector<TrajectorySample> samples;  // at the requested output times reached
   std::vector<SimulationEvent> events;
   bool completed = false;                 // every output time reached
+  int stopped_at_event = -1;              // index in events of the stop_after_impact_of impact
   long steps = 0, rhs_evals = 0;          // CVODE counters, summed over phases
   // "completed: 1001 samples, 2 events, 13021 steps" or why it stopped
   std::string message;
