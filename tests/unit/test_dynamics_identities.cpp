@@ -1,8 +1,8 @@
 // Identities of the dynamics kernels, on hand-built planar and spatial trees:
 //   M symmetric positive definite, T = 1/2 qd^T M qd, Mdot - 2C skew (Mdot by central
 //   differences along qd), h = C qd + dU/dq, h = d/dt(M qd) - dT/dq + dU/dq by differences,
-//   com_velocity = com_jacobian qd, com_bias and the angular momentum rates by differences
-//   along a trajectory, momentum conservation without gravity, and the generated (JIT)
+//   com_velocity = com_jacobian qd, com_bias, angular_momentum_bias and the angular momentum
+//   rates by differences along a trajectory, total_mass, momentum conservation without gravity, and the generated (JIT)
 //   code against the interpreted GiNaC evaluation to 1e-12.
 #include <gtest/gtest.h>
 
@@ -124,6 +124,10 @@ void check_identities(const TestModel& t, unsigned seed) {
               lg = eval(m, "centroidal_angular_momentum", q, qd);
     expect_close(eval(m, "angular_momentum_jacobian", q, qd) * v, lo, 1e-12, "A_O qd = L_O");
     expect_close(eval(m, "centroidal_angular_momentum_jacobian", q, qd) * v, lg, 1e-12, "A_G qd");
+    expect_close(rate(m, "angular_momentum", q, qd, qdd),
+                 eval(m, "angular_momentum_jacobian", q, qd) * a +
+                     eval(m, "angular_momentum_bias", q, qd),
+                 1e-7, "dL_O/dt = A_O qdd + angular_momentum_bias");
     // L_O = L_G + M c x cdot
     const Mat com = eval(m, "com", q, qd), vc = jc * v;
     double mtot = 0;
@@ -137,6 +141,7 @@ void check_identities(const TestModel& t, unsigned seed) {
       cxv = Mat(cc.transpose()).transpose();
     }
     expect_close(lo, lg + mtot * cxv, 1e-12, "L_O = L_G + M c x cdot");
+    expect_close(eval(m, "total_mass", q, qd), Mat::Constant(1, 1, mtot), 1e-12, "total_mass");
   }
 }
 
@@ -168,6 +173,9 @@ void check_free_fall(const TestModel& t, unsigned seed) {
     expect_close(rate(m, "com_velocity", q, qd, a), g, 1e-7, "d vcom/dt = g");
     const Mat jc = eval(m, "com_jacobian", q, qd), bias = eval(m, "com_bias", q, qd);
     expect_close(jc * acc + bias, g, 1e-9, "com_jacobian qdd + com_bias = g");
+    expect_close(eval(m, "angular_momentum_jacobian", q, qd) * acc +
+                     eval(m, "angular_momentum_bias", q, qd),
+                 moment, 1e-9, "A_O qdd + angular_momentum_bias = m c x g");
   }
 }
 
