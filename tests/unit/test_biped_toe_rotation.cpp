@@ -9,7 +9,8 @@
 //    gravity moment against -m g (x_G - x_P);
 //  - sdot and sddot of eqs 28-29 against a direct simulation of the phase: the constrained
 //    dynamics (mass matrix, bias, loops, the pinned toe) with the actuated joints and the
-//    trunk held on their polynomials by computed torques, s(t) integrated by RK4 in time.
+//    trunk held on their polynomials by computed torques, s(t) integrated by RK4 in time;
+//    and the inverse dynamics of the reduced motion, exact with the six motors.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -20,6 +21,7 @@
 #include "examples/common/loaded_model.h"
 #include "runtime/dynamics/assembly.h"
 #include "runtime/dynamics/dynamic_model.h"
+#include "runtime/dynamics/inverse_dynamics.h"
 #include "runtime/gait/toe_rotation.h"
 
 namespace sinew {
@@ -37,10 +39,12 @@ RowMat kernel(const KernelModel& km, const std::string& name, const VectorXd& q,
   return out;
 }
 
-// The biped on the toe of foot 1 at P, trunk, hips, knee motors and ankles on quartics in s.
+// A biped (four-bar or revolute knees) on the toe of foot 1 at P, trunk, hips, knee motors
+// and ankles on quartics in s.
 struct ToeFixture {
-  LoadedModel m = load_model(std::string(SINEW_SOURCE_DIR) + "/specs/four_bar_biped.yaml");
-  DynamicModel dm{*m.kernels, dynamic_model_info(*m.mech)};
+  explicit ToeFixture(const std::string& spec = "four_bar_biped");
+  LoadedModel m;
+  DynamicModel dm;
   VectorXd p = m.defaults();
   std::vector<int> independent;
   MatrixXd coef;  // 7 x 5: q_i(s) = sum_k coef(i, k) s^k
@@ -48,31 +52,38 @@ struct ToeFixture {
   VectorXd guess;
   int toe = dm.contact("toe_1");
 
-  ToeFixture() {
-    for (const char* c : {"q_trunk", "hip_1", "alpha_1", "ankle_1", "hip_2", "alpha_2", "ankle_2"})
-      independent.push_back(dm.coordinate(c));
-    // stance leg 1 behind, swing leg 2 ahead and flexed; the whole biped turns forward
-    // (clockwise) about the toe as the trunk angle decreases, the swing leg swinging on
-    coef = MatrixXd::Zero(7, 5);
-    coef.col(0) << 0.1, -0.3, -0.2, 0.2, 0.25, -0.6, 0.1;
-    coef.col(1) << -0.4, 0.0, 0.0, 0.0, 0.2, 0.3, -0.1;
-    coef.col(2) << 0.05, -0.04, 0.06, -0.05, 0.03, 0.1, 0.02;
-    coef.col(3) << -0.02, 0.03, -0.03, 0.02, -0.04, -0.05, 0.03;
-    coef.col(4) << 0.01, -0.01, 0.02, -0.01, 0.02, 0.02, -0.02;
-    guess = Eigen::Map<const VectorXd>(m.mech->reference_q.data(), dm.nq());
-    guess[0] = P.x() - 0.1;
-  }
-  PathFunction path() const {
-    return [this](double s, PathPoint& out) {
-      out.q = out.dq = out.ddq = VectorXd::Zero(7);
-      for (int k = 0; k < 5; ++k) {
-        out.q += coef.col(k) * std::pow(s, k);
-        if (k >= 1) out.dq += k * coef.col(k) * std::pow(s, k - 1);
-        if (k >= 2) out.ddq += k * (k - 1) * coef.col(k) * std::pow(s, k - 2);
-      }
-    };
-  }
+  PathFunction path() const;
 };
+
+ToeFixture::ToeFixture(const std::string& spec)
+    : m(load_model(std::string(SINEW_SOURCE_DIR) + "/specs/" + spec + ".yaml")),
+      dm(*m.kernels, dynamic_model_info(*m.mech)) {
+  const bool four_bar = dm.nloop_rows() > 0;  // knee motor alpha_i, or the revolute knee_i
+  for (const char* c : {"q_trunk", "hip_1", four_bar ? "alpha_1" : "knee_1", "ankle_1", "hip_2",
+                        four_bar ? "alpha_2" : "knee_2", "ankle_2"})
+    independent.push_back(dm.coordinate(c));
+  // stance leg 1 behind, swing leg 2 ahead and flexed; the whole biped turns forward
+  // (clockwise) about the toe as the trunk angle decreases, the swing leg swinging on
+  coef = MatrixXd::Zero(7, 5);
+  coef.col(0) << 0.1, -0.3, -0.2, 0.2, 0.25, -0.6, 0.1;
+  coef.col(1) << -0.4, 0.0, 0.0, 0.0, 0.2, 0.3, -0.1;
+  coef.col(2) << 0.05, -0.04, 0.06, -0.05, 0.03, 0.1, 0.02;
+  coef.col(3) << -0.02, 0.03, -0.03, 0.02, -0.04, -0.05, 0.03;
+  coef.col(4) << 0.01, -0.01, 0.02, -0.01, 0.02, 0.02, -0.02;
+  guess = Eigen::Map<const VectorXd>(m.mech->reference_q.data(), dm.nq());
+  guess[0] = P.x() - 0.1;
+}
+
+PathFunction ToeFixture::path() const {
+  return [this](double s, PathPoint& out) {
+    out.q = out.dq = out.ddq = VectorXd::Zero(7);
+    for (int k = 0; k < 5; ++k) {
+      out.q += coef.col(k) * std::pow(s, k);
+      if (k >= 1) out.dq += k * coef.col(k) * std::pow(s, k - 1);
+      if (k >= 2) out.ddq += k * (k - 1) * coef.col(k) * std::pow(s, k - 2);
+    }
+  };
+}
 
 TEST(BipedToeRotation, AngularMomentumBiasAndTotalMassKernels) {
   ToeFixture f;
@@ -205,6 +216,17 @@ TEST(BipedToeRotation, ReductionAgreesWithTheConstrainedDynamics) {
     const double dyn = sddot_by_dynamics(f, toe, pt, pt.sdot);
     EXPECT_NEAR(pt.sddot, dyn, 1e-8 * (1 + std::abs(dyn))) << "s " << pt.s;
   }
+  // the samples' (q, qd, qdd) are producible by the six motors with the toe pinned: the
+  // unactuated rotation about the toe is what eqs 28-29 solve for; a wrong sddot is not
+  for (size_t k = 0; k < ph.samples.size(); k += 10) {
+    const ToePoint& pt = ph.samples[k];
+    const MatrixXd B = f.dm.actuation_matrix(pt.q, f.p);
+    const InverseDynamics id =
+        inverse_dynamics(f.dm, pt.q, pt.qd, pt.qdd, f.p, B, ContactSet{{f.toe}});
+    EXPECT_TRUE(id.exact) << "s " << pt.s << ": " << id.message;
+    const VectorXd off = pt.qdd + 0.01 * pt.dq_ds;  // sddot + 0.01
+    EXPECT_FALSE(inverse_dynamics(f.dm, pt.q, pt.qd, off, f.p, B, ContactSet{{f.toe}}).exact);
+  }
   // eq 28 against a simulation in time: RK4 on (s, sdot) with sddot from the dynamics
   VectorXd q = f.guess;
   auto accel = [&](double s, double sd) {
@@ -250,6 +272,26 @@ TEST(BipedToeRotation, ReductionAgreesWithTheConstrainedDynamics) {
     s = s1;
     sd = sd1;
     t += dt;
+  }
+}
+
+// The revolute-knee twin (no loops: the dependent coordinates are the hip position only).
+TEST(BipedToeRotation, RevoluteKneeReductionAgreesWithTheConstrainedDynamics) {
+  ToeFixture f("revolute_knee_biped");
+  ASSERT_EQ(f.dm.nloop_rows(), 0);
+  const ToeRotation toe(f.dm, f.p, f.independent, f.toe, f.P);
+  ToePhaseOptions opt;
+  opt.steps = 20;
+  const ToePhase ph = toe.integrate(f.path(), 2.0, f.guess, opt);
+  ASSERT_TRUE(ph.ok) << ph.message;
+  for (size_t k = 0; k < ph.samples.size(); k += 5) {
+    const ToePoint& pt = ph.samples[k];
+    const double dyn = sddot_by_dynamics(f, toe, pt, pt.sdot);
+    EXPECT_NEAR(pt.sddot, dyn, 1e-8 * (1 + std::abs(dyn))) << "s " << pt.s;
+    const InverseDynamics id = inverse_dynamics(f.dm, pt.q, pt.qd, pt.qdd, f.p,
+                                                f.dm.actuation_matrix(pt.q, f.p),
+                                                ContactSet{{f.toe}});
+    EXPECT_TRUE(id.exact) << "s " << pt.s << ": " << id.message;
   }
 }
 
