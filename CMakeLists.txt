@@ -58,7 +58,9 @@ set(SINEW_STD_HEADERS <algorithm> <cmath> <functional> <map> <memory> <sstream> 
 # ---- runtime: kernel model interface + solvers + analyses (no GiNaC) -----------------
 file(GLOB_RECURSE SINEW_RUNTIME_SRC CONFIGURE_DEPENDS runtime/*.cpp)
 add_library(sinew_runtime STATIC ${SINEW_RUNTIME_SRC})
-target_include_directories(sinew_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed, the headers are include/sinew/runtime/*.h of the prefix (the CMake package, below).
+target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:include/sinew>)
 target_compile_options(sinew_runtime PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       NLopt::nlopt Threads::Threads ${CMAKE_DL_LIBS})
@@ -91,6 +93,8 @@ target_link_libraries(sinew_generated PUBLIC sinew_runtime)
 
 # ---- paper reproductions (examples/) --------------------------------------------------
 file(GLOB_RECURSE SINEW_EXAMPLES_SRC CONFIGURE_DEPENDS examples/*.cpp)
+# examples/consumer/ is an outside project (built against the installed tree by a test)
+list(FILTER SINEW_EXAMPLES_SRC EXCLUDE REGEX "examples/consumer/")
 add_library(sinew_examples STATIC ${SINEW_EXAMPLES_SRC})
 target_compile_options(sinew_examples PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated)
@@ -128,11 +132,25 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/specs ${CMAKE_BINARY_DIR}/share/sin
      SYMBOLIC)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/examples/plot_figures.py
      ${CMAKE_BINARY_DIR}/share/sinew/examples/plot_figures.py SYMBOLIC)
-install(TARGETS sinew RUNTIME DESTINATION bin)
-install(TARGETS sinew_runtime ARCHIVE DESTINATION lib)
+install(TARGETS sinew EXPORT SinewTargets RUNTIME DESTINATION bin)
+install(TARGETS sinew_runtime EXPORT SinewTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY runtime/ DESTINATION include/sinew/runtime FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY specs/ DESTINATION share/sinew/specs FILES_MATCHING PATTERN "*.yaml")
 install(FILES examples/plot_figures.py DESTINATION share/sinew/examples)
+
+# The CMake package (find_package(Sinew) in an outside project: Sinew::sinew, Sinew::runtime
+# and sinew_add_model(), cmake/SinewAddModel.cmake; docs/library.md), in P/lib/cmake/Sinew/.
+set_target_properties(sinew_runtime PROPERTIES EXPORT_NAME runtime)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/SinewConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/cmake/SinewConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/Sinew)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/SinewConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(EXPORT SinewTargets NAMESPACE Sinew:: DESTINATION lib/cmake/Sinew)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/SinewConfig.cmake
+        ${CMAKE_BINARY_DIR}/cmake/SinewConfigVersion.cmake cmake/SinewAddModel.cmake
+        DESTINATION lib/cmake/Sinew)
 
 # MuJoCo (libmujoco-dev) for the programs that check or time against it. Debian 12's
 # mujoco target names /usr/include/libqhull_r/, which only libqhull-dev provides (not a
@@ -154,6 +172,13 @@ endfunction()
 if(SINEW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The Python module (python/CMakeLists.txt). Not in the sanitizer build: an instrumented
+# extension module only loads into a python started with libasan preloaded (LD_PRELOAD), and
+# what it adds over the C++ suite is the binding, not memory errors in the code it calls.
+option(SINEW_PYTHON "Build the sinew Python module (pybind11)" ON)
+if(SINEW_PYTHON AND NOT SINEW_SANITIZE)
+  add_subdirectory(python)
 endif()
 if(SINEW_BUILD_BENCH)
   add_subdirectory(bench)

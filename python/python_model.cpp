@@ -1,0 +1,376 @@
+#include "python/python_model.h"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compiler/diagnostics.h"
+#include "compiler/pipeline.h"
+#include "runtime/checked_eval.h"
+#include "runtime/dynamics/dynamic_model.h"
+#include "runtime/dynamics/forward_dynamics.h"
+#include "runtime/dynamics/inverse_dynamics.h"
+#include "runtime/dynamics/simulate.h"
+#include "runtime/parallel_for.h"
+
+namespace sinew::python {
+
+struct Session {
+  CompiledSpec spec;
+  std::shared_ptr<KernelModel> model;
+  std::vector<double> p;
+  ModelLabels labels;
+  std::unique_ptr<DynamicModel> dynamics;  // null when the model has no mass_matrix / bias
+  std::string dynamics_error;              // why, for the message
+};
+
+namespace {
+
+// Runs f, turning the compiler's and the runtime's exceptions into Errors with the message
+// the program prints for them (compiler/cli/main.cpp).
+template <class F>
+auto translated(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error&) {
+    throw;
+  } catch (const UserError& e) {
+    throw Error(Error::Kind::User, e.what());
+  } catch (const DomainError& e) {
+    throw Error(Error::Kind::Domain, std::string("sinew: no value: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw Error(Error::Kind::User, std::string("sinew: error: ") + e.what());
+  } catch (const std::exception& e) {
+    throw Error(Error::Kind::Other, std::string("sinew: error: ") + e.what());
+  }
+}
+
+Eigen::VectorXd vec(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+std::vector<double> std_vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+const DynamicModel& dynamics_of(const Session& s) {
+  if (!s.dynamics)
+    throw Error(Error::Kind::User,
+                "sinew: error: model '" + s.model->name() + "' has no dynamics (" +
+                    s.dynamics_error + "): open it with dynamics=\"on\"");
+  return *s.dynamics;
+}
+
+void check_size(const std::vector<double>& v, int n, const std::string& what) {
+  if (static_cast<int>(v.size()) != n)
+    throw Error(Error::Kind::User, "sinew: error: " + what + " has " + std::to_string(v.size()) +
+                                       " values, the model expects " + std::to_string(n));
+}
+
+ContactSet contact_set(const DynamicModel& d, const std::vector<std::string>& names) {
+  ContactSet c;
+  for (const std::string& n : names) c.active.push_back(d.contact(n));
+  return c;
+}
+
+nlohmann::json forces_json(const DynamicModel& d, const std::vector<ContactForce>& forces) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const ContactForce& f : forces)
+    a.push_back({{"contact", d.contact_name(f.contact)},
+                 {"force", std_vec(f.force)},
+                 {"normal", f.normal}});
+  return a;
+}
+
+}  // namespace
+
+Model::Model(const std::string& spec, const std::map<std::string, double>& set,
+             const std::string& dynamics, bool interpreted)
+    : spec_(spec), set_(set), s_(std::make_unique<Session>()) {
+  translated([&] {
+    CompileOptions opt;
+    if (dynamics == "on")
+      opt.build.dynamics = DynamicsMode::On;
+    else if (dynamics == "off")
+      opt.build.dynamics = DynamicsMode::Off;
+    else if (dynamics != "auto")
+      throw Error(Error::Kind::User, "sinew: error: dynamics=\"" + dynamics +
+                                         "\": give \"auto\", \"on\" or \"off\"");
+    s_->spec = compile_spec(spec, opt);
+    // a name that is not a kernel input is a folded spec parameter: recompile with it, as
+    // `--set` of the program does (compile_spec reports an unknown name)
+    for (const auto& [n, v] : set) {
+      const auto& in = s_->spec.kernels.in.p_names;
+      if (std::find(in.begin(), in.end(), n) == in.end()) opt.load.set[n] = v;
+    }
+    if (!opt.load.set.empty()) s_->spec = compile_spec(spec, opt);
+    s_->model = make_model(s_->spec, interpreted ? Backend::Interpreted : Backend::Jit);
+    s_->p = s_->model->p_defaults();
+    for (const auto& [n, v] : set) {
+      const int i = s_->model->find_param(n);
+      if (i >= 0) s_->p[i] = v;
+    }
+    for (const Kernel& k : s_->spec.kernels.kernels) {
+      kernels_.push_back({k.name, k.doc, k.rows(), k.cols(), k.row_names, k.col_names,
+                          k.uses_qd});
+      s_->labels.kernels[k.name] = KernelLabels{k.row_names, k.col_names};
+    }
+    for (const auto& [key, values] : s_->spec.kernels.meta)
+      if (key == "cables") s_->labels.cables = values;
+    // the contact names for DynamicModel's lookups (as examples/common/loaded_model.cpp)
+    DynamicModelInfo info;
+    info.contact_dim = s_->spec.mech->dim;
+    for (const Contact& c : s_->spec.mech->contacts) info.contact_names.push_back(c.name);
+    try {
+      s_->dynamics = std::make_unique<DynamicModel>(*s_->model, info);
+    } catch (const std::exception& e) {
+      s_->dynamics_error = e.what();
+    }
+    return 0;
+  });
+}
+
+Model::~Model() = default;
+
+const std::string& Model::name() const { return s_->model->name(); }
+std::string Model::backend() const { return s_->model->backend(); }
+int Model::nq() const { return s_->model->nq(); }
+int Model::np() const { return s_->model->np(); }
+const std::vector<std::string>& Model::q_names() const { return s_->model->q_names(); }
+const std::vector<std::string>& Model::p_names() const { return s_->model->p_names(); }
+const std::vector<double>& Model::p() const { return s_->p; }
+
+int Model::kernel(const std::string& name) const {
+  const int k = s_->model->find(name);
+  if (k >= 0) return k;
+  std::vector<std::string> known;
+  for (const KernelDesc& d : kernels_) known.push_back(d.name);
+  // the message of `sinew eval` (compiler/cli/cmd_eval.cpp)
+  throw Error(Error::Kind::User,
+              UserError({}, "kernel '" + name + "'", "model '" + this->name() + "' has no such kernel",
+                        "known kernels: " + join_names(known))
+                  .what());
+}
+
+std::vector<double> Model::with_params(const std::map<std::string, double>& values) const {
+  std::vector<double> p = s_->p;
+  for (const auto& [n, v] : values) {
+    const int i = s_->model->find_param(n);
+    if (i < 0)
+      throw Error(Error::Kind::User, "sinew: error: model '" + name() +
+                                         "' has no kernel parameter '" + n +
+                                         "'; its parameters: " + join_names(p_names()));
+    p[i] = v;
+  }
+  return p;
+}
+
+void Model::eval(int k, const double* q, const double* qd, const double* p, double* out) const {
+  translated([&] {
+    eval_checked(*s_->model, k, q, qd, p, out, &s_->labels);
+    return 0;
+  });
+}
+
+void Model::eval_batch(int k, size_t n, const double* q, const double* qd, const double* p,
+                       double* out, unsigned threads) const {
+  const KernelModel& m = *s_->model;
+  const size_t nq = static_cast<size_t>(m.nq()), size = static_cast<size_t>(m.shape(k).size());
+  // blocks of states per task: one atomic increment per block, not per state
+  const size_t block = 256, blocks = (n + block - 1) / block;
+  parallel_for(blocks, threads, [&](size_t b) {
+    for (size_t i = b * block; i < std::min(n, (b + 1) * block); ++i)
+      m.eval(k, q + i * nq, qd ? qd + i * nq : nullptr, p, out + i * size);
+  });
+}
+
+// The program next to this module: $SINEW_EXE when set, else <dir>/../sinew (the build tree:
+// build/python/sinew*.so, build/sinew) or <dir>/../../../bin/sinew (installed:
+// P/lib/python3.X/site-packages/, P/bin/sinew).
+std::string program() {
+  if (const char* e = std::getenv("SINEW_EXE"); e && *e) return e;
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&run_program), &info) && info.dli_fname) {
+    const std::filesystem::path dir = std::filesystem::absolute(info.dli_fname).parent_path();
+    for (const auto& p : {dir / ".." / "sinew", dir / ".." / ".." / ".." / "bin" / "sinew"})
+      if (access(p.c_str(), X_OK) == 0) return std::filesystem::weakly_canonical(p).string();
+  }
+  throw Error(Error::Kind::Other,
+              "sinew: error: the sinew program is not next to the Python module (looked for "
+              "../sinew and ../../../bin/sinew from its folder): set SINEW_EXE to its path");
+}
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int run_program(const std::vector<std::string>& args, std::string& out, std::string& err) {
+  const std::string exe = program();
+  char out_path[] = "/tmp/sinew-py-out-XXXXXX", err_path[] = "/tmp/sinew-py-err-XXXXXX";
+  const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
+  if (out_fd < 0 || err_fd < 0) throw Error(Error::Kind::Other, "sinew: error: no scratch file");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
+  std::vector<char*> argv = {const_cast<char*>(exe.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (spawned == 0) waitpid(pid, &status, 0);
+  close(out_fd);
+  close(err_fd);
+  out = slurp(out_path);
+  err = slurp(err_path);
+  unlink(out_path);
+  unlink(err_path);
+  if (spawned != 0) throw Error(Error::Kind::Other, "sinew: error: cannot run " + exe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+}
+
+nlohmann::json Model::run(const std::string& command, const std::vector<std::string>& args) const {
+  std::vector<std::string> argv = {command, spec_};
+  argv.insert(argv.end(), args.begin(), args.end());
+  for (const auto& [n, v] : set_) {
+    argv.push_back("--set");
+    argv.push_back(n + "=" + number(v));
+  }
+  std::string out, err;
+  const int status = run_program(argv, out, err);
+  nlohmann::json j = nlohmann::json::parse(out, nullptr, false);
+  if (!j.is_discarded() && !out.empty()) return j;
+  // the program's message: what it printed on stderr
+  while (!err.empty() && err.back() == '\n') err.pop_back();
+  const Error::Kind kind = status == 1   ? Error::Kind::User
+                           : status == 3 ? Error::Kind::Domain
+                                         : Error::Kind::Other;
+  throw Error(kind, err.empty() ? "sinew " + command + ": exit status " + std::to_string(status)
+                                : err);
+}
+
+nlohmann::json Model::forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& tau, const std::vector<double>& p,
+                                       const std::vector<std::string>& contacts) const {
+  return translated([&] {
+    const DynamicModel& d = dynamics_of(*s_);
+    check_size(q, nq(), "q");
+    check_size(qd, nq(), "qd");
+    check_size(tau, nq(), "tau");
+    const ForwardDynamics f =
+        sinew::forward_dynamics(d, vec(q), vec(qd), vec(tau), vec(p), contact_set(d, contacts));
+    return nlohmann::json{{"qdd", std_vec(f.qdd)},
+                          {"loop_forces", std_vec(f.loop_forces)},
+                          {"contact_forces", forces_json(d, f.contact_forces)},
+                          {"constraint_rows", f.constraint_rows},
+                          {"rank", f.rank},
+                          {"constraint_residual", f.constraint_residual}};
+  });
+}
+
+nlohmann::json Model::inverse_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& qdd, const std::vector<double>& p,
+                                       const std::vector<std::string>& actuated,
+                                       const std::vector<std::string>& contacts) const {
+  return translated([&] {
+    const DynamicModel& d = dynamics_of(*s_);
+    check_size(q, nq(), "q");
+    check_size(qd, nq(), "qd");
+    check_size(qdd, nq(), "qdd");
+    // actuated coordinates by name; none given: the model's actuation_matrix, else all
+    Eigen::MatrixXd B;
+    if (!actuated.empty()) {
+      std::vector<int> idx;
+      for (const std::string& n : actuated) idx.push_back(d.coordinate(n));
+      B = selection_matrix(nq(), idx);
+    } else if (d.has_actuation_matrix()) {
+      B = d.actuation_matrix(vec(q), vec(p));
+    } else {
+      B = Eigen::MatrixXd::Identity(nq(), nq());
+    }
+    const InverseDynamics r = sinew::inverse_dynamics(d, vec(q), vec(qd), vec(qdd), vec(p), B,
+                                                      contact_set(d, contacts));
+    return nlohmann::json{{"u", std_vec(r.u)},
+                          {"tau", std_vec(r.tau)},
+                          {"loop_forces", std_vec(r.loop_forces)},
+                          {"contact_forces", forces_json(d, r.contact_forces)},
+                          {"unknowns", r.unknowns},
+                          {"rank", r.rank},
+                          {"residual", r.residual},
+                          {"constraint_residual", r.constraint_residual},
+                          {"exact", r.exact},
+                          {"message", r.message}};
+  });
+}
+
+nlohmann::json Model::simulate(const std::vector<double>& q0, const std::vector<double>& qd0,
+                               const std::vector<double>& times, const std::vector<double>& tau,
+                               const std::vector<double>& p,
+                               const std::vector<std::string>& contacts, double rtol,
+                               double atol) const {
+  return translated([&] {
+    const DynamicModel& d = dynamics_of(*s_);
+    check_size(q0, nq(), "q0");
+    check_size(qd0, nq(), "qd0");
+    SimulationOptions opt;
+    opt.rtol = rtol;
+    opt.atol = atol;
+    // no loops and no contacts: nothing to project onto
+    if (d.nloop_rows() == 0 && contacts.empty() && d.ncontacts() == 0)
+      opt.stabilisation = Stabilisation::None;
+    Controller control;
+    if (!tau.empty()) {
+      check_size(tau, nq(), "tau");
+      const Eigen::VectorXd t = vec(tau);
+      control = [t](double, const Eigen::VectorXd&, const Eigen::VectorXd&) { return t; };
+    }
+    const Trajectory tr = sinew::simulate(d, vec(q0), vec(qd0), vec(p), contact_set(d, contacts),
+                                          times, opt, control);
+    nlohmann::json t = nlohmann::json::array(), q = t, qd = t, kin = t, energy = t, res = t;
+    for (const TrajectorySample& s : tr.samples) {
+      t.push_back(s.t);
+      q.push_back(std_vec(s.q));
+      qd.push_back(std_vec(s.qd));
+      kin.push_back(s.kinetic);
+      energy.push_back(s.energy);
+      res.push_back(s.constraint_residual);
+    }
+    nlohmann::json events = nlohmann::json::array();
+    for (const SimulationEvent& e : tr.events)
+      events.push_back({{"kind", e.kind == SimulationEvent::Kind::Impact ? "impact" : "lift-off"},
+                        {"t", e.t},
+                        {"contact", d.contact_name(e.contact)},
+                        {"kinetic_before", e.kinetic_before},
+                        {"kinetic_after", e.kinetic_after},
+                        {"message", e.message}});
+    return nlohmann::json{{"t", t},           {"q", q},
+                          {"qd", qd},         {"kinetic", kin},
+                          {"energy", energy}, {"constraint_residual", res},
+                          {"events", events}, {"completed", tr.completed},
+                          {"steps", tr.steps}, {"message", tr.message}};
+  });
+}
+
+}  // namespace sinew::python
