@@ -74,3 +74,31 @@ foreach(name ${SINEW_TEST_EXES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The CMake package, used by an outside project (examples/consumer/, tests/package/consumer.cmake):
+# install into a scratch prefix, configure, build and run the project, edit its spec and build
+# again. Not in the sanitizer build: the consumer links the installed runtime, which there is
+# instrumented, without the sanitizer flags; what it tests (the package) is the same in both.
+if(NOT SINEW_SANITIZE)
+  add_test(NAME Package.ConsumerProject
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/package-consumer
+                   -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer.cmake)
+  set_tests_properties(Package.ConsumerProject PROPERTIES TIMEOUT 300)
+endif()
+
+# `sinew compile --mex` built with Octave's mkoctfile and called from octave-cli
+# (tests/octave/mex.cmake). Off by default and in CI: Debian's octave and liboctave-dev are 64
+# packages, 201 MB installed, and installing them took 113 s on the project's machine (docs/library.md).
+option(SINEW_OCTAVE "Test the MEX gateway with Octave (needs octave and liboctave-dev)" OFF)
+if(SINEW_OCTAVE)
+  find_program(SINEW_MKOCTFILE mkoctfile REQUIRED)
+  find_program(SINEW_OCTAVE_CLI octave-cli REQUIRED)
+  add_test(NAME Octave.MexGateway
+           COMMAND ${CMAKE_COMMAND} -DSINEW=$<TARGET_FILE:sinew>
+                   -DSPEC=${CMAKE_SOURCE_DIR}/specs/double_pendulum_plus.yaml
+                   -DWORK=${CMAKE_BINARY_DIR}/octave-mex
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/octave/mex.cmake)
+  set_tests_properties(Octave.MexGateway PROPERTIES TIMEOUT 300)
+endif()

@@ -1,4 +1,5 @@
-// sinew compile SPEC -o DIR: derive the kernels and write DIR/<model>/<model>.{h,cpp,json}.
+// sinew compile SPEC -o DIR: derive the kernels and write DIR/<model>/<model>.{h,cpp,json}
+// (and with --mex the MEX gateway <model>_mex.cpp, compiler/codegen/emit_mex.h).
 //
 // Progress (docs/limits.md): with --progress, or when stderr is a terminal, every stage
 // prints its name, elapsed time and the process's peak memory to stderr as it finishes, and
@@ -23,6 +24,7 @@
 
 #include "compiler/cli/commands.h"
 #include "compiler/codegen/codegen.h"
+#include "compiler/codegen/emit_mex.h"
 #include "compiler/codegen/pipeline.h"
 #include "compiler/diagnostics.h"
 #include "compiler/model/derive.h"
@@ -163,7 +165,8 @@ class Progress {
 Command add_compile(CLI::App& app) {
   struct Opts {
     std::string spec, out = "generated", params = "spec", dynamics = "auto";
-    bool progress = false, nlp_derivatives = false, vector_trig = false, check = false;
+    bool progress = false, nlp_derivatives = false, vector_trig = false, check = false,
+         mex = false;
     std::vector<std::string> kernels;
     double max_memory = default_memory_limit_mib();
   };
@@ -198,6 +201,9 @@ Command add_compile(CLI::App& app) {
                 "file, unbounded loops) and their operation counts equal to the .json's; a "
                 "broken rule is printed as file:line:col and is exit status 1 "
                 "(docs/embedded_check.md)");
+  sub->add_flag("--mex", o->mex,
+                "also write DIR/<model>/<model>_mex.cpp, a MEX gateway for Octave (mkoctfile "
+                "--mex) and MATLAB: out = <model>('kernel', q, qd, p) (docs/library.md)");
   sub->add_flag("--progress", o->progress,
                 "print each stage with its time and peak memory to stderr (default when "
                 "stderr is a terminal)");
@@ -251,6 +257,9 @@ Command add_compile(CLI::App& app) {
         emit.vector_trig = o->vector_trig;
         const GeneratedFiles files = emit_model(ks, lm, emit);
         write_model_files(files, ks.model, o->out);
+        if (o->mex)
+          codegen::write_if_changed(o->out + "/" + ks.model + "/" + ks.model + "_mex.cpp",
+                                    emit_mex_gateway(ks.model, ks.source));
         progress.done("emitted " + std::to_string(files.source.size() / 1024) + " KiB of C++");
         const double s = seconds_since(t0);
         std::cerr << "sinew: wrote " << o->out << "/" << ks.model << "/ (" << ks.kernels.size()
