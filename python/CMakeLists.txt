@@ -40,3 +40,9 @@ if(SINEW_BUILD_TESTS)
         "PYTHONPATH=${CMAKE_BINARY_DIR}/python;XDG_CACHE_HOME=${SINEW_TEST_CACHE}")
   endforeach()
 endif()
+if(SINEW_BUILD_TESTS)
+  add_test(NAME Python.Installed
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/python-installed -DPYTHON=${Python3_EXECUTABLE}
+                   -DPYDIR=${SINEW_PYTHON_DIR} -P ${CMAKE_SOURCE_DIR}/tests/python/installed.cmake)
+endif()
