@@ -96,10 +96,16 @@
 //        d angular_momentum / d qd, kg m^2 (per unit qd)
 //        rows: x, y, z
 //        cols: body_x, body_y, body_z, body_yaw, body_pitch, body_roll
-//   22: centroidal_angular_momentum [3 x 1], uses qd
+//   22: angular_momentum_bias [3 x 1], uses qd
+//        d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+//        + angular_momentum_bias, kg m^2/s^2
+//        rows: x, y, z
+//   23: total_mass [1 x 1]
+//        total mass, kg
+//   24: centroidal_angular_momentum [3 x 1], uses qd
 //        angular momentum about the centre of mass, world frame, kg m^2/s
 //        rows: x, y, z
-//   23: centroidal_angular_momentum_jacobian [3 x 6]
+//   25: centroidal_angular_momentum_jacobian [3 x 6]
 //        d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), kg
 //        m^2
 //        rows: x, y, z
@@ -203,6 +209,14 @@ extern "C" void vukobratovic_6dof_biped_angular_momentum(const double* q, const 
 extern "C" void vukobratovic_6dof_biped_angular_momentum_jacobian(const double* q, const double* qd,
                                                                   const double* p,
                                                                   double* out) noexcept;
+// [3 x 1] d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian qdd
+// + angular_momentum_bias, kg m^2/s^2
+extern "C" void vukobratovic_6dof_biped_angular_momentum_bias(const double* q, const double* qd,
+                                                              const double* p,
+                                                              double* out) noexcept;
+// [1 x 1] total mass, kg
+extern "C" void vukobratovic_6dof_biped_total_mass(const double* q, const double* qd,
+                                                   const double* p, double* out) noexcept;
 // [3 x 1] angular momentum about the centre of mass, world frame, kg m^2/s
 extern "C" void vukobratovic_6dof_biped_centroidal_angular_momentum(const double* q,
                                                                     const double* qd,
