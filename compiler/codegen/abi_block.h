@@ -1,5 +1,5 @@
 // The C ABI block that every generated header carries (a copy of the block between
-// `#ifndef SINEW_ABI_V1` and its `#endif` in runtime/sinew_abi.h), so a generated model
+// `#ifndef SINEW_ABI_V2` and its `#endif` in runtime/sinew_abi.h), so a generated model
 // compiles on its own. Embedded here rather than read from the source tree, so code
 // generation works from an installed binary; tests/unit/test_codegen_emit.cpp checks the
 // copy equals runtime/sinew_abi.h byte for byte.
@@ -9,7 +9,7 @@
 
 namespace sinew::codegen {
 
-// From "#ifndef SINEW_ABI_V1" through "#endif /* SINEW_ABI_V1 */", with a final newline.
+// From "#ifndef SINEW_ABI_V2" through "#endif /* SINEW_ABI_V2 */", with a final newline.
 const std::string& abi_block();
 
 }  // namespace sinew::codegen

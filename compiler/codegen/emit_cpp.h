@@ -12,7 +12,7 @@
 namespace sinew::codegen {
 
 // <model>.h: comment block (model, source, calling convention, units, names of q and p with
-// defaults, every kernel with shape, row/col names and doc), the SINEW_ABI_V1 block,
+// defaults, every kernel with shape, row/col names and doc), the SINEW_ABI_V2 block,
 // <model>_nq/_np/_npc and the extern "C" declarations. ks must pass validate();
 // lm = lower_model(ks) (for the size of the prepared parameter values, hoist.h).
 std::string emit_header(const KernelSet& ks, const LoweredModel& lm);

@@ -2,6 +2,7 @@
 
 #include "compiler/codegen/codegen.h"
 #include "compiler/codegen/hoist.h"
+#include "runtime/sinew_abi.h"
 
 namespace sinew::codegen {
 
@@ -21,6 +22,7 @@ std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
          {"rows", kn.rows()},
          {"cols", kn.cols()},
          {"doc", kn.doc},
+         {"unit", kn.unit},
          {"row_names", kn.row_names},
          {"col_names", kn.col_names},
          {"uses_qd", kn.uses_qd},
@@ -32,6 +34,7 @@ std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
   for (const auto& [key, values] : ks.meta) meta[key] = values;
   json j = {{"model", ks.model},
             {"source", ks.source},
+            {"spec_hash", ks.desc.spec_hash},
             {"nq", ks.in.q.size()},
             {"np", ks.in.p.size()},
             {"q_names", ks.in.q_names},
@@ -46,7 +49,8 @@ std::string emit_json(const KernelSet& ks, const LoweredModel& lm) {
               {"ops_prepare", ops_json(count_ops(lm.all, hoist(lm.all), true))},
               {"npc", hoist(lm.all).slots}}},
             {"meta", meta},
-            {"sinew_version", kSinewVersion}};
+            {"sinew_version", kSinewVersion},
+            {"abi_version", SINEW_ABI_VERSION}};
   return j.dump(2) + "\n";
 }
 

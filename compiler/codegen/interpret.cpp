@@ -1,5 +1,7 @@
 #include "compiler/codegen/interpret.h"
 
+#include "compiler/codegen/codegen.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -15,7 +17,26 @@ static bool negligibly_complex(const GiNaC::numeric& n) {
   return std::fabs(im) <= 1e-14 * std::max(1.0, std::fabs(re));
 }
 
-InterpretedModel::InterpretedModel(KernelSet ks) : ks_(std::move(ks)) {}
+InterpretedModel::InterpretedModel(KernelSet ks) : ks_(std::move(ks)), desc_(ks_.desc) {
+  // the description a generated model of the same set carries (emit_cpp.cpp), but the
+  // flags of what each kernel reads: the derivation's declaration, not the lowered code's
+  desc_.abi_version = SINEW_ABI_VERSION;
+  desc_.compiler_version = kSinewVersion;
+  desc_.q_units = ks_.in.q_units;
+  desc_.p_units = ks_.in.p_units;
+  for (const Kernel& k : ks_.kernels) {
+    KernelDescription d;
+    d.name = k.name;
+    d.doc = k.doc;
+    d.unit = k.unit;
+    d.rows = k.rows();
+    d.cols = k.cols();
+    d.row_names = k.row_names;
+    d.col_names = k.col_names;
+    d.reads = (k.uses_qd ? SINEW_READS_QD : 0) | (ks_.in.p.empty() ? 0 : SINEW_READS_P);
+    desc_.kernels.push_back(std::move(d));
+  }
+}
 
 void InterpretedModel::eval(int k, const double* q, const double* qd, const double* p,
                             double* out) const {

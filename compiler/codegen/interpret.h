@@ -32,11 +32,13 @@ class InterpretedModel : public KernelModel {
   // x^2.0 with x < 0, is dropped). Not thread-safe (GiNaC is not).
   void eval(int k, const double* q, const double* qd, const double* p, double* out) const override;
   std::string backend() const override { return "interpreted (GiNaC)"; }
+  const ModelDescription& description() const override { return desc_; }
 
   const KernelSet& kernel_set() const { return ks_; }
 
  private:
   KernelSet ks_;
+  ModelDescription desc_;
 };
 
 }  // namespace sinew

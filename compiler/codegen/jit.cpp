@@ -1,6 +1,5 @@
 #include "compiler/codegen/jit.h"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -12,6 +11,7 @@
 
 #include "compiler/codegen/codegen.h"
 #include "compiler/codegen/pipeline.h"
+#include "runtime/spec_hash.h"
 
 namespace sinew {
 namespace {
@@ -35,13 +35,7 @@ std::string compiler_of(const JitOptions& opts) {
 #endif
 }
 
-std::string hex_hash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string hex_hash(const std::string& text) { return hex64(fnv1a64(text)); }
 
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
@@ -102,15 +96,15 @@ std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& 
     if (ec) throw std::runtime_error("jit: cannot move " + tmp.string() + ": " + ec.message());
   }
 
-  void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw std::runtime_error("jit: cannot load " + so.string() + ": " + dlerror());
-  std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
-  const std::string symbol = ks.model + "_model_info";
-  using InfoFn = const sinew_model_info* (*)();
-  auto info_fn = reinterpret_cast<InfoFn>(dlsym(handle, symbol.c_str()));
-  if (!info_fn) throw std::runtime_error("jit: " + so.string() + " has no symbol " + symbol);
-  return std::make_shared<FunctionTableModel>(info_fn(), "generated (jit: " + so.string() + ")",
-                                              std::move(library));
+  // the cache key hashes the source, which carries the spec hash: a model of another
+  // spec here means the cache directory was tampered with
+  try {
+    return open_model_library(so.string(), ks.model, ks.desc.spec_hash,
+                              "generated (jit: " + so.string() + ")");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("jit: ") + e.what() + " (cache directory " +
+                             dir.string() + ")");
+  }
 }
 
 }  // namespace sinew

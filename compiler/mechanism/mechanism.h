@@ -199,6 +199,9 @@ struct Coordinate {
 struct Mechanism {
   std::string name;
   std::string file;               // the spec file it came from
+  // FNV-1a 64 of the spec text (runtime/spec_hash.h), then of each --set override
+  // ("\n--set name=value", %.17g) when there are any: what sinew_model_info::spec_hash says
+  std::string spec_hash;
   int dim = 2;                    // 2: planar (x right, y up); 3: spatial (z up)
   Vec gravity;                    // acceleration vector in the world frame, m/s^2
   std::vector<Parameter> params;  // in spec order

@@ -4,11 +4,13 @@
 #include "compiler/mechanism/resolve.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "compiler/mechanism/resolver.h"
 #include "compiler/spec/suggest.h"
+#include "runtime/spec_hash.h"
 
 namespace sinew {
 namespace detail {
@@ -306,7 +308,15 @@ void Resolver::read_support() {
 
 Mechanism parse_mechanism(const std::string& yaml_text, const std::string& file_name,
                           const LoadOptions& options) {
-  return detail::Resolver(parse_spec_doc(yaml_text, file_name), options).run();
+  Mechanism m = detail::Resolver(parse_spec_doc(yaml_text, file_name), options).run();
+  std::uint64_t h = fnv1a64(yaml_text);
+  for (const auto& [name, value] : options.set) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%.17g", value);
+    h = fnv1a64("\n--set " + name + "=" + v, h);
+  }
+  m.spec_hash = hex64(h);
+  return m;
 }
 
 Mechanism load_mechanism(const std::string& path, const LoadOptions& options) {

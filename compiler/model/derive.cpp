@@ -8,6 +8,7 @@
 #include "compiler/model/derive_util.h"
 #include "compiler/model/differentiate.h"
 #include "compiler/model/kinematics.h"
+#include "runtime/sinew_abi.h"
 
 namespace sinew {
 
@@ -29,6 +30,35 @@ std::vector<std::string> names_of_points(const Mechanism& mech) {
   std::vector<std::string> v;
   for (const Point& p : mech.points) v.push_back(p.name);
   return v;
+}
+
+// The model-wide fields of the ABI (runtime/sinew_abi.h) but the loop rows, which
+// derive_constraints names with the rows it builds.
+void describe(const SymbolicModel& m, ModelDescription& d) {
+  const Mechanism& mech = *m.mech;
+  d.spec_hash = mech.spec_hash;
+  d.dim = mech.dim;
+  for (size_t i = 0; i < mech.cables.size(); ++i) {
+    const Cable& c = mech.cables[i];
+    const bool inext = c.model == CableModel::Inextensible;
+    d.cable_names.push_back(c.name);
+    d.cable_kinds.push_back(inext ? SINEW_CABLE_INEXTENSIBLE : SINEW_CABLE_ELASTIC);
+    d.cable_tension_only.push_back(inext || c.tension_only ? 1 : 0);
+    // the kernel input build_model made for the cable (its force or its on/off switch)
+    const std::string input = m.cable_force[i].get_name();
+    const auto at = std::find(m.p_names.begin(), m.p_names.end(), input);
+    d.cable_params.push_back(at == m.p_names.end() ? -1
+                                                   : static_cast<int>(at - m.p_names.begin()));
+  }
+  for (const Motor& mo : mech.motors) d.motor_names.push_back(mo.name);
+  for (const Contact& c : mech.contacts) d.contact_names.push_back(c.name);
+  for (const Coordinate& c : mech.coords)
+    if (c.actuated) d.actuator_names.push_back(c.name);
+  if (mech.support_x.size() == 2) {
+    d.has_support = true;
+    d.support_x[0] = mech.value_of(mech.support_x[0]);
+    d.support_x[1] = mech.value_of(mech.support_x[1]);
+  }
 }
 
 }  // namespace
@@ -216,6 +246,7 @@ KernelSet derive_kernels(const SymbolicModel& m,
   ks.requested.clear();
   ks.available.clear();
   ks.on_added = nullptr;
+  describe(m, ks.desc);
   ks.meta.push_back({"cables", cable_names});
   ks.meta.push_back({"cable_models", cable_kinds});
   ks.meta.push_back({"tension_only", tension_only});

@@ -79,6 +79,7 @@ void loops(const SymbolicModel& m, KernelSet& ks) {
       }
     }
   }
+  ks.desc.loop_row_names = rows;
   add_kernel(ks, "constraints",
              "loop closures Phi(q) = 0: point b - point a in the common "
              "ancestor's frame, m; orientation rows, rad (planar) or sin(angle) axis (spatial)",

@@ -27,6 +27,11 @@ std::vector<GiNaC::ex> times_qd(const GiNaC::matrix& a, const SymbolicModel& m);
 // axis names of world vectors: {"x", "y"} or {"x", "y", "z"}
 std::vector<std::string> axis_names(int dim);
 
+// The unit of every entry of the kernel called name (the doc says it in words); "" where
+// entries differ. all_rad: every coordinate is an angle (columns per unit q are per rad).
+std::string kernel_unit(const std::string& name, bool all_rad);
+
+// Records a kernel (unless BuildOptions::kernels leaves it out), its unit from kernel_unit.
 void add_kernel(KernelSet& ks, std::string name, std::string doc, GiNaC::matrix value,
                 std::vector<std::string> rows = {}, std::vector<std::string> cols = {},
                 bool uses_qd = false);

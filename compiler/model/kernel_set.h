@@ -17,6 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include "runtime/model_description.h"
+
 namespace sinew {
 
 struct KernelInputs {
@@ -29,6 +31,7 @@ struct KernelInputs {
 struct Kernel {
   std::string name;                    // C identifier, e.g. "potential_hessian"
   std::string doc;                     // one line: what it is, with units
+  std::string unit;                    // of every entry; empty when they differ (kernel_unit)
   GiNaC::matrix value;                 // rows x cols
   std::vector<std::string> row_names;  // optional, size rows (e.g. cable names)
   std::vector<std::string> col_names;  // optional, size cols (e.g. coordinate names)
@@ -41,6 +44,9 @@ struct KernelSet {
   std::string model;   // C identifier of the model (spec `model:`)
   std::string source;  // spec file name (as given, for the header comment)
   KernelInputs in;
+  // the model-wide part of what the generated model says about itself (spec hash, cables,
+  // contacts, loop rows, ...; kernels stays empty: they are the list below)
+  ModelDescription desc;
   std::vector<Kernel> kernels;  // emitted in this order
   // Intermediate values of the recursive derivations (compiler/model/derive_recursive.cpp),
   // "let" bindings in definition order: temporaries[i].first is a symbol that kernel values

@@ -16762,82 +16762,180 @@ extern "C" void compensating_mass_biped_evaluate_all_prepared(const double* q, c
 }
 
 static const char* const k_q_names[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_q_units[] = {"rad", "rad", "rad", "rad", "rad", "rad"};
 static const char* const k_p_names[] = {"T", "alpha_m", "sag", "lat", "t"};
+static const char* const k_p_units[] = {"s", "rad", "", "", "s"};
 static const double k_p_defaults[] = {1.2, 0.59999999999999998, 1.0, 1.0, 0.0};
+static const char* const k_actuator_names[] = {"stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_1[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_2[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_2[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_4[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_5[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_7[] = {"x", "y", "z"};
+static const char* const k_rows_8[] = {"x", "y", "z"};
+static const char* const k_cols_8[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_9[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_10[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_10[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_11[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_11[] = {"T", "alpha_m", "sag", "lat", "t"};
+static const char* const k_rows_12[] = {"tip_roll", "stance_leg", "trunk", "swing_leg",
+                                        "lever_fork", "lever"};
+static const char* const k_cols_12[] = {"x", "y", "z"};
+static const char* const k_rows_13[] = {"swing_foot", "mass_c"};
+static const char* const k_cols_13[] = {"x", "y", "z"};
+static const char* const k_rows_15[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_15[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_16[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_17[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_18[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_18[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_19[] = {"roll", "pitch", "stance_hip", "swing_hip"};
+static const char* const k_cols_19[] = {"q", "qd", "qdd"};
+static const char* const k_rows_20[] = {"roll", "pitch"};
+static const char* const k_cols_20[] = {"psi", "theta"};
+static const char* const k_rows_21[] = {"roll", "pitch"};
+static const char* const k_rows_22[] = {"roll", "pitch"};
+static const char* const k_cols_22[] = {"psi", "theta"};
+static const char* const k_rows_23[] = {"roll", "pitch"};
+static const char* const k_cols_23[] = {"psi", "theta"};
+static const char* const k_rows_24[] = {"roll,psi", "roll,theta", "pitch,psi", "pitch,theta"};
+static const char* const k_cols_24[] = {"psi", "theta"};
+static const char* const k_rows_25[] = {"x", "y", "z"};
+static const char* const k_cols_25[] = {"psi", "theta"};
+static const char* const k_rows_26[] = {"x", "y", "z"};
+static const char* const k_rows_27[] = {"x", "y", "z"};
+static const char* const k_rows_28[] = {"x", "y", "z"};
+static const char* const k_rows_29[] = {"x", "y", "z"};
+static const char* const k_rows_30[] = {"x", "y", "z"};
+static const char* const k_cols_30[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_31[] = {"x", "y", "z"};
+static const char* const k_rows_32[] = {"x", "y", "z"};
+static const char* const k_cols_32[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_rows_33[] = {"roll", "pitch", "stance_hip", "swing_hip", "psi", "theta"};
+static const char* const k_cols_33[] = {"stance_hip", "swing_hip", "psi", "theta"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, compensating_mass_biped_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_gradient", 6, 1, compensating_mass_biped_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_hessian", 6, 6, compensating_mass_biped_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 0, 1, compensating_mass_biped_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "N*m/rad^2", k_rows_2, k_cols_2,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_lengths", 0, 1, compensating_mass_biped_cable_lengths, "cable lengths l(q), m", "m",
+   nullptr, nullptr, 0},
   {"cable_length_jacobian", 0, 6, compensating_mass_biped_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "m/rad", nullptr, k_cols_4, 0},
   {"cable_length_hessian", 0, 6, compensating_mass_biped_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", nullptr, k_cols_5, 0},
   {"cable_tensions", 0, 1, compensating_mass_biped_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 3, 1, compensating_mass_biped_com, "total centre of mass (x, y, z), m"},
-  {"com_jacobian", 3, 6, compensating_mass_biped_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", nullptr,
+   nullptr, 0},
+  {"com", 3, 1, compensating_mass_biped_com, "total centre of mass (x, y, z), m", "m", k_rows_7,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
+  {"com_jacobian", 3, 6, compensating_mass_biped_com_jacobian, "d com / dq, m/rad", "m/rad",
+   k_rows_8, k_cols_8, SINEW_READS_P | SINEW_READS_PC},
   {"static_residual", 6, 1, compensating_mass_biped_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 6, 6, compensating_mass_biped_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
-  {"static_residual_dp", 6, 5, compensating_mass_biped_static_residual_dp,
-   "d static_residual / dp"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"static_residual_dp", 6, 5, compensating_mass_biped_static_residual_dp, "d static_residual / dp",
+   "", k_rows_11, k_cols_11, 0},
   {"joint_positions", 6, 3, compensating_mass_biped_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12,
+   SINEW_READS_P | SINEW_READS_PC},
   {"point_positions", 2, 3, compensating_mass_biped_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_13, k_cols_13,
+   SINEW_READS_P | SINEW_READS_PC},
   {"kinetic_energy", 1, 1, compensating_mass_biped_kinetic_energy,
-   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J", "J", nullptr, nullptr,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"mass_matrix", 6, 6, compensating_mass_biped_mass_matrix,
-   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)",
+   "kg*m^2", k_rows_15, k_cols_15, SINEW_READS_P | SINEW_READS_PC},
   {"gravity", 6, 1, compensating_mass_biped_gravity,
-   "G(q) = dU_gravity/dq, gravity part of the potential " "gradient, N*m"},
+   "G(q) = dU_gravity/dq, gravity part of the potential " "gradient, N*m", "N*m", k_rows_16,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
   {"bias", 6, 1, compensating_mass_biped_bias,
-   "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = " "generalized forces, N*m"},
+   "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = " "generalized forces, N*m", "N*m",
+   k_rows_17, nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"coriolis_matrix", 6, 6, compensating_mass_biped_coriolis_matrix,
-   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s", "N*m*s", k_rows_18,
+   k_cols_18, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"prescribed_motion", 4, 3, compensating_mass_biped_prescribed_motion,
    "program of each prescribed coordinate at time t = p[np-1]: "
-   "q, qd, qdd (rad, rad/s, rad/s^2; m for prismatic)"},
+   "q, qd, qdd (rad, rad/s, rad/s^2; m for prismatic)", "", k_rows_19, k_cols_19,
+   SINEW_READS_P | SINEW_READS_PC},
   {"reduced_mass_matrix", 2, 2, compensating_mass_biped_reduced_mass_matrix,
    "M_RF: rows of the unactuated coordinates, columns of the "
-   "free ones, with the programs substituted; M_RF qdd_F + " "reduced_bias = 0, kg m^2"},
+   "free ones, with the programs substituted; M_RF qdd_F + " "reduced_bias = 0, kg m^2", "kg*m^2",
+   k_rows_20, k_cols_20, SINEW_READS_P | SINEW_READS_PC},
   {"reduced_bias", 2, 1, compensating_mass_biped_reduced_bias,
-   "h_R + M_RP qdd_P(t) with q_P, qd_P on their programs " "(time-varying terms included), N*m"},
+   "h_R + M_RP qdd_P(t) with q_P, qd_P on their programs " "(time-varying terms included), N*m",
+   "N*m", k_rows_21, nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"reduced_bias_dq", 2, 2, compensating_mass_biped_reduced_bias_dq,
-   "d reduced_bias / d q_F (column j: free coordinate j)"},
+   "d reduced_bias / d q_F (column j: free coordinate j)", "", k_rows_22, k_cols_22,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"reduced_bias_dqd", 2, 2, compensating_mass_biped_reduced_bias_dqd,
-   "d reduced_bias / d qd_F (column j: free coordinate j)"},
+   "d reduced_bias / d qd_F (column j: free coordinate j)", "", k_rows_23, k_cols_23,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"reduced_mass_matrix_dq", 4, 2, compensating_mass_biped_reduced_mass_matrix_dq,
-   "d M_RF / d q_F: row r*nF + c, column k = d M_rc / d q_k"},
+   "d M_RF / d q_F: row r*nF + c, column k = d M_rc / d q_k", "", k_rows_24, k_cols_24,
+   SINEW_READS_P | SINEW_READS_PC},
   {"reduced_com_jacobian", 3, 2, compensating_mass_biped_reduced_com_jacobian,
-   "d com / d q_F on the programs, m/rad"},
+   "d com / d q_F on the programs, m/rad", "m/rad", k_rows_25, k_cols_25,
+   SINEW_READS_P | SINEW_READS_PC},
   {"reduced_com_bias", 3, 1, compensating_mass_biped_reduced_com_bias,
-   "com acceleration at qdd_F = 0 on the programs (time-varying " "terms included), m/s^2"},
+   "com acceleration at qdd_F = 0 on the programs (time-varying " "terms included), m/s^2", "m/s^2",
+   k_rows_26, nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"com_velocity", 3, 1, compensating_mass_biped_com_velocity,
-   "total centre of mass velocity com_jacobian qd, m/s"},
+   "total centre of mass velocity com_jacobian qd, m/s", "m/s", k_rows_27, nullptr,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"com_bias", 3, 1, compensating_mass_biped_com_bias,
-   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2", "m/s^2",
+   k_rows_28, nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"angular_momentum", 3, 1, compensating_mass_biped_angular_momentum,
-   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+   "angular momentum about the world origin, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_29,
+   nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"angular_momentum_jacobian", 3, 6, compensating_mass_biped_angular_momentum_jacobian,
-   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+   "d angular_momentum / d qd, kg m^2 (per unit qd)", "kg*m^2", k_rows_30, k_cols_30,
+   SINEW_READS_P | SINEW_READS_PC},
   {"centroidal_angular_momentum", 3, 1, compensating_mass_biped_centroidal_angular_momentum,
-   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_31,
+   nullptr, SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
   {"centroidal_angular_momentum_jacobian", 3, 6,
    compensating_mass_biped_centroidal_angular_momentum_jacobian,
    "d centroidal_angular_momentum / d qd (angular part of the "
-   "centroidal momentum matrix), kg m^2"},
+   "centroidal momentum matrix), kg m^2", "kg*m^2", k_rows_32, k_cols_32,
+   SINEW_READS_P | SINEW_READS_PC},
   {"actuation_matrix", 6, 4, compensating_mass_biped_actuation_matrix,
-   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1"},
+   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1", "1", k_rows_33,
+   k_cols_33, 0},
 };
-static const sinew_model_info k_model_info = {"compensating_mass_biped", 6, 5, k_q_names, k_p_names,
-                                              k_p_defaults, 34, k_kernels,
-                                              compensating_mass_biped_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "compensating_mass_biped",
+  "0.1.0",
+  "b79a5add5552f263",
+  "compensating_mass_biped.yaml",
+  3,
+  6, k_q_names, k_q_units,
+  5, k_p_names, k_p_units, k_p_defaults,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  4, k_actuator_names,
+  0, {0.0, 0.0},
+  34, k_kernels,
+  compensating_mass_biped_evaluate_all,
+  88, compensating_mass_biped_prepare, compensating_mass_biped_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* compensating_mass_biped_model_info(
     void) { return &k_model_info; }

@@ -1297,41 +1297,99 @@ extern "C" void double_pendulum_minus_evaluate_all_prepared(const double* q, con
 }
 
 static const char* const k_q_names[] = {"q_ankle", "q_knee"};
+static const char* const k_q_units[] = {"rad", "rad"};
 static const char* const k_p_names[] = {"r_c", "r_g", "K", "l_v", "active_ligament"};
+static const char* const k_p_units[] = {"m", "m", "N/m", "m", "1"};
 static const double k_p_defaults[] = {0.0047000000000000002, 0.0074000000000000003, 20000.0,
                                       0.089999999999999997, 1.0};
+static const char* const k_cable_names[] = {"ligament"};
+static const int k_cable_kinds[] = {1};
+static const int k_cable_tension_only[] = {1};
+static const int k_cable_params[] = {4};
+static const char* const k_rows_1[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_2[] = {"q_ankle", "q_knee"};
+static const char* const k_cols_2[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_3[] = {"ligament"};
+static const char* const k_rows_4[] = {"ligament"};
+static const char* const k_cols_4[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_5[] = {"ligament/q_ankle", "ligament/q_knee"};
+static const char* const k_cols_5[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_6[] = {"ligament"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_9[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_10[] = {"q_ankle", "q_knee"};
+static const char* const k_cols_10[] = {"q_ankle", "q_knee"};
+static const char* const k_rows_11[] = {"q_ankle", "q_knee"};
+static const char* const k_cols_11[] = {"r_c", "r_g", "K", "l_v", "active_ligament"};
+static const char* const k_rows_12[] = {"shank", "thigh"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_13[] = {"sole_anchor", "thigh_insert"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"ankle_pulley", "knee_pulley"};
+static const char* const k_cols_14[] = {"x", "y", "r"};
+static const char* const k_rows_15[] = {"ligament/0", "ligament/1", "ligament/2"};
+static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, double_pendulum_minus_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_gradient", 2, 1, double_pendulum_minus_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_hessian", 2, 2, double_pendulum_minus_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 1, 1, double_pendulum_minus_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "N*m/rad^2", k_rows_2, k_cols_2,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_lengths", 1, 1, double_pendulum_minus_cable_lengths, "cable lengths l(q), m", "m",
+   k_rows_3, nullptr, SINEW_READS_P | SINEW_READS_PC},
   {"cable_length_jacobian", 1, 2, double_pendulum_minus_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "m/rad", k_rows_4, k_cols_4, SINEW_READS_P | SINEW_READS_PC},
   {"cable_length_hessian", 2, 2, double_pendulum_minus_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", k_rows_5, k_cols_5, 0},
   {"cable_tensions", 1, 1, double_pendulum_minus_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, double_pendulum_minus_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 2, double_pendulum_minus_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", k_rows_6,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
+  {"com", 2, 1, double_pendulum_minus_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr,
+   0},
+  {"com_jacobian", 2, 2, double_pendulum_minus_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8,
+   k_cols_8, 0},
   {"static_residual", 2, 1, double_pendulum_minus_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 2, 2, double_pendulum_minus_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
-  {"static_residual_dp", 2, 5, double_pendulum_minus_static_residual_dp, "d static_residual / dp"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"static_residual_dp", 2, 5, double_pendulum_minus_static_residual_dp, "d static_residual / dp",
+   "", k_rows_11, k_cols_11, SINEW_READS_P | SINEW_READS_PC},
   {"joint_positions", 2, 2, double_pendulum_minus_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, 0},
   {"point_positions", 2, 2, double_pendulum_minus_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_13, k_cols_13, 0},
   {"pulley_centers", 2, 3, double_pendulum_minus_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m"},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
   {"cable_segments", 3, 4, double_pendulum_minus_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m"},
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   SINEW_READS_P | SINEW_READS_PC},
 };
-static const sinew_model_info k_model_info = {"double_pendulum_minus", 2, 5, k_q_names, k_p_names,
-                                              k_p_defaults, 16, k_kernels,
-                                              double_pendulum_minus_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "double_pendulum_minus",
+  "0.1.0",
+  "a4b6a45bd2aa0e7f",
+  "double_pendulum_minus.yaml",
+  2,
+  2, k_q_names, k_q_units,
+  5, k_p_names, k_p_units, k_p_defaults,
+  1, k_cable_names, k_cable_kinds, k_cable_tension_only, k_cable_params,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  16, k_kernels,
+  double_pendulum_minus_evaluate_all,
+  30, double_pendulum_minus_prepare, double_pendulum_minus_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* double_pendulum_minus_model_info(void) { return &k_model_info; }

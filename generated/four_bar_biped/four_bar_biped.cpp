@@ -29005,71 +29005,193 @@ extern "C" void four_bar_biped_evaluate_all_prepared(const double* q, const doub
 static const char* const k_q_names[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
                                         "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
                                         "ankle_2"};
+static const char* const k_q_units[] = {"m", "m", "rad", "rad", "rad", "rad", "rad", "rad", "rad",
+                                        "rad", "rad", "rad", "rad"};
+static const char* const k_contact_names[] = {"heel_1", "toe_1", "heel_2", "toe_2"};
+static const char* const k_loop_row_names[] = {"knee_1/x", "knee_1/y", "knee_2/x", "knee_2/y"};
+static const char* const k_actuator_names[] = {"hip_1", "alpha_1", "ankle_1", "hip_2", "alpha_2",
+                                               "ankle_2"};
+static const char* const k_rows_1[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_rows_2[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_cols_2[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_cols_4[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_cols_5[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_rows_9[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                       "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                       "ankle_2"};
+static const char* const k_rows_10[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_cols_10[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_11[] = {"trunk", "thigh_1", "bar_ad_1", "shin_1", "bar_bc_1",
+                                        "foot_1", "thigh_2", "bar_ad_2", "shin_2", "bar_bc_2",
+                                        "foot_2"};
+static const char* const k_cols_11[] = {"x", "y"};
+static const char* const k_rows_12[] = {"head", "C_1", "D_1", "A_1", "B_1", "ankle_1", "heel_1",
+                                        "toe_1", "C_2", "D_2", "A_2", "B_2", "ankle_2", "heel_2",
+                                        "toe_2"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_14[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_cols_14[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_15[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_16[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_17[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_cols_17[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_18[] = {"x", "y"};
+static const char* const k_rows_19[] = {"x", "y"};
+static const char* const k_rows_20[] = {"z"};
+static const char* const k_rows_21[] = {"z"};
+static const char* const k_cols_21[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_22[] = {"z"};
+static const char* const k_rows_23[] = {"z"};
+static const char* const k_cols_23[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_24[] = {"knee_1/x", "knee_1/y", "knee_2/x", "knee_2/y"};
+static const char* const k_rows_25[] = {"knee_1/x", "knee_1/y", "knee_2/x", "knee_2/y"};
+static const char* const k_cols_25[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_26[] = {"knee_1/x", "knee_1/y", "knee_2/x", "knee_2/y"};
+static const char* const k_rows_27[] = {"heel_1", "toe_1", "heel_2", "toe_2"};
+static const char* const k_cols_27[] = {"x", "y"};
+static const char* const k_rows_28[] = {"heel_1/x", "heel_1/y", "toe_1/x", "toe_1/y", "heel_2/x",
+                                        "heel_2/y", "toe_2/x", "toe_2/y"};
+static const char* const k_cols_28[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_rows_29[] = {"heel_1/x", "heel_1/y", "toe_1/x", "toe_1/y", "heel_2/x",
+                                        "heel_2/y", "toe_2/x", "toe_2/y"};
+static const char* const k_rows_30[] = {"x_h", "y_h", "q_trunk", "hip_1", "alpha_1", "tibia_1",
+                                        "bar_1", "ankle_1", "hip_2", "alpha_2", "tibia_2", "bar_2",
+                                        "ankle_2"};
+static const char* const k_cols_30[] = {"hip_1", "alpha_1", "ankle_1", "hip_2", "alpha_2",
+                                        "ankle_2"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, four_bar_biped_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr, 0},
   {"potential_gradient", 13, 1, four_bar_biped_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "", k_rows_1, nullptr, 0},
   {"potential_hessian", 13, 13, four_bar_biped_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 0, 1, four_bar_biped_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "", k_rows_2, k_cols_2, 0},
+  {"cable_lengths", 0, 1, four_bar_biped_cable_lengths, "cable lengths l(q), m", "m", nullptr,
+   nullptr, 0},
   {"cable_length_jacobian", 0, 13, four_bar_biped_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "", nullptr, k_cols_4, 0},
   {"cable_length_hessian", 0, 13, four_bar_biped_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "", nullptr, k_cols_5, 0},
   {"cable_tensions", 0, 1, four_bar_biped_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, four_bar_biped_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 13, four_bar_biped_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", nullptr,
+   nullptr, 0},
+  {"com", 2, 1, four_bar_biped_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr, 0},
+  {"com_jacobian", 2, 13, four_bar_biped_com_jacobian, "d com / dq, m/rad", "", k_rows_8, k_cols_8,
+   0},
   {"static_residual", 13, 1, four_bar_biped_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "", k_rows_9, nullptr, 0},
   {"static_residual_jacobian", 13, 13, four_bar_biped_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
+   "d static_residual / dq, N*m/rad", "", k_rows_10, k_cols_10, 0},
   {"joint_positions", 11, 2, four_bar_biped_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_11, k_cols_11, 0},
   {"point_positions", 15, 2, four_bar_biped_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_12, k_cols_12, 0},
   {"kinetic_energy", 1, 1, four_bar_biped_kinetic_energy,
-   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J", "J", nullptr, nullptr, SINEW_READS_QD},
   {"mass_matrix", 13, 13, four_bar_biped_mass_matrix,
-   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)", "",
+   k_rows_14, k_cols_14, 0},
   {"gravity", 13, 1, four_bar_biped_gravity, "G(q) = dU_gravity/dq, gravity part of the potential "
-   "gradient, N*m"},
+   "gradient, N*m", "", k_rows_15, nullptr, 0},
   {"bias", 13, 1, four_bar_biped_bias, "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = "
-   "generalized forces, N*m"},
+   "generalized forces, N*m", "", k_rows_16, nullptr, SINEW_READS_QD},
   {"coriolis_matrix", 13, 13, four_bar_biped_coriolis_matrix,
-   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s", "", k_rows_17,
+   k_cols_17, SINEW_READS_QD},
   {"com_velocity", 2, 1, four_bar_biped_com_velocity,
-   "total centre of mass velocity com_jacobian qd, m/s"},
+   "total centre of mass velocity com_jacobian qd, m/s", "m/s", k_rows_18, nullptr, SINEW_READS_QD},
   {"com_bias", 2, 1, four_bar_biped_com_bias,
-   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2", "m/s^2",
+   k_rows_19, nullptr, SINEW_READS_QD},
   {"angular_momentum", 1, 1, four_bar_biped_angular_momentum,
-   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+   "angular momentum about the world origin, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_20,
+   nullptr, SINEW_READS_QD},
   {"angular_momentum_jacobian", 1, 13, four_bar_biped_angular_momentum_jacobian,
-   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+   "d angular_momentum / d qd, kg m^2 (per unit qd)", "", k_rows_21, k_cols_21, 0},
   {"centroidal_angular_momentum", 1, 1, four_bar_biped_centroidal_angular_momentum,
-   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_22,
+   nullptr, SINEW_READS_QD},
   {"centroidal_angular_momentum_jacobian", 1, 13,
    four_bar_biped_centroidal_angular_momentum_jacobian,
    "d centroidal_angular_momentum / d qd (angular part of the "
-   "centroidal momentum matrix), kg m^2"},
+   "centroidal momentum matrix), kg m^2", "", k_rows_23, k_cols_23, 0},
   {"constraints", 4, 1, four_bar_biped_constraints,
    "loop closures Phi(q) = 0: point b - point a in the common "
-   "ancestor's frame, m; orientation rows, rad (planar) or " "sin(angle) axis (spatial)"},
+   "ancestor's frame, m; orientation rows, rad (planar) or " "sin(angle) axis (spatial)", "",
+   k_rows_24, nullptr, 0},
   {"constraint_jacobian", 4, 13, four_bar_biped_constraint_jacobian,
-   "d/dq of the rows above, m per unit q"},
+   "d/dq of the rows above, m per unit q", "", k_rows_25, k_cols_25, 0},
   {"constraint_bias", 4, 1, four_bar_biped_constraint_bias,
-   "d/dt(constraint_jacobian) qd: second time derivative = J qdd " "+ this, m/s^2"},
+   "d/dt(constraint_jacobian) qd: second time derivative = J qdd " "+ this, m/s^2", "", k_rows_26,
+   nullptr, SINEW_READS_QD},
   {"contact_positions", 4, 2, four_bar_biped_contact_positions,
-   "world position of each contact point, m"},
+   "world position of each contact point, m", "m", k_rows_27, k_cols_27, 0},
   {"contact_jacobian", 8, 13, four_bar_biped_contact_jacobian,
-   "d/dq of the rows above, m per unit q"},
+   "d/dq of the rows above, m per unit q", "", k_rows_28, k_cols_28, 0},
   {"contact_bias", 8, 1, four_bar_biped_contact_bias,
-   "d/dt(contact_jacobian) qd: second time derivative = J qdd + " "this, m/s^2"},
+   "d/dt(contact_jacobian) qd: second time derivative = J qdd + " "this, m/s^2", "m/s^2", k_rows_29,
+   nullptr, SINEW_READS_QD},
   {"actuation_matrix", 13, 6, four_bar_biped_actuation_matrix,
-   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1"},
+   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1", "1", k_rows_30,
+   k_cols_30, 0},
 };
-static const sinew_model_info k_model_info = {"four_bar_biped", 13, 0, k_q_names, nullptr, nullptr,
-                                              31, k_kernels, four_bar_biped_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "four_bar_biped",
+  "0.1.0",
+  "0668ee2536f4bfcd",
+  "four_bar_biped.yaml",
+  2,
+  13, k_q_names, k_q_units,
+  0, nullptr, nullptr, nullptr,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  4, k_contact_names,
+  4, k_loop_row_names,
+  6, k_actuator_names,
+  0, {0.0, 0.0},
+  31, k_kernels,
+  four_bar_biped_evaluate_all,
+  0, four_bar_biped_prepare, four_bar_biped_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* four_bar_biped_model_info(void) { return &k_model_info; }

@@ -13402,58 +13402,131 @@ extern "C" void human_leg_evaluate_all_prepared(const double* q, const double* q
 }
 
 static const char* const k_q_names[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_q_units[] = {"rad", "rad", "rad", "rad", "rad", "rad"};
+static const char* const k_contact_names[] = {"heel_2", "toe_2"};
+static const char* const k_actuator_names[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_1[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_2[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_2[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_4[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_5[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_9[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_10[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_10[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_11[] = {"calf_1", "thigh_1", "trunk", "thigh_2", "calf_2",
+                                        "foot_2"};
+static const char* const k_cols_11[] = {"x", "y"};
+static const char* const k_rows_12[] = {"ankle_1", "heel_1", "toe_1", "knee_1", "hip_1", "head",
+                                        "knee_2", "ankle_2", "heel_2", "toe_2"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_14[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_14[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_15[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_16[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_17[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_17[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_18[] = {"x", "y"};
+static const char* const k_rows_19[] = {"x", "y"};
+static const char* const k_rows_20[] = {"z"};
+static const char* const k_rows_21[] = {"z"};
+static const char* const k_cols_21[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_22[] = {"z"};
+static const char* const k_rows_23[] = {"z"};
+static const char* const k_cols_23[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_24[] = {"heel_2", "toe_2"};
+static const char* const k_cols_24[] = {"x", "y"};
+static const char* const k_rows_25[] = {"heel_2/x", "heel_2/y", "toe_2/x", "toe_2/y"};
+static const char* const k_cols_25[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_rows_26[] = {"heel_2/x", "heel_2/y", "toe_2/x", "toe_2/y"};
+static const char* const k_rows_27[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
+static const char* const k_cols_27[] = {"q_a", "q_k", "q_h", "hip_2", "knee_2", "ankle_2"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, human_leg_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr, 0},
   {"potential_gradient", 6, 1, human_leg_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
-  {"potential_hessian", 6, 6, human_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 0, 1, human_leg_cable_lengths, "cable lengths l(q), m"},
-  {"cable_length_jacobian", 0, 6, human_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr, 0},
+  {"potential_hessian", 6, 6, human_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2",
+   "N*m/rad^2", k_rows_2, k_cols_2, 0},
+  {"cable_lengths", 0, 1, human_leg_cable_lengths, "cable lengths l(q), m", "m", nullptr, nullptr,
+   0},
+  {"cable_length_jacobian", 0, 6, human_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad",
+   "m/rad", nullptr, k_cols_4, 0},
   {"cable_length_hessian", 0, 6, human_leg_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", nullptr, k_cols_5, 0},
   {"cable_tensions", 0, 1, human_leg_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, human_leg_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 6, human_leg_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", nullptr,
+   nullptr, 0},
+  {"com", 2, 1, human_leg_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr, 0},
+  {"com_jacobian", 2, 6, human_leg_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8, k_cols_8,
+   0},
   {"static_residual", 6, 1, human_leg_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr, 0},
   {"static_residual_jacobian", 6, 6, human_leg_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10, 0},
   {"joint_positions", 6, 2, human_leg_joint_positions,
-   "world origin of each body frame (its joint), m"},
-  {"point_positions", 10, 2, human_leg_point_positions, "world position of each named point, m"},
-  {"kinetic_energy", 1, 1, human_leg_kinetic_energy, "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+   "world origin of each body frame (its joint), m", "m", k_rows_11, k_cols_11, 0},
+  {"point_positions", 10, 2, human_leg_point_positions, "world position of each named point, m",
+   "m", k_rows_12, k_cols_12, 0},
+  {"kinetic_energy", 1, 1, human_leg_kinetic_energy, "kinetic energy T(q, qd) = 1/2 qd^T M qd, J",
+   "J", nullptr, nullptr, SINEW_READS_QD},
   {"mass_matrix", 6, 6, human_leg_mass_matrix,
-   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)",
+   "kg*m^2", k_rows_14, k_cols_14, 0},
   {"gravity", 6, 1, human_leg_gravity, "G(q) = dU_gravity/dq, gravity part of the potential "
-   "gradient, N*m"},
+   "gradient, N*m", "N*m", k_rows_15, nullptr, 0},
   {"bias", 6, 1, human_leg_bias, "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = "
-   "generalized forces, N*m"},
+   "generalized forces, N*m", "N*m", k_rows_16, nullptr, SINEW_READS_QD},
   {"coriolis_matrix", 6, 6, human_leg_coriolis_matrix,
-   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s", "N*m*s", k_rows_17,
+   k_cols_17, SINEW_READS_QD},
   {"com_velocity", 2, 1, human_leg_com_velocity,
-   "total centre of mass velocity com_jacobian qd, m/s"},
+   "total centre of mass velocity com_jacobian qd, m/s", "m/s", k_rows_18, nullptr, SINEW_READS_QD},
   {"com_bias", 2, 1, human_leg_com_bias,
-   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2", "m/s^2",
+   k_rows_19, nullptr, SINEW_READS_QD},
   {"angular_momentum", 1, 1, human_leg_angular_momentum,
-   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+   "angular momentum about the world origin, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_20,
+   nullptr, SINEW_READS_QD},
   {"angular_momentum_jacobian", 1, 6, human_leg_angular_momentum_jacobian,
-   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+   "d angular_momentum / d qd, kg m^2 (per unit qd)", "kg*m^2", k_rows_21, k_cols_21, 0},
   {"centroidal_angular_momentum", 1, 1, human_leg_centroidal_angular_momentum,
-   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_22,
+   nullptr, SINEW_READS_QD},
   {"centroidal_angular_momentum_jacobian", 1, 6, human_leg_centroidal_angular_momentum_jacobian,
    "d centroidal_angular_momentum / d qd (angular part of the "
-   "centroidal momentum matrix), kg m^2"},
+   "centroidal momentum matrix), kg m^2", "kg*m^2", k_rows_23, k_cols_23, 0},
   {"contact_positions", 2, 2, human_leg_contact_positions,
-   "world position of each contact point, m"},
-  {"contact_jacobian", 4, 6, human_leg_contact_jacobian, "d/dq of the rows above, m per unit q"},
+   "world position of each contact point, m", "m", k_rows_24, k_cols_24, 0},
+  {"contact_jacobian", 4, 6, human_leg_contact_jacobian, "d/dq of the rows above, m per unit q",
+   "m/rad", k_rows_25, k_cols_25, 0},
   {"contact_bias", 4, 1, human_leg_contact_bias,
-   "d/dt(contact_jacobian) qd: second time derivative = J qdd + " "this, m/s^2"},
+   "d/dt(contact_jacobian) qd: second time derivative = J qdd + " "this, m/s^2", "m/s^2", k_rows_26,
+   nullptr, SINEW_READS_QD},
   {"actuation_matrix", 6, 6, human_leg_actuation_matrix,
-   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1"},
+   "B: generalized force = B tau, tau the joint actuator efforts " "(N*m or N), 1", "1", k_rows_27,
+   k_cols_27, 0},
 };
-static const sinew_model_info k_model_info = {"human_leg", 6, 0, k_q_names, nullptr, nullptr, 28,
-                                              k_kernels, human_leg_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "human_leg",
+  "0.1.0",
+  "dcf7d39c58aa7566",
+  "human_leg.yaml",
+  2,
+  6, k_q_names, k_q_units,
+  0, nullptr, nullptr, nullptr,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  2, k_contact_names,
+  0, nullptr,
+  6, k_actuator_names,
+  0, {0.0, 0.0},
+  28, k_kernels,
+  human_leg_evaluate_all,
+  0, human_leg_prepare, human_leg_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* human_leg_model_info(void) { return &k_model_info; }

@@ -6652,52 +6652,115 @@ extern "C" void human_leg_motors_evaluate_all_prepared(const double* q, const do
 }
 
 static const char* const k_q_names[] = {"q_a", "q_k", "q_h"};
+static const char* const k_q_units[] = {"rad", "rad", "rad"};
 static const char* const k_p_names[] = {"dA_a", "qAB_a", "dB_a", "dA_k", "qAB_k", "dB_k", "dA_h",
                                         "qAB_h", "dB_h", "dA_ak", "qA_ak", "dB_ak", "qB_ak",
                                         "dA_kh", "qA_kh", "dB_kh", "qB_kh"};
+static const char* const k_p_units[] = {"m", "rad", "m", "m", "rad", "m", "m", "rad", "m", "m",
+                                        "rad", "m", "rad", "m", "rad", "m", "rad"};
 static const double k_p_defaults[] = {0.10000000000000001, 1.2, 0.17000000000000001,
                                       0.10000000000000001, -1.5, 0.11, 0.10000000000000001,
                                       -0.45000000000000001, 0.14000000000000001,
                                       0.10000000000000001, 1.3999999999999999, 0.10000000000000001,
                                       -2.2000000000000002, 0.10000000000000001, -1.0,
                                       0.10000000000000001, -0.69999999999999996};
+static const char* const k_motor_names[] = {"Ma", "Mak", "Mk", "Mkh", "Mh"};
+static const char* const k_rows_1[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_2[] = {"q_a", "q_k", "q_h"};
+static const char* const k_cols_2[] = {"q_a", "q_k", "q_h"};
+static const char* const k_cols_4[] = {"q_a", "q_k", "q_h"};
+static const char* const k_cols_5[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_9[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_10[] = {"q_a", "q_k", "q_h"};
+static const char* const k_cols_10[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_11[] = {"q_a", "q_k", "q_h"};
+static const char* const k_cols_11[] = {"dA_a", "qAB_a", "dB_a", "dA_k", "qAB_k", "dB_k", "dA_h",
+                                        "qAB_h", "dB_h", "dA_ak", "qA_ak", "dB_ak", "qB_ak",
+                                        "dA_kh", "qA_kh", "dB_kh", "qB_kh"};
+static const char* const k_rows_12[] = {"calf", "thigh", "trunk"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_13[] = {"head"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"Ma", "Mak", "Mk", "Mkh", "Mh"};
+static const char* const k_rows_15[] = {"Ma", "Mak", "Mk", "Mkh", "Mh"};
+static const char* const k_cols_15[] = {"q_a", "q_k", "q_h"};
+static const char* const k_rows_16[] = {"Ma", "Mak", "Mk", "Mkh", "Mh"};
+static const char* const k_cols_16[] = {"from_x", "from_y", "to_x", "to_y"};
+static const char* const k_rows_17[] = {"Ma", "Mak", "Mk", "Mkh", "Mh"};
+static const char* const k_cols_17[] = {"dA_a", "qAB_a", "dB_a", "dA_k", "qAB_k", "dB_k", "dA_h",
+                                        "qAB_h", "dB_h", "dA_ak", "qA_ak", "dB_ak", "qB_ak",
+                                        "dA_kh", "qA_kh", "dB_kh", "qB_kh"};
+static const char* const k_rows_18[] = {"Ma,q_a", "Ma,q_k", "Ma,q_h", "Mak,q_a", "Mak,q_k",
+                                        "Mak,q_h", "Mk,q_a", "Mk,q_k", "Mk,q_h", "Mkh,q_a",
+                                        "Mkh,q_k", "Mkh,q_h", "Mh,q_a", "Mh,q_k", "Mh,q_h"};
+static const char* const k_cols_18[] = {"dA_a", "qAB_a", "dB_a", "dA_k", "qAB_k", "dB_k", "dA_h",
+                                        "qAB_h", "dB_h", "dA_ak", "qA_ak", "dB_ak", "qB_ak",
+                                        "dA_kh", "qA_kh", "dB_kh", "qB_kh"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, human_leg_motors_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr, 0},
   {"potential_gradient", 3, 1, human_leg_motors_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr, 0},
   {"potential_hessian", 3, 3, human_leg_motors_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 0, 1, human_leg_motors_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "N*m/rad^2", k_rows_2, k_cols_2, 0},
+  {"cable_lengths", 0, 1, human_leg_motors_cable_lengths, "cable lengths l(q), m", "m", nullptr,
+   nullptr, 0},
   {"cable_length_jacobian", 0, 3, human_leg_motors_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "m/rad", nullptr, k_cols_4, 0},
   {"cable_length_hessian", 0, 3, human_leg_motors_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", nullptr, k_cols_5, 0},
   {"cable_tensions", 0, 1, human_leg_motors_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, human_leg_motors_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 3, human_leg_motors_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", nullptr,
+   nullptr, 0},
+  {"com", 2, 1, human_leg_motors_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr, 0},
+  {"com_jacobian", 2, 3, human_leg_motors_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8,
+   k_cols_8, 0},
   {"static_residual", 3, 1, human_leg_motors_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr, 0},
   {"static_residual_jacobian", 3, 3, human_leg_motors_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
-  {"static_residual_dp", 3, 17, human_leg_motors_static_residual_dp, "d static_residual / dp"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10, 0},
+  {"static_residual_dp", 3, 17, human_leg_motors_static_residual_dp, "d static_residual / dp", "",
+   k_rows_11, k_cols_11, 0},
   {"joint_positions", 3, 2, human_leg_motors_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, 0},
   {"point_positions", 1, 2, human_leg_motors_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_13, k_cols_13, 0},
   {"motor_lengths", 5, 1, human_leg_motors_motor_lengths,
-   "length of each linear motor |to - from|, m"},
+   "length of each linear motor |to - from|, m", "m", k_rows_14, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"motor_length_jacobian", 5, 3, human_leg_motors_motor_length_jacobian,
-   "lever arms dL/dq (row: motor): a force F > 0 (extension) " "gives tau = J^T F, m (per rad)"},
+   "lever arms dL/dq (row: motor): a force F > 0 (extension) " "gives tau = J^T F, m (per rad)",
+   "m/rad", k_rows_15, k_cols_15, SINEW_READS_P | SINEW_READS_PC},
   {"motor_attachments", 5, 4, human_leg_motors_motor_attachments,
-   "world positions of each motor's two ends, m"},
-  {"motor_length_dp", 5, 17, human_leg_motors_motor_length_dp, "d motor_lengths / dp"},
+   "world positions of each motor's two ends, m", "m", k_rows_16, k_cols_16,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"motor_length_dp", 5, 17, human_leg_motors_motor_length_dp, "d motor_lengths / dp", "",
+   k_rows_17, k_cols_17, SINEW_READS_P | SINEW_READS_PC},
   {"motor_length_jacobian_dp", 15, 17, human_leg_motors_motor_length_jacobian_dp,
-   "d motor_length_jacobian / dp: row i*n + j, column k = d J_ij " "/ d p_k"},
+   "d motor_length_jacobian / dp: row i*n + j, column k = d J_ij " "/ d p_k", "", k_rows_18,
+   k_cols_18, SINEW_READS_P | SINEW_READS_PC},
 };
-static const sinew_model_info k_model_info = {"human_leg_motors", 3, 17, k_q_names, k_p_names,
-                                              k_p_defaults, 19, k_kernels,
-                                              human_leg_motors_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "human_leg_motors",
+  "0.1.0",
+  "0cf3b27254723e68",
+  "human_leg_motors.yaml",
+  2,
+  3, k_q_names, k_q_units,
+  17, k_p_names, k_p_units, k_p_defaults,
+  0, nullptr, nullptr, nullptr, nullptr,
+  5, k_motor_names,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  19, k_kernels,
+  human_leg_motors_evaluate_all,
+  134, human_leg_motors_prepare, human_leg_motors_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* human_leg_motors_model_info(void) { return &k_model_info; }

@@ -2290,36 +2290,97 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
 }
 
 static const char* const k_q_names[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_q_units[] = {"rad", "rad", "rad", "rad"};
 static const char* const k_p_names[] = {"r_d", "F_long"};
+static const char* const k_p_units[] = {"m", "N"};
 static const double k_p_defaults[] = {0.002, 0.0};
+static const char* const k_cable_names[] = {"long"};
+static const int k_cable_kinds[] = {0};
+static const int k_cable_tension_only[] = {1};
+static const int k_cable_params[] = {1};
+static const char* const k_rows_1[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_2[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_2[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_3[] = {"long"};
+static const char* const k_rows_4[] = {"long"};
+static const char* const k_cols_4[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_5[] = {"long/q1", "long/q2", "long/q3", "long/q4"};
+static const char* const k_cols_5[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_6[] = {"long"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_9[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_10[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_10[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_11[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_11[] = {"r_d", "F_long"};
+static const char* const k_rows_12[] = {"tarsus", "tibia", "femur", "trunk"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_13[] = {"toe_rear", "toe_front", "ankle", "knee", "hip",
+                                        "attach_S32"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"toe_pulley", "ankle_pulley", "knee_pulley"};
+static const char* const k_cols_14[] = {"x", "y", "r"};
+static const char* const k_rows_15[] = {"long/0", "long/1", "long/2", "long/3"};
+static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, quail_leg_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
+   SINEW_READS_P},
   {"potential_gradient", 4, 1, quail_leg_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
-  {"potential_hessian", 4, 4, quail_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 1, 1, quail_leg_cable_lengths, "cable lengths l(q), m"},
-  {"cable_length_jacobian", 1, 4, quail_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr, 0},
+  {"potential_hessian", 4, 4, quail_leg_potential_hessian, "d2U/dq2 (stiffness matrix), N*m/rad^2",
+   "N*m/rad^2", k_rows_2, k_cols_2, 0},
+  {"cable_lengths", 1, 1, quail_leg_cable_lengths, "cable lengths l(q), m", "m", k_rows_3, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_length_jacobian", 1, 4, quail_leg_cable_length_jacobian, "dl/dq (moment arms), m/rad",
+   "m/rad", k_rows_4, k_cols_4, SINEW_READS_P},
   {"cable_length_hessian", 4, 4, quail_leg_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", k_rows_5, k_cols_5, 0},
   {"cable_tensions", 1, 1, quail_leg_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, quail_leg_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 4, quail_leg_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", k_rows_6,
+   nullptr, SINEW_READS_P},
+  {"com", 2, 1, quail_leg_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr,
+   SINEW_READS_P},
+  {"com_jacobian", 2, 4, quail_leg_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8, k_cols_8,
+   0},
   {"static_residual", 4, 1, quail_leg_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 4, 4, quail_leg_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
-  {"static_residual_dp", 4, 2, quail_leg_static_residual_dp, "d static_residual / dp"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"static_residual_dp", 4, 2, quail_leg_static_residual_dp, "d static_residual / dp", "",
+   k_rows_11, k_cols_11, SINEW_READS_P},
   {"joint_positions", 4, 2, quail_leg_joint_positions,
-   "world origin of each body frame (its joint), m"},
-  {"point_positions", 6, 2, quail_leg_point_positions, "world position of each named point, m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, SINEW_READS_P},
+  {"point_positions", 6, 2, quail_leg_point_positions, "world position of each named point, m", "m",
+   k_rows_13, k_cols_13, SINEW_READS_P},
   {"pulley_centers", 3, 3, quail_leg_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m"},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
   {"cable_segments", 4, 4, quail_leg_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m"},
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   SINEW_READS_P | SINEW_READS_PC},
 };
-static const sinew_model_info k_model_info = {"quail_leg", 4, 2, k_q_names, k_p_names, k_p_defaults,
-                                              16, k_kernels, quail_leg_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "quail_leg",
+  "0.1.0",
+  "e71926ab71974c73",
+  "quail_leg.yaml",
+  2,
+  4, k_q_names, k_q_units,
+  2, k_p_names, k_p_units, k_p_defaults,
+  1, k_cable_names, k_cable_kinds, k_cable_tension_only, k_cable_params,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  1, {-0.02, 0.040000000000000001},
+  16, k_kernels,
+  quail_leg_evaluate_all,
+  11, quail_leg_prepare, quail_leg_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* quail_leg_model_info(void) { return &k_model_info; }

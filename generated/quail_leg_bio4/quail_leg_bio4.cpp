@@ -4737,45 +4737,112 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
 }
 
 static const char* const k_q_names[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_q_units[] = {"rad", "rad", "rad", "rad"};
 static const char* const k_p_names[] = {"r_d", "K_da", "K_ak", "K_kh", "K_kh2", "l_vda", "l_vak",
                                         "l_vkh", "l_vkh2", "active_da", "active_ak", "active_kh",
                                         "active_kh2"};
+static const char* const k_p_units[] = {"m", "N/m", "N/m", "N/m", "N/m", "m", "m", "m", "m", "1",
+                                        "1", "1", "1"};
 static const double k_p_defaults[] = {0.002, 60000.0, 60000.0, 60000.0, 60000.0,
                                       0.050000000000000003, 0.050000000000000003,
                                       0.050000000000000003, 0.050000000000000003, 1.0, 1.0, 1.0,
                                       1.0};
+static const char* const k_cable_names[] = {"da", "ak", "kh", "kh2"};
+static const int k_cable_kinds[] = {1, 1, 1, 1};
+static const int k_cable_tension_only[] = {1, 1, 1, 1};
+static const int k_cable_params[] = {9, 10, 11, 12};
+static const char* const k_rows_1[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_2[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_2[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_3[] = {"da", "ak", "kh", "kh2"};
+static const char* const k_rows_4[] = {"da", "ak", "kh", "kh2"};
+static const char* const k_cols_4[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_5[] = {"da/q1", "da/q2", "da/q3", "da/q4", "ak/q1", "ak/q2",
+                                       "ak/q3", "ak/q4", "kh/q1", "kh/q2", "kh/q3", "kh/q4",
+                                       "kh2/q1", "kh2/q2", "kh2/q3", "kh2/q4"};
+static const char* const k_cols_5[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_6[] = {"da", "ak", "kh", "kh2"};
+static const char* const k_rows_7[] = {"x", "y"};
+static const char* const k_rows_8[] = {"x", "y"};
+static const char* const k_cols_8[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_9[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_10[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_10[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_11[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_11[] = {"r_d", "K_da", "K_ak", "K_kh", "K_kh2", "l_vda", "l_vak",
+                                        "l_vkh", "l_vkh2", "active_da", "active_ak", "active_kh",
+                                        "active_kh2"};
+static const char* const k_rows_12[] = {"tarsus", "tibia", "femur", "trunk"};
+static const char* const k_cols_12[] = {"x", "y"};
+static const char* const k_rows_13[] = {"toe_rear", "toe_front", "ankle", "ak_anchor", "knee",
+                                        "da_insert", "kh_anchor", "kh2_anchor", "hip", "ak_insert",
+                                        "attach_S32"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"toe_pulley", "ankle_pulley", "knee_pulley",
+                                        "knee_pulley_ak"};
+static const char* const k_cols_14[] = {"x", "y", "r"};
+static const char* const k_rows_15[] = {"da/0", "da/1", "da/2", "ak/0", "ak/1", "ak/2", "kh/0",
+                                        "kh/1", "kh2/0", "kh2/1"};
+static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, quail_leg_bio4_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_gradient", 4, 1, quail_leg_bio4_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "N*m", k_rows_1, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"potential_hessian", 4, 4, quail_leg_bio4_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 4, 1, quail_leg_bio4_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "N*m/rad^2", k_rows_2, k_cols_2,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_lengths", 4, 1, quail_leg_bio4_cable_lengths, "cable lengths l(q), m", "m", k_rows_3,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
   {"cable_length_jacobian", 4, 4, quail_leg_bio4_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "m/rad", k_rows_4, k_cols_4, SINEW_READS_P},
   {"cable_length_hessian", 16, 4, quail_leg_bio4_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "m/rad^2", k_rows_5, k_cols_5, 0},
   {"cable_tensions", 4, 1, quail_leg_bio4_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 2, 1, quail_leg_bio4_com, "total centre of mass (x, y), m"},
-  {"com_jacobian", 2, 4, quail_leg_bio4_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", k_rows_6,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
+  {"com", 2, 1, quail_leg_bio4_com, "total centre of mass (x, y), m", "m", k_rows_7, nullptr,
+   SINEW_READS_P},
+  {"com_jacobian", 2, 4, quail_leg_bio4_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8,
+   k_cols_8, 0},
   {"static_residual", 4, 1, quail_leg_bio4_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 4, 4, quail_leg_bio4_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
-  {"static_residual_dp", 4, 13, quail_leg_bio4_static_residual_dp, "d static_residual / dp"},
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"static_residual_dp", 4, 13, quail_leg_bio4_static_residual_dp, "d static_residual / dp", "",
+   k_rows_11, k_cols_11, SINEW_READS_P | SINEW_READS_PC},
   {"joint_positions", 4, 2, quail_leg_bio4_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, SINEW_READS_P},
   {"point_positions", 11, 2, quail_leg_bio4_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
   {"pulley_centers", 4, 3, quail_leg_bio4_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m"},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
   {"cable_segments", 10, 4, quail_leg_bio4_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m"},
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   SINEW_READS_P | SINEW_READS_PC},
 };
-static const sinew_model_info k_model_info = {"quail_leg_bio4", 4, 13, k_q_names, k_p_names,
-                                              k_p_defaults, 16, k_kernels,
-                                              quail_leg_bio4_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "quail_leg_bio4",
+  "0.1.0",
+  "e3e13f05467fbc1c",
+  "quail_leg_bio4.yaml",
+  2,
+  4, k_q_names, k_q_units,
+  13, k_p_names, k_p_units, k_p_defaults,
+  4, k_cable_names, k_cable_kinds, k_cable_tension_only, k_cable_params,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  1, {-0.02, 0.040000000000000001},
+  16, k_kernels,
+  quail_leg_bio4_evaluate_all,
+  64, quail_leg_bio4_prepare, quail_leg_bio4_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* quail_leg_bio4_model_info(void) { return &k_model_info; }

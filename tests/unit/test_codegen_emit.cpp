@@ -98,8 +98,8 @@ TEST(CodegenEmit, ChildWritesFixtureModels) {
 
 TEST(CodegenEmit, AbiBlockIsAnExactCopyOfRuntimeHeader) {
   std::string abi = read(fs::path(SINEW_SOURCE_DIR) / "runtime" / "sinew_abi.h");
-  size_t b = abi.find("#ifndef SINEW_ABI_V1");
-  const std::string end = "#endif /* SINEW_ABI_V1 */";
+  size_t b = abi.find("#ifndef SINEW_ABI_V2");
+  const std::string end = "#endif /* SINEW_ABI_V2 */";
   size_t e = abi.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
@@ -107,6 +107,24 @@ TEST(CodegenEmit, AbiBlockIsAnExactCopyOfRuntimeHeader) {
   GeneratedFiles f = emit_model(testing::shared_sin_set());
   EXPECT_NE(f.header.find(codegen::abi_block()), std::string::npos)
       << "clang-format must not touch the ABI block";
+}
+
+// The ABI header is C: a C program, a MEX file or a ctypes binding includes it alone.
+TEST(CodegenEmit, AbiHeaderCompilesAsStrictC99) {
+  if (std::system("command -v gcc > /dev/null") != 0) GTEST_SKIP() << "no gcc";
+  const fs::path dir = fs::temp_directory_path() / ("sinew_abi_c_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path c = dir / "use_abi.c";
+  std::ofstream(c) << "#include \"runtime/sinew_abi.h\"\n"
+                      "int model_ok(const sinew_model_info* m) {\n"
+                      "  return m->abi_version == SINEW_ABI_VERSION && m->nkernels > 0 &&\n"
+                      "         (m->kernels[0].reads & SINEW_READS_QD) == 0;\n"
+                      "}\n";
+  const std::string cmd = "gcc -std=c99 -pedantic -Wall -Wextra -Werror -c -I'" +
+                          std::string(SINEW_SOURCE_DIR) + "' -o '" + (dir / "use_abi.o").string() +
+                          "' '" + c.string() + "' 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  fs::remove_all(dir);
 }
 
 TEST(CodegenEmit, HeaderDocumentsTheModel) {

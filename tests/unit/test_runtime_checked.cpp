@@ -43,9 +43,24 @@ void inf_kernel(const double* q, const double*, const double*, double* out) {
 const char* const kQ[] = {"q1", "q2"};
 const char* const kP[] = {"k"};
 const double kPDefault[] = {2.0};
-const sinew_kernel_info kKernels[] = {{"lengths", 2, 1, sqrt_kernel, "two lengths, m"},
-                                      {"inverse", 1, 1, inf_kernel, "1/q2"}};
-const sinew_model_info kToy = {"toy_nan", 2, 1, kQ, kP, kPDefault, 2, kKernels, nullptr};
+const sinew_kernel_info kKernels[] = {
+    {"lengths", 2, 1, sqrt_kernel, "two lengths, m", "m", nullptr, nullptr, SINEW_READS_P},
+    {"inverse", 1, 1, inf_kernel, "1/q2", "", nullptr, nullptr, 0}};
+sinew_model_info toy_table() {
+  sinew_model_info m{};  // a hand-written table: every count not set here is 0
+  m.abi_version = SINEW_ABI_VERSION;
+  m.name = "toy_nan";
+  m.dim = 2;
+  m.nq = 2;
+  m.q_names = kQ;
+  m.np = 1;
+  m.p_names = kP;
+  m.p_defaults = kPDefault;
+  m.nkernels = 2;
+  m.kernels = kKernels;
+  return m;
+}
+const sinew_model_info kToy = toy_table();
 
 TEST(RuntimeChecked, FiniteOutputPassesThrough) {
   FunctionTableModel m(&kToy, "table");

@@ -1048,18 +1048,48 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
 }
 
 static const char* const k_q_names[] = {"shoulder", "elbow"};
+static const char* const k_q_units[] = {"", ""};
 static const char* const k_p_names[] = {"ax", "ay", "r", "l1", "l2", "k", "l0"};
+static const char* const k_p_units[] = {"", "", "", "", "", "", ""};
 static const double k_p_defaults[] = {-1.0, 0.050000000000000003, 0.050000000000000003, 0.5,
                                       0.20000000000000001, 2000.0, 0.90000000000000002};
+static const char* const k_rows_0[] = {"cable"};
+static const char* const k_rows_1[] = {"cable"};
+static const char* const k_cols_1[] = {"shoulder", "elbow"};
+static const char* const k_rows_2[] = {"shoulder", "elbow"};
+static const char* const k_cols_2[] = {"shoulder", "elbow"};
 static const sinew_kernel_info k_kernels[] = {
-  {"cable_length", 1, 1, cable_arm_cable_length, "cable length (m)"},
-  {"cable_jacobian", 1, 2, cable_arm_cable_jacobian, "dL/dq (m/rad)"},
-  {"cable_hessian", 2, 2, cable_arm_cable_hessian, "d2L/dq2 (m/rad^2)"},
-  {"elastic_energy", 1, 1, cable_arm_elastic_energy, "k/2 (L - l0)^2 (J)"},
-  {"cable_speed", 1, 1, cable_arm_cable_speed, "dL/dt (m/s)"},
-  {"functions", 6, 1, cable_arm_functions, "one of every supported function"},
+  {"cable_length", 1, 1, cable_arm_cable_length, "cable length (m)", "", k_rows_0, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_jacobian", 1, 2, cable_arm_cable_jacobian, "dL/dq (m/rad)", "", k_rows_1, k_cols_1,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_hessian", 2, 2, cable_arm_cable_hessian, "d2L/dq2 (m/rad^2)", "", k_rows_2, k_cols_2,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"elastic_energy", 1, 1, cable_arm_elastic_energy, "k/2 (L - l0)^2 (J)", "", nullptr, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"cable_speed", 1, 1, cable_arm_cable_speed, "dL/dt (m/s)", "", nullptr, nullptr,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
+  {"functions", 6, 1, cable_arm_functions, "one of every supported function", "", nullptr, nullptr,
+   SINEW_READS_P},
 };
-static const sinew_model_info k_model_info = {"cable_arm", 2, 7, k_q_names, k_p_names, k_p_defaults,
-                                              6, k_kernels, cable_arm_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "cable_arm",
+  "0.1.0",
+  "",
+  "cable_arm.yaml",
+  2,
+  2, k_q_names, k_q_units,
+  7, k_p_names, k_p_units, k_p_defaults,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  6, k_kernels,
+  cable_arm_evaluate_all,
+  6, cable_arm_prepare, cable_arm_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* cable_arm_model_info(void) { return &k_model_info; }

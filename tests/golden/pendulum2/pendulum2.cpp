@@ -456,18 +456,51 @@ extern "C" void pendulum2_evaluate_all_prepared(const double* q, const double* q
 }
 
 static const char* const k_q_names[] = {"q1", "q2"};
+static const char* const k_q_units[] = {"rad", "rad"};
 static const char* const k_p_names[] = {"m1", "m2", "l1", "l2", "g"};
+static const char* const k_p_units[] = {"kg", "kg", "m", "m", "m/s^2"};
 static const double k_p_defaults[] = {1.0, 0.5, 0.29999999999999999, 0.25, 9.8100000000000005};
+static const char* const k_rows_1[] = {"q1", "q2"};
+static const char* const k_rows_2[] = {"q1", "q2"};
+static const char* const k_cols_2[] = {"q1", "q2"};
+static const char* const k_rows_3[] = {"link1", "link2"};
+static const char* const k_cols_3[] = {"x", "y"};
+static const char* const k_rows_4[] = {"q1", "q2"};
+static const char* const k_cols_4[] = {"q1", "q2"};
 static const sinew_kernel_info k_kernels[] = {
-  {"potential", 1, 1, pendulum2_potential, "gravitational potential energy U (J)"},
-  {"potential_gradient", 2, 1, pendulum2_potential_gradient, "dU/dq (J/rad)"},
-  {"potential_hessian", 2, 2, pendulum2_potential_hessian, "d2U/dq2 (J/rad^2)"},
-  {"positions", 2, 2, pendulum2_positions, "link end positions (m)"},
-  {"mass_matrix", 2, 2, pendulum2_mass_matrix, "M(q) = d2T/dqd2 (kg m^2)"},
-  {"kinetic_energy", 1, 1, pendulum2_kinetic_energy, "T(q, qd) (J)"},
-  {"structure", 2, 2, pendulum2_structure, "zeros, a constant and l1^2 g"},
+  {"potential", 1, 1, pendulum2_potential, "gravitational potential energy U (J)", "", nullptr,
+   nullptr, SINEW_READS_P | SINEW_READS_PC},
+  {"potential_gradient", 2, 1, pendulum2_potential_gradient, "dU/dq (J/rad)", "", k_rows_1, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"potential_hessian", 2, 2, pendulum2_potential_hessian, "d2U/dq2 (J/rad^2)", "", k_rows_2,
+   k_cols_2, SINEW_READS_P | SINEW_READS_PC},
+  {"positions", 2, 2, pendulum2_positions, "link end positions (m)", "", k_rows_3, k_cols_3,
+   SINEW_READS_P},
+  {"mass_matrix", 2, 2, pendulum2_mass_matrix, "M(q) = d2T/dqd2 (kg m^2)", "", k_rows_4, k_cols_4,
+   SINEW_READS_P | SINEW_READS_PC},
+  {"kinetic_energy", 1, 1, pendulum2_kinetic_energy, "T(q, qd) (J)", "", nullptr, nullptr,
+   SINEW_READS_QD | SINEW_READS_P | SINEW_READS_PC},
+  {"structure", 2, 2, pendulum2_structure, "zeros, a constant and l1^2 g", "", nullptr, nullptr,
+   SINEW_READS_P | SINEW_READS_PC},
 };
-static const sinew_model_info k_model_info = {"pendulum2", 2, 5, k_q_names, k_p_names, k_p_defaults,
-                                              7, k_kernels, pendulum2_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "pendulum2",
+  "0.1.0",
+  "",
+  "pendulum2.yaml",
+  2,
+  2, k_q_names, k_q_units,
+  5, k_p_names, k_p_units, k_p_defaults,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  7, k_kernels,
+  pendulum2_evaluate_all,
+  10, pendulum2_prepare, pendulum2_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* pendulum2_model_info(void) { return &k_model_info; }

@@ -95,14 +95,33 @@ extern "C" void shared_evaluate_all_prepared(const double* q, const double* qd, 
 }
 
 static const char* const k_q_names[] = {"q1", "q2"};
+static const char* const k_q_units[] = {"", ""};
 static const char* const k_p_names[] = {"a"};
+static const char* const k_p_units[] = {""};
 static const double k_p_defaults[] = {2.0};
 static const sinew_kernel_info k_kernels[] = {
-  {"k1", 1, 1, shared_k1, "a sin(q1 + q2)"},
-  {"k2", 1, 1, shared_k2, "sin(q1 + q2) + q1"},
-  {"k3", 1, 2, shared_k3, "sin(q1 + q2)^2 and q2^2"},
+  {"k1", 1, 1, shared_k1, "a sin(q1 + q2)", "", nullptr, nullptr, SINEW_READS_P},
+  {"k2", 1, 1, shared_k2, "sin(q1 + q2) + q1", "", nullptr, nullptr, 0},
+  {"k3", 1, 2, shared_k3, "sin(q1 + q2)^2 and q2^2", "", nullptr, nullptr, 0},
 };
-static const sinew_model_info k_model_info = {"shared", 2, 1, k_q_names, k_p_names, k_p_defaults, 3,
-                                              k_kernels, shared_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "shared",
+  "0.1.0",
+  "",
+  "shared.yaml",
+  2,
+  2, k_q_names, k_q_units,
+  1, k_p_names, k_p_units, k_p_defaults,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  3, k_kernels,
+  shared_evaluate_all,
+  0, shared_prepare, shared_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* shared_model_info(void) { return &k_model_info; }

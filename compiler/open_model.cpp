@@ -1,0 +1,46 @@
+#include "compiler/open_model.h"
+
+#include <iostream>
+
+#include "compiler/codegen/interpret.h"
+#include "compiler/diagnostics.h"
+#include "compiler/codegen/jit.h"
+#include "compiler/model/derive.h"
+
+namespace sinew {
+
+std::shared_ptr<KernelModel> open_model(const std::string& spec_path, const OpenOptions& opt) {
+  return open_model(load_mechanism(spec_path, opt.compile.load), opt);
+}
+
+std::shared_ptr<KernelModel> open_model(const Mechanism& mech, const OpenOptions& opt) {
+  // overrides and non-default build options change the kernels: only a compile has them
+  const BuildOptions& b = opt.compile.build;
+  const bool as_linked = opt.linked && opt.compile.load.set.empty() &&
+                         b.parameters == ParameterMode::Spec && b.dynamics == DynamicsMode::Auto &&
+                         !b.nlp_derivatives && b.formulation == DynamicsFormulation::Recursive &&
+                         b.kernels.empty();
+  if (const sinew_model_info* linked = as_linked ? opt.linked(mech.name) : nullptr) {
+    const char* have = linked->abi_version == SINEW_ABI_VERSION ? linked->spec_hash : "";
+    if (mech.spec_hash == have) return open_model(linked);
+    const std::string what = "the kernels of model '" + mech.name +
+                             "' linked into this program were generated from another version "
+                             "of " + mech.file + " (spec hash " + have + ", the spec's " +
+                             mech.spec_hash + ")";
+    if (opt.stale == OpenOptions::Stale::Refuse)
+      throw UserError(SourceLoc{mech.file, 0, 0}, "model '" + mech.name + "'", what,
+                      "regenerate them: sinew compile " + mech.file +
+                      " -o generated, and rebuild");
+    (opt.messages ? *opt.messages : std::cerr)
+        << "sinew: " << what << "; compiling the spec instead (regenerate generated/ to "
+        << "use the linked kernels again)\n";
+  }
+  const KernelSet ks = derive_kernels(build_model(mech, opt.compile.build));
+  if (opt.backend == Backend::Interpreted) return std::make_shared<InterpretedModel>(ks);
+  JitOptions jo;
+  jo.verbose = opt.verbose;
+  jo.cache_dir = opt.cache_dir;
+  return jit_compile(ks, jo);
+}
+
+}  // namespace sinew
