@@ -124,7 +124,7 @@ const Stance& stance(const sinew::DynamicModel& dm) {
 }
 
 void BM_FourBarKKT(benchmark::State& state) {
-  const sinew::DynamicModel dm(*four_bar().kernels, sinew::dynamic_model_info(*four_bar().mech));
+  const sinew::DynamicModel dm(*four_bar().kernels, sinew::dynamic_model_info(*four_bar().kernels));
   const Stance& s = stance(dm);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(dm.nq());
   for (auto _ : state) {
@@ -134,7 +134,7 @@ void BM_FourBarKKT(benchmark::State& state) {
 }
 
 void BM_FourBarImpact(benchmark::State& state) {
-  const sinew::DynamicModel dm(*four_bar().kernels, sinew::dynamic_model_info(*four_bar().mech));
+  const sinew::DynamicModel dm(*four_bar().kernels, sinew::dynamic_model_info(*four_bar().kernels));
   const Stance& s = stance(dm);
   // single support on foot 1 (flat), the toe of foot 2 touching down with a downward speed
   sinew::ContactSet foot1, toe2;

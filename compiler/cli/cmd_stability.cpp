@@ -98,7 +98,7 @@ int run(const Opts& o) {
   nlohmann::json cables = nlohmann::json::object();
   for (int c = 0; c < m.ncables(); ++c) {
     const std::string& name = info.cable_names[c];
-    const std::string force = "F_" + name;
+    const std::string& force = m.kernels().p_names()[m.cable_param(c)];  // F_<cable>
     nlohmann::json jc = {{"tension", tension[c]}};
     if (!info.inextensible[c]) {
       jc["kind"] = "elastic";

@@ -47,7 +47,7 @@ StaticSession open_static_session(const std::string& path, const std::vector<std
   StaticSession s;
   s.set = parse_assignments(set, "--set");
   s.session = open_session(path, s.set, Backend::Jit, false);
-  StaticModelInfo info = static_model_info(s.mech());
+  StaticModelInfo info = static_model_info(s.kernels());
   info.support_x = support_at(s.mech(), s.kernels(), s.session.p);
   try {
     s.statics = std::make_unique<StaticModel>(s.kernels(), info);

@@ -63,7 +63,7 @@ void section3(Report& r) {
   // ---- the minors method of sec 3.2 -----------------------------------------------------
   // stiffness without the ligaments' own stiffness: gravity + F_i d2l_i + K dl dl^T (long)
   Eigen::VectorXd p_off = prob.p;
-  for (const auto& c : cables) p_off = leg.with(p_off, "active_" + c, 0);
+  for (const auto& c : cables) p_off[sm.cable_param(sm.cable(c))] = 0;  // its switch off
   Eigen::MatrixXd A = sm.potential_hessian(qe, p_off);
   const Eigen::MatrixXd Hl = sm.cable_length_hessian(qe, p_off);
   const Eigen::MatrixXd J = sm.cable_length_jacobian(qe, p_off);

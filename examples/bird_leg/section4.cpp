@@ -52,7 +52,7 @@ void section4(Report& r) {
   // stiffness with the ligament forces held: A = gravity + sum F_i d2l_i; each ligament of
   // stiffness K adds K dl_i dl_i^T, so identical stiffness is A + K B, B = sum dl_i dl_i^T
   Eigen::VectorXd p_off = prob.p;
-  for (const auto& c : cables) p_off = leg.with(p_off, "active_" + c, 0);
+  for (const auto& c : cables) p_off[sm.cable_param(sm.cable(c))] = 0;  // its switch off
   Eigen::MatrixXd A = sm.potential_hessian(ce.q, p_off);
   const Eigen::MatrixXd Hl = sm.cable_length_hessian(ce.q, p_off);
   const Eigen::MatrixXd J = sm.cable_length_jacobian(ce.q, p_off);

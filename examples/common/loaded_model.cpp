@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "compiler/mechanism/resolve.h"
-#include "compiler/pipeline.h"
+#include "compiler/open_model.h"
 #include "generated/registry.h"
 
 namespace sinew {
@@ -29,32 +29,15 @@ int LoadedModel::param(const std::string& name) const {
   return j;
 }
 
-StaticModelInfo static_model_info(const Mechanism& mech) {
-  StaticModelInfo info;
-  for (const Cable& c : mech.cables) {
-    info.cable_names.push_back(c.name);
-    info.inextensible.push_back(c.model == CableModel::Inextensible);
-    info.tension_only.push_back(c.model == CableModel::Inextensible || c.tension_only);
-  }
-  if (mech.support_x.size() == 2)
-    info.support_x = std::array<double, 2>{mech.value_of(mech.support_x[0]),
-                                           mech.value_of(mech.support_x[1])};
-  return info;
-}
-
 LoadedModel load_model(const std::string& path, bool prefer_linked) {
   LoadedModel m;
   m.mech = std::make_unique<Mechanism>(load_mechanism(path));
-  const sinew_model_info* linked = prefer_linked ? linked_model(m.mech->name) : nullptr;
-  if (linked) {
-    m.kernels = std::make_shared<FunctionTableModel>(linked, "generated (linked)");
-  } else {
-    const CompiledSpec spec = compile_spec(path);
-    m.kernels = make_model(spec, Backend::Jit);
-  }
+  OpenOptions opt;
+  if (prefer_linked) opt.linked = linked_model;
+  m.kernels = open_model(*m.mech, opt);
   // the static view is planar (its com is 2 x 1); spatial models go without it
-  if (m.mech->dim == 2)
-    m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.mech));
+  if (m.kernels->description().dim == 2)
+    m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.kernels));
   return m;
 }
 
@@ -81,23 +64,6 @@ nlohmann::json rows(const Eigen::MatrixXd& m) {
 }
 
 }  // namespace
-
-DynamicModelInfo dynamic_model_info(const Mechanism& mech) {
-  DynamicModelInfo info;
-  info.contact_dim = mech.dim;
-  const std::vector<std::string> axes =
-      mech.dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
-  for (const Contact& c : mech.contacts) info.contact_names.push_back(c.name);
-  for (const Loop& loop : mech.loops) {
-    for (const std::string& a : axes) info.constraint_names.push_back(loop.name + "/" + a);
-    if (!loop.orientation) continue;
-    if (mech.dim == 2)
-      info.constraint_names.push_back(loop.name + "/theta");
-    else
-      for (const std::string& a : axes) info.constraint_names.push_back(loop.name + "/r" + a);
-  }
-  return info;
-}
 
 nlohmann::json pose_json(const LoadedModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& p,
                          const std::string& label, const std::string& style) {

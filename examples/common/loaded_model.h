@@ -1,6 +1,7 @@
-// A spec opened for an analysis: its mechanism (names, cables, drawing topology), its
-// kernels (the committed generated code linked into this program when the model is one of
-// specs/, otherwise generated and JIT-compiled on the spot) and the static view on them.
+// A spec opened for an analysis: its kernels (sinew::open_model: the committed generated code
+// linked into this program when it is that spec's, otherwise JIT-compiled), the static view
+// on them (its names from the kernels' ABI description) and the mechanism, kept for
+// drawing (pose_json: the body tree and the cable paths).
 #pragma once
 
 #include <Eigen/Dense>
@@ -27,15 +28,9 @@ struct LoadedModel {
   int param(const std::string& name) const;
 };
 
-// Cable names and kinds, tension-only flags and the support interval of a mechanism.
-StaticModelInfo static_model_info(const Mechanism& mech);
-
-// Contact and loop-row names of a mechanism, in the order of its kernels' rows
-// (compiler/model/derive_constraints.cpp), for DynamicModel's messages and lookups.
-DynamicModelInfo dynamic_model_info(const Mechanism& mech);
-
 // path: a spec file. prefer_linked: use the generated kernels linked into this program when
-// a model of that name is linked (they are checked to match the spec by the test suite).
+// a model of that name is linked and generated from this very spec text (spec hash); a
+// linked model of another version of the spec is recompiled, with a message.
 LoadedModel load_model(const std::string& path, bool prefer_linked = true);
 
 // A drawing of the mechanism at (q, p) in the format of docs/figures.md ("poses" entries):

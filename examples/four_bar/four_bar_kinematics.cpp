@@ -203,7 +203,7 @@ nlohmann::json linkage_pose(const KneeSample& s, const std::vector<KneeSample>& 
 int reproduce_four_bar_kinematics(const ReproduceOptions& opt) {
   const std::string spec = data_file("specs/four_bar_biped.yaml");
   const LoadedModel m = load_model(spec);
-  const DynamicModel dm(*m.kernels, dynamic_model_info(*m.mech));
+  const DynamicModel dm(*m.kernels, dynamic_model_info(*m.kernels));
   const KneeSweep sweep(m, dm);
 
   // Grashof class of Table 1's bars (s + l against p + q, and which bar is the shortest)

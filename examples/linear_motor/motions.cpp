@@ -181,7 +181,7 @@ std::vector<Motion> desired_motions(const WalkingParams& w, const SquatParams& s
   std::vector<Motion> out;
   {
     const LoadedModel body = load_model(spec_path("human_leg"));
-    const DynamicModel dyn(*body.kernels, dynamic_model_info(*body.mech));
+    const DynamicModel dyn(*body.kernels, dynamic_model_info(*body.kernels));
     const Eigen::VectorXd p = dyn.default_params();
     Motion stance{"walk_stance", {}, dt}, swing{"walk_swing", {}, dt};
     const int n = static_cast<int>(std::lround(w.step_time / dt));
@@ -198,7 +198,7 @@ std::vector<Motion> desired_motions(const WalkingParams& w, const SquatParams& s
   }
   {
     const LoadedModel leg = load_model(spec_path("human_half_body"));
-    const DynamicModel dyn(*leg.kernels, dynamic_model_info(*leg.mech));
+    const DynamicModel dyn(*leg.kernels, dynamic_model_info(*leg.kernels));
     const Eigen::VectorXd p = dyn.default_params();
     Motion squat{"squat", {}, dt};
     const int n = static_cast<int>(std::lround(sq.duration / dt));

@@ -5,6 +5,19 @@
 
 namespace sinew {
 
+StaticModelInfo static_model_info(const KernelModel& model) {
+  const ModelDescription& d = model.description();
+  StaticModelInfo info;
+  info.cable_names = d.cable_names;
+  for (size_t i = 0; i < d.cable_names.size(); ++i) {
+    info.inextensible.push_back(d.cable_kinds[i] == SINEW_CABLE_INEXTENSIBLE);
+    info.tension_only.push_back(d.cable_tension_only[i] != 0);
+  }
+  info.cable_params = d.cable_params;
+  if (d.has_support) info.support_x = std::array<double, 2>{d.support_x[0], d.support_x[1]};
+  return info;
+}
+
 StaticModel::StaticModel(const KernelModel& model, StaticModelInfo info)
     : model_(model), info_(std::move(info)) {
   const int nc = ncables(), n = nq();
@@ -41,10 +54,14 @@ StaticModel::StaticModel(const KernelModel& model, StaticModelInfo info)
     k_len_hess_ = check(model_.require("cable_length_hessian"), nc * n, n);
     k_tension_ = check(model_.require("cable_tensions"), nc, 1);
   }
+  if (!info_.cable_params.empty() && static_cast<int>(info_.cable_params.size()) != nc)
+    throw std::runtime_error(who + "StaticModelInfo lists " + std::to_string(nc) +
+                             " cables but " + std::to_string(info_.cable_params.size()) +
+                             " cable parameters");
   for (int i = 0; i < nc; ++i) {
     const std::string pname = (info_.inextensible[i] ? "F_" : "active_") + info_.cable_names[i];
-    int j = model_.find_param(pname);
-    if (j < 0)
+    const int j = info_.cable_params.empty() ? model_.find_param(pname) : info_.cable_params[i];
+    if (j < 0 || j >= np())
       throw std::runtime_error(who + "cable '" + info_.cable_names[i] + "' is " +
                                (info_.inextensible[i] ? "inextensible" : "elastic") +
                                " but the model has no parameter '" + pname +

@@ -18,14 +18,21 @@
 
 namespace sinew {
 
-// Filled by the caller (from the JSON sidecar / KernelSet meta); cables in spec order, the
-// order of the rows of cable_lengths.
+// Cables in spec order (the order of the rows of cable_lengths), the support interval and
+// where each cable's force or switch sits in p. static_model_info(model) reads them from the
+// model's ABI description; hand-written models fill them in.
 struct StaticModelInfo {
   std::vector<std::string> cable_names;
   std::vector<bool> inextensible;                // else elastic
   std::vector<bool> tension_only;                // a slack cable pushes nothing
   std::optional<std::array<double, 2>> support_x;  // [x_min, x_max] of the ground support, m
+  // index in p of F_<cable> (inextensible) or active_<cable> (elastic); empty: found by
+  // those names (hand-written models)
+  std::vector<int> cable_params;
 };
+
+// The StaticModelInfo a generated model describes (KernelModel::description()).
+StaticModelInfo static_model_info(const KernelModel& model);
 
 class StaticModel {
  public:

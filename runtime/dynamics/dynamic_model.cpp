@@ -10,6 +10,15 @@ bool ContactSet::contains(int contact) const {
   return std::find(active.begin(), active.end(), contact) != active.end();
 }
 
+DynamicModelInfo dynamic_model_info(const KernelModel& model) {
+  const ModelDescription& d = model.description();
+  DynamicModelInfo info;
+  info.contact_dim = d.dim;
+  info.contact_names = d.contact_names;
+  info.constraint_names = d.loop_row_names;
+  return info;
+}
+
 DynamicModel::DynamicModel(const KernelModel& model, DynamicModelInfo info)
     : model_(model), info_(std::move(info)) {
   const int n = nq();

@@ -28,6 +28,11 @@ struct DynamicModelInfo {
   std::vector<std::string> constraint_names; // rows of constraints; empty: "Phi[0]"..
 };
 
+// The DynamicModelInfo a generated model describes (KernelModel::description()): its
+// dimension, contact names and loop-closure rows.
+DynamicModelInfo dynamic_model_info(const KernelModel& model);
+
+
 // The contact points held on the ground in a phase: indices into the rows of
 // contact_positions, in the order their forces are reported. Flat foot = {heel, toe},
 // heel / toe phases = {heel} / {toe}.

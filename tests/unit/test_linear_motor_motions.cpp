@@ -226,8 +226,8 @@ TEST(LinearMotorMotions, PeakTorquesNearThePaper) {
 // tau = M(q) qdd + h(q, qd), recomputed here from the human_leg kernels (both legs of the
 // walking step at once) and the human_half_body kernels (squat), at random samples.
 TEST(LinearMotorMotions, TorquesAreTheInverseDynamics) {
-  const DynamicModel full(*body().kernels, dynamic_model_info(*body().mech));
-  const DynamicModel half(*half_body().kernels, dynamic_model_info(*half_body().mech));
+  const DynamicModel full(*body().kernels, dynamic_model_info(*body().kernels));
+  const DynamicModel half(*half_body().kernels, dynamic_model_info(*half_body().kernels));
   const Eigen::VectorXd pf = full.default_params(), ph = half.default_params();
   std::mt19937 rng(7);
   const int n_walk = static_cast<int>(motion("walk_stance").samples.size());
@@ -294,7 +294,7 @@ TEST(LinearMotorMotions, RatesAreDerivativesOfTheAngles) {
 //   M qdd + h = tau + J_c^T lambda,  tau_leg1 = tau_leg2 (one-leg convention)
 // for (tau, lambda) and compare leg 1 with the half-body torques.
 TEST(LinearMotorMotions, SquatHalfTrunkModelMatchesTwoLegs) {
-  const DynamicModel full(*body().kernels, dynamic_model_info(*body().mech));
+  const DynamicModel full(*body().kernels, dynamic_model_info(*body().kernels));
   const Eigen::VectorXd pf = full.default_params();
   const Motion& sq = motion("squat");
   double worst = 0, ground = 0;
