@@ -14,12 +14,12 @@ std::shared_ptr<KernelModel> open_model(const std::string& spec_path, const Open
 }
 
 std::shared_ptr<KernelModel> open_model(const Mechanism& mech, const OpenOptions& opt) {
-  // overrides and non-default build options change the kernels: only a compile has them
+  // overrides and non-default build options change the kernels: only a compile has them.
+  // A choice of kernels (BuildOptions::kernels) does not: the linked model has them all.
   const BuildOptions& b = opt.compile.build;
   const bool as_linked = opt.linked && opt.compile.load.set.empty() &&
                          b.parameters == ParameterMode::Spec && b.dynamics == DynamicsMode::Auto &&
-                         !b.nlp_derivatives && b.formulation == DynamicsFormulation::Recursive &&
-                         b.kernels.empty();
+                         !b.nlp_derivatives && b.formulation == DynamicsFormulation::Recursive;
   if (const sinew_model_info* linked = as_linked ? opt.linked(mech.name) : nullptr) {
     const char* have = linked->abi_version == SINEW_ABI_VERSION ? linked->spec_hash : "";
     if (mech.spec_hash == have) return open_model(linked);

@@ -19,7 +19,9 @@
 namespace sinew {
 
 struct OpenOptions {
-  CompileOptions compile;  // --set overrides and build options (force a compile when set)
+  // --set overrides and build options: any but the default forces a compile, except
+  // build.kernels (a linked model has every kernel; a compile derives only those)
+  CompileOptions compile;
   // the models linked into the program (sinew::linked_model of generated/registry.h);
   // null: none, always compile
   const sinew_model_info* (*linked)(const std::string& name) = nullptr;
