@@ -106,6 +106,11 @@ sinew_precompile(sinew_examples <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp
 # libclang; the libclang include path stays private (its header has no libclang type).
 find_library(SINEW_LIBCLANG NAMES clang-14 clang HINTS /usr/lib/llvm-14/lib REQUIRED)
 find_path(SINEW_LIBCLANG_INCLUDE clang-c/Index.h HINTS /usr/lib/llvm-14/include REQUIRED)
+# Regenerates generated/ without linking it (tools/regenerate/regenerate.cpp); built on request.
+add_executable(sinew_regenerate EXCLUDE_FROM_ALL tools/regenerate/regenerate.cpp)
+target_compile_options(sinew_regenerate PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew_regenerate PRIVATE sinew_compiler)
+
 add_library(sinew_embedded_check STATIC tools/embedded_check/embedded_check.cpp)
 target_include_directories(sinew_embedded_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sinew_embedded_check SYSTEM PRIVATE ${SINEW_LIBCLANG_INCLUDE})

@@ -3876,62 +3876,139 @@ extern "C" void vukobratovic_6dof_biped_evaluate_all_prepared(const double* q, c
 
 static const char* const k_q_names[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
                                         "body_roll"};
+static const char* const k_q_units[] = {"m", "m", "m", "rad", "rad", "rad"};
+static const char* const k_rows_1[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_rows_2[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_cols_2[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_cols_4[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_cols_5[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_rows_7[] = {"x", "y", "z"};
+static const char* const k_rows_8[] = {"x", "y", "z"};
+static const char* const k_cols_8[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_rows_9[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                       "body_roll"};
+static const char* const k_rows_10[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_cols_10[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_11[] = {"body"};
+static const char* const k_cols_11[] = {"x", "y", "z"};
+static const char* const k_rows_12[] = {"hip_1", "hip_2"};
+static const char* const k_cols_12[] = {"x", "y", "z"};
+static const char* const k_rows_14[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_cols_14[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_15[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_16[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_17[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_cols_17[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_18[] = {"x", "y", "z"};
+static const char* const k_rows_19[] = {"x", "y", "z"};
+static const char* const k_rows_20[] = {"x", "y", "z"};
+static const char* const k_rows_21[] = {"x", "y", "z"};
+static const char* const k_cols_21[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
+static const char* const k_rows_22[] = {"x", "y", "z"};
+static const char* const k_rows_24[] = {"x", "y", "z"};
+static const char* const k_rows_25[] = {"x", "y", "z"};
+static const char* const k_cols_25[] = {"body_x", "body_y", "body_z", "body_yaw", "body_pitch",
+                                        "body_roll"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, vukobratovic_6dof_biped_potential,
-   "potential energy U(q): gravity + elastic cables + springs, J"},
+   "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr, 0},
   {"potential_gradient", 6, 1, vukobratovic_6dof_biped_potential_gradient,
-   "dU/dq, N*m (or N for prismatic coordinates)"},
+   "dU/dq, N*m (or N for prismatic coordinates)", "", k_rows_1, nullptr, 0},
   {"potential_hessian", 6, 6, vukobratovic_6dof_biped_potential_hessian,
-   "d2U/dq2 (stiffness matrix), N*m/rad^2"},
-  {"cable_lengths", 0, 1, vukobratovic_6dof_biped_cable_lengths, "cable lengths l(q), m"},
+   "d2U/dq2 (stiffness matrix), N*m/rad^2", "", k_rows_2, k_cols_2, 0},
+  {"cable_lengths", 0, 1, vukobratovic_6dof_biped_cable_lengths, "cable lengths l(q), m", "m",
+   nullptr, nullptr, 0},
   {"cable_length_jacobian", 0, 6, vukobratovic_6dof_biped_cable_length_jacobian,
-   "dl/dq (moment arms), m/rad"},
+   "dl/dq (moment arms), m/rad", "", nullptr, k_cols_4, 0},
   {"cable_length_hessian", 0, 6, vukobratovic_6dof_biped_cable_length_hessian,
-   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2"},
+   "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "", nullptr, k_cols_5, 0},
   {"cable_tensions", 0, 1, vukobratovic_6dof_biped_cable_tensions,
-   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>"},
-  {"com", 3, 1, vukobratovic_6dof_biped_com, "total centre of mass (x, y, z), m"},
-  {"com_jacobian", 3, 6, vukobratovic_6dof_biped_com_jacobian, "d com / dq, m/rad"},
+   "cable tensions, N: elastic active*K*(l - l_v), inextensible " "F_<cable>", "N", nullptr,
+   nullptr, 0},
+  {"com", 3, 1, vukobratovic_6dof_biped_com, "total centre of mass (x, y, z), m", "m", k_rows_7,
+   nullptr, 0},
+  {"com_jacobian", 3, 6, vukobratovic_6dof_biped_com_jacobian, "d com / dq, m/rad", "", k_rows_8,
+   k_cols_8, 0},
   {"static_residual", 6, 1, vukobratovic_6dof_biped_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m"},
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "", k_rows_9, nullptr, 0},
   {"static_residual_jacobian", 6, 6, vukobratovic_6dof_biped_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad"},
+   "d static_residual / dq, N*m/rad", "", k_rows_10, k_cols_10, 0},
   {"joint_positions", 1, 3, vukobratovic_6dof_biped_joint_positions,
-   "world origin of each body frame (its joint), m"},
+   "world origin of each body frame (its joint), m", "m", k_rows_11, k_cols_11, 0},
   {"point_positions", 2, 3, vukobratovic_6dof_biped_point_positions,
-   "world position of each named point, m"},
+   "world position of each named point, m", "m", k_rows_12, k_cols_12, 0},
   {"kinetic_energy", 1, 1, vukobratovic_6dof_biped_kinetic_energy,
-   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J"},
+   "kinetic energy T(q, qd) = 1/2 qd^T M qd, J", "J", nullptr, nullptr, SINEW_READS_QD},
   {"mass_matrix", 6, 6, vukobratovic_6dof_biped_mass_matrix,
-   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)"},
+   "mass matrix M(q), symmetric positive definite, kg m^2 (kg " "for prismatic rows/columns)", "",
+   k_rows_14, k_cols_14, 0},
   {"gravity", 6, 1, vukobratovic_6dof_biped_gravity,
-   "G(q) = dU_gravity/dq, gravity part of the potential " "gradient, N*m"},
+   "G(q) = dU_gravity/dq, gravity part of the potential " "gradient, N*m", "", k_rows_15, nullptr,
+   0},
   {"bias", 6, 1, vukobratovic_6dof_biped_bias,
-   "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = " "generalized forces, N*m"},
+   "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = " "generalized forces, N*m", "",
+   k_rows_16, nullptr, SINEW_READS_QD},
   {"coriolis_matrix", 6, 6, vukobratovic_6dof_biped_coriolis_matrix,
-   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s"},
+   "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), " "N*m*s", "", k_rows_17,
+   k_cols_17, SINEW_READS_QD},
   {"com_velocity", 3, 1, vukobratovic_6dof_biped_com_velocity,
-   "total centre of mass velocity com_jacobian qd, m/s"},
+   "total centre of mass velocity com_jacobian qd, m/s", "m/s", k_rows_18, nullptr, SINEW_READS_QD},
   {"com_bias", 3, 1, vukobratovic_6dof_biped_com_bias,
-   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2"},
+   "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + " "com_bias, m/s^2", "m/s^2",
+   k_rows_19, nullptr, 0},
   {"angular_momentum", 3, 1, vukobratovic_6dof_biped_angular_momentum,
-   "angular momentum about the world origin, world frame, kg " "m^2/s"},
+   "angular momentum about the world origin, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_20,
+   nullptr, SINEW_READS_QD},
   {"angular_momentum_jacobian", 3, 6, vukobratovic_6dof_biped_angular_momentum_jacobian,
-   "d angular_momentum / d qd, kg m^2 (per unit qd)"},
+   "d angular_momentum / d qd, kg m^2 (per unit qd)", "", k_rows_21, k_cols_21, 0},
   {"angular_momentum_bias", 3, 1, vukobratovic_6dof_biped_angular_momentum_bias,
    "d(angular_momentum_jacobian)/dt qd: angular momentum rate = "
-   "angular_momentum_jacobian qdd + angular_momentum_bias, kg " "m^2/s^2"},
-  {"total_mass", 1, 1, vukobratovic_6dof_biped_total_mass, "total mass, kg"},
+   "angular_momentum_jacobian qdd + angular_momentum_bias, kg " "m^2/s^2", "", k_rows_22, nullptr,
+   SINEW_READS_QD},
+  {"total_mass", 1, 1, vukobratovic_6dof_biped_total_mass, "total mass, kg", "", nullptr, nullptr,
+   0},
   {"centroidal_angular_momentum", 3, 1, vukobratovic_6dof_biped_centroidal_angular_momentum,
-   "angular momentum about the centre of mass, world frame, kg " "m^2/s"},
+   "angular momentum about the centre of mass, world frame, kg " "m^2/s", "kg*m^2/s", k_rows_24,
+   nullptr, SINEW_READS_QD},
   {"centroidal_angular_momentum_jacobian", 3, 6,
    vukobratovic_6dof_biped_centroidal_angular_momentum_jacobian,
    "d centroidal_angular_momentum / d qd (angular part of the "
-   "centroidal momentum matrix), kg m^2"},
+   "centroidal momentum matrix), kg m^2", "", k_rows_25, k_cols_25, 0},
 };
-static const sinew_model_info k_model_info = {"vukobratovic_6dof_biped", 6, 0, k_q_names, nullptr,
-                                              nullptr, 26, k_kernels,
-                                              vukobratovic_6dof_biped_evaluate_all};
+static const sinew_model_info k_model_info = {
+  SINEW_ABI_VERSION,
+  "vukobratovic_6dof_biped",
+  "0.1.0",
+  "32f8808cee75af61",
+  "vukobratovic_6dof_biped.yaml",
+  3,
+  6, k_q_names, k_q_units,
+  0, nullptr, nullptr, nullptr,
+  0, nullptr, nullptr, nullptr, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, nullptr,
+  0, {0.0, 0.0},
+  26, k_kernels,
+  vukobratovic_6dof_biped_evaluate_all,
+  0, vukobratovic_6dof_biped_prepare, vukobratovic_6dof_biped_evaluate_all_prepared,
+};
 
 extern "C" const sinew_model_info* vukobratovic_6dof_biped_model_info(
     void) { return &k_model_info; }
