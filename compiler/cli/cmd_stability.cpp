@@ -5,6 +5,9 @@
 //       --set: the tension at that equilibrium) + sum_i K_i J_i^T J_i (--stiffness).
 // Without --stiffness an inextensible cable is a constant force (a cable of negligible
 // stiffness); the smallest stiffness that would make H definite is reported instead.
+// --respect-ranges: a coordinate on a bound of its range whose stop pushes (carries the
+// static residual into the range) is held by the stop: the verdict is on H over the free
+// coordinates and the residual note on theirs; the held ones are listed with the reactions.
 // Exit status 0 for either verdict.
 #include <cmath>
 #include <iomanip>
@@ -24,7 +27,7 @@ namespace {
 struct Opts {
   std::string spec, q, order;
   std::vector<std::string> set, stiffness;
-  bool json = false;
+  bool json = false, respect_ranges = false;
 };
 
 // A configuration this far from the static balance is probably not an equilibrium.
@@ -90,7 +93,17 @@ int run(const Opts& o) {
 
   const Eigen::MatrixXd H0 = equilibrium_stiffness(m, q, s.p);
   const Eigen::MatrixXd H = H0 + cable_stiffness(s, stiffness, q, s.p);
-  const StabilityResult st = analyse_stability(H, opt);
+  const Eigen::VectorXd q_report = wrap_for_report(s.ranges, q, s.reference_q);
+  const Eigen::VectorXd static_res = m.static_residual(q, s.p);
+  if (o.respect_ranges && !s.ranges.any())
+    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+              << " has a range; no coordinate is held\n";
+  StopsAtQ stops;
+  stops.mask.assign(static_cast<size_t>(m.nq()), false);
+  if (o.respect_ranges) stops = stops_at(s.ranges, q_report, static_res);
+  const StabilityResult st = o.respect_ranges
+                                 ? analyse_stability_on_stops(H, stops.mask, s.q_names(), opt)
+                                 : analyse_stability(H, opt);
 
   // how each cable enters H, and what it would take to make H definite
   const Eigen::VectorXd tension = m.cable_tensions(q, s.p);
@@ -114,8 +127,8 @@ int run(const Opts& o) {
     } else {
       jc["kind"] = "inextensible";
       jc["treated_as"] = "constant force";
-      const MinStiffnessResult k =
-          min_stiffness_for_definiteness(H, J.row(c).transpose() * J.row(c));
+      const MinStiffnessResult k = min_stiffness_for_definiteness(
+          free_block(H, stops.mask), free_block(J.row(c).transpose() * J.row(c), stops.mask));
       jc["min_stiffness"] = k.exists ? nlohmann::json(k.k) : nlohmann::json();
       std::cerr << "sinew: cable '" << name
                 << "' is treated as a constant force F = " << format_number(tension[c])
@@ -132,7 +145,11 @@ int run(const Opts& o) {
     cables[name] = jc;
   }
   // the verdict is about an equilibrium: say so when q does not balance
-  const double residual = m.static_residual(q, s.p).norm();
+  // (over the free coordinates: the stops carry the rest)
+  double residual = 0;
+  for (int i = 0; i < m.nq(); ++i)
+    if (!stops.mask[i]) residual += static_res[i] * static_res[i];
+  residual = std::sqrt(residual);
   if (residual > kResidualNote)
     std::cerr << "sinew: warning: q is not a static equilibrium at these parameters (|static "
                  "residual| = "
@@ -145,7 +162,7 @@ int run(const Opts& o) {
         pv(s.p.data(), s.p.data() + s.p.size());
     warnings = switch_warnings(s.session, qv, pv);
   }
-  const Eigen::VectorXd q_report = wrap_for_report(s.ranges, q, s.reference_q);
+  for (const std::string& w : stops.pulling) warnings.push_back(w);
   const std::vector<std::string> outside = outside_ranges(s.ranges, q_report);
   for (const std::string& w : warnings) std::cerr << "sinew: warning: " << w << '\n';
   for (const std::string& o : outside)
@@ -161,6 +178,15 @@ int run(const Opts& o) {
     j["valid"] = outside.empty();
     if (!outside.empty()) j["outside_range"] = outside;
     j["warnings"] = warnings;
+    if (o.respect_ranges) {
+      nlohmann::json held = nlohmann::json::array();
+      for (const ActiveBound& b : stops.held)
+        held.push_back({{"coordinate", b.coordinate},
+                        {"side", b.side},
+                        {"value", b.value},
+                        {"reaction", b.reaction}});
+      j["active_bounds"] = held;
+    }
     j["order_names"] = order_names;
     j["min_eigenvalue"] = st.min_eigenvalue;
     j["hessian"] = matrix_rows(H);
@@ -183,6 +209,9 @@ int run(const Opts& o) {
   std::cout << "eigenvalues:";
   for (int i = 0; i < st.eigenvalues.size(); ++i) std::cout << ' ' << st.eigenvalues[i];
   std::cout << '\n' << (st.stable ? "stable: " : "NOT stable: ") << st.message << '\n';
+  for (const ActiveBound& b : stops.held)
+    std::cout << b.coordinate << " held at its " << b.side << " bound " << b.value
+              << " (the stop exerts " << format_number(b.reaction) << ")\n";
   for (const std::string& o : outside) std::cout << "NOT a valid configuration: " << o << '\n';
   return 0;
 }
@@ -202,6 +231,9 @@ Command add_stability(CLI::App& app) {
                   "coordinate order of the minors: 1-based indices or names, comma-separated");
   sub->add_option("--stiffness", o->stiffness,
                   "CABLE=K: inextensible cable of stiffness K N/m, adds K J^T J (repeatable)");
+  sub->add_flag("--respect-ranges", o->respect_ranges,
+                "hold the coordinates on a bound whose stop pushes: the verdict is on the free "
+                "coordinates");
   sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");
   return {sub, [o] { return run(*o); }};
 }

@@ -1,6 +1,6 @@
 // sinew sweep SPEC --vary NAME=FROM:TO:STEPS [--set n=v]... [--cable NAME=LENGTH]...
 //   [--guess q] [--stiffness CABLE=K]... [--method auto|arclength|natural] [--json FILE]
-//   [--plot FILE.png]
+//   [--plot FILE.png] [--respect-ranges]
 // Continuation of the static equilibrium along a symbolic parameter (NAME) or the held
 // length of an inextensible cable (cable:NAME), each point warm-started from the last.
 // arclength (trace_equilibrium) follows the branch around limit points and reports limit
@@ -11,6 +11,10 @@
 // sweeping it would recompile per step, so it must be declared symbolic: true.
 // Stability (minimum eigenvalue of the stiffness) at every point when all cables are
 // elastic, or every inextensible cable has a --stiffness.
+// --respect-ranges: every point is the bounded equilibrium of sinew equilibrium
+// --respect-ranges (natural sweep only: the arclength trace has no bounds); each point lists
+// the coordinates held on their stops with the reactions, and its stability is on the free
+// coordinates.
 // Exit status 0 when the sweep reached TO, 3 when it stopped early (what it has is written).
 #include <unistd.h>
 
@@ -29,6 +33,7 @@
 #include "compiler/cli/static_session.h"
 #include "compiler/program_files.h"
 #include "runtime/analysis/continuation.h"
+#include "runtime/analysis/joint_ranges.h"
 #include "runtime/analysis/result_json.h"
 
 namespace sinew::cli {
@@ -40,6 +45,7 @@ namespace fs = std::filesystem;
 struct Opts {
   std::string spec, vary, guess, json, plot, method = "auto";
   std::vector<std::string> set, cable, stiffness;
+  bool respect_ranges = false;
 };
 
 constexpr int kStoppedEarly = 3;
@@ -120,18 +126,23 @@ SweepQuantity resolve(const StaticSession& s, const Vary& v, const std::string& 
       "symbolic parameters: " + symbolic_list(s) + "; for a cable length write cable:NAME");
 }
 
-// Stability of every converged point from H = equilibrium stiffness + the cable stiffnesses.
-void add_stability(const StaticSession& s, const std::map<int, double>& stiffness, SweepResult& r) {
+// Stability of every converged point from H = equilibrium stiffness + the cable stiffnesses;
+// with the ranges as bounds, on the coordinates the stops do not hold.
+void add_stability(const StaticSession& s, const std::map<int, double>& stiffness, bool bounded,
+                   SweepResult& r) {
   for (SweepPoint& pt : r.points) {
     const EquilibriumResult& e = pt.equilibrium;
     if (!e.converged) continue;
-    pt.stability = analyse_stability(equilibrium_stiffness(*s.checked, e.q, e.p) +
-                                     cable_stiffness(s, stiffness, e.q, e.p));
+    const Eigen::MatrixXd H =
+        equilibrium_stiffness(*s.checked, e.q, e.p) + cable_stiffness(s, stiffness, e.q, e.p);
+    pt.stability = bounded ? analyse_stability_on_stops(
+                                 H, held_coordinates(s.ranges, e.active_bounds), s.q_names())
+                           : analyse_stability(H);
   }
 }
 
 nlohmann::json sweep_json(const StaticSession& s, const SweepResult& r, const Vary& v,
-                          const std::string& method) {
+                          const std::string& method, bool bounded) {
   nlohmann::json points = nlohmann::json::array();
   for (const SweepPoint& pt : r.points) {
     nlohmann::json j = equilibrium_json(s, pt.equilibrium);
@@ -151,6 +162,7 @@ nlohmann::json sweep_json(const StaticSession& s, const SweepResult& r, const Va
           {"quantity", r.quantity},
           {"varied", (v.cable ? kCablePrefix : "") + v.name},
           {"method", method},
+          {"respect_ranges", bounded},
           {"coordinates", s.q_names()},
           {"cables", s.statics->info().cable_names},
           {"stability", !r.points.empty() && r.points.front().stability.has_value()},
@@ -161,7 +173,7 @@ nlohmann::json sweep_json(const StaticSession& s, const SweepResult& r, const Va
           {"message", r.message}};
 }
 
-void print_table(const StaticSession& s, const SweepResult& r, const Vary& v) {
+void print_table(const StaticSession& s, const SweepResult& r, const Vary& v, bool bounded) {
   const bool stab = !r.points.empty() && r.points.front().stability.has_value();
   std::cout << std::setw(14) << v.name;
   for (const std::string& n : s.q_names()) std::cout << ' ' << std::setw(14) << n;
@@ -171,7 +183,7 @@ void print_table(const StaticSession& s, const SweepResult& r, const Vary& v) {
   if (stab)
     std::cout << ' ' << std::setw(14) << "min_eig"
               << " stable";
-  std::cout << " valid\n" << std::setprecision(7);
+  std::cout << " valid" << (bounded ? " on_stops" : "") << "\n" << std::setprecision(7);
   for (const SweepPoint& pt : r.points) {
     const EquilibriumResult& e = pt.equilibrium;
     std::cout << std::setw(14) << pt.value;
@@ -181,7 +193,14 @@ void print_table(const StaticSession& s, const SweepResult& r, const Vary& v) {
     if (stab)
       std::cout << ' ' << std::setw(14) << pt.stability->min_eigenvalue << ' ' << std::setw(6)
                 << (pt.stability->stable ? "yes" : "no");
-    std::cout << ' ' << (e.valid ? "yes" : "no") << '\n';
+    std::cout << ' ' << std::setw(5) << (e.valid ? "yes" : "no");
+    if (bounded) {
+      std::string held;
+      for (const ActiveBound& b : e.active_bounds)
+        held += (held.empty() ? "" : ",") + b.coordinate + (b.side == "lower" ? "-" : "+");
+      std::cout << ' ' << (held.empty() ? "-" : held);
+    }
+    std::cout << '\n';
   }
   for (const auto& e : r.limit_points)
     std::cout << "limit point at " << v.name << " = " << e.lambda << '\n';
@@ -282,7 +301,15 @@ int run(const Opts& o) {
     throw UserError({}, "--method arclength",
                     "model '" + m.kernels().name() + "' has no static_residual_dp kernel",
                     "use --method natural");
-  const bool trace = o.method == "arclength" || (o.method == "auto" && can_trace);
+  const bool bounded = o.respect_ranges && s.ranges.any();
+  if (o.respect_ranges && !bounded)
+    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+              << " has a range; sweeping without bounds\n";
+  if (bounded && o.method == "arclength")
+    throw UserError({}, "--method arclength --respect-ranges",
+                    "the arclength trace cannot hold the joint ranges as bounds",
+                    "use --method natural (or auto) with --respect-ranges");
+  const bool trace = !bounded && (o.method == "arclength" || (o.method == "auto" && can_trace));
   const std::string method = trace ? "arclength" : "natural";
 
   EquilibriumInput base;
@@ -300,6 +327,7 @@ int run(const Opts& o) {
   base.F0 = tension_guess(s, base.q0, base.p);
 
   SweepOptions opt;
+  if (bounded) opt.ranges = &s.ranges;
   if (trace) {
     // arclength holds the cable set fixed: start from the equilibrium at FROM with its slack
     // cables released, as solve_equilibrium finds it
@@ -343,7 +371,7 @@ int run(const Opts& o) {
                   << m.info().cable_names[c] << "=K)\n";
       stability = false;
     }
-  if (stability) add_stability(s, stiffness, r);
+  if (stability) add_stability(s, stiffness, bounded, r);
   // ranges, wrapped angles, full turns and lift-off switches, point by point
   int outside = 0, on_switch = 0, turned = 0;
   for (SweepPoint& pt : r.points) {
@@ -385,7 +413,7 @@ int run(const Opts& o) {
                                      : "")
               << '\n';
 
-  const nlohmann::json doc = sweep_json(s, r, v, method);
+  const nlohmann::json doc = sweep_json(s, r, v, method, bounded);
   if (o.json == "-") {
     std::cout << doc.dump() << '\n';
   } else {
@@ -395,7 +423,7 @@ int run(const Opts& o) {
         throw UserError({}, "--json " + o.json, "cannot write the file");
       std::cerr << "sinew: wrote " << o.json << '\n';
     }
-    print_table(s, r, v);
+    print_table(s, r, v, bounded);
   }
   if (!o.plot.empty()) plot(figure_json(s, r), o.plot);
   return r.completed ? 0 : kStoppedEarly;
@@ -421,6 +449,9 @@ Command add_sweep(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "arclength", "natural"}));
   sub->add_option("--json", o->json, "write the sweep as JSON to FILE ('-': stdout, no table)");
   sub->add_option("--plot", o->plot, "write a figure of q, tensions, min eigenvalue to FILE.png");
+  sub->add_flag("--respect-ranges", o->respect_ranges,
+                "solve every point with the joints' ranges as bounds (natural sweep) and list "
+                "the coordinates held on their stops");
   return {sub, [o] { return run(*o); }};
 }
 

@@ -1,5 +1,7 @@
 #include "runtime/analysis/continuation.h"
 
+#include "runtime/analysis/joint_ranges.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -300,9 +302,13 @@ Eigen::VectorXd unknowns(const StaticModel& model, const Eigen::VectorXd& q,
 }
 
 void add_stability(SweepPoint& pt, const StaticModel& model, const SweepOptions& opt) {
-  if (opt.stability && pt.equilibrium.converged)
-    pt.stability = analyse_stability(equilibrium_stiffness(model, pt.equilibrium.q, pt.equilibrium.p),
-                                     opt.stability_options);
+  if (!opt.stability || !pt.equilibrium.converged) return;
+  const Eigen::MatrixXd H = equilibrium_stiffness(model, pt.equilibrium.q, pt.equilibrium.p);
+  pt.stability =
+      opt.ranges ? analyse_stability_on_stops(H, held_coordinates(*opt.ranges,
+                                                                  pt.equilibrium.active_bounds),
+                                              opt.ranges->names, opt.stability_options)
+                 : analyse_stability(H, opt.stability_options);
 }
 
 }  // namespace
@@ -320,7 +326,8 @@ SweepResult sweep_equilibrium(const StaticModel& model, const EquilibriumInput& 
     set_quantity(in.p, in.target_lengths, qty, slot, value);
     in.q0 = guess.head(n);
     in.F0 = guess.tail(ni);
-    last = solve_equilibrium(model, in, opt.equilibrium);
+    last = opt.ranges ? solve_bounded_equilibrium(model, in, *opt.ranges, opt.equilibrium)
+                      : solve_equilibrium(model, in, opt.equilibrium);
     NonlinearResult r;
     r.x = unknowns(model, last.q, last.p);
     r.converged = last.converged;
@@ -347,6 +354,10 @@ SweepResult sweep_equilibrium(const StaticModel& model, const EquilibriumInput& 
 SweepResult trace_equilibrium(const StaticModel& model, const EquilibriumInput& base,
                               const SweepQuantity& qty, double a, double b,
                               const SweepOptions& opt, const ProgressFn& progress) {
+  if (opt.ranges)
+    throw std::invalid_argument(
+        "trace_equilibrium: the arclength trace cannot hold joint ranges as bounds; use the "
+        "natural sweep (sweep_equilibrium) with SweepOptions::ranges");
   const int n = model.nq(), slot = length_slot(model, qty);
   const int ni = static_cast<int>(model.inextensible_cables().size());
   EquilibriumEquations eq(model, base.p, base.target_lengths, true);

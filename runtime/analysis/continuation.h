@@ -96,9 +96,15 @@ struct SweepQuantity {
   static SweepQuantity cable_length(const StaticModel& model, const std::string& cable);
 };
 
+struct JointRanges;  // runtime/analysis/joint_ranges.h
+
 struct SweepOptions {
   ContinuationOptions continuation;
   EquilibriumOptions equilibrium;  // natural sweep: slack release per point
+  // natural sweep: when set, every point is solve_bounded_equilibrium with these ranges as
+  // bounds (warm-started from the last point), and the stability is on the coordinates the
+  // stops do not hold (analyse_stability_on_stops). The arclength trace refuses it.
+  const JointRanges* ranges = nullptr;
   bool stability = false;          // analyse equilibrium_stiffness at each point
   StabilityOptions stability_options;
 };

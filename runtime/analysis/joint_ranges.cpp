@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "runtime/solvers/nlp.h"
 
@@ -204,6 +205,89 @@ EquilibriumResult solve_bounded_equilibrium(const StaticModel& model, const Equi
     const auto& sup = *info.support_x;
     r.com_over_support = r.com.x() >= sup[0] && r.com.x() <= sup[1];
   }
+  return r;
+}
+
+StopsAtQ stops_at(const JointRanges& ranges, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& residual, double tol) {
+  StopsAtQ out;
+  out.mask.assign(static_cast<size_t>(q.size()), false);
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const bool at_lo = std::fabs(q[i] - ranges.lo[i]) <= tol,
+               at_hi = !at_lo && std::fabs(q[i] - ranges.hi[i]) <= tol;
+    if (!at_lo && !at_hi) continue;
+    const std::string& name = ranges.names[static_cast<size_t>(i)];
+    const double bound = at_lo ? ranges.lo[i] : ranges.hi[i];
+    if (at_lo ? residual[i] > 0 : residual[i] < 0) {
+      out.mask[static_cast<size_t>(i)] = true;
+      out.held.push_back({name, at_lo ? "lower" : "upper", bound, residual[i]});
+    } else if (residual[i] != 0) {
+      out.pulling.push_back(name + " is on its " + (at_lo ? "lower" : "upper") + " bound " +
+                            format_number(bound) + " but the stop would have to pull (" +
+                            format_number(residual[i]) +
+                            "): it does not hold the joint there, which is free in the verdict");
+    }
+  }
+  return out;
+}
+
+std::vector<bool> held_coordinates(const JointRanges& ranges,
+                                   const std::vector<ActiveBound>& active) {
+  std::vector<bool> held(ranges.names.size(), false);
+  for (const ActiveBound& b : active)
+    for (size_t i = 0; i < ranges.names.size(); ++i)
+      if (ranges.names[i] == b.coordinate)
+        held[i] = b.side == "lower" ? b.reaction > 0 : b.reaction < 0;
+  return held;
+}
+
+Eigen::MatrixXd free_block(const Eigen::MatrixXd& H, const std::vector<bool>& held) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < H.rows(); ++i)
+    if (!held[static_cast<size_t>(i)]) keep.push_back(i);
+  const auto k = static_cast<Eigen::Index>(keep.size());
+  Eigen::MatrixXd out(k, k);
+  for (Eigen::Index a = 0; a < k; ++a)
+    for (Eigen::Index b = 0; b < k; ++b) out(a, b) = H(keep[a], keep[b]);
+  return out;
+}
+
+StabilityResult analyse_stability_on_stops(const Eigen::MatrixXd& H, const std::vector<bool>& held,
+                                           const std::vector<std::string>& names,
+                                           const StabilityOptions& options) {
+  const int n = static_cast<int>(H.rows());
+  if (static_cast<int>(held.size()) != n || static_cast<int>(names.size()) != n)
+    throw std::invalid_argument("stability on stops: held and names need one entry per row of H");
+  std::vector<int> index(static_cast<size_t>(n), -1);  // coordinate -> row of the free block
+  std::string held_list;
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    if (held[i])
+      held_list += (held_list.empty() ? "" : ", ") + names[i];
+    else
+      index[i] = k++;
+  }
+  StabilityOptions reduced = options;
+  reduced.order.clear();
+  for (int i : options.order)
+    if (!held[i]) reduced.order.push_back(index[i]);
+  if (k == 0) {
+    StabilityResult r;
+    r.eigenvalues = Eigen::VectorXd(0);
+    r.min_eigenvalue = std::numeric_limits<double>::infinity();
+    r.symmetric = r.stable = true;
+    r.message = "every coordinate is held by its stop (" + held_list + ")";
+    return r;
+  }
+  StabilityResult r = analyse_stability(free_block(H, held), reduced);
+  for (int& i : r.order)  // back to coordinate indices
+    for (int c = 0; c < n; ++c)
+      if (index[c] == i) {
+        i = c;
+        break;
+      }
+  if (!held_list.empty()) r.message = "on the free coordinates (" + held_list +
+                                      " held by the stops): " + r.message;
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/analysis/equilibrium.h"
+#include "runtime/analysis/stability.h"
 
 namespace sinew {
 
@@ -46,5 +47,36 @@ std::vector<std::string> full_turn_warnings(const JointRanges& r, const Eigen::V
 EquilibriumResult solve_bounded_equilibrium(const StaticModel& model, const EquilibriumInput& input,
                                             const JointRanges& ranges,
                                             const EquilibriumOptions& options = {});
+
+// The coordinates a stop holds at q: those within tol (rad or m) of a bound whose stop carries
+// the static residual there (Q_stop = static_residual, from -dU/dq - J^T F + Q_stop = 0)
+// pushing into the range: > 0 at the lower bound, < 0 at the upper. A coordinate on a bound
+// whose stop would have to pull (or carries nothing) is not held; one that pulls is named in
+// `pulling`.
+struct StopsAtQ {
+  std::vector<ActiveBound> held;
+  std::vector<bool> mask;            // nq: held by its stop
+  std::vector<std::string> pulling;  // "q1 is on its upper bound 1.6 but the stop would pull"
+};
+StopsAtQ stops_at(const JointRanges& ranges, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& residual, double tol = 1e-8);
+
+// The held mask (nq) of a bounded solve's active bounds: a bound counts when its reaction
+// pushes into the range (a bound touched with no reaction leaves the coordinate free).
+std::vector<bool> held_coordinates(const JointRanges& ranges,
+                                   const std::vector<ActiveBound>& active);
+
+// The verdict of an equilibrium some of whose coordinates rest on stops that carry a
+// reaction: those coordinates cannot move at first order (the stop's reaction is a strictly
+// active inequality), so stability is positive definiteness of H on the free coordinates
+// (H with the held rows and columns removed; options.order, over all coordinates, is
+// restricted to the free ones). All coordinates held: stable, no eigenvalues
+// (min_eigenvalue = +inf). The message names the held coordinates.
+StabilityResult analyse_stability_on_stops(const Eigen::MatrixXd& H, const std::vector<bool>& held,
+                                           const std::vector<std::string>& names,
+                                           const StabilityOptions& options = {});
+
+// H with the rows and columns of the held coordinates removed.
+Eigen::MatrixXd free_block(const Eigen::MatrixXd& H, const std::vector<bool>& held);
 
 }  // namespace sinew
