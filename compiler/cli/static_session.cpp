@@ -71,10 +71,11 @@ StaticSession open_static_session(const std::string& path, const std::vector<std
   s.ranges.hi = Eigen::VectorXd::Constant(nq, inf);
   s.ranges.angle.assign(static_cast<size_t>(nq), false);
   s.ranges.names = s.q_names();
-  for (int i = 0; i < nq && i < static_cast<int>(s.mech().coords.size()); ++i) {
-    const Coordinate& c = s.mech().coords[i];
-    s.ranges.angle[i] = c.unit == "rad";
-    if (c.has_range) s.ranges.lo[i] = c.range_lo, s.ranges.hi[i] = c.range_hi;
+  for (int i = 0; i < nq && i < static_cast<int>(s.mech().coords.size()); ++i)
+    s.ranges.angle[i] = s.mech().coords[i].unit == "rad";
+  if (info.q_lower.size() == nq) {  // the spec's ranges, as the runtime's NLPs see them
+    s.ranges.lo = info.q_lower;
+    s.ranges.hi = info.q_upper;
   }
   return s;
 }

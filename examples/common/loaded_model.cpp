@@ -39,6 +39,16 @@ StaticModelInfo static_model_info(const Mechanism& mech) {
   if (mech.support_x.size() == 2)
     info.support_x = std::array<double, 2>{mech.value_of(mech.support_x[0]),
                                            mech.value_of(mech.support_x[1])};
+  bool ranged = false;
+  for (const Coordinate& c : mech.coords) ranged = ranged || c.has_range;
+  if (ranged) {
+    const auto n = static_cast<Eigen::Index>(mech.coords.size());
+    info.q_lower = Eigen::VectorXd::Constant(n, -HUGE_VAL);
+    info.q_upper = Eigen::VectorXd::Constant(n, HUGE_VAL);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (mech.coords[i].has_range)
+        info.q_lower[i] = mech.coords[i].range_lo, info.q_upper[i] = mech.coords[i].range_hi;
+  }
   return info;
 }
 

@@ -64,6 +64,11 @@ ClosestEquilibriumResult closest_equilibrium(const StaticModel& model,
   if (pr.q_lower.size() == n) nlp.lower.head(n) = pr.q_lower;
   if (pr.q_upper.size() == n) nlp.upper.head(n) = pr.q_upper;
   nlp.lower.tail(ng) = pr.F_min;
+  const bool ranged = pr.joint_ranges && info.q_lower.size() == n && info.q_upper.size() == n;
+  if (ranged) {
+    nlp.lower.head(n) = nlp.lower.head(n).cwiseMax(info.q_lower);
+    nlp.upper.head(n) = nlp.upper.head(n).cwiseMin(info.q_upper);
+  }
 
   Eigen::VectorXd x0(n + ng);
   x0.head(n) = pr.q0.size() ? pr.q0 : pr.q_ref;
@@ -99,6 +104,16 @@ ClosestEquilibriumResult closest_equilibrium(const StaticModel& model,
   r.success = best.success;
   r.message = "closest equilibrium: " + best.message +
               (r.starts > 1 ? " (best of " + std::to_string(r.starts) + " starts)" : "");
+  for (int i = 0; ranged && i < n; ++i) {
+    const double tol = 1e-9 * (1 + std::fabs(r.q[i]));
+    const bool lo = std::fabs(r.q[i] - info.q_lower[i]) <= tol,
+               hi = std::fabs(r.q[i] - info.q_upper[i]) <= tol;
+    if (lo || hi)
+      r.on_range_bounds.push_back(model.kernels().q_names()[i] + " at the " +
+                                  (lo ? "lower" : "upper") + " end of its range (" +
+                                  format_number(lo ? info.q_lower[i] : info.q_upper[i]) + ")");
+  }
+  for (const std::string& b : r.on_range_bounds) r.message += "; " + b;
   return r;
 }
 

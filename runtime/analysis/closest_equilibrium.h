@@ -4,7 +4,10 @@
 //   subject to g(q) + sum_i F_i dl_i/dq = 0,   F_i >= F_min_i
 // over (q, F), where g = potential_gradient with the generators' own elastic contribution
 // removed (active_<cable> = 0). The equality Jacobian [H_g + sum_i F_i d2l_i/dq2, J^T] is
-// exact, from potential_hessian and cable_length_hessian.
+// exact, from potential_hessian and cable_length_hessian. The joints' ranges of the model
+// (StaticModelInfo::q_lower/q_upper, the spec's `range:`) bound q together with the
+// problem's own q_lower/q_upper (the tighter of the two); a stop carries no reaction here:
+// the generators alone hold the posture, which only the ranges confine.
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,7 +27,8 @@ struct ClosestEquilibriumProblem {
   Eigen::MatrixXd W;                     // r x nq weight (e.g. lower-triangular ones: absolute
                                          // angles from relative ones); empty = identity
   Eigen::VectorXd F_min;                 // one per generator, N
-  Eigen::VectorXd q_lower, q_upper;      // nq each; empty = unbounded
+  Eigen::VectorXd q_lower, q_upper;      // nq each; empty = unbounded (beyond the ranges)
+  bool joint_ranges = true;              // also bound q by the model's joint ranges
   Eigen::VectorXd q0;                    // nq start; empty = q_ref
   Eigen::VectorXd F0;                    // one per generator start; empty = F_min (or 0 if -inf)
 };
@@ -46,6 +50,9 @@ struct ClosestEquilibriumResult {
   std::string message;
   int starts = 0;                        // solves run (1 + random_starts)
   int evaluations = 0;                   // objective evaluations, all starts together
+  // coordinates on a bound of their joint's range at the answer, as "q2 at the upper end
+  // of its range (0.2)"; also in the message
+  std::vector<std::string> on_range_bounds;
 };
 
 // Throws std::invalid_argument on unknown cables, an inextensible cable missing from the

@@ -25,6 +25,9 @@ struct StaticModelInfo {
   std::vector<bool> inextensible;                // else elastic
   std::vector<bool> tension_only;                // a slack cable pushes nothing
   std::optional<std::array<double, 2>> support_x;  // [x_min, x_max] of the ground support, m
+  // The joints' ranges (the spec's `range:`), nq each, rad or m, -inf / +inf where a
+  // coordinate has none; empty: no ranges. The NLPs over q take them as bounds.
+  Eigen::VectorXd q_lower, q_upper;
 };
 
 class StaticModel {
