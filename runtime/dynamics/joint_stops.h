@@ -10,7 +10,9 @@
 //    (the loop closures hold through it; active ground contacts are not part of it, so use
 //    it where no contact is active at the stop). When the speed after it is below
 //    rest_speed (always for e = 0, a plastic stop) the joint has come to rest on its stop,
-//    which this event cannot hold: the run ends there and says so.
+//    which this event cannot hold: the run ends there and says so. The run restarts 1e-10
+//    (relative) inside the range after each impact, so that a rebound falling back through
+//    the stop within one step is still a sign change of its guard.
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,7 +31,10 @@ struct JointStops {
   std::vector<std::string> names;   // coordinate names (for the messages)
   StopAction action = StopAction::End;
   double restitution = 0;           // e, StopAction::Restitution
-  double rest_speed = 1e-6;         // rad/s (m/s): slower after an impact = at rest
+  // rad/s (m/s): slower after an impact = at rest. It must exceed the rebound speed the
+  // restart just inside the stop feeds (about sqrt(2 |Q_i| 1e-10 / M_ii), Q_i the force
+  // onto the stop), or the bounces settle on that instead of ending.
+  double rest_speed = 1e-3;
 };
 
 // The hooks for `stops` (append them to SimulationOptions::hooks). The model and p must
