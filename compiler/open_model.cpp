@@ -1,5 +1,6 @@
 #include "compiler/open_model.h"
 
+#include <cmath>
 #include <iostream>
 
 #include "compiler/codegen/interpret.h"
@@ -41,6 +42,21 @@ std::shared_ptr<KernelModel> open_model(const Mechanism& mech, const OpenOptions
   jo.verbose = opt.verbose;
   jo.cache_dir = opt.cache_dir;
   return jit_compile(ks, jo);
+}
+
+StaticModelInfo add_joint_ranges(StaticModelInfo info, const Mechanism& mech) {
+  bool ranged = false;
+  for (const Coordinate& c : mech.coords) ranged = ranged || c.has_range;
+  if (!ranged) return info;
+  const auto n = static_cast<Eigen::Index>(mech.coords.size());
+  info.q_lower = Eigen::VectorXd::Constant(n, -HUGE_VAL);
+  info.q_upper = Eigen::VectorXd::Constant(n, HUGE_VAL);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (mech.coords[i].has_range) {
+      info.q_lower[i] = mech.coords[i].range_lo;
+      info.q_upper[i] = mech.coords[i].range_hi;
+    }
+  return info;
 }
 
 }  // namespace sinew

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "compiler/pipeline.h"
+#include "runtime/analysis/static_model.h"
 
 namespace sinew {
 
@@ -39,5 +40,9 @@ std::shared_ptr<KernelModel> open_model(const std::string& spec_path,
                                         const OpenOptions& opt = {});
 // The same for a spec already loaded (load_mechanism(path, opt.compile.load)).
 std::shared_ptr<KernelModel> open_model(const Mechanism& mech, const OpenOptions& opt = {});
+
+// info with the spec's joint ranges (StaticModelInfo::q_lower / q_upper), which the ABI does
+// not carry; unchanged when no coordinate has a range.
+StaticModelInfo add_joint_ranges(StaticModelInfo info, const Mechanism& mech);
 
 }  // namespace sinew

@@ -37,7 +37,8 @@ LoadedModel load_model(const std::string& path, bool prefer_linked) {
   m.kernels = open_model(*m.mech, opt);
   // the static view is planar (its com is 2 x 1); spatial models go without it
   if (m.kernels->description().dim == 2)
-    m.statics = std::make_unique<StaticModel>(*m.kernels, static_model_info(*m.kernels));
+    m.statics = std::make_unique<StaticModel>(
+        *m.kernels, add_joint_ranges(static_model_info(*m.kernels), *m.mech));
   return m;
 }
 

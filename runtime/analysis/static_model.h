@@ -29,6 +29,10 @@ struct StaticModelInfo {
   // index in p of F_<cable> (inextensible) or active_<cable> (elastic); empty: found by
   // those names (hand-written models)
   std::vector<int> cable_params;
+  // The joints' ranges (the spec's `range:`), nq each, rad or m, -inf / +inf where a
+  // coordinate has none; empty: no ranges. The NLPs over q take them as bounds. The ABI does
+  // not carry them: add_joint_ranges (compiler/open_model.h) fills them from the spec.
+  Eigen::VectorXd q_lower, q_upper;
 };
 
 // The StaticModelInfo a generated model describes (KernelModel::description()).
