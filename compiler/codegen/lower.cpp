@@ -114,22 +114,9 @@ class Lowerer {
                     hash_double(n.imag().to_double())),
                 n.is_rational());
     } else if (is_a<GiNaC::add>(e)) {
-      // the sign that makes the term with the smallest key positive. Two terms can share a
-      // key with opposite signs (t - u with temporaries t, u of equal value): then the
-      // positive one decides, so that the choice does not follow GiNaC's term order.
-      std::vector<Canon> terms;
-      for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
-      size_t first = 0;
-      for (size_t i = 1; i < terms.size(); ++i)
-        if (terms[i].h < terms[first].h || (terms[i].h == terms[first].h && terms[i].s > 0))
-          first = i;
-
-      c.s = terms[first].s;
-      std::vector<std::uint64_t> keys;
-      for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
-      std::sort(keys.begin(), keys.end());
-      c.h = 4;
-      for (auto k : keys) c.h = mix(c.h, k);
+      // the sign that makes the term with the smallest key positive, over the terms that
+      // remain once pairs x - x are dropped; the key, over those terms too.
+      c = canon_sum(e);
     } else if (is_a<GiNaC::mul>(e)) {
       // |coefficient| * product of canonical factors; the signs multiply
       const std::uint64_t one = canon(GiNaC::ex(1)).h;
@@ -168,6 +155,37 @@ class Lowerer {
       c.h = mix(9, hash_string(str(e)));
     }
     canon_.emplace(e, c);
+    return c;
+  }
+
+  // C(sum). Two terms can share a key with opposite signs: x - x that GiNaC does not see,
+  // because one is a temporary holding the other, or because the same factor appears as
+  // (a - b) in one product and (b - a) in another (GiNaC normalises the sign of a sum factor
+  // on some paths only, and by its address-seeded term order). Such a pair adds nothing (it
+  // cancels in lower_add), so it must not take part in the choice of sign or in the key:
+  // its two members look the same whatever the sign of the sum, so letting them decide
+  // would leave the sign of the rest, and hence the key, to GiNaC's term order. What
+  // remains has one sign per key, so the choice follows from the value of the sum alone.
+  Canon canon_sum(const ex& e) {
+    std::vector<Canon> terms;
+    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
+    std::sort(terms.begin(), terms.end(),
+              [](const Canon& x, const Canon& y) { return x.h != y.h ? x.h < y.h : x.s < y.s; });
+    std::vector<Canon> kept;
+    for (size_t i = 0; i < terms.size();) {
+      size_t j = i, minus = 0;
+      while (j < terms.size() && terms[j].h == terms[i].h) minus += terms[j++].s < 0;
+      const size_t plus = j - i - minus, pairs = std::min(plus, minus);
+      for (size_t k = pairs; k < minus; ++k) kept.push_back({terms[i].h, -1});
+      for (size_t k = pairs; k < plus; ++k) kept.push_back({terms[i].h, 1});
+      i = j;
+    }
+    if (kept.empty()) return canon(ex(0));  // lower_add gives the constant 0 too
+    Canon c{4, kept.front().s};  // kept is sorted by key: front is the smallest
+    std::vector<std::uint64_t> keys;
+    for (Canon t : kept) keys.push_back(signed_key({t.h, t.s * c.s}));
+    std::sort(keys.begin(), keys.end());
+    for (auto k : keys) c.h = mix(c.h, k);
     return c;
   }
 
