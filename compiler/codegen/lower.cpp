@@ -114,8 +114,6 @@ class Lowerer {
                     hash_double(n.imag().to_double())),
                 n.is_rational());
     } else if (is_a<GiNaC::add>(e)) {
-      // the sign that makes the term with the smallest key positive, over the terms that
-      // remain once pairs x - x are dropped; the key, over those terms too.
       c = canon_sum(e);
     } else if (is_a<GiNaC::mul>(e)) {
       // |coefficient| * product of canonical factors; the signs multiply
@@ -158,32 +156,33 @@ class Lowerer {
     return c;
   }
 
-  // C(sum). Two terms can share a key with opposite signs: x - x that GiNaC does not see,
-  // because one is a temporary holding the other, or because the same factor appears as
-  // (a - b) in one product and (b - a) in another (GiNaC normalises the sign of a sum factor
-  // on some paths only, and by its address-seeded term order). Such a pair adds nothing (it
-  // cancels in lower_add), so it must not take part in the choice of sign or in the key:
-  // its two members look the same whatever the sign of the sum, so letting them decide
-  // would leave the sign of the rest, and hence the key, to GiNaC's term order. What
-  // remains has one sign per key, so the choice follows from the value of the sum alone.
+  // C(sum): the sign that makes the term with the smallest key positive. Two terms can share
+  // a key with opposite signs: x - x that GiNaC does not see, because one is a temporary
+  // holding the other, or because the same factor is (a - b) in one product and (b - a) in
+  // another (GiNaC normalises the sign of a sum factor only when its coefficients are exact,
+  // and by its address-seeded term order). Such a pair reads the same whatever the sign of
+  // the sum, so it must not choose the sign: that would leave the sign of the other terms,
+  // and with it the key, to GiNaC's term order. The sign comes from the smallest key whose
+  // terms do not cancel (their net count is not 0), and is + when all of them cancel. The
+  // key is over all terms; a pair contributes the same two signed keys either way.
   Canon canon_sum(const ex& e) {
     std::vector<Canon> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
     std::sort(terms.begin(), terms.end(),
-              [](const Canon& x, const Canon& y) { return x.h != y.h ? x.h < y.h : x.s < y.s; });
-    std::vector<Canon> kept;
+              [](const Canon& x, const Canon& y) { return x.h < y.h; });
+    Canon c{4, 1};
     for (size_t i = 0; i < terms.size();) {
-      size_t j = i, minus = 0;
-      while (j < terms.size() && terms[j].h == terms[i].h) minus += terms[j++].s < 0;
-      const size_t plus = j - i - minus, pairs = std::min(plus, minus);
-      for (size_t k = pairs; k < minus; ++k) kept.push_back({terms[i].h, -1});
-      for (size_t k = pairs; k < plus; ++k) kept.push_back({terms[i].h, 1});
+      size_t j = i;
+      int net = 0;
+      for (; j < terms.size() && terms[j].h == terms[i].h; ++j) net += terms[j].s;
+      if (net != 0) {
+        c.s = net > 0 ? 1 : -1;
+        break;
+      }
       i = j;
     }
-    if (kept.empty()) return canon(ex(0));  // lower_add gives the constant 0 too
-    Canon c{4, kept.front().s};  // kept is sorted by key: front is the smallest
     std::vector<std::uint64_t> keys;
-    for (Canon t : kept) keys.push_back(signed_key({t.h, t.s * c.s}));
+    for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
     std::sort(keys.begin(), keys.end());
     for (auto k : keys) c.h = mix(c.h, k);
     return c;
