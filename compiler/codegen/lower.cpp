@@ -168,8 +168,7 @@ class Lowerer {
   Canon canon_sum(const ex& e) {
     std::vector<Canon> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
-    std::sort(terms.begin(), terms.end(),
-              [](const Canon& x, const Canon& y) { return x.h < y.h; });
+    std::sort(terms.begin(), terms.end(), [](const Canon& x, const Canon& y) { return x.h < y.h; });
     Canon c{4, 1};
     for (size_t i = 0; i < terms.size();) {
       size_t j = i;
