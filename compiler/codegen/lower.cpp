@@ -114,22 +114,7 @@ class Lowerer {
                     hash_double(n.imag().to_double())),
                 n.is_rational());
     } else if (is_a<GiNaC::add>(e)) {
-      // the sign that makes the term with the smallest key positive. Two terms can share a
-      // key with opposite signs (t - u with temporaries t, u of equal value): then the
-      // positive one decides, so that the choice does not follow GiNaC's term order.
-      std::vector<Canon> terms;
-      for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
-      size_t first = 0;
-      for (size_t i = 1; i < terms.size(); ++i)
-        if (terms[i].h < terms[first].h || (terms[i].h == terms[first].h && terms[i].s > 0))
-          first = i;
-
-      c.s = terms[first].s;
-      std::vector<std::uint64_t> keys;
-      for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
-      std::sort(keys.begin(), keys.end());
-      c.h = 4;
-      for (auto k : keys) c.h = mix(c.h, k);
+      c = canon_sum(e);
     } else if (is_a<GiNaC::mul>(e)) {
       // |coefficient| * product of canonical factors; the signs multiply
       const std::uint64_t one = canon(GiNaC::ex(1)).h;
@@ -168,6 +153,37 @@ class Lowerer {
       c.h = mix(9, hash_string(str(e)));
     }
     canon_.emplace(e, c);
+    return c;
+  }
+
+  // C(sum): the sign that makes the term with the smallest key positive. Two terms can share
+  // a key with opposite signs: x - x that GiNaC does not see, because one is a temporary
+  // holding the other, or because the same factor is (a - b) in one product and (b - a) in
+  // another (GiNaC normalises the sign of a sum factor only when its coefficients are exact,
+  // and by its address-seeded term order). Such a pair reads the same whatever the sign of
+  // the sum, so it must not choose the sign: that would leave the sign of the other terms,
+  // and with it the key, to GiNaC's term order. The sign comes from the smallest key whose
+  // terms do not cancel (their net count is not 0), and is + when all of them cancel. The
+  // key is over all terms; a pair contributes the same two signed keys either way.
+  Canon canon_sum(const ex& e) {
+    std::vector<Canon> terms;
+    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
+    std::sort(terms.begin(), terms.end(), [](const Canon& x, const Canon& y) { return x.h < y.h; });
+    Canon c{4, 1};
+    for (size_t i = 0; i < terms.size();) {
+      size_t j = i;
+      int net = 0;
+      for (; j < terms.size() && terms[j].h == terms[i].h; ++j) net += terms[j].s;
+      if (net != 0) {
+        c.s = net > 0 ? 1 : -1;
+        break;
+      }
+      i = j;
+    }
+    std::vector<std::uint64_t> keys;
+    for (Canon t : terms) keys.push_back(signed_key({t.h, t.s * c.s}));
+    std::sort(keys.begin(), keys.end());
+    for (auto k : keys) c.h = mix(c.h, k);
     return c;
   }
 
