@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "examples/common/report_files.h"
+#include "examples/linear_motor/biarticular_heuristic.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
 #include "examples/linear_motor/paper_heuristic.h"
@@ -292,6 +293,23 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
               << "), C1 = " << std::setprecision(1) << results[static_cast<size_t>(best)].c1
               << " N (paper: 5, Ma, Mak, Mkh, 485 N)\n";
   std::cout << "design of all eight: " << std::setprecision(2) << seconds << " s\n";
+  // the paper's bi-articular heuristic (sec 5.3, Table 3) for architecture 3 on all of D
+  const linear_motor::BiarticularHeuristic bi = linear_motor::biarticular_heuristic(full);
+  std::cout << "\nBi-articular heuristic (the paper's sec 5.3, Table 3) for architecture 3 on D: "
+               "q_B = "
+            << std::setprecision(1) << bi.qB * kDeg << " deg (knee force " << bi.knee_force
+            << " N), r_ak ~ " << std::showpos << bi.ratio << std::noshowpos << " at q_a = "
+            << bi.qa_peak * kDeg << " deg, q_A = " << bi.qA * kDeg << " deg\n";
+  for (const auto& m : bi.result.motors)
+    std::cout << std::left << std::setw(6) << "3H" << std::setw(7)
+              << linear_motor::motor_name(m.motor) << std::setw(58) << format_params(m)
+              << std::right << std::setprecision(1) << std::setw(9) << m.c1
+              << std::setprecision(2) << std::setw(12) << m.c2 / 1e5 << "\n";
+  std::cout << std::left << std::setw(6) << "3H" << std::setw(7) << "total" << std::setw(58)
+            << "paper heuristic: C1 776.1 N, C2 6.4e5 N^2 s" << std::right
+            << std::setprecision(1) << std::setw(9) << bi.result.c1 << std::setprecision(2)
+            << std::setw(12) << bi.result.c2 / 1e5 << "\n";
+
   RedundantRun redundant;
   if (best >= 0) {
     redundant = design_redundant(fast, full, results);
@@ -336,6 +354,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       {"architectures", archs},
       {"heuristic", linear_motor::paper_heuristic_json()},
       {"seconds", seconds}};
+  result["heuristic"]["table3"] = linear_motor::biarticular_heuristic_json(bi);
   if (best >= 0) {
     nlohmann::json bm = nlohmann::json::array();
     for (int m : results[static_cast<size_t>(best)].arch.motors)
@@ -519,6 +538,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
            {"xlabel", "time along D (s)"},
            {"panels", panels}});
     }
+    for (const auto& f : linear_motor::biarticular_heuristic_figures(bi, full)) figures.push_back(f);
     std::ofstream csv(opt.out + "/architectures.csv");
     csv << "architecture,motors,C1_N,C2_N2s,lower_bound_N,above_bound_percent,paper_C1_N\n";
     for (const DesignResult& r : results)
