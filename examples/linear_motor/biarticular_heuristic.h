@@ -8,7 +8,8 @@
 //      takes that value at the ankle's torque peak;
 //   3. the mono-articular M_a designed as in sec 4.3 for Gamma_am = Gamma_a - r_ak Gamma_k with
 //      the exact r_ak (eq 25): the paper's d_Ba = 0.11 m and q_ABa from eq 21; M_h is the sec
-//      4.3 hip (d_Bh = 0.13 m, eq 21 at the hip's torque peak, the 190-350 deg branch).
+//      4.3 hip (d_Bh = 0.13 m, eq 21 at the hip's torque peak); each on the singularity-free
+//      branch that needs the smaller force over D.
 // The design is then evaluated with the complete model (eq 8) over all of D.
 #pragma once
 
