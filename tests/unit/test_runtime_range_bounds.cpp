@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "compiler/mechanism/resolve.h"
+#include "compiler/open_model.h"
 #include "examples/common/loaded_model.h"
 #include "runtime/analysis/closest_equilibrium.h"
 #include "tests/support/toy_models.h"
@@ -52,7 +53,7 @@ bodies:
   - {name: b, parent: a, joint: {name: q2, at: [0, 0.2]}, mass: 1, com: [0, 0.1], inertia: 0.01}
 )",
                                       "ranged.yaml");
-  const StaticModelInfo info = static_model_info(m);
+  const StaticModelInfo info = add_joint_ranges(StaticModelInfo{}, m);
   ASSERT_EQ(info.q_lower.size(), 2);
   EXPECT_EQ(info.q_lower[0], -0.5);
   EXPECT_EQ(info.q_upper[0], 1.5);
