@@ -28,6 +28,10 @@ int reproduce_linear_motor(const ReproduceOptions& opt);
 // repeatable half-steps, their monodromy, and the operating diagram over (T, alpha_m).
 int reproduce_vukobratovic(const ReproduceOptions& opt);
 
+// Aoustin & Hamon (2013), sections 4-5: optimal cyclic steps of the four-bar-knee biped and
+// its revolute-knee twin, and their criterion over speed.
+int reproduce_four_bar_biped(const ReproduceOptions& opt);
+
 // One entry per paper: `sinew reproduce NAME` and `reproduce all` (in this order) read this
 // table, so adding a paper is one entry here and its folder in examples/.
 struct Reproduction {

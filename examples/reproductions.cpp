@@ -13,6 +13,9 @@ const std::vector<Reproduction>& reproductions() {
       {"vukobratovic",
        "compensating-mass biped: repeatable half-steps, monodromy, operating diagram",
        reproduce_vukobratovic},
+      {"four-bar-biped",
+       "four-bar-knee biped: optimal cyclic steps, criterion against speed for both knees",
+       reproduce_four_bar_biped},
   };
   return table;
 }

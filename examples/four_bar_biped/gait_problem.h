@@ -1,0 +1,78 @@
+// The optimisation problem of one cyclic step (the paper's eqs 30-37) over the variables P of
+// parametrisation.h, with its exact first derivatives:
+//   minimise C_W = (1/d) int_0^T Gamma^T Gamma dt                                  (eq 31)
+//   subject to the speed v = d / T fixed by construction (T = d / v: no penalty; eq 32 is
+//   signed wrongly in the paper, docs/paper-errata.md), and
+//   equalities: foot 1's toe on the ground at the toe impact, foot 2's heel at (d, 0) at the
+//     heel impact;
+//   inequalities (<= 0): ground reactions in the friction cone (eq 35, normal = y), normal
+//     forces >= 0 at every held point (for the flat foot this is the ZMP inside the foot,
+//     eqs 11 and 37), impulses in the cone and with positive normal parts (eq 36, eq 17), the
+//     take-off velocity of the leaving point upward, no penetration of the free foot points,
+//     joint stops and the torque-velocity template (gait_config.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "examples/four_bar_biped/biped_kernels.h"
+#include "examples/four_bar_biped/gait_config.h"
+#include "examples/four_bar_biped/phases.h"
+#include "runtime/solvers/nlp.h"
+
+namespace sinew::biped {
+
+// One sample of the step, for the tables and figures.
+struct GaitSample {
+  double t = 0;
+  int phase = 0;  // 0 double support, 1 flat foot
+  Vec q, qd, qdd, u;
+  Vec ground;     // fx, fy of foot 1 then foot 2 (sum over its held points), N
+  double zmp = 0; // x of the centre of pressure of foot 1 relative to its ankle (flat foot), m
+};
+
+struct GaitImpact {
+  double t = 0;
+  std::string what;    // "toe impact of foot 1" ...
+  Vec q, qd_minus, qd_plus;
+  Vec impulse_foot1, impulse_foot2;  // x, y, N s
+  double takeoff_velocity = 0;       // vertical velocity of the leaving point after, m/s
+};
+
+struct GaitEvaluation {
+  double criterion = 0;           // C_W, N^2 m s (the paper's unit N^2 . m . s)
+  double phase_criterion[2] = {0, 0};  // (1/d) int over double support / flat foot
+  Vec grad;
+  Vec eq, in;                     // values
+  Mat Jeq, Jin;
+  std::vector<std::string> eq_names, in_names;
+  std::vector<GaitSample> samples;
+  std::vector<GaitImpact> impacts;
+  double T = 0, T_ds = 0, d = 0;
+};
+
+class GaitProblem {
+ public:
+  GaitProblem(const BipedKernels& biped, GaitConfig config);
+
+  // Throws std::runtime_error where the configuration cannot be closed (Newton).
+  GaitEvaluation evaluate(const Vec& P, bool derivatives, bool samples = false) const;
+  // The problem for solve_nlp (objective, equalities, inequalities, bounds).
+  NlpProblem nlp() const;
+  // A start: a symmetric, kinematically consistent step of length d with the feet on the
+  // ground where the phases need them (computed, not tuned).
+  Vec heuristic_start(double d) const;
+  const GaitConfig& config() const { return cfg_; }
+  const BipedKernels& biped() const { return b_; }
+  Vec lower() const;
+  Vec upper() const;
+
+ private:
+  const BipedKernels& b_;
+  GaitConfig cfg_;
+  PhaseConstraints ds_, ss_;
+  std::vector<ContactRow> impact1_held_, impact2_held_;
+  Vec guess_ds_, guess_ss_;  // dependent coordinates where Newton starts
+};
+
+}  // namespace sinew::biped

@@ -1,0 +1,90 @@
+// The gait optimisation's derivatives (examples/four_bar_biped/): the criterion's gradient
+// and the Jacobians of the equality and inequality constraints, carried through the kernels
+// by the chain rule, against central differences of the whole problem at random P around the
+// heuristic start; and the Hermite segments against their defining conditions.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "examples/four_bar_biped/biped_kernels.h"
+#include "examples/four_bar_biped/gait_problem.h"
+#include "examples/four_bar_biped/parametrisation.h"
+
+namespace sinew::biped {
+namespace {
+
+TEST(BipedGaitHermite, EndConditionsAndPartials) {
+  const double q0 = 0.3, v0 = -1.2, q1 = -0.1, v1 = 0.7, h = 0.4;
+  const Hermite a = hermite(0, q0, v0, q1, v1, h), b = hermite(1, q0, v0, q1, v1, h);
+  EXPECT_NEAR(a.q, q0, 1e-15);
+  EXPECT_NEAR(a.qd, v0, 1e-14);
+  EXPECT_NEAR(b.q, q1, 1e-15);
+  EXPECT_NEAR(b.qd, v1, 1e-14);
+  // partials against central differences at an interior point
+  const double x[5] = {q0, v0, q1, v1, h};
+  for (int j = 0; j < 5; ++j) {
+    double p[5], m[5];
+    for (int i = 0; i < 5; ++i) p[i] = m[i] = x[i];
+    p[j] += 1e-6;
+    m[j] -= 1e-6;
+    const Hermite hp = hermite(0.37, p[0], p[1], p[2], p[3], p[4]);
+    const Hermite hm = hermite(0.37, m[0], m[1], m[2], m[3], m[4]);
+    const Hermite h0 = hermite(0.37, q0, v0, q1, v1, h);
+    EXPECT_NEAR(h0.d(0, j), (hp.q - hm.q) / 2e-6, 1e-7);
+    EXPECT_NEAR(h0.d(1, j), (hp.qd - hm.qd) / 2e-6, 1e-6);
+    EXPECT_NEAR(h0.d(2, j), (hp.qdd - hm.qdd) / 2e-6, 1e-5);
+  }
+  Eigen::VectorXd n, w;
+  gauss_legendre(6, n, w);
+  double s = 0;
+  for (int i = 0; i < 6; ++i) s += w[i] * std::pow(n[i], 11);  // exact to degree 11
+  EXPECT_NEAR(s, 1.0 / 12, 1e-14);
+}
+
+void check_derivatives(const std::string& spec) {
+  const BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/" + spec);
+  GaitConfig cfg;
+  cfg.nodes = 3;  // fewer samples: the same code paths, a quicker test
+  const GaitProblem prob(b, cfg);
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 2; ++trial) {
+    Vec P = prob.heuristic_start(0.4);
+    for (int i = 0; i < P.size(); ++i) P[i] += (i < 2 ? 0.01 : 0.03) * u(rng);
+    const GaitEvaluation e = prob.evaluate(P, true);
+    const double h = 1e-6;
+    Vec fd_grad(P.size());
+    Mat fd_eq(e.eq.size(), P.size()), fd_in(e.in.size(), P.size());
+    for (int j = 0; j < P.size(); ++j) {
+      Vec a = P, c = P;
+      a[j] += h;
+      c[j] -= h;
+      const GaitEvaluation ea = prob.evaluate(a, false), ec = prob.evaluate(c, false);
+      fd_grad[j] = (ea.criterion - ec.criterion) / (2 * h);
+      fd_eq.col(j) = (ea.eq - ec.eq) / (2 * h);
+      fd_in.col(j) = (ea.in - ec.in) / (2 * h);
+    }
+    const double gs = 1 + fd_grad.cwiseAbs().maxCoeff();
+    EXPECT_LE((e.grad - fd_grad).cwiseAbs().maxCoeff(), 1e-5 * gs)
+        << spec << " trial " << trial << "\nexact " << e.grad.transpose() << "\nfd    "
+        << fd_grad.transpose();
+    EXPECT_LE((e.Jeq - fd_eq).cwiseAbs().maxCoeff(), 1e-5 * (1 + fd_eq.cwiseAbs().maxCoeff()))
+        << spec;
+    Eigen::Index r, c;
+    const double err = (e.Jin - fd_in).cwiseAbs().maxCoeff(&r, &c);
+    EXPECT_LE(err, 1e-5 * (1 + fd_in.cwiseAbs().maxCoeff()))
+        << spec << ": inequality row " << r << " column " << c << " exact " << e.Jin(r, c)
+        << " fd " << fd_in(r, c);
+  }
+}
+
+TEST(BipedGaitDerivatives, RevoluteKneeAgainstDifferences) {
+  check_derivatives("specs/revolute_knee_biped.yaml");
+}
+
+TEST(BipedGaitDerivatives, FourBarKneeAgainstDifferences) {
+  check_derivatives("specs/four_bar_biped.yaml");
+}
+
+}  // namespace
+}  // namespace sinew::biped
