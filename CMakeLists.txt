@@ -31,6 +31,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # the gait optimisation (examples/four_bar_biped)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -93,7 +94,7 @@ target_link_libraries(sinew_generated PUBLIC sinew_runtime)
 file(GLOB_RECURSE SINEW_EXAMPLES_SRC CONFIGURE_DEPENDS examples/*.cpp)
 add_library(sinew_examples STATIC ${SINEW_EXAMPLES_SRC})
 target_compile_options(sinew_examples PRIVATE ${SINEW_WARNINGS})
-target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated)
+target_link_libraries(sinew_examples PUBLIC sinew_compiler sinew_generated PkgConfig::IPOPT)
 sinew_precompile(sinew_examples <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
                  ${SINEW_STD_HEADERS})
 

@@ -13,6 +13,7 @@ namespace sinew::biped {
 namespace {
 
 constexpr int nP = Layout::size;
+constexpr double kObjectiveScale = 1e4;  // N^2 m s
 
 // Rows of g(P) <= 0 (or = 0) with their gradients, and names for the reports.
 struct Rows {
@@ -393,10 +394,11 @@ NlpProblem GaitProblem::nlp() const {
   const GaitEvaluation probe = evaluate(heuristic_start(0.4), true);
   NlpProblem p;
   p.n = nP;
+  // SLSQP is not scale-free: the criterion is passed in units of kObjectiveScale
   p.objective = [at](const Vec& x, Vec* g) {
     const GaitEvaluation& e = at(x);
-    if (g) *g = e.grad;
-    return e.criterion;
+    if (g) *g = e.grad / kObjectiveScale;
+    return e.criterion / kObjectiveScale;
   };
   p.n_eq = static_cast<int>(probe.eq.size());
   p.equality = [at](const Vec& x, Vec& c, Mat* J) {
@@ -463,10 +465,8 @@ Vec GaitProblem::heuristic_start(double d) const {
     }
     return s.q;
   };
-  // end of the double support: foot 2 on its toe behind, heel up
-  const Vec qds = pose(0.25, -0.6, -0.3, -0.5, l2.toe, b_.foot_length() - d, -0.2);
   // end of the step: foot 2 on its heel at d, toe up
-  const Vec qss = pose(-0.25, -0.3, 0.45, -0.4, l2.heel, d, 0.15);
+  const Vec qss = pose(-0.3, -0.15, 0.3, -0.2, l2.heel, d, 0.15);
   // start of the step: qss with the legs swapped
   Vec q0 = qss;
   auto sw = [&](int a, int c) { std::swap(q0[a], q0[c]); };
@@ -474,13 +474,17 @@ Vec GaitProblem::heuristic_start(double d) const {
   sw(l1.knee, l2.knee);
   sw(l1.ankle, l2.ankle);
   for (size_t i = 0; i < l1.passive.size(); ++i) sw(l1.passive[i], l2.passive[i]);
+  // end of the double support: close to its start (a double support is short), foot 1
+  // flattened, foot 2 on its toe behind with its heel up
+  const Vec qds = pose(q0[l1.hip] - 0.05, q0[l1.knee] / ks, q0[l2.hip], q0[l2.knee] / ks, l2.toe,
+                       b_.foot_length() - d, -0.1);
   Vec P(nP);
   P[Layout::d] = d;
   P[Layout::T_ds] = Tds;
   for (int i = 0; i < Layout::n_ds; ++i) {
     const int c = ds_.independent[static_cast<size_t>(i)];
     P[Layout::q_ds + i] = qds[c];
-    P[Layout::qd_ds + i] = (qds[c] - q0[c]) / Tds * 0.5;
+    P[Layout::qd_ds + i] = (qds[c] - q0[c]) / Tds;
   }
   for (int i = 0; i < Layout::n_ss; ++i) {
     const int c = ss_.independent[static_cast<size_t>(i)];

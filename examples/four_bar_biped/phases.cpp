@@ -8,6 +8,8 @@ namespace sinew::biped {
 
 namespace {
 
+constexpr double kForceWeight = 1e-4;
+
 Mat columns(const Mat& J, const std::vector<int>& idx) {
   Mat out(J.rows(), static_cast<Eigen::Index>(idx.size()));
   for (size_t i = 0; i < idx.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = J.col(idx[i]);
@@ -97,6 +99,10 @@ Efforts inverse_dynamics(const BipedKernels& b, const std::vector<ContactRow>& h
                  b.bias_dqd(s.q, s.qd) * s.Jqd + M * s.Jqdd;
   Mat K = Mat::Zero(nz + n, nz + n);
   K.topLeftCorner(na, na).setIdentity();
+  // a small weight on the constraint forces: where the torques alone leave the internal force
+  // between two held feet free (double support), u^T u would buy tiny torque savings with
+  // huge squeezing forces; kForceWeight (N m / N)^2 makes 100 N cost what 1 N m does
+  K.block(na, na, k, k).diagonal().setConstant(kForceWeight);
   K.topRightCorner(nz, n) = A.transpose();
   K.bottomLeftCorner(n, nz) = A;
   Vec rhs = Vec::Zero(nz + n);

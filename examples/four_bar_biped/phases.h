@@ -9,8 +9,9 @@
 //    theorem.
 //  - Inverse dynamics: B u + J^T lambda = M qdd + h with J the loop and held rows. When the
 //    unknowns are redundant (double support: 6 torques + 8 constraint forces, 13 equations)
-//    the torques of least u^T u are taken (the criterion's own measure), from the KKT system
-//    [[W, A^T], [A, 0]] with W = diag(1 on u, 0 on lambda).
+//    the efforts of least u^T u + 1e-4 lambda^T lambda are taken (the criterion's own measure,
+//    and a small weight that keeps the internal force between the feet bounded), from the KKT
+//    system [[W, A^T], [A, 0]] with W = diag(1 on u, 1e-4 on lambda).
 //  - Impacts: plastic and without slip (the paper's eqs 12-16): M (qd+ - qd-) = J^T i,
 //    J qd+ = 0 with J the loops and the rows held after the impact.
 #pragma once

@@ -19,6 +19,7 @@
 #include "examples/common/loaded_model.h"
 #include "examples/common/report_files.h"
 #include "examples/four_bar_biped/gait_problem.h"
+#include "examples/four_bar_biped/ipopt_solve.h"
 #include "examples/four_bar_biped/parametrisation.h"
 #include "examples/reproduce.h"
 #include "runtime/parallel_for.h"
@@ -37,7 +38,7 @@ struct StepResult {
   double speed_kmh = 0;
   bool success = false;
   std::string status;
-  int evaluations = 0;
+  int evaluations = 0, iterations = 0;
   double violation = 0;
   double criterion = std::nan(""), foot_angle_end = std::nan("");
   double share[3] = {0, 0, 0}, durations[3] = {0, 0, 0};
@@ -52,6 +53,13 @@ StepResult optimise(const biped::BipedKernels& b, double kmh, double friction) {
   const GaitProblem prob(b, cfg);
   StepResult r;
   r.speed_kmh = kmh;
+  if (std::getenv("DEVQUICK")) {
+    const GaitEvaluation e0 = prob.evaluate(prob.heuristic_start(0.25 + 0.05 * kmh), false, true);
+    std::cerr << "start C_W " << e0.criterion << "\n";
+    for (const auto& smp : e0.samples) std::cerr << smp.t << " ph " << smp.phase << " u " << smp.u.transpose() << " | q " << smp.q.transpose() << " | F " << smp.ground.transpose() << "\n";
+    for (const auto& im : e0.impacts) std::cerr << im.what << " qd- " << im.qd_minus.transpose() << "\n qd+ " << im.qd_plus.transpose() << "\n";
+    for (int i = 0; i < e0.in.size(); ++i) if (e0.in[i] > 1) std::cerr << e0.in_names[i] << " " << e0.in[i] << "\n";
+  }
   if (std::getenv("DEVFD")) {
     Eigen::VectorXd P = prob.heuristic_start(0.25 + 0.05 * kmh);
     const GaitEvaluation e = prob.evaluate(P, true);
@@ -67,14 +75,10 @@ StepResult optimise(const biped::BipedKernels& b, double kmh, double friction) {
                 << " at row " << rr << " (" << fin[rr] << ")\n";
     }
   }
-  NlpOptions o;
-  o.constraint_tol = 1e-7;
-  o.max_evaluations = 400;
-  o.ftol_rel = 1e-10;
-  o.xtol_rel = 1e-8;
-  const NlpResult res = solve_nlp(prob.nlp(), prob.heuristic_start(0.25 + 0.05 * kmh), o);
+  const biped::IpoptResult res = biped::solve_ipopt(prob.nlp(), prob.heuristic_start(0.25 + 0.05 * kmh));
   r.success = res.success;
-  r.status = res.message;
+  r.status = res.status;
+  r.iterations = res.iterations;
   r.evaluations = res.evaluations;
   r.violation = res.constraint_violation;
   r.P = res.x;

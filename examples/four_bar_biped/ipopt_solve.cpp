@@ -1,0 +1,184 @@
+#include "examples/four_bar_biped/ipopt_solve.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+namespace sinew::biped {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class GaitTnlp : public Ipopt::TNLP {
+ public:
+  GaitTnlp(const NlpProblem& p, const Eigen::VectorXd& x0, IpoptResult& out)
+      : p_(p), x0_(x0), out_(out) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = p_.n;
+    m = p_.n_eq + p_.n_ineq;
+    nnz_jac = n * m;
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl,
+                       Number* gu) override {
+    for (Index i = 0; i < n; ++i) {
+      xl[i] = p_.lower.size() ? std::max(p_.lower[i], -2e19) : -2e19;
+      xu[i] = p_.upper.size() ? std::min(p_.upper[i], 2e19) : 2e19;
+    }
+    for (Index j = 0; j < m; ++j) {
+      gl[j] = j < p_.n_eq ? 0 : -2e19;
+      gu[j] = 0;
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    if (init_x)
+      for (Index i = 0; i < n; ++i) x[i] = x0_[i];
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    return guard([&] {
+      ++out_.evaluations;
+      f = p_.objective(Eigen::Map<const Eigen::VectorXd>(x, n), nullptr);
+    });
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    return guard([&] {
+      Eigen::VectorXd gr(n);
+      p_.objective(Eigen::Map<const Eigen::VectorXd>(x, n), &gr);
+      std::copy(gr.data(), gr.data() + n, g);
+    });
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return guard([&] {
+      const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+      Eigen::VectorXd c;
+      if (p_.n_eq) {
+        c.resize(p_.n_eq);
+        p_.equality(xv, c, nullptr);
+        std::copy(c.data(), c.data() + p_.n_eq, g);
+      }
+      if (p_.n_ineq) {
+        c.resize(p_.n_ineq);
+        p_.inequality(xv, c, nullptr);
+        std::copy(c.data(), c.data() + p_.n_ineq, g + p_.n_eq);
+      }
+      (void)m;
+    });
+  }
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (!values) {
+      for (Index r = 0, k = 0; r < m; ++r)
+        for (Index c = 0; c < n; ++c, ++k) {
+          iRow[k] = r;
+          jCol[k] = c;
+        }
+      return true;
+    }
+    return guard([&] {
+      const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+      Eigen::VectorXd c;
+      Eigen::MatrixXd J;
+      Index k = 0;
+      auto put = [&](int rows) {
+        for (Index r = 0; r < rows; ++r)
+          for (Index col = 0; col < n; ++col) values[k++] = J(r, col);
+      };
+      if (p_.n_eq) {
+        c.resize(p_.n_eq);
+        J.resize(p_.n_eq, n);
+        p_.equality(xv, c, &J);
+        put(p_.n_eq);
+      }
+      if (p_.n_ineq) {
+        c.resize(p_.n_ineq);
+        J.resize(p_.n_ineq, n);
+        p_.inequality(xv, c, &J);
+        put(p_.n_ineq);
+      }
+    });
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number* g, const Number*, Number obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    out_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
+    out_.objective = obj;
+    double viol = 0;
+    for (Index j = 0; j < m; ++j) viol = std::max(viol, j < p_.n_eq ? std::abs(g[j]) : g[j]);
+    out_.constraint_violation = std::max(viol, 0.0);
+    status_ = status;
+  }
+  Ipopt::SolverReturn status() const { return status_; }
+
+ private:
+  template <class F>
+  bool guard(F&& f) {
+    try {
+      f();
+      return true;
+    } catch (const std::exception&) {
+      return false;  // IPOPT then cuts the step back
+    }
+  }
+  const NlpProblem& p_;
+  Eigen::VectorXd x0_;
+  IpoptResult& out_;
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+};
+
+const char* status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "failed";
+  }
+}
+
+}  // namespace
+
+IpoptResult solve_ipopt(const NlpProblem& problem, const Eigen::VectorXd& x0,
+                        const IpoptOptions& opt) {
+  IpoptResult out;
+  out.x = x0;
+  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, x0, out);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetNumericValue("tol", opt.tol);
+  app->Options()->SetNumericValue("constr_viol_tol", opt.constraint_tol);
+  app->Options()->SetIntegerValue("max_iter", opt.max_iterations);
+  Ipopt::ApplicationReturnStatus st = app->Initialize();
+  if (st == Ipopt::Solve_Succeeded) st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+  if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+  out.success = (st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level) &&
+                out.constraint_violation <= 10 * opt.constraint_tol;
+  std::ostringstream s;
+  s << "IPOPT: " << status_name(st) << ", " << out.iterations << " iterations, max violation "
+    << out.constraint_violation;
+  out.status = s.str();
+  return out;
+}
+
+}  // namespace sinew::biped
