@@ -1,8 +1,6 @@
 #include "examples/four_bar_biped/gait_problem.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <memory>
 #include <stdexcept>
 

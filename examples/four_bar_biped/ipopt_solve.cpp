@@ -169,6 +169,9 @@ IpoptResult solve_ipopt(const NlpProblem& problem, const Eigen::VectorXd& x0,
   app->Options()->SetNumericValue("tol", opt.tol);
   app->Options()->SetNumericValue("constr_viol_tol", opt.constraint_tol);
   app->Options()->SetIntegerValue("max_iter", opt.max_iterations);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+  app->Options()->SetIntegerValue("acceptable_iter", 10);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", opt.constraint_tol);
   Ipopt::ApplicationReturnStatus st = app->Initialize();
   if (st == Ipopt::Solve_Succeeded) st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();

@@ -15,7 +15,7 @@ namespace sinew::biped {
 struct IpoptOptions {
   double tol = 1e-6;              // IPOPT's tol (scaled KKT error)
   double constraint_tol = 1e-6;   // constr_viol_tol, in the units of the constraint rows
-  int max_iterations = 300;
+  int max_iterations = 1000;
 };
 
 struct IpoptResult {

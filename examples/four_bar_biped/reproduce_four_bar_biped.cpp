@@ -9,7 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <map>
-#include <mutex>
+#include <sstream>
 #include <cmath>
 #include <cstdlib>
 
@@ -21,8 +21,8 @@
 #include "examples/four_bar_biped/gait_problem.h"
 #include "examples/four_bar_biped/ipopt_solve.h"
 #include "examples/four_bar_biped/parametrisation.h"
+#include "examples/four_bar_biped/stored_steps.h"
 #include "examples/reproduce.h"
-#include "runtime/parallel_for.h"
 
 namespace sinew {
 
@@ -33,6 +33,9 @@ using biped::GaitEvaluation;
 using biped::GaitProblem;
 
 constexpr double kDeg = 180 / M_PI;
+
+struct StepResult;
+nlohmann::json ev_count(const std::vector<StepResult>& res);
 
 struct StepResult {
   double speed_kmh = 0;
@@ -46,36 +49,19 @@ struct StepResult {
   GaitEvaluation ev;
 };
 
-StepResult optimise(const biped::BipedKernels& b, double kmh, double friction) {
+// start: P to start from (empty: the heuristic start)
+StepResult optimise(const biped::BipedKernels& b, double kmh, double friction, int max_iterations,
+                    const Eigen::VectorXd& start) {
   GaitConfig cfg;
   cfg.speed = kmh / 3.6;
   cfg.friction = friction;
   const GaitProblem prob(b, cfg);
   StepResult r;
   r.speed_kmh = kmh;
-  if (std::getenv("DEVQUICK")) {
-    const GaitEvaluation e0 = prob.evaluate(prob.heuristic_start(0.25 + 0.05 * kmh), false, true);
-    std::cerr << "start C_W " << e0.criterion << "\n";
-    for (const auto& smp : e0.samples) std::cerr << smp.t << " ph " << smp.phase << " u " << smp.u.transpose() << " | q " << smp.q.transpose() << " | F " << smp.ground.transpose() << "\n";
-    for (const auto& im : e0.impacts) std::cerr << im.what << " qd- " << im.qd_minus.transpose() << "\n qd+ " << im.qd_plus.transpose() << "\n";
-    for (int i = 0; i < e0.in.size(); ++i) if (e0.in[i] > 1) std::cerr << e0.in_names[i] << " " << e0.in[i] << "\n";
-  }
-  if (std::getenv("DEVFD")) {
-    Eigen::VectorXd P = prob.heuristic_start(0.25 + 0.05 * kmh);
-    const GaitEvaluation e = prob.evaluate(P, true);
-    for (int j = 0; j < P.size(); ++j) {
-      Eigen::VectorXd a = P, c = P;
-      a[j] += 1e-6; c[j] -= 1e-6;
-      const GaitEvaluation ea = prob.evaluate(a, false), ec = prob.evaluate(c, false);
-      Eigen::VectorXd fin = (ea.in - ec.in) / 2e-6, feq = (ea.eq - ec.eq) / 2e-6;
-      Eigen::Index rr;
-      const double err = (fin - e.Jin.col(j)).cwiseAbs().maxCoeff(&rr);
-      std::cerr << "col " << j << " grad " << e.grad[j] << " fd " << (ea.criterion - ec.criterion) / 2e-6
-                << " eq err " << (feq - e.Jeq.col(j)).cwiseAbs().maxCoeff() << " in err " << err
-                << " at row " << rr << " (" << fin[rr] << ")\n";
-    }
-  }
-  const biped::IpoptResult res = biped::solve_ipopt(prob.nlp(), prob.heuristic_start(0.25 + 0.05 * kmh));
+  biped::IpoptOptions io;
+  io.max_iterations = max_iterations;
+  const biped::IpoptResult res = biped::solve_ipopt(
+      prob.nlp(), start.size() ? start : prob.heuristic_start(0.25 + 0.05 * kmh), io);
   r.success = res.success;
   r.status = res.status;
   r.iterations = res.iterations;
@@ -97,6 +83,12 @@ StepResult optimise(const biped::BipedKernels& b, double kmh, double friction) {
     r.status += std::string("; evaluation failed: ") + e.what();
   }
   return r;
+}
+
+nlohmann::json ev_count(const std::vector<StepResult>& res) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const StepResult& r : res) a.push_back(r.evaluations);
+  return a;
 }
 
 void write_csv(const std::string& path, const biped::BipedKernels& b, const StepResult& r) {
@@ -133,11 +125,18 @@ void write_csv(const std::string& path, const biped::BipedKernels& b, const Step
 int reproduce_four_bar_biped(const ReproduceOptions& opt) {
   const std::vector<std::pair<std::string, std::string>> knees = {
       {"four_bar", "specs/four_bar_biped.yaml"}, {"revolute", "specs/revolute_knee_biped.yaml"}};
+  // quick (ReproduceOptions::quick, or SINEW_REPRODUCE_QUICK set, which `reproduce all` in
+  // the test suite sets): 2.2 km/h only, a few iterations from the stored optimum
+  const bool quick = opt.quick || std::getenv("SINEW_REPRODUCE_QUICK");
   std::vector<double> speeds;
-  if (opt.quick || std::getenv("DEVQUICK"))
+  if (quick)
     speeds = {2.2};
   else
-    for (int i = 0; i <= 12; ++i) speeds.push_back(1.0 + 0.25 * i);
+    for (int i = 0; i <= 12; ++i) {
+      speeds.push_back(1.0 + 0.25 * i);
+      if (i == 4) speeds.push_back(2.2);  // the paper's speed of Fig. 5
+    }
+  const int max_iterations = quick ? 5 : 300;
   const double friction = GaitConfig().friction;
   nlohmann::json result = {{"paper", "four-bar-biped"},
                            {"speeds", speeds},
@@ -145,22 +144,28 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
                            {"toe_phase", false},
                            {"paper_criterion_2_2", 1350.0}};
   std::map<std::string, std::vector<StepResult>> all;
-  std::mutex print;
+  std::map<std::string, std::unique_ptr<biped::BipedKernels>> kernels;
   for (const auto& [knee, spec] : knees) {
-    const biped::BipedKernels b(data_file(spec));
+    kernels[knee] = std::make_unique<biped::BipedKernels>(data_file(spec));
+    const biped::BipedKernels& b = *kernels[knee];
     std::vector<StepResult> res(speeds.size());
-    parallel_for(speeds.size(), 2, [&](size_t i) {
-      res[i] = optimise(b, speeds[i], friction);
-      std::lock_guard<std::mutex> lock(print);
+    // One speed after the other, each started from the previous speed's step (continuation):
+    // IPOPT's sequential MUMPS (Debian's libmumps-seq) is not thread-safe, so the speeds cannot
+    // run on threads of one process.
+    for (size_t i = 0; i < speeds.size(); ++i) {
+      Eigen::VectorXd start = std::abs(speeds[i] - 2.2) < 1e-9 ? biped::stored_step(knee)
+                                                                 : Eigen::VectorXd();
+      if (!start.size() && i > 0 && std::isfinite(res[i - 1].criterion)) start = res[i - 1].P;
+      res[i] = optimise(b, speeds[i], friction, max_iterations, start);
       std::cerr << knee << " " << speeds[i] << " km/h: C_W " << res[i].criterion << ", "
                 << res[i].status << "\n";
-    });
+    }
     nlohmann::json k = {{"spec", spec}};
     nlohmann::json cw = nlohmann::json::array(), fa = nlohmann::json::array(),
                    sh = nlohmann::json::array(), du = nlohmann::json::array(),
                    st = nlohmann::json::array(), ok = nlohmann::json::array(),
                    it = nlohmann::json::array(), vi = nlohmann::json::array(),
-                   dl = nlohmann::json::array();
+                   dl = nlohmann::json::array(), pp = nlohmann::json::array();
     for (const StepResult& r : res) {
       cw.push_back(r.criterion);
       fa.push_back(r.foot_angle_end);
@@ -168,9 +173,10 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       du.push_back({r.durations[0], r.durations[1], r.durations[2]});
       st.push_back(r.status);
       ok.push_back(r.success);
-      it.push_back(r.evaluations);
+      it.push_back(r.iterations);
       vi.push_back(r.violation);
       dl.push_back(r.ev.d);
+      pp.push_back(std::vector<double>(r.P.data(), r.P.data() + r.P.size()));
     }
     k["C_W"] = cw;
     k["foot_angle_end"] = fa;
@@ -178,9 +184,11 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     k["phase_durations"] = du;
     k["status"] = st;
     k["converged"] = ok;
-    k["evaluations"] = it;
+    k["evaluations"] = ev_count(res);
     k["constraint_violation"] = vi;
     k["step_length"] = dl;
+    k["iterations"] = it;
+    k["P"] = pp;
     result[knee] = k;
     if (!opt.out.empty()) {
       std::filesystem::create_directories(opt.out);
@@ -213,6 +221,99 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
   }
   std::cout << "paper (with the toe sub-phase), 2.2 km/h, four-bar: C = 1350 N^2 m s\n";
   if (!opt.json.empty() && !write_json_file(opt.json, result)) return 1;
+  if (!opt.out.empty()) {
+    nlohmann::json figures = nlohmann::json::array();
+    auto curve = [](const std::vector<double>& x, const std::vector<double>& y,
+                    const std::string& label, const std::string& style = "line") {
+      nlohmann::json yy = nlohmann::json::array();
+      for (double v : y) yy.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+      return nlohmann::json{{"x", x}, {"y", yy}, {"label", label}, {"style", style}};
+    };
+    if (speeds.size() > 1) {
+      std::vector<double> c4, cr, ds4, ss4, dsr, ssr;
+      for (size_t i = 0; i < speeds.size(); ++i) {
+        c4.push_back(all["four_bar"][i].criterion);
+        cr.push_back(all["revolute"][i].criterion);
+        ds4.push_back(all["four_bar"][i].durations[0]);
+        ss4.push_back(all["four_bar"][i].durations[1]);
+        dsr.push_back(all["revolute"][i].durations[0]);
+        ssr.push_back(all["revolute"][i].durations[1]);
+      }
+      figures.push_back(
+          {{"id", "fig06_criterion_speed"},
+           {"kind", "curves"},
+           {"title", "Optimal criterion C_W against speed (no toe sub-phase)"},
+           {"xlabel", "speed (km/h)"},
+           {"panels",
+            {{{"ylabel", "C_W (N^2 m s)"},
+              {"series", {curve(speeds, c4, "four-bar knee", "dashed"), curve(speeds, cr, "revolute knee")}},
+              {"markers", {{{"x", 2.2}, {"y", 1350.0}, {"label", "paper, four-bar, 2.2 km/h"}}}}}}}});
+      figures.push_back(
+          {{"id", "fig10_phase_durations"},
+           {"kind", "curves"},
+           {"title", "Phase durations against speed"},
+           {"xlabel", "speed (km/h)"},
+           {"panels",
+            {{{"ylabel", "double support (s)"},
+              {"series", {curve(speeds, ds4, "four-bar", "dashed"), curve(speeds, dsr, "revolute")}}},
+             {{"ylabel", "flat foot (s)"},
+              {"series", {curve(speeds, ss4, "four-bar", "dashed"), curve(speeds, ssr, "revolute")}}}}}});
+    }
+    for (const auto& [knee, spec] : knees) {
+      size_t i22 = 0;
+      for (size_t i = 0; i < speeds.size(); ++i)
+        if (std::abs(speeds[i] - 2.2) < 1e-9) i22 = i;
+      const StepResult& r = all[knee][i22];
+      if (r.ev.samples.empty()) continue;
+      const LoadedModel m = load_model(data_file(spec));
+      const Eigen::VectorXd p = m.defaults();
+      nlohmann::json poses = nlohmann::json::array();
+      for (size_t k = 0; k < r.ev.samples.size(); k += 3) {
+        std::ostringstream lab;
+        lab << std::fixed << std::setprecision(2) << "t = " << r.ev.samples[k].t << " s";
+        poses.push_back(pose_json(m, r.ev.samples[k].q, p, lab.str()));
+      }
+      figures.push_back({{"id", "fig05_stick_" + knee},
+                         {"kind", "poses"},
+                         {"layout", "grid"},
+                         {"title", "One step at 2.2 km/h, " + knee + " knee: C_W = " +
+                                       std::to_string(static_cast<int>(std::round(r.criterion))) +
+                                       " N^2 m s"},
+                         {"poses", poses}});
+      std::vector<double> t, zmp, fn, ft, u[6];
+      for (const biped::GaitSample& g : r.ev.samples) {
+        t.push_back(g.t);
+        zmp.push_back(g.zmp);
+        fn.push_back(g.ground[1] + g.ground[3]);
+        ft.push_back(std::abs(g.ground[0]) / std::max(1e-9, g.ground[1]));
+        for (int j = 0; j < 6; ++j) u[j].push_back(g.u[j]);
+      }
+      const biped::BipedKernels& bk = *kernels.at(knee);
+      nlohmann::json useries = nlohmann::json::array();
+      for (int j = 0; j < 6; ++j) useries.push_back(curve(t, u[j], bk.q_names()[bk.actuated()[j]]));
+      const GaitConfig cfg;
+      figures.push_back(
+          {{"id", "step_" + knee + "_2.2"},
+           {"kind", "curves"},
+           {"title", "Step at 2.2 km/h, " + knee + " knee (double support to " +
+                         std::to_string(r.ev.T_ds).substr(0, 5) + " s, then flat foot)"},
+           {"xlabel", "t (s)"},
+           {"panels",
+            {{{"ylabel", "torque (N m)"}, {"series", useries}, {"legend", "outside"},
+              {"hlines", {cfg.torque_max, -cfg.torque_max}}},
+             {{"ylabel", "CoP x (m)"}, {"series", {curve(t, zmp, "centre of pressure")}},
+              {"hlines", {0.0, bk.foot_length()}}},
+             {{"ylabel", "normal force (N)"}, {"series", {curve(t, fn, "sum over the feet")}},
+              {"hlines", {0.0}}},
+             {{"ylabel", "|fx| / fy, foot 1"}, {"series", {curve(t, ft, "foot 1")}},
+              {"hlines", {friction}}}}}});
+    }
+    if (!write_figures(opt.out, "four-bar-biped",
+                       "Aoustin & Hamon, Human like trajectory generation for a biped robot with "
+                       "a four-bar linkage for the knees (2013)",
+                       figures, opt.plots))
+      return 1;
+  }
   return 0;
 }
 

@@ -108,10 +108,13 @@ TEST(ReproduceFourBar, KneeRangeIcrAndTransmission) {
 // the README's main job: every paper, each to OUT/<paper>.json and OUT/<paper>/
 TEST(ReproduceAll, WritesEveryPaper) {
   const std::string out = std::string(SINEW_BINARY_DIR) + "/reproduce_all";
-  const std::string cmd = std::string(SINEW_SINEW_EXE) + " reproduce all --no-plots --out '" + out +
+  // SINEW_REPRODUCE_QUICK: the four-bar biped's gait optimisation on its quick path (2.2 km/h
+  // from the stored steps; the full sweep takes minutes)
+  const std::string cmd = "SINEW_REPRODUCE_QUICK=1 " + std::string(SINEW_SINEW_EXE) +
+                          " reproduce all --no-plots --out '" + out +
                           "' > '" + out + ".log' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (const char* paper : {"bird-leg", "four-bar-kinematics", "linear-motor"}) {
+  for (const char* paper : {"bird-leg", "four-bar-kinematics", "linear-motor", "four-bar-biped"}) {
     nlohmann::json j;
     std::ifstream f(out + "/" + paper + ".json");
     ASSERT_TRUE(f.good()) << paper;
