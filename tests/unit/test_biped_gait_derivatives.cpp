@@ -9,6 +9,7 @@
 #include "examples/four_bar_biped/biped_kernels.h"
 #include "examples/four_bar_biped/gait_problem.h"
 #include "examples/four_bar_biped/parametrisation.h"
+#include "examples/four_bar_biped/stored_steps.h"
 
 namespace sinew::biped {
 namespace {
@@ -49,8 +50,14 @@ void check_derivatives(const std::string& spec) {
   std::mt19937 rng(18);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 2; ++trial) {
-    Vec P = prob.heuristic_start(0.4);
-    for (int i = 0; i < P.size(); ++i) P[i] += (i < 2 ? 0.01 : 0.03) * u(rng);
+    // random P near a stored optimal step (the heuristic start's rear leg is almost
+    // stretched: larger steps leave the legs' reach)
+    const std::string knee = b.four_bar() ? "four_bar" : "revolute";
+    Vec P = stored_step(knee).size() ? stored_step(knee) : prob.heuristic_start(0.4);
+    for (int i = 0; i < P.size(); ++i) {
+      const bool rate = (i >= Layout::qd_ds && i < Layout::q_ss) || i >= Layout::qd_ss;
+      P[i] += (i < 2 ? 0.002 : rate ? 0.05 : 0.01) * u(rng);
+    }
     const GaitEvaluation e = prob.evaluate(P, true);
     const double h = 1e-6;
     Vec fd_grad(P.size());

@@ -55,9 +55,10 @@ TEST(BipedGaitReproduce, JsonContract) {
   }
 }
 
-// From the stored step, 20 more iterations keep the criterion within 2 % of the stored one
-// and the constraints within 1e-4 (the stored steps are IPOPT iterates, not certified
-// optima: docs/four_bar_biped.md).
+// From the stored step (an IPOPT iterate at its iteration limit, not a certified optimum:
+// docs/four_bar_biped.md), 20 more iterations lower the criterion from 862.9 to the stored
+// 753.9 N^2 m s (within 2 %: IPOPT is deterministic, the tolerance allows other floating-point
+// roundings) and keep the constraints within 1e-4.
 TEST(BipedGaitReproduce, ShortOptimisationFromStoredStep) {
   const biped::BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
   const biped::GaitProblem prob(b, biped::GaitConfig{});
@@ -68,7 +69,9 @@ TEST(BipedGaitReproduce, ShortOptimisationFromStoredStep) {
   o.max_iterations = 20;
   const biped::IpoptResult r = biped::solve_ipopt(prob.nlp(), P, o);
   EXPECT_LE(r.constraint_violation, 1e-4) << r.status;
-  EXPECT_NEAR(prob.evaluate(r.x, false).criterion, stored, 0.02 * stored) << r.status;
+  const double reached = prob.evaluate(r.x, false).criterion;
+  EXPECT_LT(reached, stored) << r.status;
+  EXPECT_NEAR(reached, 753.94, 0.02 * 753.94) << r.status;
 }
 
 }  // namespace
