@@ -50,11 +50,9 @@ struct StepResult {
 };
 
 // start: P to start from (empty: the heuristic start)
-StepResult optimise(const biped::BipedKernels& b, double kmh, double friction, int max_iterations,
+StepResult optimise(const biped::BipedKernels& b, GaitConfig cfg, int max_iterations,
                     const Eigen::VectorXd& start) {
-  GaitConfig cfg;
-  cfg.speed = kmh / 3.6;
-  cfg.friction = friction;
+  const double kmh = cfg.speed * 3.6;
   const GaitProblem prob(b, cfg);
   StepResult r;
   r.speed_kmh = kmh;
@@ -153,10 +151,12 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     // IPOPT's sequential MUMPS (Debian's libmumps-seq) is not thread-safe, so the speeds cannot
     // run on threads of one process.
     for (size_t i = 0; i < speeds.size(); ++i) {
-      Eigen::VectorXd start = std::abs(speeds[i] - 2.2) < 1e-9 ? biped::stored_step(knee)
-                                                                 : Eigen::VectorXd();
+      // quick: from the stored step; full: the heuristic start, then continuation
+      Eigen::VectorXd start = quick ? biped::stored_step(knee) : Eigen::VectorXd();
       if (!start.size() && i > 0 && std::isfinite(res[i - 1].criterion)) start = res[i - 1].P;
-      res[i] = optimise(b, speeds[i], friction, max_iterations, start);
+      GaitConfig cfg;
+      cfg.speed = speeds[i] / 3.6;
+      res[i] = optimise(b, cfg, max_iterations, start);
       std::cerr << knee << " " << speeds[i] << " km/h: C_W " << res[i].criterion << ", "
                 << res[i].status << "\n";
     }
@@ -189,6 +189,28 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     k["step_length"] = dl;
     k["iterations"] = it;
     k["P"] = pp;
+    // how the step at 2.2 km/h moves with the choices of gait_config.h, each from the stored
+    // step (full run only)
+    nlohmann::json sens = nlohmann::json::array();
+    if (!quick) {
+      struct Variant { const char* what; double mu, torque; };
+      for (const Variant& v : {Variant{"reference (friction 0.7, torque_max 150 N m)", 0.7, 150},
+                               Variant{"friction 0.5", 0.5, 150}, Variant{"friction 1.0", 1.0, 150},
+                               Variant{"torque_max 100 N m", 0.7, 100},
+                               Variant{"torque_max 200 N m", 0.7, 200}}) {
+        GaitConfig cfg;
+        cfg.speed = 2.2 / 3.6;
+        cfg.friction = v.mu;
+        cfg.torque_max = v.torque;
+        const StepResult r = optimise(b, cfg, max_iterations, biped::stored_step(knee));
+        std::cerr << knee << " 2.2 km/h, " << v.what << ": C_W " << r.criterion << ", " << r.status
+                  << "\n";
+        sens.push_back({{"variant", v.what}, {"friction", v.mu}, {"torque_max", v.torque},
+                        {"C_W", r.criterion}, {"status", r.status},
+                        {"constraint_violation", r.violation}});
+      }
+    }
+    k["sensitivity_2_2"] = sens;
     result[knee] = k;
     if (!opt.out.empty()) {
       std::filesystem::create_directories(opt.out);
