@@ -31,6 +31,10 @@ Command add_reproduce(CLI::App& app) {
                   "write CSV tables and figures to DIR (all: DIR/<paper>/ and DIR/<paper>.json, "
                   "default out)");
   sub->add_flag("--no-plots", o->no_plots, "tables only, no figures");
+  sub->add_flag("--quick", o->r.quick,
+                "reduced runs that still write every JSON field and file (fewer grid points and "
+                "speeds, a few iterations from stored results): a test of the output, not the "
+                "paper's numbers");
   return {sub, [o] {
             o->r.plots = !o->no_plots;
             for (const Reproduction& r : reproductions())
