@@ -75,7 +75,12 @@ target_include_directories(sinew_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinew_compiler PRIVATE ${SINEW_WARNINGS})
 # No path of the source tree reaches the program (compiler/program_files.h); only tests/ and
 # bench/ get SINEW_SOURCE_DIR.
-target_compile_definitions(sinew_compiler PUBLIC SINEW_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+# The compiler the JIT spawns for a spec whose kernels are not linked in. The sanitizer build
+# (.ci/sanitize, clang) sets it to the main build's compiler: the spawned compiler is not
+# instrumented either way, and the same compiler makes the same cache key, so both trees share
+# one cache of JIT-compiled kernels.
+set(SINEW_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE FILEPATH "C++ compiler the JIT spawns")
+target_compile_definitions(sinew_compiler PUBLIC SINEW_CXX_COMPILER="${SINEW_JIT_CXX}")
 target_link_libraries(sinew_compiler PUBLIC sinew_runtime PkgConfig::GINAC yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt)
 sinew_precompile(sinew_compiler <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
