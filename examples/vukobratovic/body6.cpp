@@ -54,7 +54,7 @@ Body6::Body6(const std::string& spec_path) : model_(load_model(spec_path)) {
   const Mechanism& mech = *model_.mech;
   if (mech.coords.size() != 6)
     throw std::runtime_error(spec_path + ": expected one body on a free joint (6 coordinates)");
-  dyn_ = std::make_unique<DynamicModel>(*model_.kernels, dynamic_model_info(mech));
+  dyn_ = std::make_unique<DynamicModel>(*model_.kernels, dynamic_model_info(*model_.kernels));
   p_ = model_.defaults();
   auto v = [&](const char* n) { return param(mech, n); };
   P_.m = v("m");

@@ -112,7 +112,7 @@ TEST(BipedImpacts, BarLandingFlatStopsDeadClosedForm) {
 // loops and brings the touching contact down.
 struct BipedTouchdown {
   LoadedModel m = load_model(std::string(SINEW_SOURCE_DIR) + "/specs/four_bar_biped.yaml");
-  DynamicModel dm{*m.kernels, dynamic_model_info(*m.mech)};
+  DynamicModel dm{*m.kernels, dynamic_model_info(*m.kernels)};
   VectorXd p = m.defaults(), q, qd;
 
   // on_ground: contacts put on the ground (stance and touching); stance: held before;

@@ -57,7 +57,7 @@ struct ToeFixture {
 
 ToeFixture::ToeFixture(const std::string& spec)
     : m(load_model(std::string(SINEW_SOURCE_DIR) + "/specs/" + spec + ".yaml")),
-      dm(*m.kernels, dynamic_model_info(*m.mech)) {
+      dm(*m.kernels, dynamic_model_info(*m.kernels)) {
   const bool four_bar = dm.nloop_rows() > 0;  // knee motor alpha_i, or the revolute knee_i
   for (const char* c : {"q_trunk", "hip_1", four_bar ? "alpha_1" : "knee_1", "ankle_1", "hip_2",
                         four_bar ? "alpha_2" : "knee_2", "ankle_2"})

@@ -238,7 +238,7 @@ TEST(Let, LoweringCancelsATemporaryAgainstItsValue) {
   const GiNaC::ex a = let(x * y * GiNaC::sin(x));
   GiNaC::matrix v(1, 1);
   v(0, 0) = a - x * y * GiNaC::sin(x) + y;
-  ks.kernels.push_back({"k", "test", v, {}, {}, false});
+  ks.kernels.push_back({"k", "test", "", v, {}, {}, false});
   const codegen::Function f = codegen::schedule(codegen::lower(ks, {0}));
   EXPECT_EQ(codegen::count_ops(f).total(), 0);  // just y
 }
