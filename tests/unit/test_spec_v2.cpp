@@ -241,7 +241,8 @@ TEST(SpecV2, SummaryShowsLoopsContactsActuators) {
 // nothing v2-only in them, the dynamic ones are the v2 models of the papers.
 TEST(SpecV2, EveryCommittedSpecStillParses) {
   namespace fs = std::filesystem;
-  const std::set<std::string> v2 = {"four_bar_biped", "revolute_knee_biped", "human_leg"};
+  const std::set<std::string> v2 = {"four_bar_biped", "revolute_knee_biped", "human_leg",
+                                    "vukobratovic_6dof_biped"};
   int n = 0;
   for (const auto& entry : fs::directory_iterator(SINEW_SOURCE_DIR "/specs")) {
     if (entry.path().extension() != ".yaml") continue;
