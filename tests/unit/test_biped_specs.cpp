@@ -126,8 +126,9 @@ TEST(FourBarBiped, LinkageHasTableOneGeometryAtEveryKneeAngle) {
       return u.x() * v.y() - u.y() * v.x();
     };
     EXPECT_LT(cross(C - B, A - B) * cross(C - B, D - B), 0.0) << "alpha " << alpha;
-    if (alpha > -0.9)
+    if (alpha > -0.9) {
       EXPECT_LT(cross(D - A, B - A) * cross(D - A, C - A), 0.0) << "alpha " << alpha;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 12);
