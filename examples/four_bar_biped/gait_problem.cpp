@@ -147,8 +147,8 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
     for (int f = 0; f < 2; ++f) {  // heel 2, toe 1
       const int ix = nl + 2 * f, iy = ix + 1;
       const std::string who = f == 0 ? "heel 2" : "toe 1";
-      in.add("normal impulse " + who + " >= 0 (heel impact)", -s * im2.impulse[iy],
-             -s * im2.Jimpulse.row(iy).transpose());
+      // the two-sided cone implies the normal impulse >= 0 (no separate row: at a vanishing
+      // impulse, the optimum's soft heel strike, three rows in two unknowns are dependent)
       for (int sg : {1, -1})
         in.add("impulse " + who + " in the friction cone (heel impact)",
                s * (sg * im2.impulse[ix] - mu * im2.impulse[iy]),
@@ -190,9 +190,28 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
   S0.Jqd = Sw * im2.Jqd_plus;
 
   // ---- end of the double support (toe impact of foot 1) ---------------------------------
+  // The closure has several branches (ankle 2 with toe 2 pinned; the four-bar's assembly
+  // modes): Newton starts from the step's start and follows the phase's nodes to its end, so
+  // that the end state is on the branch the phase's samples are on.
+  Vec gx, gw;
+  gauss_legendre(cfg_.nodes, gx, gw);
+  Vec tau(cfg_.nodes + 2), wt(cfg_.nodes + 2);
+  tau << 0, gx, 1;
+  wt << 0, gw, 0;
   State Sd = empty_state(n);
   set_independent(Sd, ds_.independent, Layout::q_ds, Layout::qd_ds);
-  complete_state(b_, ds_, ds_target, ds_Jtarget, guess_ds_, Sd, true);
+  {
+    Vec guess(static_cast<Eigen::Index>(ds_.dependent.size()));
+    for (size_t i = 0; i < ds_.dependent.size(); ++i) guess[static_cast<Eigen::Index>(i)] = S0.q[ds_.dependent[i]];
+    State Y = empty_state(n);
+    for (Eigen::Index k = 0; k + 1 < tau.size(); ++k) {
+      for (int c : ds_.independent)
+        Y.q[c] = hermite(tau[k], S0.q[c], S0.qd[c], Sd.q[c], Sd.qd[c], Tds).q;
+      complete_state(b_, ds_, ds_target, ds_Jtarget, guess, Y, false);
+      for (size_t i = 0; i < ds_.dependent.size(); ++i) guess[static_cast<Eigen::Index>(i)] = Y.q[ds_.dependent[i]];
+    }
+    complete_state(b_, ds_, ds_target, ds_Jtarget, guess, Sd, true);
+  }
   {
     double y;
     Vec gy;
@@ -233,11 +252,6 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
   in.add("single support lasts at least its minimum", (cfg_.min_single_support - Tss), -dTss);
 
   // ---- the two phases, sampled ---------------------------------------------------------
-  Vec gx, gw;
-  gauss_legendre(cfg_.nodes, gx, gw);
-  Vec tau(cfg_.nodes + 2), wt(cfg_.nodes + 2);
-  tau << 0, gx, 1;
-  wt << 0, gw, 0;
   ev.grad = Vec::Zero(nP);
   double total = 0;
   for (int ph = 0; ph < 2; ++ph) {
@@ -269,6 +283,12 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
       }
       complete_state(b_, pc, target, Jtarget, guess, X, true);
       for (size_t i = 0; i < pc.dependent.size(); ++i) guess[static_cast<Eigen::Index>(i)] = X.q[pc.dependent[i]];
+      // the phase's last node is its end state, which the impact took: on another branch of
+      // the closure (the flat foot's end is solved from a fixed start), the step is
+      // inconsistent and not evaluated
+      if (k == tau.size() - 1 && (X.q - Bst.q).lpNorm<Eigen::Infinity>() > 1e-7)
+        throw std::runtime_error(b_.name() + std::string(": the ") + pname +
+                                 " ends on another branch of the closure than its samples");
       const Efforts e = inverse_dynamics(b_, pc.held, X);
       const double uu = e.u.squaredNorm();
       acc += h * wt[k] * uu;
@@ -285,8 +305,12 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
           gfx += e.Jlambda.row(nl + r).transpose();
         }
         for (int r : ys) {
-          in.add("normal force " + who + " >= 0" + at, -sf * e.lambda[nl + r],
-                 -sf * e.Jlambda.row(nl + r).transpose());
+          // one held normal row: the two-sided cone |fx| <= mu fy implies fy >= 0, and the
+          // three rows together are linearly dependent where the reaction vanishes (the
+          // cone's apex), which breaks the constraint qualification IPOPT relies on
+          if (ys.size() > 1)
+            in.add("normal force " + who + " >= 0" + at, -sf * e.lambda[nl + r],
+                   -sf * e.Jlambda.row(nl + r).transpose());
           fy += e.lambda[nl + r];
           gfy += e.Jlambda.row(nl + r).transpose();
         }
@@ -305,6 +329,17 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
           ph == 0 ? std::vector<std::pair<int, std::string>>{{l1.toe, "toe 1"}, {l2.heel, "heel 2"}}
                   : std::vector<std::pair<int, std::string>>{{l2.heel, "heel 2"}, {l2.toe, "toe 2"}};
       for (const auto& [c, who] : free) {
+        // where the equalities already put the point on the ground, the row would be a
+        // combination of them (toe 1 at the end of the double support, and again at the start
+        // of the flat foot through the flat foot's closure; heel 2 at the heel impact, and at
+        // the start of the double support, where it is the previous step's flat heel 1): an
+        // inequality in the span of the equalities leaves the interior point method no
+        // interior and its multipliers undetermined
+        const bool on_ground = (ph == 0 && k == 0 && c == l2.heel) ||
+                               (ph == 0 && k == tau.size() - 1 && c == l1.toe) ||
+                               (ph == 1 && k == 0 && c == l2.toe) ||
+                               (ph == 1 && k == tau.size() - 1 && c == l2.heel);
+        if (on_ground) continue;
         double y;
         Vec gy;
         contact_row(X, c, 1, y, gy);

@@ -18,15 +18,16 @@ using Ipopt::Number;
 
 class GaitTnlp : public Ipopt::TNLP {
  public:
-  GaitTnlp(const NlpProblem& p, const Eigen::VectorXd& x0, IpoptResult& out)
-      : p_(p), x0_(x0), out_(out) {}
+  GaitTnlp(const NlpProblem& p, const Eigen::VectorXd& x0, const IpoptOptions& o,
+           IpoptResult& out)
+      : p_(p), x0_(x0), opt_(o), out_(out) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = p_.n;
     m = p_.n_eq + p_.n_ineq;
     nnz_jac = n * m;
-    nnz_h = 0;
+    nnz_h = opt_.hessian == IpoptHessian::Differences ? n * (n + 1) / 2 : 0;
     style = C_STYLE;
     return true;
   }
@@ -111,6 +112,53 @@ class GaitTnlp : public Ipopt::TNLP {
       }
     });
   }
+  // The Hessian of obj_factor f + lambda^T g (lower triangle, row by row), by central
+  // differences of the exact gradients: column j from the gradients at x +- h_j e_j.
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      for (Index r = 0, k = 0; r < n; ++r)
+        for (Index c = 0; c <= r; ++c, ++k) {
+          iRow[k] = r;
+          jCol[k] = c;
+        }
+      return true;
+    }
+    return guard([&] {
+      const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
+      const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(x, n);
+      auto lagrangian_gradient = [&](const Eigen::VectorXd& xv) {
+        Eigen::VectorXd g(n), c;
+        Eigen::MatrixXd J;
+        p_.objective(xv, &g);
+        g *= obj_factor;
+        if (p_.n_eq) {
+          c.resize(p_.n_eq);
+          J.resize(p_.n_eq, n);
+          p_.equality(xv, c, &J);
+          g += J.transpose() * lam.head(p_.n_eq);
+        }
+        if (p_.n_ineq) {
+          c.resize(p_.n_ineq);
+          J.resize(p_.n_ineq, n);
+          p_.inequality(xv, c, &J);
+          g += J.transpose() * lam.tail(p_.n_ineq);
+        }
+        return g;
+      };
+      Eigen::MatrixXd H(n, n);
+      for (Index j = 0; j < n; ++j) {
+        const double h = opt_.hessian_step * std::max(1.0, std::abs(x0[j]));
+        Eigen::VectorXd a = x0, b = x0;
+        a[j] += h;
+        b[j] -= h;
+        H.col(j) = (lagrangian_gradient(a) - lagrangian_gradient(b)) / (2 * h);
+      }
+      H = 0.5 * (H + H.transpose()).eval();
+      for (Index r = 0, k = 0; r < n; ++r)
+        for (Index c = 0; c <= r; ++c) values[k++] = H(r, c);
+    });
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index m, const Number* g, const Number*, Number obj,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -135,6 +183,7 @@ class GaitTnlp : public Ipopt::TNLP {
   }
   const NlpProblem& p_;
   Eigen::VectorXd x0_;
+  const IpoptOptions& opt_;
   IpoptResult& out_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
 };
@@ -160,11 +209,13 @@ IpoptResult solve_ipopt(const NlpProblem& problem, const Eigen::VectorXd& x0,
                         const IpoptOptions& opt) {
   IpoptResult out;
   out.x = x0;
-  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, x0, out);
+  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, x0, opt, out);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetIntegerValue("print_level", opt.print_level);
   app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("hessian_approximation",
+                                 opt.hessian == IpoptHessian::Differences ? "exact"
+                                                                          : "limited-memory");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetNumericValue("tol", opt.tol);
   app->Options()->SetNumericValue("constr_viol_tol", opt.constraint_tol);
