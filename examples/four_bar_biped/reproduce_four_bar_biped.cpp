@@ -1,6 +1,6 @@
 // `sinew reproduce four-bar-biped`: optimal cyclic steps of the biped with crossed four-bar
 // knees and of its revolute-knee twin (Aoustin & Hamon 2013, sections 4-5), by the parametric
-// optimisation of gait_problem.h solved with SLSQP on exact derivatives. The step has a double
+// optimisation of gait_problem.h solved with IPOPT on exact first derivatives. The step has a double
 // support, a toe impact and a flat-foot single support ended by a heel impact; the paper's
 // underactuated toe-rotation sub-phase is not in it yet (docs/four_bar_biped.md).
 #include <filesystem>
@@ -83,6 +83,29 @@ StepResult optimise(const biped::BipedKernels& b, GaitConfig cfg, int max_iterat
   return r;
 }
 
+// The best of several starts (empty entries: the heuristic start): the problem has several
+// local optima (at 2.2 km/h the four-bar step converges to 525.4 from the heuristic start
+// and to 732.3 from another step); a converged result beats an unconverged one.
+StepResult optimise_multistart(const biped::BipedKernels& b, GaitConfig cfg, int max_iterations,
+                               const std::vector<Eigen::VectorXd>& starts, int* chosen = nullptr) {
+  StepResult best;
+  int k = 0;
+  for (const Eigen::VectorXd& st : starts) {
+    StepResult r = optimise(b, cfg, max_iterations, st);
+    std::cerr << "  start " << k << ": C_W " << r.criterion << ", " << r.status << "\n";
+    const bool better = !std::isfinite(best.criterion) ||
+                        (r.success && !best.success) ||
+                        (r.success == best.success && std::isfinite(r.criterion) &&
+                         r.criterion < best.criterion);
+    if (better) {
+      best = std::move(r);
+      if (chosen) *chosen = k;
+    }
+    ++k;
+  }
+  return best;
+}
+
 nlohmann::json ev_count(const std::vector<StepResult>& res) {
   nlohmann::json a = nlohmann::json::array();
   for (const StepResult& r : res) a.push_back(r.evaluations);
@@ -134,7 +157,8 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       speeds.push_back(1.0 + 0.25 * i);
       if (i == 4) speeds.push_back(2.2);  // the paper's speed of Fig. 5
     }
-  const int max_iterations = quick ? 5 : 300;
+  // full: up to 500 iterations (the converging solves from the heuristic start take 100-300)
+  const int max_iterations = quick ? 5 : 500;
   const double friction = GaitConfig().friction;
   nlohmann::json result = {{"paper", "four-bar-biped"},
                            {"speeds", speeds},
@@ -151,12 +175,19 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     // IPOPT's sequential MUMPS (Debian's libmumps-seq) is not thread-safe, so the speeds cannot
     // run on threads of one process.
     for (size_t i = 0; i < speeds.size(); ++i) {
-      // quick: from the stored step; full: the heuristic start, then continuation
-      Eigen::VectorXd start = quick ? biped::stored_step(knee) : Eigen::VectorXd();
-      if (!start.size() && i > 0 && std::isfinite(res[i - 1].criterion)) start = res[i - 1].P;
+      // quick: from the stored step; full: the best of the heuristic start and the previous
+      // speed's step (continuation), and at 2.2 km/h also the stored step
+      std::vector<Eigen::VectorXd> starts;
+      if (quick) {
+        starts.push_back(biped::stored_step(knee));
+      } else {
+        starts.push_back(Eigen::VectorXd());
+        if (i > 0 && std::isfinite(res[i - 1].criterion)) starts.push_back(res[i - 1].P);
+        if (std::abs(speeds[i] - 2.2) < 1e-9) starts.push_back(biped::stored_step(knee));
+      }
       GaitConfig cfg;
       cfg.speed = speeds[i] / 3.6;
-      res[i] = optimise(b, cfg, max_iterations, start);
+      res[i] = optimise_multistart(b, cfg, max_iterations, starts);
       std::cerr << knee << " " << speeds[i] << " km/h: C_W " << res[i].criterion << ", "
                 << res[i].status << "\n";
     }
@@ -191,7 +222,14 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     k["P"] = pp;
     // how the step at 2.2 km/h moves with the choices of gait_config.h, each from the stored
     // step (full run only)
+    // Each variant starts from the reference step at 2.2 km/h: a looser constraint (friction
+    // 1.0, torque_max 200 N m) keeps that start feasible, so its optimum cannot be higher
+    // than the reference one; `monotone` records whether that holds (a test of optimality).
     nlohmann::json sens = nlohmann::json::array();
+    size_t i22 = 0;
+    for (size_t i = 0; i < speeds.size(); ++i)
+      if (std::abs(speeds[i] - 2.2) < 1e-9) i22 = i;
+    const StepResult& ref = res[i22];
     if (!quick) {
       struct Variant { const char* what; double mu, torque; };
       for (const Variant& v : {Variant{"reference (friction 0.7, torque_max 150 N m)", 0.7, 150},
@@ -202,12 +240,16 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
         cfg.speed = 2.2 / 3.6;
         cfg.friction = v.mu;
         cfg.torque_max = v.torque;
-        const StepResult r = optimise(b, cfg, max_iterations, biped::stored_step(knee));
+        const StepResult r = optimise(b, cfg, max_iterations, ref.P);
         std::cerr << knee << " 2.2 km/h, " << v.what << ": C_W " << r.criterion << ", " << r.status
                   << "\n";
-        sens.push_back({{"variant", v.what}, {"friction", v.mu}, {"torque_max", v.torque},
-                        {"C_W", r.criterion}, {"status", r.status},
-                        {"constraint_violation", r.violation}});
+        nlohmann::json row = {{"variant", v.what}, {"friction", v.mu}, {"torque_max", v.torque},
+                              {"C_W", r.criterion}, {"status", r.status},
+                              {"converged", r.success}, {"constraint_violation", r.violation}};
+        const GaitConfig reference;
+        if (v.mu >= reference.friction && v.torque >= reference.torque_max)
+          row["monotone"] = r.criterion <= ref.criterion * (1 + 1e-5);  // IPOPT tol 1e-6
+        sens.push_back(row);
       }
     }
     k["sensitivity_2_2"] = sens;
@@ -219,15 +261,35 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     }
     all[knee] = std::move(res);
   }
-  // the lowest speed above which the four-bar criterion stays below the revolute one
+  // The speed where the four-bar criterion falls below the revolute one: reported only when
+  // every speed converged for both knees and the difference changes sign exactly once, from
+  // worse to better; otherwise null, with the reason in crossover_note.
   nlohmann::json crossover = nullptr;
+  std::string note;
+  int changes = 0;
+  bool all_converged = true;
+  for (size_t i = 0; i < speeds.size(); ++i)
+    all_converged = all_converged && all["four_bar"][i].success && all["revolute"][i].success;
   for (size_t i = 0; i + 1 < speeds.size(); ++i) {
     const double a0 = all["four_bar"][i].criterion - all["revolute"][i].criterion;
     const double a1 = all["four_bar"][i + 1].criterion - all["revolute"][i + 1].criterion;
-    if (std::isfinite(a0) && std::isfinite(a1) && a0 > 0 && a1 <= 0)
-      crossover = speeds[i] + (speeds[i + 1] - speeds[i]) * a0 / (a0 - a1);
+    if ((a0 > 0) != (a1 > 0)) {
+      ++changes;
+      if (a0 > 0) crossover = speeds[i] + (speeds[i + 1] - speeds[i]) * a0 / (a0 - a1);
+    }
+  }
+  if (!all_converged) {
+    crossover = nullptr;
+    note = "not every speed converged";
+  } else if (changes != 1 || crossover.is_null()) {
+    crossover = nullptr;
+    note = "four-bar minus revolute changes sign " + std::to_string(changes) +
+           " times: no single crossover";
+  } else {
+    note = "one change of sign, from worse to better";
   }
   result["crossover_speed"] = crossover;
+  result["crossover_note"] = note;
 
   std::cout << "Aoustin & Hamon (2013), optimal cyclic steps (double support, toe impact, flat "
                "foot, heel impact; no toe-rotation sub-phase), friction "

@@ -53,10 +53,21 @@ void check_derivatives(const std::string& spec) {
     // random P near a stored optimal step (the heuristic start's rear leg is almost
     // stretched: larger steps leave the legs' reach)
     const std::string knee = b.four_bar() ? "four_bar" : "revolute";
-    Vec P = stored_step(knee).size() ? stored_step(knee) : prob.heuristic_start(0.4);
-    for (int i = 0; i < P.size(); ++i) {
-      const bool rate = (i >= Layout::qd_ds && i < Layout::q_ss) || i >= Layout::qd_ss;
-      P[i] += (i < 2 ? 0.002 : rate ? 0.05 : 0.01) * u(rng);
+    const Vec P0 = stored_step(knee).size() ? stored_step(knee) : prob.heuristic_start(0.4);
+    // a draw can leave the legs' reach (the optimal step has a stretched leg): draw again
+    Vec P;
+    for (int draw = 0; draw < 20; ++draw) {
+      P = P0;
+      for (int i = 0; i < P.size(); ++i) {
+        const bool rate = (i >= Layout::qd_ds && i < Layout::q_ss) || i >= Layout::qd_ss;
+        P[i] += (i < 2 ? 0.002 : rate ? 0.05 : 0.01) * u(rng);
+      }
+      P[Layout::T_ds] = std::max(P[Layout::T_ds], cfg.min_double_support);
+      try {
+        prob.evaluate(P, false);
+        break;
+      } catch (const std::runtime_error&) {
+      }
     }
     const GaitEvaluation e = prob.evaluate(P, true);
     const double h = 1e-6;

@@ -1,8 +1,8 @@
 // `sinew reproduce four-bar-biped` on its quick path (2.2 km/h only, 5 IPOPT iterations from
 // the stored steps of examples/four_bar_biped/stored_steps.cpp): the JSON contract of the
 // issue (speeds; per knee C_W, foot_angle_end, phase_share, phase_durations, status;
-// crossover_speed) and the CSV of the step; and a short optimisation from the stored step that
-// stays at the stored criterion.
+// crossover_speed) and the CSV of the step; a solve from the stored step that converges to
+// the stored criterion.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,23 +55,24 @@ TEST(BipedGaitReproduce, JsonContract) {
   }
 }
 
-// From the stored step (an IPOPT iterate at its iteration limit, not a certified optimum:
-// docs/four_bar_biped.md), 20 more iterations lower the criterion from 862.9 to the stored
-// 753.9 N^2 m s (within 2 %: IPOPT is deterministic, the tolerance allows other floating-point
-// roundings) and keep the constraints within 1e-4.
-TEST(BipedGaitReproduce, ShortOptimisationFromStoredStep) {
+// The stored steps are converged local optima: a short solve from the stored revolute step
+// reaches IPOPT's Solve_Succeeded (45 iterations: the interior point method leaves the
+// optimum for the interior first, then comes back) at the stored 422.53 N^2 m s (within 2 %;
+// IPOPT is deterministic, the tolerance allows other floating-point roundings), feasible to
+// 1e-6.
+TEST(BipedGaitReproduce, SolveFromStoredStepSucceeds) {
   const biped::BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
   const biped::GaitProblem prob(b, biped::GaitConfig{});
   const Eigen::VectorXd P = biped::stored_step("revolute");
   ASSERT_EQ(P.size(), biped::Layout::size);
-  const double stored = prob.evaluate(P, false).criterion;
+  EXPECT_NEAR(prob.evaluate(P, false).criterion, 422.53, 0.01);
   biped::IpoptOptions o;
-  o.max_iterations = 20;
+  o.max_iterations = 60;
   const biped::IpoptResult r = biped::solve_ipopt(prob.nlp(), P, o);
-  EXPECT_LE(r.constraint_violation, 1e-4) << r.status;
-  const double reached = prob.evaluate(r.x, false).criterion;
-  EXPECT_LT(reached, stored) << r.status;
-  EXPECT_NEAR(reached, 753.94, 0.02 * 753.94) << r.status;
+  EXPECT_TRUE(r.success) << r.status;
+  EXPECT_NE(r.status.find("Solve_Succeeded"), std::string::npos) << r.status;
+  EXPECT_LE(r.constraint_violation, 1e-6) << r.status;
+  EXPECT_NEAR(prob.evaluate(r.x, false).criterion, 422.53, 0.02 * 422.53) << r.status;
 }
 
 }  // namespace
