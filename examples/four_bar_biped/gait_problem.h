@@ -5,11 +5,14 @@
 //   signed wrongly in the paper, docs/paper-errata.md), and
 //   equalities: foot 1's toe on the ground at the toe impact, foot 2's heel at (d, 0) at the
 //     heel impact;
-//   inequalities (<= 0): ground reactions in the friction cone (eq 35, normal = y), normal
-//     forces >= 0 at every held point (for the flat foot this is the ZMP inside the foot,
-//     eqs 11 and 37), impulses in the cone and with positive normal parts (eq 36, eq 17), the
+//   inequalities (<= 0): ground reactions in the friction cone (eq 35, normal = y; the two
+//     rows imply a positive normal force), for the flat foot also both normal forces >= 0
+//     (the ZMP inside the foot, eqs 11 and 37), impulses in the cone (eq 36; at the flat
+//     foot's toe impact both normal impulses >= 0, eq 17), the
 //     take-off velocity of the leaving point upward, no penetration of the free foot points,
-//     joint stops and the torque-velocity template (gait_config.h).
+//     joint stops and the torque-velocity template (gait_config.h). Rows that would be
+//     combinations of others are left out (docs/four_bar_biped.md): they break the
+//     constraint qualification of the interior point method.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
-// Optimal steps at 2.2 km/h found by `sinew reproduce four-bar-biped` (its JSON's P), the
-// start of the quick reproduction and of the convergence test. P as in parametrisation.h.
+// Optimal steps at 2.2 km/h (converged local optima, IPOPT's Solve_Succeeded; the full
+// `sinew reproduce four-bar-biped` reaches them from three starts), the start of the quick
+// reproduction and of the convergence test. P as in parametrisation.h.
 #pragma once
 
 #include <Eigen/Dense>
