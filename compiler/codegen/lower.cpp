@@ -483,7 +483,11 @@ class Lowerer {
         return m < 0 ? b_.div(b_.constant(1.0), v) : v;
       }
     }
-    return b_.call(Fn::Pow, lower(base), lower(expo));
+    // operands in sequence: the order of a call's arguments is unspecified, and the order
+    // in which values are made decides the operand order of commutative instructions
+    const int b = lower(base);
+    const int x = lower(expo);
+    return b_.call(Fn::Pow, b, x);
   }
 
   int lower_function(const ex& e) {
@@ -495,8 +499,11 @@ class Lowerer {
         {GiNaC::abs_SERIAL::serial, Fn::Abs},   {positive_step_SERIAL::serial, Fn::Step}};
     const auto& f = ex_to<GiNaC::function>(e);
     unsigned serial = f.get_serial();
-    if (serial == GiNaC::atan2_SERIAL::serial)
-      return b_.call(Fn::Atan2, lower(e.op(0)), lower(e.op(1)));
+    if (serial == GiNaC::atan2_SERIAL::serial) {
+      const int y = lower(e.op(0));  // in sequence, as in lower_power
+      const int x = lower(e.op(1));
+      return b_.call(Fn::Atan2, y, x);
+    }
     for (const auto& [s, fn] : unary)
       if (s == serial) return b_.call(fn, lower(e.op(0)));
     SINEW_ASSERT(false, "unsupported function '" + f.get_name() + "' in '" + str(e) + "'" +

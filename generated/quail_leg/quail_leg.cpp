@@ -1392,7 +1392,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
   const double t150 = 215.0 * t3;
   const double t151 = t149 + t150;
   const double t152 = t115 * t113;
-  const double t153 = t93 * t112;
+  const double t153 = t112 * t93;
   const double t154 = t152 - t153;
   const double t155 = t110 * t111;
   const double t156 = 0.035009978817979945 * t2;
@@ -1945,7 +1945,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
   const double t150 = 215.0 * t3;
   const double t151 = t149 + t150;
   const double t152 = t115 * t113;
-  const double t153 = t93 * t112;
+  const double t153 = t112 * t93;
   const double t154 = t152 - t153;
   const double t155 = t110 * t111;
   const double t156 = 0.035009978817979945 * t2;

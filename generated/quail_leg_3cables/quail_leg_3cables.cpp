@@ -2710,7 +2710,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
   const double t282 = t280 + t281;
   const double t283 = 342250000.0 * t282;
   const double t284 = t283 / t195;
-  const double t285 = t78 * t75;
+  const double t285 = t75 * t78;
   const double t286 = t199 * t197;
   const double t287 = t285 - t286;
   const double t288 = 11562500000000000.0 * t287;
@@ -3878,7 +3878,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
   const double t282 = t280 + t281;
   const double t283 = 342250000.0 * t282;
   const double t284 = t283 / t195;
-  const double t285 = t78 * t75;
+  const double t285 = t75 * t78;
   const double t286 = t199 * t197;
   const double t287 = t285 - t286;
   const double t288 = 11562500000000000.0 * t287;

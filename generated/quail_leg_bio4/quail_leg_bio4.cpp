@@ -2821,7 +2821,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
   const double t320 = t319 / t37;
   const double t321 = t318 - t320;
   const double t322 = t193 * t191;
-  const double t323 = t46 * t190;
+  const double t323 = t190 * t46;
   const double t324 = t322 - t323;
   const double t325 = 11562500000000000.0 * t324;
   const double t326 = t325 / t199;
@@ -4043,7 +4043,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
   const double t320 = t319 / t37;
   const double t321 = t318 - t320;
   const double t322 = t193 * t191;
-  const double t323 = t46 * t190;
+  const double t323 = t190 * t46;
   const double t324 = t322 - t323;
   const double t325 = 11562500000000000.0 * t324;
   const double t326 = t325 / t199;

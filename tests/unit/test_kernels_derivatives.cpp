@@ -62,6 +62,9 @@ Mat fd_q(const KernelModel& m, const std::string& f, std::vector<double> q,
          const std::vector<double>& p, double h = 1e-6) {
   const Mat f0 = eval(m, f, q, p);
   Mat d(f0.size(), q.size());
+  // no entries (a model without cables): a column of an empty matrix would be a null
+  // pointer plus an offset, undefined behaviour that clang's sanitizer reports
+  if (f0.size() == 0) return d;
   for (size_t j = 0; j < q.size(); ++j) {
     const double x = q[j];
     q[j] = x + h;

@@ -483,7 +483,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
   const double t24 = t17 - t23;
   const double t25 = std::sqrt(t24);
   const double t26 = t22 + t25;
-  const double t27 = t14 * t7;
+  const double t27 = t7 * t14;
   const double t28 = t10 + t9;
   const double t29 = t8 * t28;
   const double t30 = t27 + t29;
@@ -504,7 +504,7 @@ extern "C" void cable_arm_evaluate_all(const double* q, const double* qd, const 
   const double t45 = p[2] * t44;
   const double t46 = p[4] * t8;
   const double t47 = t2 * t46;
-  const double t48 = t14 * t3;
+  const double t48 = t3 * t14;
   const double t49 = t47 + t48;
   const double t50 = t49 / t25;
   const double t51 = p[4] * t14;
@@ -790,7 +790,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
   const double t24 = t17 - pc[0];
   const double t25 = std::sqrt(t24);
   const double t26 = t22 + t25;
-  const double t27 = t14 * t7;
+  const double t27 = t7 * t14;
   const double t28 = t10 + t9;
   const double t29 = t8 * t28;
   const double t30 = t27 + t29;
@@ -811,7 +811,7 @@ extern "C" void cable_arm_evaluate_all_prepared(const double* q, const double* q
   const double t45 = p[2] * t44;
   const double t46 = p[4] * t8;
   const double t47 = t2 * t46;
-  const double t48 = t14 * t3;
+  const double t48 = t3 * t14;
   const double t49 = t47 + t48;
   const double t50 = t49 / t25;
   const double t51 = p[4] * t14;
