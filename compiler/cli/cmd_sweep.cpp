@@ -236,7 +236,9 @@ nlohmann::json figure_json(const StaticSession& s, const SweepResult& r) {
   for (const auto& e : r.branch_points)
     markers.push_back({{"x", e.lambda}, {"y", e.x[0]}, {"label", "branch point"}});
   if (!markers.empty()) qp["markers"] = markers;
-  nlohmann::json panels = {qp};
+  // json::array, not {qp}: a braced list of one json is an array of it for gcc and a copy
+  // of it for clang (which implements CWG 2137)
+  nlohmann::json panels = nlohmann::json::array({qp});
   if (nc > 0) {
     nlohmann::json tp = {{"ylabel", "tension (N)"}, {"series", nlohmann::json::array()}};
     for (int c = 0; c < nc; ++c)

@@ -38,16 +38,31 @@ InterpretedModel::InterpretedModel(KernelSet ks) : ks_(std::move(ks)), desc_(ks_
   }
 }
 
+const GiNaC::exmap& InterpretedModel::values_at(const double* q, const double* qd,
+                                                const double* p) const {
+  const size_t nq = ks_.in.q.size(), nqd = qd ? ks_.in.qd.size() : 0, np = ks_.in.p.size();
+  std::vector<double> point(q, q + nq);
+  if (qd) point.insert(point.end(), qd, qd + nqd);
+  point.insert(point.end(), p, p + np);
+  // the same numbers as last time (a NaN never compares equal, so it is recomputed)
+  if (have_last_ && last_has_qd_ == (qd != nullptr) && point == last_point_) return last_values_;
+  GiNaC::exmap values;
+  for (size_t i = 0; i < nq; ++i) values[ks_.in.q[i]] = GiNaC::numeric(q[i]);
+  for (size_t i = 0; i < nqd; ++i) values[ks_.in.qd[i]] = GiNaC::numeric(qd[i]);
+  for (size_t i = 0; i < np; ++i) values[ks_.in.p[i]] = GiNaC::numeric(p[i]);
+  // temporaries in definition order: each refers only to inputs and earlier ones
+  for (const auto& [sym, def] : ks_.temporaries) values[sym] = def.subs(values).evalf();
+  last_values_ = std::move(values);
+  last_point_ = std::move(point);
+  last_has_qd_ = qd != nullptr;
+  have_last_ = true;
+  return last_values_;
+}
+
 void InterpretedModel::eval(int k, const double* q, const double* qd, const double* p,
                             double* out) const {
   const Kernel& kn = ks_.kernels.at(k);
-  GiNaC::exmap values;
-  for (size_t i = 0; i < ks_.in.q.size(); ++i) values[ks_.in.q[i]] = GiNaC::numeric(q[i]);
-  if (qd)
-    for (size_t i = 0; i < ks_.in.qd.size(); ++i) values[ks_.in.qd[i]] = GiNaC::numeric(qd[i]);
-  for (size_t i = 0; i < ks_.in.p.size(); ++i) values[ks_.in.p[i]] = GiNaC::numeric(p[i]);
-  // temporaries in definition order: each refers only to inputs and earlier ones
-  for (const auto& [sym, def] : ks_.temporaries) values[sym] = def.subs(values).evalf();
+  const GiNaC::exmap& values = values_at(q, qd, p);
   for (int r = 0, e = 0; r < kn.rows(); ++r)
     for (int c = 0; c < kn.cols(); ++c, ++e) {
       GiNaC::ex v = kn.value(r, c).subs(values).evalf();

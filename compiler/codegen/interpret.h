@@ -29,7 +29,9 @@ class InterpretedModel : public KernelModel {
   // reads them throws), p: np values, out: rows*cols, row-major.
   // Throws std::runtime_error naming model, kernel and entry when an entry does not
   // evaluate to a real number (an imaginary part of rounding size, as evalf leaves for
-  // x^2.0 with x < 0, is dropped). Not thread-safe (GiNaC is not).
+  // x^2.0 with x < 0, is dropped). Not thread-safe (GiNaC is not; and the values of the
+  // temporaries at the last point are kept, since callers evaluate every kernel at a point
+  // before moving on and the temporaries are most of the work).
   void eval(int k, const double* q, const double* qd, const double* p, double* out) const override;
   std::string backend() const override { return "interpreted (GiNaC)"; }
   const ModelDescription& description() const override { return desc_; }
@@ -37,8 +39,15 @@ class InterpretedModel : public KernelModel {
   const KernelSet& kernel_set() const { return ks_; }
 
  private:
+  // the inputs and temporaries bound to numbers, at the point of the last call
+  const GiNaC::exmap& values_at(const double* q, const double* qd, const double* p) const;
+
   KernelSet ks_;
   ModelDescription desc_;
+  mutable std::vector<double> last_point_;  // q, then qd if given, then p
+  mutable bool last_has_qd_ = false;
+  mutable bool have_last_ = false;
+  mutable GiNaC::exmap last_values_;
 };
 
 }  // namespace sinew

@@ -518,8 +518,9 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       nlohmann::json panels = nlohmann::json::array();
       for (int i = 0; i < 4; ++i) {
         const int motor = r.arch.motors[static_cast<size_t>(i)];
-        nlohmann::json ss = {series(
-            t, column(Fr, i), std::string("four motors: ") + linear_motor::motor_name(motor))};
+        // json::array: a braced list of one json is a copy of it for clang (CWG 2137)
+        nlohmann::json ss = nlohmann::json::array({series(
+            t, column(Fr, i), std::string("four motors: ") + linear_motor::motor_name(motor))});
         for (int k = 0; k < 3; ++k)
           if (b.arch.motors[static_cast<size_t>(k)] == motor)
             ss.push_back(series(t, column(Fb, k),
