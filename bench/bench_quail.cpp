@@ -2,13 +2,18 @@
 //   BM_CompileQuail       derivation + code generation (compile_spec + emit_model)
 //   BM_Kernel/<name>      one call of each kernel of the linked generated model
 //   BM_EvaluateAll        all kernels at once through the shared-subexpression entry point
-//   BM_EquilibriumSolve   one solve_equilibrium, target < 20 us
+//   BM_EquilibriumSolve   one solve_equilibrium, target < 20 us (Powell hybrid, the default)
+//   BM_EquilibriumSolveNewton          the same solve by damped Newton
+//   BM_EquilibriumKernels[Newton]      the kernel calls that solve makes, and nothing else:
+//                         the solve's overhead is its time over this one (target: the solve
+//                         within 3x its kernels)
 //   BM_ReproduceBirdLeg   the whole `sinew reproduce bird-leg` analyses, target < 1 s
 // Every evaluation is at the measured configuration (the spec's reference_q, paper sec 2.4).
 // Results and the command that produced them: bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -84,16 +89,56 @@ void BM_EvaluateAll(benchmark::State& state) {
 // The inextensible cable held at its length at the measured q, solved from the measured q
 // with an initial tension guess F0 = 0.5 N: a start near the answer, as continuation sweeps
 // make it.
-void BM_EquilibriumSolve(benchmark::State& state) {
+// Counts the kernel calls of a solve: forwards to the linked model.
+class CountingModel : public sinew::KernelModel {
+ public:
+  explicit CountingModel(const sinew::KernelModel& m) : m_(m), calls(m.nkernels(), 0) {}
+  const std::string& name() const override { return m_.name(); }
+  int nq() const override { return m_.nq(); }
+  int np() const override { return m_.np(); }
+  const std::vector<std::string>& q_names() const override { return m_.q_names(); }
+  const std::vector<std::string>& p_names() const override { return m_.p_names(); }
+  const std::vector<double>& p_defaults() const override { return m_.p_defaults(); }
+  int nkernels() const override { return m_.nkernels(); }
+  const std::string& kernel_name(int k) const override { return m_.kernel_name(k); }
+  sinew::KernelShape shape(int k) const override { return m_.shape(k); }
+  void eval(int k, const double* q, const double* qd, const double* p,
+            double* out) const override {
+    ++calls[static_cast<size_t>(k)];
+    m_.eval(k, q, qd, p, out);
+  }
+  std::string backend() const override { return m_.backend(); }
+  const sinew::ModelDescription& description() const override { return m_.description(); }
+
+  mutable std::vector<int> calls;  // per kernel
+
+ private:
+  const sinew::KernelModel& m_;
+};
+
+sinew::EquilibriumInput solve_input() {
   const sinew::LoadedModel& m = quail();
   sinew::EquilibriumInput in;
   in.p = m.defaults();
   in.q0 = measured_q();
   in.target_lengths = m.statics->cable_lengths(in.q0, in.p);
   in.F0 = Eigen::VectorXd::Constant(1, 0.5);
+  return in;
+}
+
+sinew::EquilibriumOptions solve_options(sinew::NonlinearMethod method) {
+  sinew::EquilibriumOptions opt;
+  opt.solver.method = method;
+  return opt;
+}
+
+void BM_EquilibriumSolveMethod(benchmark::State& state, sinew::NonlinearMethod method) {
+  const sinew::LoadedModel& m = quail();
+  const sinew::EquilibriumInput in = solve_input();
+  const sinew::EquilibriumOptions opt = solve_options(method);
   int iterations = 0;
   for (auto _ : state) {
-    sinew::EquilibriumResult r = sinew::solve_equilibrium(*m.statics, in);
+    sinew::EquilibriumResult r = sinew::solve_equilibrium(*m.statics, in, opt);
     if (!r.converged) {
       state.SkipWithError(("equilibrium did not converge: " + r.message).c_str());
       break;
@@ -102,6 +147,38 @@ void BM_EquilibriumSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(r.q.data());
   }
   state.counters["solver_iterations"] = iterations;
+}
+
+// Every kernel call one solve_equilibrium makes (counted once through CountingModel, with
+// their arguments at the measured state), replayed through the function pointers.
+void BM_EquilibriumKernels(benchmark::State& state, sinew::NonlinearMethod method) {
+  const sinew::LoadedModel& m = quail();
+  const CountingModel counting(*m.kernels);
+  const sinew::StaticModel statics(counting, m.statics->info());
+  const sinew::EquilibriumResult r =
+      sinew::solve_equilibrium(statics, solve_input(), solve_options(method));
+  if (!r.converged) {
+    state.SkipWithError(("equilibrium did not converge: " + r.message).c_str());
+    return;
+  }
+  const sinew_model_info& info = quail_info();
+  const Eigen::VectorXd q = measured_q();
+  const Eigen::VectorXd p = r.p;
+  size_t largest = 0;
+  int calls = 0;
+  for (int k = 0; k < info.nkernels; ++k) {
+    largest = std::max(largest, static_cast<size_t>(info.kernels[k].rows) * info.kernels[k].cols);
+    calls += counting.calls[static_cast<size_t>(k)];
+  }
+  std::vector<double> out(largest);
+  for (auto _ : state) {
+    for (int k = 0; k < info.nkernels; ++k)
+      for (int c = 0; c < counting.calls[static_cast<size_t>(k)]; ++c) {
+        info.kernels[k].fn(q.data(), nullptr, p.data(), out.data());
+        benchmark::ClobberMemory();
+      }
+  }
+  state.counters["kernel_calls"] = calls;
 }
 
 void BM_ReproduceBirdLeg(benchmark::State& state) {
@@ -128,7 +205,18 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("BM_Kernel/") + info.kernels[k].name).c_str(),
                                  BM_Kernel, k);
   benchmark::RegisterBenchmark("BM_EvaluateAll", BM_EvaluateAll);
-  benchmark::RegisterBenchmark("BM_EquilibriumSolve", BM_EquilibriumSolve)
+  using sinew::NonlinearMethod;
+  benchmark::RegisterBenchmark("BM_EquilibriumSolve", BM_EquilibriumSolveMethod,
+                               NonlinearMethod::Auto)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_EquilibriumKernels", BM_EquilibriumKernels,
+                               NonlinearMethod::Auto)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_EquilibriumSolveNewton", BM_EquilibriumSolveMethod,
+                               NonlinearMethod::DampedNewton)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_EquilibriumKernelsNewton", BM_EquilibriumKernels,
+                               NonlinearMethod::DampedNewton)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ReproduceBirdLeg", BM_ReproduceBirdLeg)
       ->Unit(benchmark::kMillisecond);

@@ -15,6 +15,10 @@ EquilibriumEquations::EquilibriumEquations(const StaticModel& m, Eigen::VectorXd
     throw std::invalid_argument("equilibrium: " + std::to_string(target_lengths.size()) +
                                 " target lengths given for " + std::to_string(ni) +
                                 " inextensible cables");
+  pf_.resize(model.np());
+  lengths_.resize(model.ncables());
+  Jq_.resize(model.nq(), model.nq());
+  Jl_.resize(model.ncables(), model.nq());
 }
 
 int EquilibriumEquations::size() const {
@@ -30,38 +34,51 @@ Eigen::VectorXd EquilibriumEquations::p_at(const Eigen::VectorXd& x) const {
   return pf;
 }
 
-void EquilibriumEquations::residual(const Eigen::VectorXd& x, Eigen::VectorXd& F) const {
-  const int n = model.nq();
-  const Eigen::VectorXd q = x.head(n);
-  if (!constrained_) {
-    F = model.potential_gradient(q, p);
-    return;
-  }
-  const Eigen::VectorXd pf = p_at(x);
-  F.resize(size());
-  F.head(n) = model.static_residual(q, pf);
-  const Eigen::VectorXd l = model.cable_lengths(q, pf);
+void EquilibriumEquations::fill_p(const Eigen::VectorXd& x) const {
+  if (x.size() != size())
+    throw std::invalid_argument("equilibrium: x has " + std::to_string(x.size()) +
+                                " entries, the system has " + std::to_string(size()));
+  pf_ = p;
+  if (!constrained_) return;
   const auto& inext = model.inextensible_cables();
   for (size_t i = 0; i < inext.size(); ++i)
-    F[n + static_cast<int>(i)] = l[inext[i]] - target_lengths[static_cast<int>(i)];
+    pf_[model.cable_param(inext[i])] = x[model.nq() + static_cast<int>(i)];
+}
+
+// x holds q in its first nq entries, so x.data() is q for the kernels.
+void EquilibriumEquations::residual(const Eigen::VectorXd& x, Eigen::VectorXd& F) const {
+  const int n = model.nq();
+  fill_p(x);
+  F.resize(size());
+  if (!constrained_) {
+    model.potential_gradient(x.data(), p.data(), F.data());
+    return;
+  }
+  model.static_residual(x.data(), pf_.data(), F.data());
+  model.cable_lengths(x.data(), pf_.data(), lengths_.data());
+  const auto& inext = model.inextensible_cables();
+  for (size_t i = 0; i < inext.size(); ++i)
+    F[n + static_cast<int>(i)] = lengths_[inext[i]] - target_lengths[static_cast<int>(i)];
 }
 
 void EquilibriumEquations::jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const {
   const int n = model.nq();
-  const Eigen::VectorXd q = x.head(n);
+  fill_p(x);
+  J.resize(size(), size());
   if (!constrained_) {
-    J = model.potential_hessian(q, p);
+    model.potential_hessian(x.data(), p.data(), Jq_.data());
+    J = Jq_;
     return;
   }
-  const Eigen::VectorXd pf = p_at(x);
-  J.setZero(size(), size());
-  J.topLeftCorner(n, n) = model.static_residual_jacobian(q, pf);
-  const Eigen::MatrixXd Jl = model.cable_length_jacobian(q, pf);
+  J.setZero();
+  model.static_residual_jacobian(x.data(), pf_.data(), Jq_.data());
+  J.topLeftCorner(n, n) = Jq_;
+  model.cable_length_jacobian(x.data(), pf_.data(), Jl_.data());
   const auto& inext = model.inextensible_cables();
   for (size_t i = 0; i < inext.size(); ++i) {
     const int c = n + static_cast<int>(i);
-    J.block(0, c, n, 1) = Jl.row(inext[i]).transpose();  // d residual / d F_i = grad l_i
-    J.block(c, 0, 1, n) = Jl.row(inext[i]);
+    J.block(0, c, n, 1) = Jl_.row(inext[i]).transpose();  // d residual / d F_i = grad l_i
+    J.block(c, 0, 1, n) = Jl_.row(inext[i]);
   }
 }
 
@@ -101,8 +118,8 @@ EquilibriumResult describe_equilibrium(const EquilibriumEquations& eq,
   if (r.converged && !compression.empty()) r.message += "; " + compression;
 
   r.com = model.com(r.q, r.p);
-  if (info.support_x) {
-    const auto& s = *info.support_x;
+  if (const auto support = model.support(r.p)) {
+    const auto& s = *support;
     r.com_over_support = r.com.x() >= s[0] && r.com.x() <= s[1];
     if (!*r.com_over_support)
       r.warnings.push_back("centre of mass x = " + format_number(r.com.x()) +

@@ -19,7 +19,10 @@
 namespace sinew {
 
 // The equilibrium equations at fixed p and target lengths, as a square system in x.
-// p and the target lengths stay public so continuation can move one of them.
+// p and the target lengths stay public so continuation can move one of them (not their
+// sizes). The object owns the workspace residual and jacobian fill, sized once here, so a
+// solver iteration allocates nothing (given F and J of their final size); one object per
+// thread.
 class EquilibriumEquations {
  public:
   // constrained = false: the critical-point variant, x = q, F = potential_gradient,
@@ -41,7 +44,13 @@ class EquilibriumEquations {
   Eigen::VectorXd target_lengths;  // one per inextensible cable, m
 
  private:
+  // p with the F_ slots taken from x, into pf_ (no allocation).
+  void fill_p(const Eigen::VectorXd& x) const;
+
   bool constrained_;
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  mutable Eigen::VectorXd pf_, lengths_;  // np, nc
+  mutable RowMatrix Jq_, Jl_;             // nq x nq, nc x nq: the kernels write row-major
 };
 
 struct EquilibriumInput {

@@ -78,6 +78,19 @@ Eigen::MatrixXd equilibrium_stiffness(const StaticModel& model, const Eigen::Vec
   return model.static_residual_jacobian(q, p);
 }
 
+void equilibrium_stiffness(const StaticModel& model, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& p, Eigen::MatrixXd& H) {
+  if (q.size() != model.nq() || p.size() != model.np())
+    throw std::invalid_argument("equilibrium stiffness: q has " + std::to_string(q.size()) +
+                                " entries (nq = " + std::to_string(model.nq()) + "), p has " +
+                                std::to_string(p.size()) + " (np = " +
+                                std::to_string(model.np()) + ")");
+  H.resize(model.nq(), model.nq());
+  // the kernel writes row-major; transposing a square matrix in place allocates nothing
+  model.static_residual_jacobian(q.data(), p.data(), H.data());
+  H.transposeInPlace();
+}
+
 Eigen::MatrixXd reduced_hessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& C) {
   const int n = static_cast<int>(H.rows());
   if (C.rows() == 0) return H;

@@ -41,6 +41,10 @@ StabilityResult analyse_stability(const Eigen::MatrixXd& H, const StabilityOptio
 // cable adds K_i J_i^T J_i (see reduced_hessian and min_stiffness_for_definiteness).
 Eigen::MatrixXd equilibrium_stiffness(const StaticModel& model, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& p);
+// The same into H (resized to nq x nq; nothing is allocated when it has that size already),
+// for loops that evaluate it at many states.
+void equilibrium_stiffness(const StaticModel& model, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& p, Eigen::MatrixXd& H);
 
 // Z^T H Z with Z an orthonormal basis of the null space of C (m x n, e.g. the Jacobian of
 // the inextensible cables' lengths): the stiffness along the motions that keep those

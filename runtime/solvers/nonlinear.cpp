@@ -77,13 +77,47 @@ Attempt run_powell(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
   return a;
 }
 
-Attempt run_newton(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
-                   const NonlinearOptions& opt) {
+// Jacobians up to this size are factorised in storage of a fixed capacity: Eigen's
+// Householder updates evaluate tau * v into a temporary of the matrix's largest size, which
+// then lives on the stack instead of the heap. Larger systems use MatrixXd and allocate
+// those temporaries in every factorisation.
+constexpr int kFixedCapacity = 24;
+using CapacityMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFixedCapacity, kFixedCapacity>;
+
+// dx = the least-squares solution of J dx = -F that qr.solve(-F) gives, computed in the
+// caller's workspace c (n): Eigen's solve allocates its right-hand side on every call.
+// The same operations in the same order as ColPivHouseholderQR::_solve_impl, so the same
+// numbers.
+template <class QR>
+void solve_in_place(const QR& qr, const Eigen::VectorXd& F, Eigen::VectorXd& c,
+                    Eigen::VectorXd& dx) {
+  const Eigen::Index nz = qr.nonzeroPivots();
+  if (nz == 0) {
+    dx.setZero();
+    return;
+  }
+  c = -F;
+  c.applyOnTheLeft(qr.householderQ().setLength(nz).adjoint());
+  qr.matrixQR().topLeftCorner(nz, nz).template triangularView<Eigen::Upper>().solveInPlace(
+      c.head(nz));
+  const auto& perm = qr.colsPermutation().indices();
+  for (Eigen::Index i = 0; i < nz; ++i) dx[perm[i]] = c[i];
+  for (Eigen::Index i = nz; i < dx.size(); ++i) dx[perm[i]] = 0;
+}
+
+// Every vector and matrix of the iteration, the QR factorisation included, is allocated here
+// once: an iteration of a system of up to kFixedCapacity unknowns allocates nothing when the
+// system's callbacks do not (tests/unit/test_runtime_workspace.cpp counts).
+template <class QRMatrix>
+Attempt run_newton_with(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
+                        const NonlinearOptions& opt) {
   const int n = sys.n;
   Attempt a;
   a.x = x0;
-  Eigen::VectorXd F(n), Ft(n), dx(n), xt(n);
+  Eigen::VectorXd F(n), Ft(n), dx(n), xt(n), c(n);
   Eigen::MatrixXd J(n, n);
+  Eigen::ColPivHouseholderQR<QRMatrix> qr(n, n);
   sys.residual(a.x, F);
   if (!F.allFinite()) {
     a.why = "F not finite at the initial guess";
@@ -101,8 +135,8 @@ Attempt run_newton(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
       return a;
     }
     // column-pivoting QR still gives a usable step when J is (nearly) singular
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
-    dx = qr.solve(-F);
+    qr.compute(J);
+    solve_in_place(qr, F, c, dx);
     if (!dx.allFinite()) {
       a.why = "Newton step not finite (singular Jacobian)";
       return a;
@@ -129,6 +163,12 @@ Attempt run_newton(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
   }
   a.converged = true;
   return a;
+}
+
+Attempt run_newton(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
+                   const NonlinearOptions& opt) {
+  return sys.n <= kFixedCapacity ? run_newton_with<CapacityMatrix>(sys, x0, opt)
+                                 : run_newton_with<Eigen::MatrixXd>(sys, x0, opt);
 }
 
 std::string summary(const Attempt& a, const char* method) {
