@@ -58,9 +58,9 @@ cables:
 
 sinew::cli::Session make_session() {
   sinew::cli::Session s;
-  s.spec.mech = std::make_unique<sinew::Mechanism>(sinew::parse_mechanism(kSpec, "fuzz_eval.yaml"));
-  s.spec.kernels = sinew::derive_kernels(sinew::build_model(*s.spec.mech));
-  s.model = std::make_shared<sinew::InterpretedModel>(s.spec.kernels);
+  s.mech = std::make_shared<sinew::Mechanism>(sinew::parse_mechanism(kSpec, "fuzz_eval.yaml"));
+  s.model = std::make_shared<sinew::InterpretedModel>(
+      sinew::derive_kernels(sinew::build_model(*s.mech)));
   s.p = s.model->p_defaults();
   return s;
 }
@@ -99,12 +99,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     sinew::cli::add_eval_options(app, o);
     app.parse(static_cast<int>(argv.size()), argv.data());
     const auto set = sinew::cli::parse_assignments(o.set, "--set");
-    sinew::cli::folded_assignments(base.spec, set);  // checks the names; no recompile here
-    sinew::cli::Session s;
-    s.spec.mech = nullptr;
-    s.spec.kernels = base.spec.kernels;
-    s.model = base.model;
-    s.p = base.p;
+    sinew::cli::folded_assignments(*base.mech, set);  // checks the names; no recompile here
+    sinew::cli::Session s = base;
     for (const auto& [name, value] : set) {
       const int i = s.model->find_param(name);
       if (i >= 0) s.p[i] = value;

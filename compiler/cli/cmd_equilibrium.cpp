@@ -39,7 +39,7 @@ void print_text(const StaticSession& s, const EquilibriumResult& r) {
     std::cout << "  " << t.name << " = " << t.tension + 0.0 << (t.slack ? "  (slack: removed)" : "")
               << '\n';
   std::cout << "com = (" << r.com.x() << ", " << r.com.y() << ") m";
-  if (const auto& sup = s.statics->info().support_x)
+  if (const auto sup = s.statics->support(r.p.size() == s.statics->np() ? r.p : s.p))
     std::cout << ", x " << (r.com_over_support.value_or(false) ? "over" : "NOT over")
               << " the support [" << (*sup)[0] << ", " << (*sup)[1] << "]";
   for (const ActiveBound& b : r.active_bounds)

@@ -73,10 +73,12 @@ int run_eval(const EvalArgs& o, const Session& s, std::ostream& out, std::ostrea
   if (o.unchecked) {
     m.eval(in.kernel, in.q.data(), in.qd.data(), s.p.data(), value.data());
   } else {
-    const ModelLabels labels = labels_of(s.spec.kernels);
+    const ModelLabels labels = labels_of(m);
     // qd only where it is an input, so a domain error of a static kernel does not list it
-    const Kernel* kn = s.spec.kernels.find(o.kernel);
-    const double* qd = !o.qd.empty() || !kn || kn->uses_qd ? in.qd.data() : nullptr;
+    const std::vector<KernelDescription>& kd = m.description().kernels;
+    const bool reads_qd = in.kernel >= static_cast<int>(kd.size()) ||
+                          (kd[static_cast<size_t>(in.kernel)].reads & SINEW_READS_QD) != 0;
+    const double* qd = !o.qd.empty() || reads_qd ? in.qd.data() : nullptr;
     try {
       eval_checked(m, in.kernel, in.q.data(), qd, s.p.data(), value.data(), &labels);
     } catch (const DomainError& e) {

@@ -8,8 +8,8 @@
 
 #include "compiler/cli/commands.h"
 #include "compiler/cli/session.h"
-#include "compiler/codegen/interpret.h"
 #include "compiler/mechanism/mechanism.h"
+#include "compiler/open_model.h"
 #include "compiler/verify_options.h"
 #include "runtime/verify/verify.h"
 
@@ -35,13 +35,16 @@ Command add_verify(CLI::App& app) {
   return {
       sub, [o] {
         Session s = open_session(o->spec, {}, Backend::Jit, false);
-        const InterpretedModel interpreted(s.spec.kernels);
-        const Mechanism& mech = *s.spec.mech;
+        OpenOptions interpreted_opt;
+        interpreted_opt.backend = Backend::Interpreted;
+        const std::shared_ptr<KernelModel> reference = open_model(*s.mech, interpreted_opt);
+        const KernelModel& interpreted = *reference;
+        const Mechanism& mech = *s.mech;
         VerifyOptions opt;
         opt.states = o->states;
         opt.seed = o->seed;
         opt.p = s.p;
-        opt.reference = &interpreted;
+        opt.reference = reference.get();
         set_verify_ranges(mech, s.model->nq(), opt);
         const VerifyReport r = verify_model(*s.model, opt);
         if (o->json) {

@@ -4,23 +4,26 @@
 #include <iostream>
 #include <sstream>
 
+#include "compiler/diagnostics.h"
+#include "compiler/open_model.h"
+
 namespace sinew::cli {
 
-std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
+std::map<std::string, double> folded_assignments(const Mechanism& mech,
                                                  const std::map<std::string, double>& set) {
-  const KernelInputs& in = spec.kernels.in;
+  const std::vector<std::string> inputs = kernel_parameter_names(mech);
   auto is_input = [&](const std::string& n) {
-    for (const auto& pn : in.p_names)
+    for (const auto& pn : inputs)
       if (pn == n) return true;
     return false;
   };
   std::map<std::string, double> folded;
   for (const auto& [name, value] : set)
     if (!is_input(name)) {
-      if (spec.mech->find_param(name) < 0) {
+      if (mech.find_param(name) < 0) {
         std::string known;
-        for (const auto& prm : spec.mech->params) known += (known.empty() ? "" : ", ") + prm.name;
-        for (const auto& pn : in.p_names) known += ", " + pn;
+        for (const auto& prm : mech.params) known += (known.empty() ? "" : ", ") + prm.name;
+        for (const auto& pn : inputs) known += ", " + pn;
         throw UserError({}, "parameter '" + name + "'", "--set names an unknown parameter",
                         "known parameters: " + known);
       }
@@ -32,16 +35,19 @@ std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
                      Backend backend, bool verbose) {
   Session s;
-  s.spec = compile_spec(path);
-  CompileOptions folded;
-  folded.load.set = folded_assignments(s.spec, set);
-  if (!folded.load.set.empty()) {
+  OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
+  opt.backend = backend;
+  opt.verbose = verbose;
+  auto mech = std::make_shared<Mechanism>(load_mechanism(path));
+  opt.compile.load.set = folded_assignments(*mech, set);
+  if (!opt.compile.load.set.empty()) {
     std::cerr << "sinew: recompiling " << path << " with folded parameter(s)";
-    for (const auto& [name, value] : folded.load.set) std::cerr << ' ' << name << '=' << value;
+    for (const auto& [name, value] : opt.compile.load.set) std::cerr << ' ' << name << '=' << value;
     std::cerr << " (declare them symbolic: true to change them without recompiling)\n";
-    s.spec = compile_spec(path, folded);  // unknown names are reported here
+    mech = std::make_shared<Mechanism>(load_mechanism(path, opt.compile.load));
   }
-  s.model = make_model(s.spec, backend, verbose);
+  s.model = open_model(*mech, opt);
+  s.mech = std::move(mech);
   s.p = s.model->p_defaults();
   for (const auto& [name, value] : set) {
     const int i = s.model->find_param(name);
@@ -58,7 +64,7 @@ std::vector<std::string> switch_warnings(const Session& s, const std::vector<dou
   std::vector<double> angle(static_cast<size_t>(m.shape(k).size()));
   m.eval(k, q.data(), nullptr, p.data(), angle.data());
   std::vector<std::string> names;  // the kernel's rows: every wrap, cables in spec order
-  const Mechanism& mech = *s.spec.mech;
+  const Mechanism& mech = *s.mech;
   for (const Cable& c : mech.cables)
     for (const PathElement& e : c.path)
       if (e.kind == PathElement::Kind::Wrap) names.push_back(c.name + "' on pulley '" +
@@ -75,11 +81,12 @@ std::vector<std::string> switch_warnings(const Session& s, const std::vector<dou
   return out;
 }
 
-ModelLabels labels_of(const KernelSet& ks) {
+ModelLabels labels_of(const KernelModel& model) {
+  const ModelDescription& d = model.description();
   ModelLabels l;
-  for (const Kernel& k : ks.kernels) l.kernels[k.name] = KernelLabels{k.row_names, k.col_names};
-  for (const auto& [key, values] : ks.meta)
-    if (key == "cables") l.cables = values;
+  for (const KernelDescription& k : d.kernels)
+    l.kernels[k.name] = KernelLabels{k.row_names, k.col_names};
+  l.cables = d.cable_names;
   return l;
 }
 

@@ -1,4 +1,6 @@
-// Opening a spec for a command: compile it, turn it into a runtime model, and apply --set.
+// Opening a spec for a command: load it, open its kernels with sinew::open_model
+// (compiler/open_model.h: compiled just in time and cached; the program's linked models are
+// not used, so a command always runs the kernels of the spec it is given), and apply --set.
 // A --set of a kernel input (a symbolic parameter, F_<cable>, active_<cable>) only changes
 // the parameter vector p; a --set of a folded parameter recompiles the spec with the new
 // value (the JIT cache keeps one shared object per distinct source) and says so.
@@ -20,23 +22,24 @@ class App;
 namespace sinew::cli {
 
 struct Session {
-  CompiledSpec spec;
-  std::shared_ptr<KernelModel> model;
-  std::vector<double> p;  // kernel parameters with the --set values applied
+  std::shared_ptr<const Mechanism> mech;  // the spec as loaded, folded --set values applied
+  std::shared_ptr<KernelModel> model;     // its kernels (open_model)
+  std::vector<double> p;                  // kernel parameters with the --set values applied
 };
 
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
                      Backend backend, bool verbose);
 
 // The --set assignments that name folded spec parameters (they need a recompile), checked
-// against the compiled spec: UserError "--set names an unknown parameter" for a name that
-// is neither a spec parameter nor a kernel input. Kernel inputs are left out.
-std::map<std::string, double> folded_assignments(const CompiledSpec& spec,
+// against the spec and its kernel parameters (kernel_parameter_names): UserError "--set
+// names an unknown parameter" for a name that is neither a spec parameter nor a kernel
+// input. Kernel inputs are left out.
+std::map<std::string, double> folded_assignments(const Mechanism& mech,
                                                  const std::map<std::string, double>& set);
 
 // Row and column names of every kernel and the cable names, for checked evaluation
-// (runtime/checked_eval.h).
-ModelLabels labels_of(const KernelSet& ks);
+// (runtime/checked_eval.h), from the model's description (the ABI).
+ModelLabels labels_of(const KernelModel& model);
 
 // Warnings for a configuration on a lift-off switch: every wrap (cable_wrap_angles, models
 // with a wrap: when_touching) whose angle is within tol rad of 0, where the cable is about

@@ -5,7 +5,6 @@
 
 #include "compiler/cli/cli_util.h"
 #include "compiler/open_model.h"
-#include "compiler/mechanism/expr.h"
 #include "examples/common/loaded_model.h"
 #include "runtime/analysis/result_json.h"
 
@@ -17,23 +16,6 @@ std::string cable_list(const StaticModel& m) {
   std::string names;
   for (const std::string& n : m.info().cable_names) names += (names.empty() ? "" : ", ") + n;
   return names.empty() ? "(none)" : names;
-}
-
-// The support interval at the session's parameters: the spec's expressions folded down to
-// the symbolic parameters, which take their (possibly --set) values from p.
-std::optional<std::array<double, 2>> support_at(const Mechanism& mech, const KernelModel& k,
-                                                const std::vector<double>& p) {
-  if (mech.support_x.size() != 2) return std::nullopt;
-  GiNaC::exmap values;
-  for (const Parameter& par : mech.params)
-    if (par.symbolic) {
-      const int i = k.find_param(par.name);
-      values[par.sym] = GiNaC::numeric(i >= 0 ? p[i] : par.value);
-    }
-  std::array<double, 2> x{};
-  for (int i = 0; i < 2; ++i)
-    if (!real_value(mech.support_x[i].subs(mech.folding_map()), values, &x[i])) return std::nullopt;
-  return x;
 }
 
 }  // namespace
@@ -49,11 +31,10 @@ StaticSession open_static_session(const std::string& path, const std::vector<std
   s.set = parse_assignments(set, "--set");
   s.session = open_session(path, s.set, Backend::Jit, false);
   StaticModelInfo info = add_joint_ranges(static_model_info(s.kernels()), s.mech());
-  info.support_x = support_at(s.mech(), s.kernels(), s.session.p);
   try {
     s.statics = std::make_unique<StaticModel>(s.kernels(), info);
     s.checked_kernels = std::make_shared<const CheckedKernelModel>(
-        s.session.model, labels_of(s.session.spec.kernels));
+        s.session.model, labels_of(*s.session.model));
     s.checked = std::make_unique<StaticModel>(*s.checked_kernels, info);
   } catch (const std::runtime_error& e) {
     throw UserError({path, 0, 0}, "model '" + s.kernels().name() + "'",

@@ -19,7 +19,7 @@
 namespace sinew::cli {
 
 struct StaticSession {
-  Session session;  // the compiled spec and its kernel model
+  Session session;  // the spec and its kernel model
   std::unique_ptr<StaticModel> statics;  // for the solvers: NaN where the model has no value
   // The same model evaluated through the checked kernels (runtime/checked_eval.h), for what a
   // command reports at a given configuration (a stability verdict): a NaN or Inf entry is a
@@ -31,7 +31,7 @@ struct StaticSession {
   std::map<std::string, double> set;  // the --set assignments as given
   JointRanges ranges;                 // the joints' 'range' per coordinate (+-inf: none)
 
-  const Mechanism& mech() const { return *session.spec.mech; }
+  const Mechanism& mech() const { return *session.mech; }
   const KernelModel& kernels() const { return *session.model; }
   const std::vector<std::string>& q_names() const { return session.model->q_names(); }
   // "q1, q2, q3, q4" for messages.

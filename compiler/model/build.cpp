@@ -117,6 +117,13 @@ bool has_mass(const Mechanism& mech) {
 
 }  // namespace
 
+std::vector<std::string> kernel_parameter_names(const Mechanism& mech, ParameterMode mode) {
+  SymbolicModel m;
+  m.mech = &mech;
+  setup_parameters(m, mode);
+  return m.p_names;
+}
+
 SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
   if (mech.dim == 3 && (!mech.cables.empty() || !mech.pulleys.empty())) {
     const SourceLoc& at = mech.cables.empty() ? mech.pulleys[0].loc : mech.cables[0].loc;

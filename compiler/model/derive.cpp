@@ -162,6 +162,13 @@ KernelSet derive_kernels(const SymbolicModel& m,
   add("com_jacobian", "d com / dq, m/rad",
       m.wants("com_jacobian") ? jacobian(m.com, m.q) : matrix(dim, n), axes, qn);
 
+  // the ground support as a function of the parameters: the runtime evaluates it at the p
+  // of each analysis (StaticModel::support), so a symbolic parameter moves it without GiNaC
+  if (mech.support_x.size() == 2)
+    add("support_interval", "planar ground support [x_min, x_max] (spec's support:), m",
+        column({mech.support_x[0].subs(m.fold), mech.support_x[1].subs(m.fold)}),
+        {"x_min", "x_max"});
+
   // static equilibrium with inextensible cables: dU/dq + sum F_i dl_i/dq = 0
   std::vector<ex> residual = grad_u;
   matrix residual_jac = hess_u;

@@ -72,6 +72,7 @@ std::string kernel_unit(const std::string& name, bool all_rad) {
       {"pulley_centers", "m", "m"},
       {"cable_segments", "m", "m"},
       {"com", "m", "m"},
+      {"support_interval", "m", "m"},
       {"com_jacobian", "m/rad", ""},
       {"com_velocity", "m/s", "m/s"},
       {"com_bias", "m/s^2", "m/s^2"},

@@ -115,6 +115,12 @@ struct SymbolicModel {
 // reference configuration).
 SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt = {});
 
+// The kernel parameters build_model makes (SymbolicModel::p_names, in that order) without
+// building the model: the spec parameters that stay inputs under `mode`, F_<cable> or
+// active_<cable> per cable, then t for prescribed motions.
+std::vector<std::string> kernel_parameter_names(const Mechanism& mech,
+                                                ParameterMode mode = ParameterMode::Spec);
+
 // Position of a point given in `body`'s frame, expressed in `frame`'s frame, m (dim
 // entries). Walks the tree through the common ancestor with relative joint transforms, so
 // the expression only contains the coordinates between the two bodies (frame 0 = world).

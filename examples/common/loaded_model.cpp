@@ -122,8 +122,7 @@ nlohmann::json pose_json(const LoadedModel& m, const Eigen::VectorXd& q, const E
   }
   const Eigen::Vector2d com = m.statics->com(q, p);
   pose["com"] = {com.x(), com.y()};
-  if (m.statics->info().support_x)
-    pose["support"] = {(*m.statics->info().support_x)[0], (*m.statics->info().support_x)[1]};
+  if (const auto support = m.statics->support(p)) pose["support"] = {(*support)[0], (*support)[1]};
   return pose;
 }
 

@@ -565,6 +565,17 @@ extern "C" void quail_leg_com_jacobian(const double* q, const double* qd, const 
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
+// support_interval [2 x 1]: planar ground support [x_min, x_max] (spec's support:), m
+// ops: 0 add, 0 mul, 0 div
+extern "C" void quail_leg_support_interval(const double* q, const double* qd, const double* p,
+                                           double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)p;
+  out[0] = -0.02;  // support_interval[x_min]
+  out[1] = 0.040000000000000001;  // support_interval[x_max]
+}
+
 // static_residual [4 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 // ops: 44 add, 55 mul, 4 div, 4 sincos, 3 sqrt
 extern "C" void quail_leg_static_residual(const double* q, const double* qd, const double* p,
@@ -1583,7 +1594,11 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[6] = t53;  // com_jacobian[y][q3]
     out[7] = t69;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     const double t273 = p[0] * p[1];
     const double t274 = t273 - t37;
     out[0] = t274;  // static_residual[q1]
@@ -1607,7 +1622,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t290 = t289 - t68;
     out[3] = t290;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t71;  // static_residual_jacobian[q1][q1]
     out[1] = t74;  // static_residual_jacobian[q1][q2]
     out[2] = t78;  // static_residual_jacobian[q1][q3]
@@ -1649,7 +1664,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     const double t314 = -t313;
     out[15] = t314;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 2]
     out[0] = p[1];  // static_residual_dp[q1][r_d]
     out[1] = p[0];  // static_residual_dp[q1][F_long]
     out[2] = 0.0;  // static_residual_dp[q2][r_d]
@@ -1659,7 +1674,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[6] = 0.0;  // static_residual_dp[q4][r_d]
     out[7] = t140;  // static_residual_dp[q4][F_long]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t170;  // joint_positions[tibia][x]
@@ -1669,7 +1684,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[6] = t202;  // joint_positions[trunk][x]
     out[7] = t207;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [6 x 2]
+  if (double* const out = outs[14]) {  // point_positions [6 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -1683,7 +1698,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[10] = t227;  // point_positions[attach_S32][x]
     out[11] = t232;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [3 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [3 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -1694,7 +1709,7 @@ extern "C" void quail_leg_evaluate_all(const double* q, const double* qd, const 
     out[7] = t186;  // pulley_centers[knee_pulley][y]
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [4 x 4]
     out[0] = -0.02;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
     out[14] = t227;  // cable_segments[long/3][x1]
@@ -2127,7 +2142,11 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[6] = t53;  // com_jacobian[y][q3]
     out[7] = t69;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     const double t274 = pc[3] - t37;
     out[0] = t274;  // static_residual[q1]
     const double t276 = t42 + pc[4];
@@ -2147,7 +2166,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t290 = t289 - t68;
     out[3] = t290;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t71;  // static_residual_jacobian[q1][q1]
     out[1] = t74;  // static_residual_jacobian[q1][q2]
     out[2] = t78;  // static_residual_jacobian[q1][q3]
@@ -2188,7 +2207,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     const double t314 = -t313;
     out[15] = t314;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 2]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 2]
     out[0] = p[1];  // static_residual_dp[q1][r_d]
     out[1] = p[0];  // static_residual_dp[q1][F_long]
     out[2] = 0.0;  // static_residual_dp[q2][r_d]
@@ -2198,7 +2217,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[6] = 0.0;  // static_residual_dp[q4][r_d]
     out[7] = t140;  // static_residual_dp[q4][F_long]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t170;  // joint_positions[tibia][x]
@@ -2208,7 +2227,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[6] = t202;  // joint_positions[trunk][x]
     out[7] = t207;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [6 x 2]
+  if (double* const out = outs[14]) {  // point_positions [6 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -2222,7 +2241,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[10] = t227;  // point_positions[attach_S32][x]
     out[11] = t232;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [3 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [3 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -2233,7 +2252,7 @@ extern "C" void quail_leg_evaluate_all_prepared(const double* q, const double* q
     out[7] = t186;  // pulley_centers[knee_pulley][y]
     out[8] = 0.0074000000000000003;  // pulley_centers[knee_pulley][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [4 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [4 x 4]
     out[0] = -0.02;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
     out[2] = pc[9];  // cable_segments[long/0][x1]
@@ -2310,20 +2329,21 @@ static const char* const k_rows_6[] = {"long"};
 static const char* const k_rows_7[] = {"x", "y"};
 static const char* const k_rows_8[] = {"x", "y"};
 static const char* const k_cols_8[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_rows_9[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_9[] = {"x_min", "x_max"};
 static const char* const k_rows_10[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_10[] = {"q1", "q2", "q3", "q4"};
 static const char* const k_rows_11[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_11[] = {"r_d", "F_long"};
-static const char* const k_rows_12[] = {"tarsus", "tibia", "femur", "trunk"};
-static const char* const k_cols_12[] = {"x", "y"};
-static const char* const k_rows_13[] = {"toe_rear", "toe_front", "ankle", "knee", "hip",
-                                        "attach_S32"};
+static const char* const k_cols_11[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_12[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_12[] = {"r_d", "F_long"};
+static const char* const k_rows_13[] = {"tarsus", "tibia", "femur", "trunk"};
 static const char* const k_cols_13[] = {"x", "y"};
-static const char* const k_rows_14[] = {"toe_pulley", "ankle_pulley", "knee_pulley"};
-static const char* const k_cols_14[] = {"x", "y", "r"};
-static const char* const k_rows_15[] = {"long/0", "long/1", "long/2", "long/3"};
-static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
+static const char* const k_rows_14[] = {"toe_rear", "toe_front", "ankle", "knee", "hip",
+                                        "attach_S32"};
+static const char* const k_cols_14[] = {"x", "y"};
+static const char* const k_rows_15[] = {"toe_pulley", "ankle_pulley", "knee_pulley"};
+static const char* const k_cols_15[] = {"x", "y", "r"};
+static const char* const k_rows_16[] = {"long/0", "long/1", "long/2", "long/3"};
+static const char* const k_cols_16[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, quail_leg_potential,
    "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
@@ -2345,22 +2365,24 @@ static const sinew_kernel_info k_kernels[] = {
    SINEW_READS_P},
   {"com_jacobian", 2, 4, quail_leg_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8, k_cols_8,
    0},
+  {"support_interval", 2, 1, quail_leg_support_interval,
+   "planar ground support [x_min, x_max] (spec's support:), m", "m", k_rows_9, nullptr, 0},
   {"static_residual", 4, 1, quail_leg_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_10, nullptr,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 4, 4, quail_leg_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_11, k_cols_11,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_dp", 4, 2, quail_leg_static_residual_dp, "d static_residual / dp", "",
-   k_rows_11, k_cols_11, SINEW_READS_P},
+   k_rows_12, k_cols_12, SINEW_READS_P},
   {"joint_positions", 4, 2, quail_leg_joint_positions,
-   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, SINEW_READS_P},
+   "world origin of each body frame (its joint), m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
   {"point_positions", 6, 2, quail_leg_point_positions, "world position of each named point, m", "m",
-   k_rows_13, k_cols_13, SINEW_READS_P},
+   k_rows_14, k_cols_14, SINEW_READS_P},
   {"pulley_centers", 3, 3, quail_leg_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_15, k_cols_15, SINEW_READS_P},
   {"cable_segments", 4, 4, quail_leg_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_16, k_cols_16,
    SINEW_READS_P | SINEW_READS_PC},
 };
 static const sinew_model_info k_model_info = {
@@ -2378,7 +2400,7 @@ static const sinew_model_info k_model_info = {
   0, nullptr,
   0, nullptr,
   1, {-0.02, 0.040000000000000001},
-  16, k_kernels,
+  17, k_kernels,
   quail_leg_evaluate_all,
   11, quail_leg_prepare, quail_leg_evaluate_all_prepared,
 };

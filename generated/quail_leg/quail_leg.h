@@ -56,30 +56,33 @@
 //        d com / dq, m/rad
 //        rows: x, y
 //        cols: q1, q2, q3, q4
-//   9: static_residual [4 x 1]
+//   9: support_interval [2 x 1]
+//        planar ground support [x_min, x_max] (spec's support:), m
+//        rows: x_min, x_max
+//   10: static_residual [4 x 1]
 //        dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 //        rows: q1, q2, q3, q4
-//   10: static_residual_jacobian [4 x 4]
+//   11: static_residual_jacobian [4 x 4]
 //        d static_residual / dq, N*m/rad
 //        rows: q1, q2, q3, q4
 //        cols: q1, q2, q3, q4
-//   11: static_residual_dp [4 x 2]
+//   12: static_residual_dp [4 x 2]
 //        d static_residual / dp
 //        rows: q1, q2, q3, q4
 //        cols: r_d, F_long
-//   12: joint_positions [4 x 2]
+//   13: joint_positions [4 x 2]
 //        world origin of each body frame (its joint), m
 //        rows: tarsus, tibia, femur, trunk
 //        cols: x, y
-//   13: point_positions [6 x 2]
+//   14: point_positions [6 x 2]
 //        world position of each named point, m
 //        rows: toe_rear, toe_front, ankle, knee, hip, attach_S32
 //        cols: x, y
-//   14: pulley_centers [3 x 3]
+//   15: pulley_centers [3 x 3]
 //        world centre (x, y) and radius of each pulley, m
 //        rows: toe_pulley, ankle_pulley, knee_pulley
 //        cols: x, y, r
-//   15: cable_segments [4 x 4]
+//   16: cable_segments [4 x 4]
 //        straight cable pieces (x0, y0, x1, y1) in the world, m
 //        rows: long/0, long/1, long/2, long/3
 //        cols: x0, y0, x1, y1
@@ -198,6 +201,9 @@ extern "C" void quail_leg_com(const double* q, const double* qd, const double* p
 // [2 x 4] d com / dq, m/rad
 extern "C" void quail_leg_com_jacobian(const double* q, const double* qd, const double* p,
                                        double* out) noexcept;
+// [2 x 1] planar ground support [x_min, x_max] (spec's support:), m
+extern "C" void quail_leg_support_interval(const double* q, const double* qd, const double* p,
+                                           double* out) noexcept;
 // [4 x 1] dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 extern "C" void quail_leg_static_residual(const double* q, const double* qd, const double* p,
                                           double* out) noexcept;

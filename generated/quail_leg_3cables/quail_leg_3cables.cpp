@@ -1155,6 +1155,17 @@ extern "C" void quail_leg_3cables_com_jacobian(const double* q, const double* qd
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
+// support_interval [2 x 1]: planar ground support [x_min, x_max] (spec's support:), m
+// ops: 0 add, 0 mul, 0 div
+extern "C" void quail_leg_3cables_support_interval(const double* q, const double* qd,
+                                                   const double* p, double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)p;
+  out[0] = -0.02;  // support_interval[x_min]
+  out[1] = 0.040000000000000001;  // support_interval[x_max]
+}
+
 // static_residual [4 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 // ops: 91 add, 94 mul, 7 div, 7 asin, 1 atan2, 4 sincos, 9 sqrt
 extern "C" void quail_leg_3cables_static_residual(const double* q, const double* qd,
@@ -3029,13 +3040,17 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t488 = -t228;
     out[7] = t488;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     out[0] = t141;  // static_residual[q1]
     out[1] = t160;  // static_residual[q2]
     out[2] = t182;  // static_residual[q3]
     out[3] = t230;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t238;  // static_residual_jacobian[q1][q1]
     out[1] = t244;  // static_residual_jacobian[q1][q2]
     out[2] = t250;  // static_residual_jacobian[q1][q3]
@@ -3053,7 +3068,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[14] = t276;  // static_residual_jacobian[q4][q3]
     out[15] = t332;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 12]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 12]
     out[4] = 0.0;  // static_residual_dp[q1][K_c]
     out[6] = 0.0;  // static_residual_dp[q1][R_c]
     out[7] = t134;  // static_residual_dp[q1][l_vd]
@@ -3243,7 +3258,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     const double t628 = -t627;
     out[45] = t628;  // static_residual_dp[q4][active_long]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t337;  // joint_positions[tibia][x]
@@ -3253,7 +3268,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[6] = t369;  // joint_positions[trunk][x]
     out[7] = t374;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [10 x 2]
+  if (double* const out = outs[14]) {  // point_positions [10 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -3275,7 +3290,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[18] = t422;  // point_positions[attach_S32][x]
     out[19] = t427;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [5 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [5 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -3292,7 +3307,7 @@ extern "C" void quail_leg_3cables_evaluate_all(const double* q, const double* qd
     out[13] = t339;  // pulley_centers[ankle_lig_pulley][y]
     out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [8 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [8 x 4]
     out[0] = -0.02;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
     out[14] = t422;  // cable_segments[long/3][x1]
@@ -4189,13 +4204,17 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     const double t488 = -t228;
     out[7] = t488;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     out[0] = t141;  // static_residual[q1]
     out[1] = t160;  // static_residual[q2]
     out[2] = t182;  // static_residual[q3]
     out[3] = t230;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t238;  // static_residual_jacobian[q1][q1]
     out[1] = t244;  // static_residual_jacobian[q1][q2]
     out[2] = t250;  // static_residual_jacobian[q1][q3]
@@ -4213,7 +4232,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[14] = t276;  // static_residual_jacobian[q4][q3]
     out[15] = t332;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 12]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 12]
     out[2] = pc[68];  // static_residual_dp[q1][l_v]
     out[4] = 0.0;  // static_residual_dp[q1][K_c]
     out[6] = 0.0;  // static_residual_dp[q1][R_c]
@@ -4314,7 +4333,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     const double t628 = -t627;
     out[45] = t628;  // static_residual_dp[q4][active_long]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t337;  // joint_positions[tibia][x]
@@ -4324,7 +4343,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[6] = t369;  // joint_positions[trunk][x]
     out[7] = t374;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [10 x 2]
+  if (double* const out = outs[14]) {  // point_positions [10 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -4346,7 +4365,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[18] = t422;  // point_positions[attach_S32][x]
     out[19] = t427;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [5 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [5 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -4363,7 +4382,7 @@ extern "C" void quail_leg_3cables_evaluate_all_prepared(const double* q, const d
     out[13] = t339;  // pulley_centers[ankle_lig_pulley][y]
     out[14] = p[6];  // pulley_centers[ankle_lig_pulley][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [8 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [8 x 4]
     out[0] = -0.02;  // cable_segments[long/0][x0]
     out[1] = 0.0;  // cable_segments[long/0][y0]
     out[2] = pc[71];  // cable_segments[long/0][x1]
@@ -4483,24 +4502,25 @@ static const char* const k_rows_6[] = {"long", "finger", "ankle"};
 static const char* const k_rows_7[] = {"x", "y"};
 static const char* const k_rows_8[] = {"x", "y"};
 static const char* const k_cols_8[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_rows_9[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_9[] = {"x_min", "x_max"};
 static const char* const k_rows_10[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_10[] = {"q1", "q2", "q3", "q4"};
 static const char* const k_rows_11[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_11[] = {"r_d", "K", "l_v", "K_d", "K_c", "R_d", "R_c", "l_vd",
+static const char* const k_cols_11[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_12[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_12[] = {"r_d", "K", "l_v", "K_d", "K_c", "R_d", "R_c", "l_vd",
                                         "l_vc", "active_long", "active_finger", "active_ankle"};
-static const char* const k_rows_12[] = {"tarsus", "tibia", "femur", "trunk"};
-static const char* const k_cols_12[] = {"x", "y"};
-static const char* const k_rows_13[] = {"toe_rear", "toe_front", "finger_lig_anchor", "ankle",
+static const char* const k_rows_13[] = {"tarsus", "tibia", "femur", "trunk"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"toe_rear", "toe_front", "finger_lig_anchor", "ankle",
                                         "finger_lig_insert", "ankle_lig_anchor", "knee",
                                         "ankle_lig_insert", "hip", "attach_S32"};
-static const char* const k_cols_13[] = {"x", "y"};
-static const char* const k_rows_14[] = {"toe_pulley", "ankle_pulley", "knee_pulley",
+static const char* const k_cols_14[] = {"x", "y"};
+static const char* const k_rows_15[] = {"toe_pulley", "ankle_pulley", "knee_pulley",
                                         "finger_lig_pulley", "ankle_lig_pulley"};
-static const char* const k_cols_14[] = {"x", "y", "r"};
-static const char* const k_rows_15[] = {"long/0", "long/1", "long/2", "long/3", "finger/0",
+static const char* const k_cols_15[] = {"x", "y", "r"};
+static const char* const k_rows_16[] = {"long/0", "long/1", "long/2", "long/3", "finger/0",
                                         "finger/1", "ankle/0", "ankle/1"};
-static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
+static const char* const k_cols_16[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, quail_leg_3cables_potential,
    "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
@@ -4524,22 +4544,24 @@ static const sinew_kernel_info k_kernels[] = {
    SINEW_READS_P},
   {"com_jacobian", 2, 4, quail_leg_3cables_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8,
    k_cols_8, 0},
+  {"support_interval", 2, 1, quail_leg_3cables_support_interval,
+   "planar ground support [x_min, x_max] (spec's support:), m", "m", k_rows_9, nullptr, 0},
   {"static_residual", 4, 1, quail_leg_3cables_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_10, nullptr,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 4, 4, quail_leg_3cables_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_11, k_cols_11,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_dp", 4, 12, quail_leg_3cables_static_residual_dp, "d static_residual / dp", "",
-   k_rows_11, k_cols_11, SINEW_READS_P | SINEW_READS_PC},
+   k_rows_12, k_cols_12, SINEW_READS_P | SINEW_READS_PC},
   {"joint_positions", 4, 2, quail_leg_3cables_joint_positions,
-   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, SINEW_READS_P},
+   "world origin of each body frame (its joint), m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
   {"point_positions", 10, 2, quail_leg_3cables_point_positions,
-   "world position of each named point, m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
+   "world position of each named point, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
   {"pulley_centers", 5, 3, quail_leg_3cables_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_15, k_cols_15, SINEW_READS_P},
   {"cable_segments", 8, 4, quail_leg_3cables_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_16, k_cols_16,
    SINEW_READS_P | SINEW_READS_PC},
 };
 static const sinew_model_info k_model_info = {
@@ -4557,7 +4579,7 @@ static const sinew_model_info k_model_info = {
   0, nullptr,
   0, nullptr,
   1, {-0.02, 0.040000000000000001},
-  16, k_kernels,
+  17, k_kernels,
   quail_leg_3cables_evaluate_all,
   75, quail_leg_3cables_prepare, quail_leg_3cables_evaluate_all_prepared,
 };

@@ -67,32 +67,35 @@
 //        d com / dq, m/rad
 //        rows: x, y
 //        cols: q1, q2, q3, q4
-//   9: static_residual [4 x 1]
+//   9: support_interval [2 x 1]
+//        planar ground support [x_min, x_max] (spec's support:), m
+//        rows: x_min, x_max
+//   10: static_residual [4 x 1]
 //        dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 //        rows: q1, q2, q3, q4
-//   10: static_residual_jacobian [4 x 4]
+//   11: static_residual_jacobian [4 x 4]
 //        d static_residual / dq, N*m/rad
 //        rows: q1, q2, q3, q4
 //        cols: q1, q2, q3, q4
-//   11: static_residual_dp [4 x 12]
+//   12: static_residual_dp [4 x 12]
 //        d static_residual / dp
 //        rows: q1, q2, q3, q4
 //        cols: r_d, K, l_v, K_d, K_c, R_d, R_c, l_vd, l_vc, active_long, active_finger,
 //        active_ankle
-//   12: joint_positions [4 x 2]
+//   13: joint_positions [4 x 2]
 //        world origin of each body frame (its joint), m
 //        rows: tarsus, tibia, femur, trunk
 //        cols: x, y
-//   13: point_positions [10 x 2]
+//   14: point_positions [10 x 2]
 //        world position of each named point, m
 //        rows: toe_rear, toe_front, finger_lig_anchor, ankle, finger_lig_insert, ankle_lig_anchor,
 //        knee, ankle_lig_insert, hip, attach_S32
 //        cols: x, y
-//   14: pulley_centers [5 x 3]
+//   15: pulley_centers [5 x 3]
 //        world centre (x, y) and radius of each pulley, m
 //        rows: toe_pulley, ankle_pulley, knee_pulley, finger_lig_pulley, ankle_lig_pulley
 //        cols: x, y, r
-//   15: cable_segments [8 x 4]
+//   16: cable_segments [8 x 4]
 //        straight cable pieces (x0, y0, x1, y1) in the world, m
 //        rows: long/0, long/1, long/2, long/3, finger/0, finger/1, ankle/0, ankle/1
 //        cols: x0, y0, x1, y1
@@ -211,6 +214,9 @@ extern "C" void quail_leg_3cables_com(const double* q, const double* qd, const d
 // [2 x 4] d com / dq, m/rad
 extern "C" void quail_leg_3cables_com_jacobian(const double* q, const double* qd, const double* p,
                                                double* out) noexcept;
+// [2 x 1] planar ground support [x_min, x_max] (spec's support:), m
+extern "C" void quail_leg_3cables_support_interval(const double* q, const double* qd,
+                                                   const double* p, double* out) noexcept;
 // [4 x 1] dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 extern "C" void quail_leg_3cables_static_residual(const double* q, const double* qd,
                                                   const double* p, double* out) noexcept;

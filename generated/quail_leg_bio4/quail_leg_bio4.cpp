@@ -1144,6 +1144,17 @@ extern "C" void quail_leg_bio4_com_jacobian(const double* q, const double* qd, c
   out[7] = t80;  // com_jacobian[y][q4]
 }
 
+// support_interval [2 x 1]: planar ground support [x_min, x_max] (spec's support:), m
+// ops: 0 add, 0 mul, 0 div
+extern "C" void quail_leg_bio4_support_interval(const double* q, const double* qd, const double* p,
+                                                double* out) noexcept {
+  (void)q;
+  (void)qd;
+  (void)p;
+  out[0] = -0.02;  // support_interval[x_min]
+  out[1] = 0.040000000000000001;  // support_interval[x_max]
+}
+
 // static_residual [4 x 1]: dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 // ops: 98 add, 100 mul, 6 div, 4 asin, 1 atan2, 4 sincos, 5 sqrt
 extern "C" void quail_leg_bio4_static_residual(const double* q, const double* qd, const double* p,
@@ -3221,13 +3232,17 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     const double t585 = -t246;
     out[7] = t585;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     out[0] = t126;  // static_residual[q1]
     out[1] = t150;  // static_residual[q2]
     out[2] = t185;  // static_residual[q3]
     out[3] = t247;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t252;  // static_residual_jacobian[q1][q1]
     out[1] = t258;  // static_residual_jacobian[q1][q2]
     out[2] = t262;  // static_residual_jacobian[q1][q3]
@@ -3245,7 +3260,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     out[14] = t285;  // static_residual_jacobian[q4][q3]
     out[15] = t354;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 13]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 13]
     out[2] = 0.0;  // static_residual_dp[q1][K_ak]
     out[3] = 0.0;  // static_residual_dp[q1][K_kh]
     out[4] = 0.0;  // static_residual_dp[q1][K_kh2]
@@ -3388,7 +3403,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     const double t674 = t189 * t673;
     out[51] = t674;  // static_residual_dp[q4][active_kh2]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t357;  // joint_positions[tibia][x]
@@ -3398,7 +3413,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     out[6] = t389;  // joint_positions[trunk][x]
     out[7] = t394;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [11 x 2]
+  if (double* const out = outs[14]) {  // point_positions [11 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -3422,7 +3437,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     out[20] = t498;  // point_positions[attach_S32][x]
     out[21] = t503;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [4 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [4 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -3436,7 +3451,7 @@ extern "C" void quail_leg_bio4_evaluate_all(const double* q, const double* qd, c
     out[10] = t373;  // pulley_centers[knee_pulley_ak][y]
     out[11] = 0.0035249999999999999;  // pulley_centers[knee_pulley_ak][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [10 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [10 x 4]
     out[0] = -0.02;  // cable_segments[da/0][x0]
     out[1] = 0.0;  // cable_segments[da/0][y0]
     out[10] = t412;  // cable_segments[da/2][x1]
@@ -4432,13 +4447,17 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     const double t585 = -t246;
     out[7] = t585;  // com_jacobian[y][q4]
   }
-  if (double* const out = outs[9]) {  // static_residual [4 x 1]
+  if (double* const out = outs[9]) {  // support_interval [2 x 1]
+    out[0] = -0.02;  // support_interval[x_min]
+    out[1] = 0.040000000000000001;  // support_interval[x_max]
+  }
+  if (double* const out = outs[10]) {  // static_residual [4 x 1]
     out[0] = t126;  // static_residual[q1]
     out[1] = t150;  // static_residual[q2]
     out[2] = t185;  // static_residual[q3]
     out[3] = t247;  // static_residual[q4]
   }
-  if (double* const out = outs[10]) {  // static_residual_jacobian [4 x 4]
+  if (double* const out = outs[11]) {  // static_residual_jacobian [4 x 4]
     out[0] = t252;  // static_residual_jacobian[q1][q1]
     out[1] = t258;  // static_residual_jacobian[q1][q2]
     out[2] = t262;  // static_residual_jacobian[q1][q3]
@@ -4456,7 +4475,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     out[14] = t285;  // static_residual_jacobian[q4][q3]
     out[15] = t354;  // static_residual_jacobian[q4][q4]
   }
-  if (double* const out = outs[11]) {  // static_residual_dp [4 x 13]
+  if (double* const out = outs[12]) {  // static_residual_dp [4 x 13]
     out[2] = 0.0;  // static_residual_dp[q1][K_ak]
     out[3] = 0.0;  // static_residual_dp[q1][K_kh]
     out[4] = 0.0;  // static_residual_dp[q1][K_kh2]
@@ -4548,7 +4567,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     const double t674 = t189 * t673;
     out[51] = t674;  // static_residual_dp[q4][active_kh2]
   }
-  if (double* const out = outs[12]) {  // joint_positions [4 x 2]
+  if (double* const out = outs[13]) {  // joint_positions [4 x 2]
     out[0] = 0.0;  // joint_positions[tarsus][x]
     out[1] = p[0];  // joint_positions[tarsus][y]
     out[2] = t357;  // joint_positions[tibia][x]
@@ -4558,7 +4577,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     out[6] = t389;  // joint_positions[trunk][x]
     out[7] = t394;  // joint_positions[trunk][y]
   }
-  if (double* const out = outs[13]) {  // point_positions [11 x 2]
+  if (double* const out = outs[14]) {  // point_positions [11 x 2]
     out[0] = -0.02;  // point_positions[toe_rear][x]
     out[1] = 0.0;  // point_positions[toe_rear][y]
     out[2] = 0.040000000000000001;  // point_positions[toe_front][x]
@@ -4582,7 +4601,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     out[20] = t498;  // point_positions[attach_S32][x]
     out[21] = t503;  // point_positions[attach_S32][y]
   }
-  if (double* const out = outs[14]) {  // pulley_centers [4 x 3]
+  if (double* const out = outs[15]) {  // pulley_centers [4 x 3]
     out[0] = 0.0;  // pulley_centers[toe_pulley][x]
     out[1] = p[0];  // pulley_centers[toe_pulley][y]
     out[2] = p[0];  // pulley_centers[toe_pulley][r]
@@ -4596,7 +4615,7 @@ extern "C" void quail_leg_bio4_evaluate_all_prepared(const double* q, const doub
     out[10] = t373;  // pulley_centers[knee_pulley_ak][y]
     out[11] = 0.0035249999999999999;  // pulley_centers[knee_pulley_ak][r]
   }
-  if (double* const out = outs[15]) {  // cable_segments [10 x 4]
+  if (double* const out = outs[16]) {  // cable_segments [10 x 4]
     out[0] = -0.02;  // cable_segments[da/0][x0]
     out[1] = 0.0;  // cable_segments[da/0][y0]
     out[2] = pc[62];  // cable_segments[da/0][x1]
@@ -4765,25 +4784,26 @@ static const char* const k_rows_6[] = {"da", "ak", "kh", "kh2"};
 static const char* const k_rows_7[] = {"x", "y"};
 static const char* const k_rows_8[] = {"x", "y"};
 static const char* const k_cols_8[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_rows_9[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_9[] = {"x_min", "x_max"};
 static const char* const k_rows_10[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_10[] = {"q1", "q2", "q3", "q4"};
 static const char* const k_rows_11[] = {"q1", "q2", "q3", "q4"};
-static const char* const k_cols_11[] = {"r_d", "K_da", "K_ak", "K_kh", "K_kh2", "l_vda", "l_vak",
+static const char* const k_cols_11[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_rows_12[] = {"q1", "q2", "q3", "q4"};
+static const char* const k_cols_12[] = {"r_d", "K_da", "K_ak", "K_kh", "K_kh2", "l_vda", "l_vak",
                                         "l_vkh", "l_vkh2", "active_da", "active_ak", "active_kh",
                                         "active_kh2"};
-static const char* const k_rows_12[] = {"tarsus", "tibia", "femur", "trunk"};
-static const char* const k_cols_12[] = {"x", "y"};
-static const char* const k_rows_13[] = {"toe_rear", "toe_front", "ankle", "ak_anchor", "knee",
+static const char* const k_rows_13[] = {"tarsus", "tibia", "femur", "trunk"};
+static const char* const k_cols_13[] = {"x", "y"};
+static const char* const k_rows_14[] = {"toe_rear", "toe_front", "ankle", "ak_anchor", "knee",
                                         "da_insert", "kh_anchor", "kh2_anchor", "hip", "ak_insert",
                                         "attach_S32"};
-static const char* const k_cols_13[] = {"x", "y"};
-static const char* const k_rows_14[] = {"toe_pulley", "ankle_pulley", "knee_pulley",
+static const char* const k_cols_14[] = {"x", "y"};
+static const char* const k_rows_15[] = {"toe_pulley", "ankle_pulley", "knee_pulley",
                                         "knee_pulley_ak"};
-static const char* const k_cols_14[] = {"x", "y", "r"};
-static const char* const k_rows_15[] = {"da/0", "da/1", "da/2", "ak/0", "ak/1", "ak/2", "kh/0",
+static const char* const k_cols_15[] = {"x", "y", "r"};
+static const char* const k_rows_16[] = {"da/0", "da/1", "da/2", "ak/0", "ak/1", "ak/2", "kh/0",
                                         "kh/1", "kh2/0", "kh2/1"};
-static const char* const k_cols_15[] = {"x0", "y0", "x1", "y1"};
+static const char* const k_cols_16[] = {"x0", "y0", "x1", "y1"};
 static const sinew_kernel_info k_kernels[] = {
   {"potential", 1, 1, quail_leg_bio4_potential,
    "potential energy U(q): gravity + elastic cables + springs, J", "J", nullptr, nullptr,
@@ -4807,22 +4827,24 @@ static const sinew_kernel_info k_kernels[] = {
    SINEW_READS_P},
   {"com_jacobian", 2, 4, quail_leg_bio4_com_jacobian, "d com / dq, m/rad", "m/rad", k_rows_8,
    k_cols_8, 0},
+  {"support_interval", 2, 1, quail_leg_bio4_support_interval,
+   "planar ground support [x_min, x_max] (spec's support:), m", "m", k_rows_9, nullptr, 0},
   {"static_residual", 4, 1, quail_leg_bio4_static_residual,
-   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_9, nullptr,
+   "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "N*m", k_rows_10, nullptr,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_jacobian", 4, 4, quail_leg_bio4_static_residual_jacobian,
-   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_10, k_cols_10,
+   "d static_residual / dq, N*m/rad", "N*m/rad", k_rows_11, k_cols_11,
    SINEW_READS_P | SINEW_READS_PC},
   {"static_residual_dp", 4, 13, quail_leg_bio4_static_residual_dp, "d static_residual / dp", "",
-   k_rows_11, k_cols_11, SINEW_READS_P | SINEW_READS_PC},
+   k_rows_12, k_cols_12, SINEW_READS_P | SINEW_READS_PC},
   {"joint_positions", 4, 2, quail_leg_bio4_joint_positions,
-   "world origin of each body frame (its joint), m", "m", k_rows_12, k_cols_12, SINEW_READS_P},
+   "world origin of each body frame (its joint), m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
   {"point_positions", 11, 2, quail_leg_bio4_point_positions,
-   "world position of each named point, m", "m", k_rows_13, k_cols_13, SINEW_READS_P},
+   "world position of each named point, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
   {"pulley_centers", 4, 3, quail_leg_bio4_pulley_centers,
-   "world centre (x, y) and radius of each pulley, m", "m", k_rows_14, k_cols_14, SINEW_READS_P},
+   "world centre (x, y) and radius of each pulley, m", "m", k_rows_15, k_cols_15, SINEW_READS_P},
   {"cable_segments", 10, 4, quail_leg_bio4_cable_segments,
-   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_15, k_cols_15,
+   "straight cable pieces (x0, y0, x1, y1) in the world, m", "m", k_rows_16, k_cols_16,
    SINEW_READS_P | SINEW_READS_PC},
 };
 static const sinew_model_info k_model_info = {
@@ -4840,7 +4862,7 @@ static const sinew_model_info k_model_info = {
   0, nullptr,
   0, nullptr,
   1, {-0.02, 0.040000000000000001},
-  16, k_kernels,
+  17, k_kernels,
   quail_leg_bio4_evaluate_all,
   64, quail_leg_bio4_prepare, quail_leg_bio4_evaluate_all_prepared,
 };

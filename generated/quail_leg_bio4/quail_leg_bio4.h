@@ -68,32 +68,35 @@
 //        d com / dq, m/rad
 //        rows: x, y
 //        cols: q1, q2, q3, q4
-//   9: static_residual [4 x 1]
+//   9: support_interval [2 x 1]
+//        planar ground support [x_min, x_max] (spec's support:), m
+//        rows: x_min, x_max
+//   10: static_residual [4 x 1]
 //        dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 //        rows: q1, q2, q3, q4
-//   10: static_residual_jacobian [4 x 4]
+//   11: static_residual_jacobian [4 x 4]
 //        d static_residual / dq, N*m/rad
 //        rows: q1, q2, q3, q4
 //        cols: q1, q2, q3, q4
-//   11: static_residual_dp [4 x 13]
+//   12: static_residual_dp [4 x 13]
 //        d static_residual / dp
 //        rows: q1, q2, q3, q4
 //        cols: r_d, K_da, K_ak, K_kh, K_kh2, l_vda, l_vak, l_vkh, l_vkh2, active_da, active_ak,
 //        active_kh, active_kh2
-//   12: joint_positions [4 x 2]
+//   13: joint_positions [4 x 2]
 //        world origin of each body frame (its joint), m
 //        rows: tarsus, tibia, femur, trunk
 //        cols: x, y
-//   13: point_positions [11 x 2]
+//   14: point_positions [11 x 2]
 //        world position of each named point, m
 //        rows: toe_rear, toe_front, ankle, ak_anchor, knee, da_insert, kh_anchor, kh2_anchor, hip,
 //        ak_insert, attach_S32
 //        cols: x, y
-//   14: pulley_centers [4 x 3]
+//   15: pulley_centers [4 x 3]
 //        world centre (x, y) and radius of each pulley, m
 //        rows: toe_pulley, ankle_pulley, knee_pulley, knee_pulley_ak
 //        cols: x, y, r
-//   15: cable_segments [10 x 4]
+//   16: cable_segments [10 x 4]
 //        straight cable pieces (x0, y0, x1, y1) in the world, m
 //        rows: da/0, da/1, da/2, ak/0, ak/1, ak/2, kh/0, kh/1, kh2/0, kh2/1
 //        cols: x0, y0, x1, y1
@@ -212,6 +215,9 @@ extern "C" void quail_leg_bio4_com(const double* q, const double* qd, const doub
 // [2 x 4] d com / dq, m/rad
 extern "C" void quail_leg_bio4_com_jacobian(const double* q, const double* qd, const double* p,
                                             double* out) noexcept;
+// [2 x 1] planar ground support [x_min, x_max] (spec's support:), m
+extern "C" void quail_leg_bio4_support_interval(const double* q, const double* qd, const double* p,
+                                                double* out) noexcept;
 // [4 x 1] dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m
 extern "C" void quail_leg_bio4_static_residual(const double* q, const double* qd, const double* p,
                                                double* out) noexcept;

@@ -201,8 +201,8 @@ EquilibriumResult solve_bounded_equilibrium(const StaticModel& model, const Equi
   if (!compression.empty()) r.message += "; " + compression;
   if (!settled) r.message += "; the set of slack cables did not settle";
   r.com = model.com(q, p);
-  if (info.support_x) {
-    const auto& sup = *info.support_x;
+  if (const auto support = model.support(p)) {
+    const auto& sup = *support;
     r.com_over_support = r.com.x() >= sup[0] && r.com.x() <= sup[1];
   }
   return r;

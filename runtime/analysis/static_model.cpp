@@ -45,6 +45,8 @@ StaticModel::StaticModel(const KernelModel& model, StaticModelInfo info)
   k_residual_jac_ = check(model_.require("static_residual_jacobian"), n, n);
   k_residual_dp_ = model_.find("static_residual_dp");
   if (k_residual_dp_ >= 0) check(k_residual_dp_, n, np());
+  k_support_ = model_.find("support_interval");
+  if (k_support_ >= 0) check(k_support_, 2, 1);
   k_len_dp_ = model_.find("cable_length_dp");
   if (k_len_dp_ >= 0) check(k_len_dp_, nc, np());
   // a model without cables may omit the cable kernels
@@ -100,6 +102,18 @@ Eigen::MatrixXd StaticModel::eval(int k, const Eigen::VectorXd& q,
   return out;
 }
 
+std::optional<std::array<double, 2>> StaticModel::support(const Eigen::VectorXd& p) const {
+  if (k_support_ < 0) return info_.support_x;
+  if (p.size() != np())
+    throw std::invalid_argument("model '" + model_.name() + "': p has " +
+                                std::to_string(p.size()) + " entries (np = " +
+                                std::to_string(np()) + ")");
+  const std::vector<double> q(static_cast<size_t>(nq()), 0.0);  // the kernel reads p only
+  std::array<double, 2> x{};
+  model_.eval(k_support_, q.data(), nullptr, p.data(), x.data());
+  return x;
+}
+
 double StaticModel::potential(const Eigen::VectorXd& q, const Eigen::VectorXd& p) const {
   return eval(k_U_, q, p)(0, 0);
 }
@@ -142,6 +156,25 @@ Eigen::MatrixXd StaticModel::static_residual_dp(const Eigen::VectorXd& q,
                                                 const Eigen::VectorXd& p) const {
   if (k_residual_dp_ < 0) model_.require("static_residual_dp");  // throws with the kernel list
   return eval(k_residual_dp_, q, p);
+}
+
+void StaticModel::potential_gradient(const double* q, const double* p, double* out) const {
+  model_.eval(k_grad_, q, nullptr, p, out);
+}
+void StaticModel::potential_hessian(const double* q, const double* p, double* out) const {
+  model_.eval(k_hess_, q, nullptr, p, out);
+}
+void StaticModel::cable_lengths(const double* q, const double* p, double* out) const {
+  if (k_len_ >= 0) model_.eval(k_len_, q, nullptr, p, out);
+}
+void StaticModel::cable_length_jacobian(const double* q, const double* p, double* out) const {
+  if (k_len_jac_ >= 0) model_.eval(k_len_jac_, q, nullptr, p, out);
+}
+void StaticModel::static_residual(const double* q, const double* p, double* out) const {
+  model_.eval(k_residual_, q, nullptr, p, out);
+}
+void StaticModel::static_residual_jacobian(const double* q, const double* p, double* out) const {
+  model_.eval(k_residual_jac_, q, nullptr, p, out);
 }
 
 Eigen::VectorXd StaticModel::cable_lengths_dparam(const Eigen::VectorXd& q,

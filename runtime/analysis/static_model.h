@@ -25,7 +25,9 @@ struct StaticModelInfo {
   std::vector<std::string> cable_names;
   std::vector<bool> inextensible;                // else elastic
   std::vector<bool> tension_only;                // a slack cable pushes nothing
-  std::optional<std::array<double, 2>> support_x;  // [x_min, x_max] of the ground support, m
+  // [x_min, x_max] of the ground support at the parameter defaults, m (the analyses read it
+  // through StaticModel::support(p), which evaluates the model's support_interval kernel)
+  std::optional<std::array<double, 2>> support_x;
   // index in p of F_<cable> (inextensible) or active_<cable> (elastic); empty: found by
   // those names (hand-written models)
   std::vector<int> cable_params;
@@ -58,6 +60,9 @@ class StaticModel {
   // Parameter index by name; throws std::invalid_argument listing the known parameters.
   int param(const std::string& name) const;
   bool has_residual_dp() const { return k_residual_dp_ >= 0; }
+  // The ground support [x_min, x_max] at p (np), m: the support_interval kernel (a function
+  // of the parameters) when the model has one, else info().support_x; empty: no support.
+  std::optional<std::array<double, 2>> support(const Eigen::VectorXd& p) const;
 
   // All take q (nq) and p (np). Units: q in rad or m, lengths in m, forces in N.
   double potential(const Eigen::VectorXd& q, const Eigen::VectorXd& p) const;           // J
@@ -80,6 +85,17 @@ class StaticModel {
   Eigen::VectorXd cable_lengths_dparam(const Eigen::VectorXd& q, const Eigen::VectorXd& p,
                                        int j) const;
 
+  // The same kernels for the solvers' inner loops, written into the caller's workspace:
+  // q (nq) and p (np) as arrays, out sized as the kernel (matrices row-major, as the
+  // kernels write them). They check nothing and allocate nothing. A model without cables
+  // leaves out untouched in the cable kernels.
+  void potential_gradient(const double* q, const double* p, double* out) const;  // nq
+  void potential_hessian(const double* q, const double* p, double* out) const;   // nq x nq
+  void cable_lengths(const double* q, const double* p, double* out) const;       // nc
+  void cable_length_jacobian(const double* q, const double* p, double* out) const;  // nc x nq
+  void static_residual(const double* q, const double* p, double* out) const;     // nq
+  void static_residual_jacobian(const double* q, const double* p, double* out) const;  // nq x nq
+
  private:
   Eigen::MatrixXd eval(int kernel, const Eigen::VectorXd& q, const Eigen::VectorXd& p) const;
 
@@ -87,7 +103,7 @@ class StaticModel {
   StaticModelInfo info_;
   std::vector<int> inext_, param_;
   int k_U_, k_grad_, k_hess_, k_len_ = -1, k_len_jac_ = -1, k_len_hess_ = -1, k_tension_ = -1,
-      k_com_, k_residual_, k_residual_jac_, k_residual_dp_, k_len_dp_;
+      k_com_, k_residual_, k_residual_jac_, k_residual_dp_, k_len_dp_, k_support_ = -1;
 };
 
 }  // namespace sinew

@@ -170,7 +170,7 @@ TEST_F(Cli, CompileIsDeterministicAndMatchesTheCommittedKernels) {
     const Outcome r = sinew("compile " + std::string(kQuail) + " -o " + quote(dir.string()));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("sinew: wrote " + dir.string() + "/quail_leg/ (16 kernels"),
+    EXPECT_NE(r.err.find("sinew: wrote " + dir.string() + "/quail_leg/ (17 kernels"),
               std::string::npos)
         << r.err;
   }

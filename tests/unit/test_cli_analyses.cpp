@@ -233,6 +233,28 @@ TEST(CliEquilibrium, AFoldedSetRecompilesASymbolicOneDoesNot) {
   expect_equilibrium(parse(s), quail_equilibrium(p, m.statics->cable_lengths(q_ref, p)[0], q_ref));
 }
 
+// The support interval follows a --set of a symbolic parameter it depends on (the
+// support_interval kernel, evaluated at the session's p) to the interval the spec gives with
+// that value as its default.
+TEST(CliEquilibrium, TheSupportFollowsASetOfItsSymbolicParameter) {
+  const std::string finger = read_file(fs::path(SINEW_SOURCE_DIR) / "tests/specs/finger.yaml");
+  auto with_support = [&](const std::string& name, const std::string& front) {
+    std::string text = finger;
+    text.replace(text.find("parameters:\n"), 12,
+                 "support: [-0.01, s_front]\nparameters:\n  s_front: {value: " + front +
+                     ", unit: m, symbolic: true}\n");
+    const fs::path path = g_tmp / name;
+    std::ofstream(path) << text;
+    return path.string();
+  };
+  const Outcome set = sinew("equilibrium " + quote(with_support("support_a.yaml", "0.02")) +
+                            " --set s_front=0.035");
+  const Outcome edited = sinew("equilibrium " + quote(with_support("support_b.yaml", "0.035")));
+  EXPECT_FALSE(set.err_has("recompiling")) << set.err;
+  for (const Outcome* r : {&set, &edited})
+    EXPECT_NE(r->out.find(" the support [-0.01, 0.035]"), std::string::npos) << r->out << r->err;
+}
+
 // ---- the bird-leg paper, section 2.5, through the command line -------------------------
 
 // The long cable's length at the measured configuration for the given spec and r_d.

@@ -128,8 +128,8 @@ TEST_F(CheckedCli, CompileProgressNamesTheStages) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* stage : {"sinew: checked specs/quail_leg.yaml: 4 bodies, 4 coordinates, 1 "
                             "cables, 0 loops",
-                            "sinew: built the symbolic model", "sinew: derived 16 kernels",
-                            "sinew: lowered 16 kernels and evaluate_all", "sinew: emitted ",
+                            "sinew: built the symbolic model", "sinew: derived 17 kernels",
+                            "sinew: lowered 17 kernels and evaluate_all", "sinew: emitted ",
                             " s (peak ", "sinew: wrote "})
     EXPECT_TRUE(contains(r.err, stage)) << stage << " in:\n" << r.err;
   // without --progress (stderr is not a terminal here) only the last line
