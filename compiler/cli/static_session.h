@@ -39,7 +39,8 @@ struct StaticSession {
 };
 
 // Opens the spec (JIT-compiled kernels, cached) with the --set assignments ("name=value").
-// The support interval is evaluated at the --set values when it uses symbolic parameters.
+// The support interval follows --set values of symbolic parameters: StaticModel::support(p)
+// evaluates the model's support_interval kernel at the session's p.
 StaticSession open_static_session(const std::string& path, const std::vector<std::string>& set);
 
 // nq comma-separated numbers for `flag` (--q, --guess); UserError naming the coordinates
