@@ -234,25 +234,19 @@ TEST(CliEquilibrium, AFoldedSetRecompilesASymbolicOneDoesNot) {
 }
 
 // The support interval follows a --set of a symbolic parameter it depends on (the
-// support_interval kernel, evaluated at the session's p) to the interval the spec gives with
-// that value as its default.
+// support_interval kernel, evaluated at the session's p), without a recompile. That this is
+// the interval of a recompile with the new default: SupportKernel in
+// test_runtime_support.cpp.
 TEST(CliEquilibrium, TheSupportFollowsASetOfItsSymbolicParameter) {
-  const std::string finger = read_file(fs::path(SINEW_SOURCE_DIR) / "tests/specs/finger.yaml");
-  auto with_support = [&](const std::string& name, const std::string& front) {
-    std::string text = finger;
-    text.replace(text.find("parameters:\n"), 12,
-                 "support: [-0.01, s_front]\nparameters:\n  s_front: {value: " + front +
-                     ", unit: m, symbolic: true}\n");
-    const fs::path path = g_tmp / name;
-    std::ofstream(path) << text;
-    return path.string();
-  };
-  const Outcome set = sinew("equilibrium " + quote(with_support("support_a.yaml", "0.02")) +
-                            " --set s_front=0.035");
-  const Outcome edited = sinew("equilibrium " + quote(with_support("support_b.yaml", "0.035")));
-  EXPECT_FALSE(set.err_has("recompiling")) << set.err;
-  for (const Outcome* r : {&set, &edited})
-    EXPECT_NE(r->out.find(" the support [-0.01, 0.035]"), std::string::npos) << r->out << r->err;
+  std::string text = read_file(fs::path(SINEW_SOURCE_DIR) / "tests/specs/finger.yaml");
+  text.replace(text.find("parameters:\n"), 12,
+               "support: [-0.01, s_front]\nparameters:\n  s_front: {value: 0.02, unit: m, "
+               "symbolic: true}\n");
+  const fs::path spec = g_tmp / "finger_support.yaml";
+  std::ofstream(spec) << text;
+  const Outcome r = sinew("equilibrium " + quote(spec.string()) + " --set s_front=0.035");
+  EXPECT_FALSE(r.err_has("recompiling")) << r.err;
+  EXPECT_NE(r.out.find(" the support [-0.01, 0.035]"), std::string::npos) << r.out << r.err;
 }
 
 // ---- the bird-leg paper, section 2.5, through the command line -------------------------
