@@ -36,7 +36,9 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 #ifdef SINEW_COUNT_WITH_ASAN
-#include <sanitizer/allocator_interface.h>
+// from <sanitizer/allocator_interface.h>, which gcc does not install; libasan exports it
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, size_t), void (*free_hook)(const volatile void*));
 
 namespace {
 void count_malloc(const volatile void*, size_t) { g_allocations.fetch_add(1); }
