@@ -233,6 +233,22 @@ TEST(CliEquilibrium, AFoldedSetRecompilesASymbolicOneDoesNot) {
   expect_equilibrium(parse(s), quail_equilibrium(p, m.statics->cable_lengths(q_ref, p)[0], q_ref));
 }
 
+// The support interval follows a --set of a symbolic parameter it depends on (the
+// support_interval kernel, evaluated at the session's p), without a recompile. That this is
+// the interval of a recompile with the new default: SupportKernel in
+// test_runtime_support.cpp.
+TEST(CliEquilibrium, TheSupportFollowsASetOfItsSymbolicParameter) {
+  std::string text = read_file(fs::path(SINEW_SOURCE_DIR) / "tests/specs/finger.yaml");
+  text.replace(text.find("parameters:\n"), 12,
+               "support: [-0.01, s_front]\nparameters:\n  s_front: {value: 0.02, unit: m, "
+               "symbolic: true}\n");
+  const fs::path spec = g_tmp / "finger_support.yaml";
+  std::ofstream(spec) << text;
+  const Outcome r = sinew("equilibrium " + quote(spec.string()) + " --set s_front=0.035");
+  EXPECT_FALSE(r.err_has("recompiling")) << r.err;
+  EXPECT_NE(r.out.find(" the support [-0.01, 0.035]"), std::string::npos) << r.out << r.err;
+}
+
 // ---- the bird-leg paper, section 2.5, through the command line -------------------------
 
 // The long cable's length at the measured configuration for the given spec and r_d.
