@@ -11,6 +11,14 @@
 //   BM_RevoluteKnee/MuJoCo_M   the same model as MJCF: mj_fwdPosition + mj_fullM
 //   BM_RevoluteKnee/MuJoCo_h   mj_fwdPosition + mj_fwdVelocity (qfrc_bias)
 //   BM_RevoluteKnee/MuJoCo_rne mj_rne alone on precomputed kinematics (a lower bound)
+//   BM_GaitEvaluate/<knee>/<0|1>  GaitProblem::evaluate at the stored 2.2 km/h step: the
+//                              criterion and every constraint row (0), and with their exact
+//                              Jacobians in P (1)
+//   BM_InverseDynamics/<knee>  M(q) qdd + h(q, qd) from the JIT kernels (mass_matrix, bias)
+//   BM_InverseDynamicsDerivatives/<knee>  its derivatives: d/dq = dM/dq qdd + dh/dq,
+//                              d/dqd = dh/dqd, d/dqdd = M (mass_matrix_dq, bias_dq, bias_dqd
+//                              and the contraction); its ratio to the line above has the
+//                              target <= 3 (Pinocchio's analytical RNEA derivatives)
 // States: random, fixed seed; the same 64 states cycle through every benchmark. The MJCF
 // comes from the spec through the converter the MuJoCo tests use
 // (tests/unit/test_dynamics_models.h), so both sides have the same numbers.
@@ -29,6 +37,8 @@
 #include "compiler/mechanism/resolve.h"
 #include "compiler/pipeline.h"
 #include "examples/common/loaded_model.h"
+#include "examples/four_bar_biped/gait_problem.h"
+#include "examples/four_bar_biped/stored_steps.h"
 #include "generated/registry.h"
 #include "runtime/dynamics/assembly.h"
 #include "runtime/dynamics/forward_dynamics.h"
@@ -219,6 +229,89 @@ void BM_RevoluteKneeSinew(benchmark::State& state, const std::string& kernel) {
   run_kernel(state, "revolute_knee_biped", kernel);
 }
 
+// ---- the gait optimisation's functions and the inverse-dynamics derivative kernels -------
+
+const sinew::biped::BipedKernels& gait_kernels(const std::string& knee) {
+  static const sinew::biped::BipedKernels four(spec("four_bar_biped"));
+  static const sinew::biped::BipedKernels rev(spec("revolute_knee_biped"));
+  return knee == "four_bar" ? four : rev;
+}
+
+void BM_GaitEvaluate(benchmark::State& state, const std::string& knee) {
+  const sinew::biped::BipedKernels& b = gait_kernels(knee);
+  sinew::biped::GaitConfig cfg;
+  cfg.speed = 2.2 / 3.6;
+  const sinew::biped::GaitProblem prob(b, cfg);
+  const Eigen::VectorXd P = sinew::biped::stored_step(knee);
+  const bool derivatives = state.range(0) != 0;
+  for (auto _ : state) {
+    const sinew::biped::GaitEvaluation ev = prob.evaluate(P, derivatives);
+    benchmark::DoNotOptimize(ev.criterion);
+  }
+  state.counters["rows"] = static_cast<double>(prob.evaluate(P, false).in.size());
+}
+
+// q, qd, qdd near the stored step's start: the plan's first state plus noise
+struct IdStates {
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+  explicit IdStates(int n) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.3, 0.3), v(-2, 2), a(-10, 10);
+    for (int s = 0; s < 64; ++s) {
+      Eigen::VectorXd x(n), y(n), z(n);
+      for (int i = 0; i < n; ++i) {
+        x[i] = u(rng);
+        y[i] = v(rng);
+        z[i] = a(rng);
+      }
+      q.push_back(x);
+      qd.push_back(y);
+      qdd.push_back(z);
+    }
+  }
+};
+
+void BM_InverseDynamics(benchmark::State& state, const std::string& knee) {
+  const sinew::KernelModel& k = gait_kernels(knee).kernels();
+  const int n = k.nq(), kM = k.require("mass_matrix"), kh = k.require("bias");
+  const IdStates st(n);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(n, n);
+  Eigen::VectorXd h(n), tau(n);
+  int i = 0;
+  for (auto _ : state) {
+    k.eval(kM, st.q[i].data(), nullptr, nullptr, M.data());
+    k.eval(kh, st.q[i].data(), st.qd[i].data(), nullptr, h.data());
+    tau.noalias() = M * st.qdd[i];
+    tau += h;
+    benchmark::DoNotOptimize(tau.data());
+    i = (i + 1) & 63;
+  }
+}
+
+void BM_InverseDynamicsDerivatives(benchmark::State& state, const std::string& knee) {
+  const sinew::KernelModel& k = gait_kernels(knee).kernels();
+  const int n = k.nq(), kM = k.require("mass_matrix"), kMdq = k.require("mass_matrix_dq"),
+            khq = k.require("bias_dq"), khqd = k.require("bias_dqd");
+  const IdStates st(n);
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMat M(n, n), Mdq(n * n, n), hq(n, n), hqd(n, n), dq(n, n);
+  int i = 0;
+  for (auto _ : state) {
+    k.eval(kM, st.q[i].data(), nullptr, nullptr, M.data());  // d tau / d qdd
+    k.eval(kMdq, st.q[i].data(), nullptr, nullptr, Mdq.data());
+    k.eval(khq, st.q[i].data(), st.qd[i].data(), nullptr, hq.data());
+    k.eval(khqd, st.q[i].data(), st.qd[i].data(), nullptr, hqd.data());  // d tau / d qd
+    // d tau_r / d q_c = sum_j dM_rj/dq_c qdd_j + dh_r/dq_c
+    dq = hq;
+    for (int r = 0; r < n; ++r)
+      for (int j = 0; j < n; ++j) dq.row(r) += st.qdd[i][j] * Mdq.row(r * n + j);
+    benchmark::DoNotOptimize(dq.data());
+    benchmark::DoNotOptimize(hqd.data());
+    benchmark::DoNotOptimize(M.data());
+    i = (i + 1) & 63;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_CompileFourBarBiped)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
@@ -235,5 +328,12 @@ BENCHMARK_CAPTURE(BM_RevoluteKneeSinew, h, std::string("bias"));
 BENCHMARK_CAPTURE(BM_RevoluteKneeMujoco, M, MjWork::FullM);
 BENCHMARK_CAPTURE(BM_RevoluteKneeMujoco, h, MjWork::Bias);
 BENCHMARK_CAPTURE(BM_RevoluteKneeMujoco, rne_only, MjWork::Rne);
+
+BENCHMARK_CAPTURE(BM_GaitEvaluate, four_bar, std::string("four_bar"))->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GaitEvaluate, revolute, std::string("revolute"))->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_InverseDynamics, four_bar, std::string("four_bar"));
+BENCHMARK_CAPTURE(BM_InverseDynamicsDerivatives, four_bar, std::string("four_bar"));
+BENCHMARK_CAPTURE(BM_InverseDynamics, revolute, std::string("revolute"));
+BENCHMARK_CAPTURE(BM_InverseDynamicsDerivatives, revolute, std::string("revolute"));
 
 BENCHMARK_MAIN();

@@ -427,6 +427,8 @@ def draw_panel(ax, node):
         labelled += 1 if label else 0
     if node.boolean("logy"):
         ax.set_yscale("log")
+    if node.string("aspect", "auto", choices=("auto", "equal")) == "equal":
+        ax.set_aspect("equal", adjustable="datalim")
     ax.set_ylabel(node.string("ylabel", ""))
     ax.grid(True, which="major")
     ax.set_axisbelow(True)

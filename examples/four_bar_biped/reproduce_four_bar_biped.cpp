@@ -18,6 +18,7 @@
 #include "compiler/program_files.h"
 #include "examples/common/loaded_model.h"
 #include "examples/common/report_files.h"
+#include "examples/four_bar_biped/closed_loop.h"
 #include "examples/four_bar_biped/gait_problem.h"
 #include "examples/four_bar_biped/ipopt_solve.h"
 #include "examples/four_bar_biped/parametrisation.h"
@@ -143,6 +144,7 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
                            {"paper_criterion_2_2", 1350.0}};
   std::map<std::string, std::vector<StepResult>> all;
   std::map<std::string, std::unique_ptr<biped::BipedKernels>> kernels;
+  std::vector<biped::ClosedLoopResult> loops;
   for (const auto& [knee, spec] : knees) {
     kernels[knee] = std::make_unique<biped::BipedKernels>(data_file(spec));
     const biped::BipedKernels& b = *kernels[knee];
@@ -211,6 +213,24 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       }
     }
     k["sensitivity_2_2"] = sens;
+    // the independent check (closed_loop.h): the stored 2.2 km/h step in closed loop, with the
+    // physical touchdown of the swing heel, then with the touchdown imposed at the planned end
+    {
+      GaitConfig cfg;
+      cfg.speed = 2.2 / 3.6;
+      const GaitProblem prob(b, cfg);
+      biped::ClosedLoopOptions co;
+      if (quick) co.steps = 3, co.poincare = false;
+      const biped::ClosedLoopResult physical =
+          biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee);
+      co.touchdown_gap = 1e-3;
+      loops.push_back(biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee));
+      k["closed_loop"] = biped::closed_loop_json(physical);
+      k["closed_loop"]["imposed_touchdown"] = biped::closed_loop_json(loops.back());
+      std::cerr << knee << " stored 2.2 km/h step in closed loop: " << physical.message
+                << "; touchdown imposed within 1 mm: " << loops.back().message
+                << ", spectral radius " << loops.back().spectral_radius << "\n";
+    }
     result[knee] = k;
     if (!opt.out.empty()) {
       std::filesystem::create_directories(opt.out);
@@ -330,6 +350,7 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
              {{"ylabel", "|fx| / fy, foot 1"}, {"series", {curve(t, ft, "foot 1")}},
               {"hlines", {friction}}}}}});
     }
+    for (const nlohmann::json& f : biped::closed_loop_figures(loops)) figures.push_back(f);
     if (!write_figures(opt.out, "four-bar-biped",
                        "Aoustin & Hamon, Human like trajectory generation for a biped robot with "
                        "a four-bar linkage for the knees (2013)",

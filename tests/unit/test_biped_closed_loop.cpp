@@ -1,0 +1,153 @@
+// The closed-loop check of the optimised step (examples/four_bar_biped/closed_loop.h): one
+// simulated step from the stored step's start ends with the planned impacts where the plan
+// put them; the JSON fields say what they hold; the step-to-step map's linearisation on a
+// reduced case (two of its ten coordinates) is a converged derivative.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "examples/four_bar_biped/closed_loop.h"
+#include "examples/four_bar_biped/stored_steps.h"
+#include "runtime/gait/walking.h"
+
+namespace sinew::biped {
+namespace {
+
+const BipedKernels& four_bar() {
+  static const BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/specs/four_bar_biped.yaml");
+  return b;
+}
+
+// the stored four-bar step lands its swing heel tangentially: the touchdown is imposed at the
+// planned end when the heel is within 1 mm (ClosedLoopOptions::touchdown_gap)
+ClosedLoopOptions options() {
+  ClosedLoopOptions o;
+  o.touchdown_gap = 1e-3;
+  return o;
+}
+
+GaitConfig config() {
+  GaitConfig c;
+  c.speed = 2.2 / 3.6;
+  return c;
+}
+
+ClosedLoopResult one_step() {
+  static const ClosedLoopResult r = [] {
+    ClosedLoopOptions o = options();
+    o.steps = 1;
+    o.poincare = false;
+    const GaitProblem prob(four_bar(), config());
+    return simulate_closed_loop(four_bar(), prob, stored_step("four_bar"), o, "four_bar");
+  }();
+  return r;
+}
+
+TEST(BipedClosedLoop, OneStepFromStoredStartEndsWithPlannedImpacts) {
+  const ClosedLoopResult r = one_step();
+  ASSERT_EQ(r.steps.size(), 1u) << r.message;
+  const ClosedLoopStep& s = r.steps[0];
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(r.steps_completed, 1);
+  // the first step starts on the plan
+  EXPECT_EQ(s.start_error_q, 0.0);
+  EXPECT_EQ(s.start_error_qd, 0.0);
+  // the interpolated reference reproduces the plan's torques at its samples
+  EXPECT_LT(r.reference_check, 1e-6);
+  // the impacts where and when the optimisation put them (the plan holds its equalities to
+  // ~1e-5 m; the tolerances leave room for a less converged stored step)
+  EXPECT_LT(std::abs(s.toe_impact_time_error), 2e-3);
+  EXPECT_LT(std::abs(s.heel_impact_time_error), 2e-3);
+  EXPECT_LT(std::abs(s.toe_position_error), 1e-3);
+  EXPECT_LT(std::abs(s.step_length_error), 1e-3);
+  EXPECT_TRUE(s.toe_outcome_planned) << s.toe_outcome;
+  // the plan's heel strike is impulse-free to 1e-6 N s: its signs are noise, and the
+  // planned outcome is taken within the stated impact tolerances
+  EXPECT_TRUE(s.heel_outcome_planned || s.heel_outcome_marginal) << s.heel_outcome;
+  EXPECT_LT(s.heel_touchdown_gap, 1e-4);
+  EXPECT_EQ(s.unplanned_events, 0) << s.message;
+  // on the plan the feedback does almost nothing
+  EXPECT_LT(s.max_feedback_torque, 1.0);
+}
+
+TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
+  const ClosedLoopResult r = one_step();
+  const nlohmann::json j = closed_loop_json(r);
+  for (const char* key :
+       {"steps", "steps_completed", "cyclic", "gains", "tolerance", "start_error_q",
+        "start_error_qd", "toe_impact_time_error", "heel_impact_time_error", "toe_position_error",
+        "step_length_error", "zmp_violation", "friction_violation", "normal_force_violation",
+        "toe_outcome_planned", "heel_outcome_planned", "poincare_eigenvalues", "spectral_radius",
+        "poincare"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps_completed"], 1);
+  EXPECT_EQ(j["start_error_q"].size(), 1u);
+  EXPECT_EQ(j["gains"]["kp"].get<double>(), r.options.kp);
+  EXPECT_EQ(j["gains"]["kd"].get<double>(), r.options.kd);
+  EXPECT_EQ(j["toe_impact_time_error"][0].get<double>(), r.steps[0].toe_impact_time_error);
+  EXPECT_EQ(j["zmp_violation"][0].get<double>(), r.steps[0].zmp_violation);
+  EXPECT_GE(r.steps[0].zmp_violation, 0.0);
+  EXPECT_GE(r.steps[0].friction_violation, 0.0);
+  // no Poincare map asked: no eigenvalues, spectral radius null
+  EXPECT_TRUE(j["spectral_radius"].is_null());
+  EXPECT_EQ(j["poincare_eigenvalues"]["real"].size(), 0u);
+  EXPECT_EQ(j["poincare"]["coordinates"].size(), 10u);
+  // eigenvalues are written as given, largest modulus first, and the radius is that modulus
+  ClosedLoopResult f = r;
+  f.poincare_ok = true;
+  f.eigenvalues = Eigen::VectorXcd(2);
+  f.eigenvalues << std::complex<double>(0.3, 0.4), std::complex<double>(-0.1, 0);
+  f.spectral_radius = 0.5;
+  const nlohmann::json g = closed_loop_json(f);
+  EXPECT_EQ(g["poincare_eigenvalues"]["real"][0].get<double>(), 0.3);
+  EXPECT_EQ(g["poincare_eigenvalues"]["imag"][0].get<double>(), 0.4);
+  EXPECT_EQ(g["poincare_eigenvalues"]["imag"][1].get<double>(), 0.0);
+  EXPECT_EQ(g["spectral_radius"].get<double>(), 0.5);
+}
+
+TEST(BipedClosedLoop, StepMapLinearisationOnAReducedCase) {
+  const ClosedLoopOptions o = options();
+  const GaitProblem prob(four_bar(), config());
+  const StepToStepMap m = step_to_step_map(four_bar(), prob, stored_step("four_bar"), o);
+  ASSERT_EQ(m.x_ref.size(), 10);
+  ASSERT_EQ(m.coordinates[0], "hip_1");
+  Eigen::VectorXd next;
+  ASSERT_TRUE(m.map(m.x_ref, next));
+  // the optimised step is cyclic in closed loop to the stated tolerances
+  EXPECT_LT((next - m.x_ref).head(5).lpNorm<Eigen::Infinity>(), o.tolerance_q);
+  EXPECT_LT((next - m.x_ref).tail(5).lpNorm<Eigen::Infinity>(), o.tolerance_qd);
+  // reduced case: the map restricted to hip_1 and its rate, the other eight held
+  const int a = 0, c = 5;
+  const StepMap sub = [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+    Eigen::VectorXd x = m.x_ref, full;
+    x[a] = y[0];
+    x[c] = y[1];
+    if (!m.map(x, full)) return false;
+    out = Eigen::Vector2d(full[a], full[c]);
+    return true;
+  };
+  const Eigen::Vector2d y0(m.x_ref[a], m.x_ref[c]);
+  // small steps: the heel passes within microns of the ground, and a larger perturbation
+  // can make it touch down before the planned end (another branch of the map)
+  const MapLinearisation L = linearise_map(sub, y0, 1e-6);
+  ASSERT_TRUE(L.ok) << L.message;
+  // against one-sided differences with a step 10 times larger: a converged derivative
+  for (int j = 0; j < 2; ++j) {
+    Eigen::Vector2d yp = y0, fp;
+    const double h = 1e-5 * std::max(1.0, std::abs(y0[j]));
+    yp[j] += h;
+    Eigen::VectorXd f;
+    ASSERT_TRUE(sub(yp, f));
+    fp = (f - L.image) / h;
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(L.jacobian(i, j), fp[i], 2e-2 * (1 + std::abs(fp[i]))) << i << "," << j;
+  }
+  // the 2 x 2 block's eigenvalues are those of linearise_map's report
+  const double tr = L.jacobian.trace(), det = L.jacobian.determinant();
+  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr / 4 - det));
+  const double rho = std::max(std::abs(tr / 2 + disc), std::abs(tr / 2 - disc));
+  EXPECT_NEAR(L.spectral_radius, rho, 1e-9);
+}
+
+}  // namespace
+}  // namespace sinew::biped
