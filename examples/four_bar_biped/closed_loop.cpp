@@ -598,7 +598,11 @@ nlohmann::json closed_loop_json(const ClosedLoopResult& r) {
   nlohmann::json j;
   auto col = [&](auto get) {
     nlohmann::json a = nlohmann::json::array();
-    for (const ClosedLoopStep& s : r.steps) a.push_back(get(s));
+    for (const ClosedLoopStep& s : r.steps) {
+      const nlohmann::json v = get(s);
+      // not reached (the step failed before): null
+      a.push_back(v.is_number_float() && !std::isfinite(v.template get<double>()) ? nlohmann::json(nullptr) : v);
+    }
     return a;
   };
   j["steps"] = r.options.steps;
@@ -635,9 +639,7 @@ nlohmann::json closed_loop_json(const ClosedLoopResult& r) {
   j["heel_consistent_outcomes"] = col([](const ClosedLoopStep& s) { return s.heel_consistent_outcomes; });
   j["toe_outcome_marginal"] = col([](const ClosedLoopStep& s) { return s.toe_outcome_marginal; });
   j["heel_outcome_marginal"] = col([](const ClosedLoopStep& s) { return s.heel_outcome_marginal; });
-  j["heel_touchdown_gap"] = col([](const ClosedLoopStep& s) {
-    return std::isfinite(s.heel_touchdown_gap) ? nlohmann::json(s.heel_touchdown_gap) : nlohmann::json(nullptr);
-  });
+  j["heel_touchdown_gap"] = col([](const ClosedLoopStep& s) { return s.heel_touchdown_gap; });
   j["toe_outcome"] = col([](const ClosedLoopStep& s) { return s.toe_outcome; });
   j["heel_outcome"] = col([](const ClosedLoopStep& s) { return s.heel_outcome; });
   j["max_feedback_torque"] = col([](const ClosedLoopStep& s) { return s.max_feedback_torque; });
@@ -681,21 +683,33 @@ nlohmann::json closed_loop_figures(const std::vector<ClosedLoopResult>& results)
     if (!r.t.empty()) {
       nlohmann::json panels = nlohmann::json::array();
       const char* names[] = {"hip 1 (rad)", "knee motor 1 (rad)", "ankle 1 (rad)"};
+      std::vector<double> err(r.t.size());
       for (int j = 0; j < 3; ++j) {
         std::vector<double> a, c;
         for (size_t i = 0; i < r.t.size(); ++i) {
           a.push_back(r.q_sim[i][j]);
           c.push_back(r.q_ref[i][j]);
+          err[i] = std::max(j ? err[i] : 0.0, std::abs(a.back() - c.back()));
         }
-        panels.push_back({{"ylabel", names[j]},
-                          {"series", {series(r.t, a, "simulated", "line", "C0"),
-                                      series(r.t, c, "optimised reference", "dashed", "C1")}}});
+        // one legend, beside the top panel
+        nlohmann::json panel = {{"ylabel", names[j]},
+                                {"series", {series(r.t, a, j ? "" : "simulated", "line", "C0"),
+                                            series(r.t, c, j ? "" : "optimised reference", "dashed", "C1")}}};
+        if (j == 0) panel["legend"] = "outside";
+        panels.push_back(panel);
       }
+      for (double& e : err) e = std::max(e, 1e-12);
+      panels.push_back({{"ylabel", "max |q - q_ref| (rad)"},
+                        {"series", {series(r.t, err, "", "line", "C0")}},
+                        {"logy", true}});
       figs.push_back({{"id", "closed_loop_" + r.knee},
                       {"kind", "curves"},
-                      {"title", "Closed loop, " + r.knee + " knee: " + std::to_string(r.steps_completed) +
-                                    " steps" + (r.options.touchdown_gap > 0 ? ", touchdown imposed" : "") +
-                                    " (front leg)"},
+                      {"title", "Closed loop, " + r.knee + " knee" +
+                                    (r.options.touchdown_gap > 0 ? ", touchdown imposed" : "") + ": " +
+                                    (r.steps_completed == r.options.steps
+                                         ? std::to_string(r.steps_completed) + " steps (front leg)"
+                                         : "step " + std::to_string(r.steps_completed + 1) +
+                                               " fails at t = " + fmt(r.t.back()) + " s")},
                       {"xlabel", "t (s)"},
                       {"panels", panels}});
     }
@@ -704,16 +718,22 @@ nlohmann::json closed_loop_figures(const std::vector<ClosedLoopResult>& results)
       er.push_back(r.eigenvalues[i].real());
       ei.push_back(r.eigenvalues[i].imag());
     }
-    if (!er.empty())
-      eig.push_back(series(er, ei, r.knee + " knee (spectral radius " + fmt(r.spectral_radius) + ")",
-                           "points", color));
+    eig.push_back(series(er, ei,
+                         r.knee + " knee: " +
+                             (er.empty() ? std::string("no periodic orbit (fails in step ") +
+                                               std::to_string(r.steps_completed + 1) + ")"
+                                         : "spectral radius " + fmt(r.spectral_radius)),
+                         "points", color));
   }
-  if (eig.size() > 1)
+  bool any = false;
+  for (const ClosedLoopResult& r : results) any = any || r.eigenvalues.size() > 0;
+  if (any)
     figs.push_back({{"id", "closed_loop_poincare"},
                     {"kind", "curves"},
-                    {"title", "Eigenvalues of the closed-loop Poincare map"},
+                    {"title", "Eigenvalues of the closed-loop Poincaré map"},
                     {"xlabel", "real part"},
-                    {"panels", {{{"ylabel", "imaginary part"}, {"series", eig}, {"aspect", "equal"}}}}});
+                    {"panels", {{{"ylabel", "imaginary part"}, {"series", eig}, {"aspect", "equal"},
+                                 {"legend", "outside"}}}}});
   return figs;
 }
 

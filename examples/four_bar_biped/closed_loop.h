@@ -59,18 +59,20 @@ struct ClosedLoopOptions {
 
 // One simulated step against the plan (errors: simulated minus planned).
 struct ClosedLoopStep {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   bool ok = false;             // both impacts happened, with the planned outcomes
   std::string message;         // what happened, or where and why it went wrong
   double start_error_q = 0;    // inf-norm of the reduced positions at the step start, rad
   double start_error_qd = 0;   // ... and rates, rad/s
-  double toe_impact_time_error = 0;   // s (planned T_ds)
-  double heel_impact_time_error = 0;  // s (planned T = d / v)
-  double toe_position_error = 0;      // x of toe 1 at its impact, m
-  double step_length_error = 0;       // x of heel 2 at its impact minus heel 1's anchor, vs d
+  // NaN where the step failed before
+  double toe_impact_time_error = kUnset;   // s (planned T_ds)
+  double heel_impact_time_error = kUnset;  // s (planned T = d / v)
+  double toe_position_error = kUnset;      // x of toe 1 at its impact, m
+  double step_length_error = kUnset;       // x of heel 2 at its impact minus heel 1's anchor, vs d
   double zmp_violation = 0;           // m: CoP of the flat foot outside [heel, toe]
   double friction_violation = 0;      // max(|f_x| - mu f_y, 0) / (m g), per foot
   double normal_violation = 0;        // max(-f_y, 0) / (m g), per held point
-  double impulse_margin_toe = 0, impulse_margin_heel = 0;  // gait_impact's margin, N s
+  double impulse_margin_toe = kUnset, impulse_margin_heel = kUnset;  // gait_impact's margin, N s
   // the planned outcome is physical (impulse and take-off signs, impulses in the cone)
   bool toe_outcome_planned = false, heel_outcome_planned = false;
   int toe_consistent_outcomes = 0, heel_consistent_outcomes = 0;  // > 1: ambiguous impact
@@ -79,7 +81,7 @@ struct ClosedLoopStep {
   std::string toe_outcome, heel_outcome;  // gait_impact's message
   double max_feedback_torque = 0;     // max |kp e + kd e'| over the step, N m
   int unplanned_events = 0;           // lift-offs or touchdowns the plan does not have
-  double heel_touchdown_gap = std::numeric_limits<double>::quiet_NaN();  // m, when imposed
+  double heel_touchdown_gap = kUnset;  // m, when imposed
 };
 
 struct ClosedLoopResult {

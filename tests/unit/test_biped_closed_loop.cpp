@@ -92,6 +92,13 @@ TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
   EXPECT_TRUE(j["spectral_radius"].is_null());
   EXPECT_EQ(j["poincare_eigenvalues"]["real"].size(), 0u);
   EXPECT_EQ(j["poincare"]["coordinates"].size(), 10u);
+  // a step that failed before its impacts: those fields are null, not 0
+  ClosedLoopResult failed = r;
+  failed.steps.push_back(ClosedLoopStep{});
+  const nlohmann::json jf = closed_loop_json(failed);
+  EXPECT_TRUE(jf["heel_impact_time_error"][1].is_null());
+  EXPECT_TRUE(jf["step_length_error"][1].is_null());
+  EXPECT_FALSE(jf["heel_impact_time_error"][0].is_null());
   // eigenvalues are written as given, largest modulus first, and the radius is that modulus
   ClosedLoopResult f = r;
   f.poincare_ok = true;
