@@ -19,6 +19,7 @@
 //                              d/dqd = dh/dqd, d/dqdd = M (mass_matrix_dq, bias_dq, bias_dqd
 //                              and the contraction); its ratio to the line above has the
 //                              target <= 3 (Pinocchio's analytical RNEA derivatives)
+//   BM_GaitKernel/four_bar_<k>  each of those kernels alone
 // States: random, fixed seed; the same 64 states cycle through every benchmark. The MJCF
 // comes from the spec through the converter the MuJoCo tests use
 // (tests/unit/test_dynamics_models.h), so both sides have the same numbers.
@@ -312,6 +313,20 @@ void BM_InverseDynamicsDerivatives(benchmark::State& state, const std::string& k
   }
 }
 
+// one JIT kernel of the gait optimisation's model, alone (the split of the two lines above)
+void BM_GaitKernel(benchmark::State& state, const std::string& knee, const std::string& kernel) {
+  const sinew::KernelModel& k = gait_kernels(knee).kernels();
+  const int id = k.require(kernel), n = k.nq();
+  const IdStates st(n);
+  std::vector<double> out(static_cast<size_t>(k.shape(id).size()));
+  int i = 0;
+  for (auto _ : state) {
+    k.eval(id, st.q[i].data(), st.qd[i].data(), nullptr, out.data());
+    benchmark::DoNotOptimize(out.data());
+    i = (i + 1) & 63;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_CompileFourBarBiped)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
@@ -335,5 +350,10 @@ BENCHMARK_CAPTURE(BM_InverseDynamics, four_bar, std::string("four_bar"));
 BENCHMARK_CAPTURE(BM_InverseDynamicsDerivatives, four_bar, std::string("four_bar"));
 BENCHMARK_CAPTURE(BM_InverseDynamics, revolute, std::string("revolute"));
 BENCHMARK_CAPTURE(BM_InverseDynamicsDerivatives, revolute, std::string("revolute"));
+BENCHMARK_CAPTURE(BM_GaitKernel, four_bar_M, std::string("four_bar"), std::string("mass_matrix"));
+BENCHMARK_CAPTURE(BM_GaitKernel, four_bar_h, std::string("four_bar"), std::string("bias"));
+BENCHMARK_CAPTURE(BM_GaitKernel, four_bar_M_dq, std::string("four_bar"), std::string("mass_matrix_dq"));
+BENCHMARK_CAPTURE(BM_GaitKernel, four_bar_h_dq, std::string("four_bar"), std::string("bias_dq"));
+BENCHMARK_CAPTURE(BM_GaitKernel, four_bar_h_dqd, std::string("four_bar"), std::string("bias_dqd"));
 
 BENCHMARK_MAIN();
