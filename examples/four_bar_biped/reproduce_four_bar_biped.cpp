@@ -220,7 +220,7 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       cfg.speed = 2.2 / 3.6;
       const GaitProblem prob(b, cfg);
       biped::ClosedLoopOptions co;
-      if (quick) co.steps = 3, co.poincare = false;
+      if (quick) co.steps = 1, co.poincare = false;
       const biped::ClosedLoopResult physical =
           biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee);
       co.touchdown_gap = 1e-3;

@@ -32,7 +32,7 @@ GaitConfig config() {
   return c;
 }
 
-ClosedLoopResult one_step() {
+const ClosedLoopResult& one_step() {
   static const ClosedLoopResult r = [] {
     ClosedLoopOptions o = options();
     o.steps = 1;
@@ -44,7 +44,7 @@ ClosedLoopResult one_step() {
 }
 
 TEST(BipedClosedLoop, OneStepFromStoredStartEndsWithPlannedImpacts) {
-  const ClosedLoopResult r = one_step();
+  const ClosedLoopResult& r = one_step();
   ASSERT_EQ(r.steps.size(), 1u) << r.message;
   const ClosedLoopStep& s = r.steps[0];
   ASSERT_TRUE(s.ok) << s.message;
@@ -70,46 +70,74 @@ TEST(BipedClosedLoop, OneStepFromStoredStartEndsWithPlannedImpacts) {
   EXPECT_LT(s.max_feedback_torque, 1.0);
 }
 
+// a result written by hand: every field of the JSON must carry its own number
 TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
-  const ClosedLoopResult r = one_step();
+  ClosedLoopResult r;
+  r.options.steps = 2;
+  r.options.kp = 1234;
+  r.options.kd = 56;
+  r.steps_completed = 1;
+  ClosedLoopStep a;
+  a.ok = true;
+  a.start_error_q = 1e-3;
+  a.start_error_qd = 2e-3;
+  a.toe_impact_time_error = -3e-4;
+  a.heel_impact_time_error = 4e-4;
+  a.step_length_error = 5e-5;
+  a.zmp_violation = 0.01;
+  a.friction_violation = 0.02;
+  a.normal_violation = 0.03;
+  a.toe_outcome_planned = true;
+  r.steps.push_back(a);
+  r.steps.push_back(ClosedLoopStep{});  // failed before its impacts
+  r.reduced_coordinates = {"hip_1", "hip_1_dot"};
   const nlohmann::json j = closed_loop_json(r);
   for (const char* key :
-       {"steps", "steps_completed", "cyclic", "gains", "tolerance", "start_error_q",
-        "start_error_qd", "toe_impact_time_error", "heel_impact_time_error", "toe_position_error",
-        "step_length_error", "zmp_violation", "friction_violation", "normal_force_violation",
-        "toe_outcome_planned", "heel_outcome_planned", "poincare_eigenvalues", "spectral_radius",
+       {"steps", "steps_completed", "cyclic", "gains", "tolerance", "impact_tolerance",
+        "start_error_q", "start_error_qd", "toe_impact_time_error", "heel_impact_time_error",
+        "toe_position_error", "step_length_error", "zmp_violation", "friction_violation",
+        "normal_force_violation", "toe_outcome_planned", "heel_outcome_planned",
+        "heel_touchdown_gap", "plan_clearance", "poincare_eigenvalues", "spectral_radius",
         "poincare"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"], 2);
   EXPECT_EQ(j["steps_completed"], 1);
-  EXPECT_EQ(j["start_error_q"].size(), 1u);
-  EXPECT_EQ(j["gains"]["kp"].get<double>(), r.options.kp);
-  EXPECT_EQ(j["gains"]["kd"].get<double>(), r.options.kd);
-  EXPECT_EQ(j["toe_impact_time_error"][0].get<double>(), r.steps[0].toe_impact_time_error);
-  EXPECT_EQ(j["zmp_violation"][0].get<double>(), r.steps[0].zmp_violation);
-  EXPECT_GE(r.steps[0].zmp_violation, 0.0);
-  EXPECT_GE(r.steps[0].friction_violation, 0.0);
-  // no Poincare map asked: no eigenvalues, spectral radius null
+  EXPECT_EQ(j["gains"]["kp"].get<double>(), 1234);
+  EXPECT_EQ(j["gains"]["kd"].get<double>(), 56);
+  EXPECT_EQ(j["start_error_q"][0].get<double>(), 1e-3);
+  EXPECT_EQ(j["start_error_qd"][0].get<double>(), 2e-3);
+  EXPECT_EQ(j["toe_impact_time_error"][0].get<double>(), -3e-4);
+  EXPECT_EQ(j["heel_impact_time_error"][0].get<double>(), 4e-4);
+  EXPECT_EQ(j["step_length_error"][0].get<double>(), 5e-5);
+  EXPECT_EQ(j["zmp_violation"][0].get<double>(), 0.01);
+  EXPECT_EQ(j["friction_violation"][0].get<double>(), 0.02);
+  EXPECT_EQ(j["normal_force_violation"][0].get<double>(), 0.03);
+  EXPECT_TRUE(j["toe_outcome_planned"][0].get<bool>());
+  EXPECT_FALSE(j["heel_outcome_planned"][0].get<bool>());
+  // what the failed step did not reach is null, not 0
+  EXPECT_TRUE(j["heel_impact_time_error"][1].is_null());
+  EXPECT_TRUE(j["step_length_error"][1].is_null());
+  EXPECT_TRUE(j["heel_touchdown_gap"][0].is_null());
+  // no Poincare map: no eigenvalues, spectral radius null
   EXPECT_TRUE(j["spectral_radius"].is_null());
   EXPECT_EQ(j["poincare_eigenvalues"]["real"].size(), 0u);
-  EXPECT_EQ(j["poincare"]["coordinates"].size(), 10u);
-  // a step that failed before its impacts: those fields are null, not 0
-  ClosedLoopResult failed = r;
-  failed.steps.push_back(ClosedLoopStep{});
-  const nlohmann::json jf = closed_loop_json(failed);
-  EXPECT_TRUE(jf["heel_impact_time_error"][1].is_null());
-  EXPECT_TRUE(jf["step_length_error"][1].is_null());
-  EXPECT_FALSE(jf["heel_impact_time_error"][0].is_null());
-  // eigenvalues are written as given, largest modulus first, and the radius is that modulus
-  ClosedLoopResult f = r;
-  f.poincare_ok = true;
-  f.eigenvalues = Eigen::VectorXcd(2);
-  f.eigenvalues << std::complex<double>(0.3, 0.4), std::complex<double>(-0.1, 0);
-  f.spectral_radius = 0.5;
-  const nlohmann::json g = closed_loop_json(f);
+  EXPECT_EQ(j["poincare"]["coordinates"].size(), 2u);
+  // eigenvalues as given, largest modulus first, the radius that modulus
+  r.poincare_ok = true;
+  r.eigenvalues = Eigen::VectorXcd(2);
+  r.eigenvalues << std::complex<double>(0.3, 0.4), std::complex<double>(-0.1, 0);
+  r.spectral_radius = 0.5;
+  const nlohmann::json g = closed_loop_json(r);
   EXPECT_EQ(g["poincare_eigenvalues"]["real"][0].get<double>(), 0.3);
   EXPECT_EQ(g["poincare_eigenvalues"]["imag"][0].get<double>(), 0.4);
-  EXPECT_EQ(g["poincare_eigenvalues"]["imag"][1].get<double>(), 0.0);
+  EXPECT_EQ(g["poincare_eigenvalues"]["real"][1].get<double>(), -0.1);
   EXPECT_EQ(g["spectral_radius"].get<double>(), 0.5);
+  // the figures: the eigenvalue plot with the unit circle and one series per knee
+  r.knee = "four_bar";
+  const nlohmann::json f = closed_loop_figures({r});
+  ASSERT_EQ(f.size(), 1u);  // no trajectory kept: only the eigenvalue plot
+  EXPECT_EQ(f[0]["id"], "closed_loop_poincare");
+  EXPECT_EQ(f[0]["panels"][0]["series"].size(), 2u);
 }
 
 TEST(BipedClosedLoop, StepMapLinearisationOnAReducedCase) {
