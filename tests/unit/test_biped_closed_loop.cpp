@@ -1,5 +1,5 @@
 // The closed-loop check of the optimised step (examples/four_bar_biped/closed_loop.h): one
-// simulated step from the stored step's start ends with the planned impacts where the plan
+// simulated step from an optimised step's start ends with the planned impacts where the plan
 // put them; the JSON fields say what they hold; the step-to-step map's linearisation on a
 // reduced case (two of its ten coordinates) is a converged derivative.
 #include <gtest/gtest.h>
@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "examples/four_bar_biped/closed_loop.h"
-#include "examples/four_bar_biped/stored_steps.h"
 #include "runtime/gait/walking.h"
 
 namespace sinew::biped {
@@ -18,7 +17,22 @@ const BipedKernels& four_bar() {
   return b;
 }
 
-// the stored four-bar step lands its swing heel tangentially: the touchdown is imposed at the
+// A four-bar step at 2.2 km/h that walks in closed loop with the touchdown imposed: the stored
+// step of examples/four_bar_biped/stored_steps.cpp when these tests were written (IPOPT at its
+// iteration limit, C_W 1041.9 N^2 m s), kept here so that the tests exercise the machinery
+// whatever step is stored later (a stored step whose swing heel goes through the ground
+// between the optimiser's nodes does not walk: `sinew reproduce four-bar-biped` reports it).
+Eigen::VectorXd walking_step() {
+  return (Eigen::VectorXd(24) << 0.41861153079156727, 0.16876908639663013, 0.35483725546339651,
+          -0.081220379827450562, -0.13231774999799426, 0.20943309613313932, -0.42064763634659724,
+          -3.15270159763076, 1.9197678545357619, -3.7900896737414072, 1.8367464499602844,
+          -2.2486803250667227, 0.0016353010686217602, -0.10002095773948665, 0.25729682304451229,
+          0.55916434699022233, -0.19716723501059127, 0.42404764278116391, 0.18141848179157491,
+          -0.34893414195694838, 1.1048026151231034, 1.0839398182128894, -0.70912047329833272,
+          -3.6430287506011902).finished();
+}
+
+// this step lands its swing heel tangentially: the touchdown is imposed at the
 // planned end when the heel is within 1 mm (ClosedLoopOptions::touchdown_gap)
 ClosedLoopOptions options() {
   ClosedLoopOptions o;
@@ -38,12 +52,12 @@ const ClosedLoopResult& one_step() {
     o.steps = 1;
     o.poincare = false;
     const GaitProblem prob(four_bar(), config());
-    return simulate_closed_loop(four_bar(), prob, stored_step("four_bar"), o, "four_bar");
+    return simulate_closed_loop(four_bar(), prob, walking_step(), o, "four_bar");
   }();
   return r;
 }
 
-TEST(BipedClosedLoop, OneStepFromStoredStartEndsWithPlannedImpacts) {
+TEST(BipedClosedLoop, OneStepEndsWithThePlannedImpacts) {
   const ClosedLoopResult& r = one_step();
   ASSERT_EQ(r.steps.size(), 1u) << r.message;
   const ClosedLoopStep& s = r.steps[0];
@@ -143,7 +157,7 @@ TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
 TEST(BipedClosedLoop, StepMapLinearisationOnAReducedCase) {
   const ClosedLoopOptions o = options();
   const GaitProblem prob(four_bar(), config());
-  const StepToStepMap m = step_to_step_map(four_bar(), prob, stored_step("four_bar"), o);
+  const StepToStepMap m = step_to_step_map(four_bar(), prob, walking_step(), o);
   ASSERT_EQ(m.x_ref.size(), 10);
   ASSERT_EQ(m.coordinates[0], "hip_1");
   Eigen::VectorXd next;
