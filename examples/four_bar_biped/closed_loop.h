@@ -121,7 +121,7 @@ ClosedLoopResult simulate_closed_loop(const BipedKernels& b, const GaitProblem& 
 
 // The closed loop's step-to-step map on the reduced state x (the header's comment), from a
 // step start to the next one (false: the step failed or did not go as planned), and x_ref,
-// the optimised step's start. The map holds what it needs.
+// the optimised step's start. The map keeps its own plan and simulator; b must outlive it.
 struct StepToStepMap {
   std::function<bool(const Eigen::VectorXd& x, Eigen::VectorXd& next)> map;
   Eigen::VectorXd x_ref;
