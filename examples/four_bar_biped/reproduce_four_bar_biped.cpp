@@ -18,6 +18,7 @@
 #include "compiler/program_files.h"
 #include "examples/common/loaded_model.h"
 #include "examples/common/report_files.h"
+#include "examples/four_bar_biped/closed_loop.h"
 #include "examples/four_bar_biped/gait_problem.h"
 #include "examples/four_bar_biped/ipopt_solve.h"
 #include "examples/four_bar_biped/parametrisation.h"
@@ -56,18 +57,31 @@ StepResult optimise(const biped::BipedKernels& b, GaitConfig cfg, int max_iterat
   const GaitProblem prob(b, cfg);
   StepResult r;
   r.speed_kmh = kmh;
-  biped::IpoptOptions io;
-  io.max_iterations = max_iterations;
-  const biped::IpoptResult res = biped::solve_ipopt(
-      prob.nlp(), start.size() ? start : prob.heuristic_start(0.25 + 0.05 * kmh), io);
-  r.success = res.success;
-  r.status = res.status;
-  r.iterations = res.iterations;
-  r.evaluations = res.evaluations;
-  r.violation = res.constraint_violation;
-  r.P = res.x;
+  if (max_iterations <= 0) {
+    // quick: the (converged) stored step as it is; a few interior-point iterations from an
+    // optimum first move into the interior, far from it (violation 0.9 after 5)
+    r.P = start;
+    r.status = "not re-solved (--quick): the stored step, evaluated";
+    try {
+      const GaitEvaluation e = prob.evaluate(start, false);
+      r.violation = std::max(e.eq.cwiseAbs().maxCoeff(), std::max(0.0, e.in.maxCoeff()));
+    } catch (const std::exception&) {
+      r.violation = std::nan("");
+    }
+  } else {
+    biped::IpoptOptions io;
+    io.max_iterations = max_iterations;
+    const biped::IpoptResult res = biped::solve_ipopt(
+        prob.nlp(), start.size() ? start : prob.heuristic_start(0.25 + 0.05 * kmh), io);
+    r.success = res.success;
+    r.status = res.status;
+    r.iterations = res.iterations;
+    r.evaluations = res.evaluations;
+    r.violation = res.constraint_violation;
+    r.P = res.x;
+  }
   try {
-    r.ev = prob.evaluate(res.x, false, true);
+    r.ev = prob.evaluate(r.P, false, true);
     r.criterion = r.ev.criterion;
     const double tot = r.ev.phase_criterion[0] + r.ev.phase_criterion[1];
     r.share[0] = r.ev.phase_criterion[0] / tot;
@@ -146,8 +160,8 @@ void write_csv(const std::string& path, const biped::BipedKernels& b, const Step
 int reproduce_four_bar_biped(const ReproduceOptions& opt) {
   const std::vector<std::pair<std::string, std::string>> knees = {
       {"four_bar", "specs/four_bar_biped.yaml"}, {"revolute", "specs/revolute_knee_biped.yaml"}};
-  // quick (`reproduce --quick`, as `reproduce all` in the test suite runs): 2.2 km/h only, a
-  // few iterations from the stored optimum
+  // quick (`reproduce --quick`, as `reproduce all` in the test suite runs): 2.2 km/h only,
+  // the stored optimum evaluated
   const bool quick = opt.quick;
   std::vector<double> speeds;
   if (quick)
@@ -157,8 +171,9 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       speeds.push_back(1.0 + 0.25 * i);
       if (i == 4) speeds.push_back(2.2);  // the paper's speed of Fig. 5
     }
-  // full: up to 500 iterations (the converging solves from the heuristic start take 100-300)
-  const int max_iterations = quick ? 5 : 500;
+  // full: up to 500 iterations (the converging solves from the heuristic start take 100-440);
+  // quick: the stored steps evaluated, not re-solved
+  const int max_iterations = quick ? 0 : 500;
   const double friction = GaitConfig().friction;
   nlohmann::json result = {{"paper", "four-bar-biped"},
                            {"speeds", speeds},
@@ -167,6 +182,7 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
                            {"paper_criterion_2_2", 1350.0}};
   std::map<std::string, std::vector<StepResult>> all;
   std::map<std::string, std::unique_ptr<biped::BipedKernels>> kernels;
+  std::vector<biped::ClosedLoopResult> loops;
   for (const auto& [knee, spec] : knees) {
     kernels[knee] = std::make_unique<biped::BipedKernels>(data_file(spec));
     const biped::BipedKernels& b = *kernels[knee];
@@ -253,6 +269,24 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
       }
     }
     k["sensitivity_2_2"] = sens;
+    // the independent check (closed_loop.h): the stored 2.2 km/h step in closed loop, with the
+    // physical touchdown of the swing heel, then with the touchdown imposed at the planned end
+    {
+      GaitConfig cfg;
+      cfg.speed = 2.2 / 3.6;
+      const GaitProblem prob(b, cfg);
+      biped::ClosedLoopOptions co;
+      if (quick) co.steps = 1, co.poincare = false;
+      const biped::ClosedLoopResult physical =
+          biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee);
+      co.touchdown_gap = 1e-3;
+      loops.push_back(biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee));
+      k["closed_loop"] = biped::closed_loop_json(physical);
+      k["closed_loop"]["imposed_touchdown"] = biped::closed_loop_json(loops.back());
+      std::cerr << knee << " stored 2.2 km/h step in closed loop: " << physical.message
+                << "; touchdown imposed within 1 mm: " << loops.back().message
+                << ", spectral radius " << loops.back().spectral_radius << "\n";
+    }
     result[knee] = k;
     if (!opt.out.empty()) {
       std::filesystem::create_directories(opt.out);
@@ -392,6 +426,7 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
              {{"ylabel", "|fx| / fy, foot 1"}, {"series", {curve(t, ft, "foot 1")}},
               {"hlines", {friction}}}}}});
     }
+    for (const nlohmann::json& f : biped::closed_loop_figures(loops)) figures.push_back(f);
     if (!write_figures(opt.out, "four-bar-biped",
                        "Aoustin & Hamon, Human like trajectory generation for a biped robot with "
                        "a four-bar linkage for the knees (2013)",

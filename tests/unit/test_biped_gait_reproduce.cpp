@@ -1,5 +1,5 @@
-// `sinew reproduce four-bar-biped` on its quick path (2.2 km/h only, 5 IPOPT iterations from
-// the stored steps of examples/four_bar_biped/stored_steps.cpp): the JSON contract of the
+// `sinew reproduce four-bar-biped` on its quick path (2.2 km/h only, the stored steps of
+// examples/four_bar_biped/stored_steps.cpp evaluated, not re-solved): the JSON contract of the
 // issue (speeds; per knee C_W, foot_angle_end, phase_share, phase_durations, status;
 // crossover_speed) and the CSV of the step; a solve from the stored step that converges to
 // the stored criterion.
