@@ -69,20 +69,27 @@ void complete_state(const BipedKernels& b, const PhaseConstraints& pc, const Vec
     for (size_t i = 0; i < pc.independent.size(); ++i) out[static_cast<Eigen::Index>(i)] = v[pc.independent[i]];
     return out;
   };
-  Mat Jt = Mat::Zero(k, nP);
-  Jt.bottomRows(k - nl) = Jtarget;
-  set_rows(s.Jq, lu.solve(Jt - JI * indep(s.Jq)));
+  // the derivatives only when asked for (nP > 0): a row or block of a matrix without columns
+  // is a null pointer plus an offset in Eigen, undefined behaviour (clang's sanitizer says so)
+  const bool derivatives = nP > 0;
+  if (derivatives) {
+    Mat Jt = Mat::Zero(k, nP);
+    Jt.bottomRows(k - nl) = Jtarget;
+    set_rows(s.Jq, lu.solve(Jt - JI * indep(s.Jq)));
+  }
   if (!rates) return;
   // J qd = 0
   const Vec qdD = lu.solve(-JI * indep_v(s.qd));
   for (size_t i = 0; i < pc.dependent.size(); ++i) s.qd[pc.dependent[i]] = qdD[static_cast<Eigen::Index>(i)];
-  set_rows(s.Jqd, lu.solve(-(dJv_dq(st.J_dq, k, n, s.qd) * s.Jq + JI * indep(s.Jqd))));
+  if (derivatives)
+    set_rows(s.Jqd, lu.solve(-(dJv_dq(st.J_dq, k, n, s.qd) * s.Jq + JI * indep(s.Jqd))));
   // J qdd + Jdot qd = 0 (the bias needs the completed qd)
   st = b.stack(s.q, s.qd, pc.held, true);
   const Vec qddD = lu.solve(-(JI * indep_v(s.qdd) + st.bias));
   for (size_t i = 0; i < pc.dependent.size(); ++i) s.qdd[pc.dependent[i]] = qddD[static_cast<Eigen::Index>(i)];
-  set_rows(s.Jqdd, lu.solve(-((dJv_dq(st.J_dq, k, n, s.qdd) + st.bias_dq) * s.Jq +
-                              st.bias_dqd * s.Jqd + JI * indep(s.Jqdd))));
+  if (derivatives)
+    set_rows(s.Jqdd, lu.solve(-((dJv_dq(st.J_dq, k, n, s.qdd) + st.bias_dq) * s.Jq +
+                                st.bias_dqd * s.Jqd + JI * indep(s.Jqdd))));
 }
 
 Efforts inverse_dynamics(const BipedKernels& b, const std::vector<ContactRow>& held,
@@ -112,6 +119,14 @@ Efforts inverse_dynamics(const BipedKernels& b, const std::vector<ContactRow>& h
     throw std::runtime_error(b.name() + ": the inverse dynamics of this phase is singular");
   const Vec y = lu.solve(rhs);
   const Vec z = y.head(nz), mu = y.tail(n);
+  Efforts e;
+  e.u = z.head(na);
+  e.lambda = z.tail(k);
+  if (s.Jq.cols() == 0) {  // no derivatives asked for (and no blocks of empty matrices)
+    e.Ju = Mat(na, 0);
+    e.Jlambda = Mat(k, 0);
+    return e;
+  }
   // d(K) y = [d(A^T) mu; d(A) z]: only the J rows of A depend on q
   Mat dKy = Mat::Zero(nz + n, s.Jq.cols());
   dKy.middleRows(na, k) = dJv_dq(st.J_dq, k, n, mu) * s.Jq;
@@ -119,10 +134,7 @@ Efforts inverse_dynamics(const BipedKernels& b, const std::vector<ContactRow>& h
   Mat drhs = Mat::Zero(nz + n, s.Jq.cols());
   drhs.bottomRows(n) = Jr;
   const Mat dy = lu.solve(drhs - dKy);
-  Efforts e;
-  e.u = z.head(na);
   e.Ju = dy.topRows(na);
-  e.lambda = z.tail(k);
   e.Jlambda = dy.middleRows(na, k);
   return e;
 }
@@ -146,6 +158,11 @@ Impact impact(const BipedKernels& b, const std::vector<ContactRow>& held, const 
   Impact im;
   im.qd_plus = y.head(n);
   im.impulse = y.tail(k);
+  if (s.Jq.cols() == 0) {  // no derivatives asked for (and no blocks of empty matrices)
+    im.Jqd_plus = Mat(n, 0);
+    im.Jimpulse = Mat(k, 0);
+    return im;
+  }
   // differentiate: dM qd+ - d(J^T) i + M dqd+ - J^T di = dM qd- + M dqd-;  dJ qd+ + J dqd+ = 0
   Mat d = Mat::Zero(n + k, s.Jq.cols());
   d.topRows(n) = dMa_dq(Mdq, n, s.qd - im.qd_plus) * s.Jq +
