@@ -212,16 +212,28 @@ void DynamicModel::check(const ContactSet& contacts) const {
   }
 }
 
+int ConstraintStack::coordinate_row(int k) const {
+  return rows() - static_cast<int>(coordinates.size()) + k;
+}
+
 ConstraintStack DynamicModel::stack(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                    const Eigen::VectorXd& p, const ContactSet& contacts) const {
+                                    const Eigen::VectorXd& p, const ContactSet& contacts,
+                                    const std::vector<int>& held) const {
   check(contacts);
+  for (size_t k = 0; k < held.size(); ++k)
+    if (held[k] < 0 || held[k] >= nq() || std::count(held.begin(), held.begin() + k, held[k]))
+      throw std::invalid_argument("model '" + model_.name() + "': held coordinate index " +
+                                  std::to_string(held[k]) + " out of range or listed twice");
   const int dim = contact_dim(), na = static_cast<int>(contacts.active.size());
+  const int nh = static_cast<int>(held.size()), k = m_ + dim * na + nh;
   ConstraintStack s;
   s.loop_rows = m_;
   s.contacts = contacts.active;
-  s.J.resize(m_ + dim * na, nq());
+  s.coordinates = held;
+  s.J = Eigen::MatrixXd::Zero(k, nq());
   const bool with_bias = qd.size() > 0;
-  if (with_bias) s.bias.resize(m_ + dim * na);
+  if (with_bias) s.bias = Eigen::VectorXd::Zero(k);
+  for (int i = 0; i < nh; ++i) s.J(m_ + dim * na + i, held[i]) = 1;
   if (m_ > 0) {
     s.J.topRows(m_) = constraint_jacobian(q, p);
     if (with_bias) s.bias.head(m_) = constraint_bias(q, qd, p);

@@ -50,12 +50,15 @@ struct ContactForce {
 };
 
 // The constraints of a phase stacked into one system: the loop rows first (all of them),
-// then dim rows per active contact, in ContactSet order.
+// then dim rows per active contact, in ContactSet order, then one row e_i per coordinate
+// held on a joint stop (qd_i = 0, bias 0; the simulator's unilateral joint stops).
 struct ConstraintStack {
   Eigen::MatrixXd J;     // k x n
   Eigen::VectorXd bias;  // k: Jdot qd, m/s^2 or rad/s^2
   int loop_rows = 0;
   std::vector<int> contacts;
+  std::vector<int> coordinates;  // held coordinates, after the contact rows
+  int coordinate_row(int k) const;  // row of coordinates[k]
   int rows() const { return static_cast<int>(J.rows()); }
 };
 
@@ -112,9 +115,11 @@ class DynamicModel {
 
   // Throws std::invalid_argument for an index out of range or listed twice.
   void check(const ContactSet& contacts) const;
-  // Loops plus the active contacts; qd may be empty (bias left empty then).
+  // Loops plus the active contacts plus the held coordinates (indices < nq, each once); qd
+  // may be empty (bias left empty then).
   ConstraintStack stack(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                        const Eigen::VectorXd& p, const ContactSet& contacts) const;
+                        const Eigen::VectorXd& p, const ContactSet& contacts,
+                        const std::vector<int>& held_coordinates = {}) const;
   // Splits the multipliers of a stack into loop forces (m) and per-contact forces.
   void split(const ConstraintStack& stack, const Eigen::VectorXd& multipliers,
              Eigen::VectorXd& loop_forces, std::vector<ContactForce>& contact_forces) const;

@@ -12,13 +12,14 @@ namespace sinew {
 ImpactResult impact_map(const DynamicModel& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& qd_minus, const Eigen::VectorXd& p,
                         const ContactSet& held, const ContactSet& released,
-                        const DynamicsOptions& options) {
+                        const DynamicsOptions& options,
+                        const std::vector<int>& held_coordinates) {
   for (int c : released.active)
     if (held.contains(c))
       throw std::invalid_argument("impact_map: contact '" + model.contact_name(c) +
                                   "' is both held and released");
   model.check(released);
-  const ConstraintStack s = model.stack(q, Eigen::VectorXd(), p, held);
+  const ConstraintStack s = model.stack(q, Eigen::VectorXd(), p, held, held_coordinates);
   const Eigen::MatrixXd M = model.mass_matrix(q, p);
   const KktSolution k =
       solve_kkt(M, s.J, M * qd_minus, Eigen::VectorXd::Zero(s.rows()), options.rank_tol);
@@ -66,7 +67,8 @@ const ImpactResult& ImpactOutcomes::chosen() const {
 ImpactOutcomes plastic_impact(const DynamicModel& model, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd_minus, const Eigen::VectorXd& p,
                               const ContactSet& touching, const ContactSet& stance,
-                              const DynamicsOptions& options) {
+                              const DynamicsOptions& options,
+                              const std::vector<int>& held_coordinates) {
   std::vector<int> old;
   for (int c : stance.active)
     if (!touching.contains(c)) old.push_back(c);
@@ -85,7 +87,7 @@ ImpactOutcomes plastic_impact(const DynamicModel& model, const Eigen::VectorXd& 
   for (unsigned mask : masks) {
     ContactSet held = touching, released;
     for (int i = 0; i < k; ++i) (mask >> i & 1u ? held : released).active.push_back(old[i]);
-    o.outcomes.push_back(impact_map(model, q, qd_minus, p, held, released, options));
+    o.outcomes.push_back(impact_map(model, q, qd_minus, p, held, released, options, held_coordinates));
     const ImpactResult& r = o.outcomes.back();
     std::string leaving;
     for (int c : released.active)

@@ -2,7 +2,8 @@
 // impact, the post-impact velocity and the impulses solve
 //   M (qd+ - qd-) = J_Phi^T i_Phi + J_r^T i_r,   J_Phi qd+ = 0,   J_r qd+ = 0,
 // J_Phi the loop rows and J_r the rows of the contacts held after the impact (the one
-// touching down, and the old stance where it stays). qd+ is the M-orthogonal projection
+// touching down, and the old stance where it stays) and of the coordinates held on joint
+// stops (held_coordinates: qd+_i = 0 through the impact). qd+ is the M-orthogonal projection
 // of qd- onto the null space of the held rows, so kinetic energy never increases.
 #pragma once
 
@@ -36,7 +37,8 @@ struct ImpactResult {
 ImpactResult impact_map(const DynamicModel& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& qd_minus, const Eigen::VectorXd& p,
                         const ContactSet& held, const ContactSet& released,
-                        const DynamicsOptions& options = {});
+                        const DynamicsOptions& options = {},
+                        const std::vector<int>& held_coordinates = {});
 
 // The outcomes of a touchdown: every split of the old stance (the contacts not touching down
 // now) into contacts that stay and contacts that lift off, ordered by the number staying,
@@ -59,6 +61,7 @@ struct ImpactOutcomes {
 ImpactOutcomes plastic_impact(const DynamicModel& model, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd_minus, const Eigen::VectorXd& p,
                               const ContactSet& touching, const ContactSet& stance,
-                              const DynamicsOptions& options = {});
+                              const DynamicsOptions& options = {},
+                              const std::vector<int>& held_coordinates = {});
 
 }  // namespace sinew

@@ -1,7 +1,6 @@
 #include "runtime/dynamics/joint_stops.h"
 
 #include <cmath>
-#include <memory>
 #include <stdexcept>
 
 #include "runtime/dynamics/kkt.h"
@@ -9,63 +8,81 @@
 
 namespace sinew {
 
-namespace {
-
-// The velocity after an impact of coordinate i on its stop with coefficient e.
-Eigen::VectorXd stop_impact(const DynamicModel& model, const Eigen::VectorXd& p,
-                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int i, double e) {
-  const int n = static_cast<int>(q.size()), m = model.nloop_rows();
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m + 1, n);
-  if (m > 0) J.topRows(m) = model.constraint_jacobian(q, p);
-  J(m, i) = 1;
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(m + 1);
-  c[m] = -e * qd[i];
-  const Eigen::MatrixXd M = model.mass_matrix(q, p);
-  return solve_kkt(M, J, M * qd, c).x;
-}
-
-}  // namespace
-
-std::vector<EventHook> joint_stop_hooks(const DynamicModel& model, const Eigen::VectorXd& p,
-                                        const JointStops& s) {
-  const Eigen::Index n = s.lower.size();
-  if (s.upper.size() != n || static_cast<Eigen::Index>(s.names.size()) != n)
-    throw std::invalid_argument("joint stops: lower, upper and names need one entry per coordinate");
-  if (!(s.restitution >= 0 && s.restitution <= 1))
-    throw std::invalid_argument("joint stops: the restitution must be in [0, 1], got " +
-                                format_number(s.restitution));
-  std::vector<EventHook> hooks;
-  for (Eigen::Index i = 0; i < n; ++i) {
+void check_joint_stops(const JointStops& s, int nq) {
+  if (s.empty()) return;
+  const auto n = static_cast<size_t>(nq);
+  if (s.lower.size() != nq || s.upper.size() != nq || s.names.size() != n ||
+      (!s.action.empty() && s.action.size() != n) ||
+      (!s.restitution.empty() && s.restitution.size() != n))
+    throw std::invalid_argument(
+        "joint stops: lower, upper, names (and action, restitution when given) need one entry "
+        "per coordinate, nq = " + std::to_string(nq));
+  if (!(s.rest_speed >= 0))
+    throw std::invalid_argument("joint stops: rest_speed must be >= 0");
+  for (int i = 0; i < nq; ++i) {
     if (!(s.lower[i] < s.upper[i]))
       throw std::invalid_argument("joint stops: " + s.names[i] + " has lower >= upper");
-    for (int side = 0; side < 2; ++side) {
-      const double bound = side == 0 ? s.lower[i] : s.upper[i];
-      if (!std::isfinite(bound)) continue;
-      const double sign = side == 0 ? 1 : -1;  // guard > 0 inside the range
-      EventHook h;
-      h.name = s.names[i] + " reached its " + (side == 0 ? "lower" : "upper") + " stop " +
-               format_number(bound);
-      h.direction = -1;
-      const int k = static_cast<int>(i);
-      h.guard = [k, bound, sign](double, const Eigen::VectorXd& q, const Eigen::VectorXd&) {
-        return sign * (q[k] - bound);
-      };
-      const StopAction action = s.action;
-      const double e = s.restitution, rest = s.rest_speed;
-      h.action = [&model, &p, k, bound, sign, action, e, rest](double, Eigen::VectorXd& q,
-                                                               Eigen::VectorXd& qd) {
-        if (action == StopAction::End) return false;
-        // restart just inside the range: CVODE ignores a guard that is exactly 0 at the
-        // restart until it moves away from 0, so a short rebound that falls back through
-        // the stop within one step would go unseen; from > 0 any return is a sign change
-        q[k] = bound + sign * 1e-10 * (1 + std::fabs(bound));
-        qd = stop_impact(model, p, q, qd, k, e);
-        return std::fabs(qd[k]) >= rest;  // at rest on the stop: end (see the header)
-      };
-      hooks.push_back(std::move(h));
+    const double e = s.restitution.empty() ? 0 : s.restitution[i];
+    if (!(e >= 0 && e <= 1))
+      throw std::invalid_argument("joint stops: the restitution of " + s.names[i] +
+                                  " must be in [0, 1], got " + format_number(e));
+  }
+}
+
+std::vector<StopSide> stop_sides(const JointStops& s) {
+  std::vector<StopSide> sides;
+  for (Eigen::Index i = 0; i < s.lower.size(); ++i) {
+    if (std::isfinite(s.lower[i])) sides.push_back({static_cast<int>(i), s.lower[i], 1});
+    if (std::isfinite(s.upper[i])) sides.push_back({static_cast<int>(i), s.upper[i], -1});
+  }
+  return sides;
+}
+
+StopImpactResult stop_impact(const DynamicModel& model, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd_minus, const Eigen::VectorXd& p,
+                             const ContactSet& contacts, const std::vector<StopSide>& held,
+                             const StopSide& side, double e, const DynamicsOptions& options) {
+  StopImpactResult r;
+  r.contacts = contacts;
+  r.held = held;
+  const Eigen::MatrixXd M = model.mass_matrix(q, p);
+  const int i = side.coordinate, dim = model.contact_dim();
+  for (;;) {
+    std::vector<int> coords;
+    for (const StopSide& h : r.held) coords.push_back(h.coordinate);
+    coords.push_back(i);  // the impacting row last
+    const ConstraintStack s = model.stack(q, Eigen::VectorXd(), p, r.contacts, coords);
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(s.rows());
+    c[s.rows() - 1] = -e * qd_minus[i];
+    const KktSolution k = solve_kkt(M, s.J, M * qd_minus, c, options.rank_tol);
+    r.qd_plus = k.x;
+    r.impulse = side.sign * k.mu[s.rows() - 1];
+    // the most pulling contact or held stop, if any pulls
+    double worst = -options.sign_tol;
+    int worst_contact = -1, worst_stop = -1;
+    for (size_t a = 0; a < s.contacts.size(); ++a) {
+      const double n = k.mu[s.loop_rows + dim * static_cast<int>(a) + dim - 1];
+      if (n < worst) worst = n, worst_contact = static_cast<int>(a), worst_stop = -1;
+    }
+    for (size_t h = 0; h < r.held.size(); ++h) {
+      const double n = r.held[h].sign * k.mu[s.coordinate_row(static_cast<int>(h))];
+      if (n < worst) worst = n, worst_stop = static_cast<int>(h), worst_contact = -1;
+    }
+    if (worst_contact >= 0) {
+      auto& a = r.contacts.active;
+      r.released.push_back("contact '" + model.contact_name(a[worst_contact]) +
+                           "' (normal impulse " + format_number(worst) + " N s)");
+      a.erase(a.begin() + worst_contact);
+    } else if (worst_stop >= 0) {
+      const StopSide& h = r.held[worst_stop];
+      r.released.push_back("the " + std::string(h.side()) + " stop of '" +
+                           model.kernels().q_names().at(h.coordinate) + "' (impulse " +
+                           format_number(worst) + ")");
+      r.held.erase(r.held.begin() + worst_stop);
+    } else {
+      return r;
     }
   }
-  return hooks;
 }
 
 }  // namespace sinew

@@ -28,13 +28,29 @@ struct Phase {
   ContactSet active;
   Eigen::MatrixXd anchors;  // nc x dim; rows of the active contacts are used
   std::exception_ptr error;  // a callback cannot throw through C: kept and rethrown
+  std::vector<StopSide> sides;  // every stop (SimulationOptions::stops)
+  std::vector<StopSide> held;   // those holding their coordinate now
+
+  int side_index(const StopSide& s) const {
+    return static_cast<int>(std::find(sides.begin(), sides.end(), s) - sides.begin());
+  }
 
   int n() const { return model.nq(); }
 
-  // Loop residuals, then (position - anchor) of each active contact.
+  ConstraintStack stack(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+    std::vector<int> coords;
+    for (const StopSide& h : held) coords.push_back(h.coordinate);
+    return model.stack(q, qd, p, active, coords);
+  }
+
+  // Loop residuals, then (position - anchor) of each active contact, then q_i - bound of
+  // each held stop.
   Eigen::VectorXd values(const Eigen::VectorXd& q) const {
     const int m = model.nloop_rows(), dim = model.contact_dim();
-    Eigen::VectorXd C(m + dim * static_cast<int>(active.active.size()));
+    const int rows = m + dim * static_cast<int>(active.active.size());
+    Eigen::VectorXd C(rows + static_cast<int>(held.size()));
+    for (size_t k = 0; k < held.size(); ++k)
+      C[rows + static_cast<int>(k)] = q[held[k].coordinate] - held[k].bound;
     C.head(m) = model.constraints(q, p);
     if (!active.active.empty()) {
       const Eigen::MatrixXd pos = model.contact_positions(q, p);
@@ -58,7 +74,7 @@ struct Phase {
   // qdd and the multipliers; Baumgarte terms in the constraint rows when selected.
   std::pair<ConstraintStack, KktSolution> accelerations(double t, const Eigen::VectorXd& q,
                                                         const Eigen::VectorXd& qd) const {
-    ConstraintStack s = model.stack(q, qd, p, active);
+    ConstraintStack s = stack(q, qd);
     Eigen::VectorXd c = -s.bias;
     if (opt.stabilisation == Stabilisation::Baumgarte && s.rows() > 0)
       c -= 2 * opt.baumgarte_alpha * (s.J * qd) +
@@ -68,13 +84,16 @@ struct Phase {
     return {std::move(s), std::move(k)};
   }
 
-  // Normal force of each active contact (ContactSet order).
+  // Normal force of each active contact (ContactSet order), then the reaction of each held
+  // stop pushing into the range (held order): all >= 0 while they hold.
   std::vector<double> normals(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
     const auto [s, k] = accelerations(t, q, qd);
     const int dim = model.contact_dim();
     std::vector<double> N;
     for (size_t i = 0; i < s.contacts.size(); ++i)
       N.push_back(k.mu[s.loop_rows + dim * static_cast<int>(i) + dim - 1]);
+    for (size_t h = 0; h < held.size(); ++h)
+      N.push_back(held[h].sign * k.mu[s.coordinate_row(static_cast<int>(h))]);
     return N;
   }
 
@@ -85,9 +104,9 @@ struct Phase {
       const Eigen::VectorXd C = values(q);
       if (C.cwiseAbs().maxCoeff() <= opt.projection_tol) break;
       if (it == 20) return false;
-      q -= solve_least_squares(model.stack(q, Eigen::VectorXd(), p, active).J, C, 1e-12).x;
+      q -= solve_least_squares(stack(q, Eigen::VectorXd()).J, C, 1e-12).x;
     }
-    const Eigen::MatrixXd J = model.stack(q, Eigen::VectorXd(), p, active).J;
+    const Eigen::MatrixXd J = stack(q, Eigen::VectorXd()).J;
     qd -= solve_least_squares(J, J * qd, 1e-12).x;
     return true;
   }
@@ -114,19 +133,27 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
 }
 
 // One root function per contact: the height of a free contact, the normal force of a held
-// one; then one per hook.
+// one; then one per stop side: its distance into the range while free, its reaction while
+// held; then one per hook.
 int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
   auto& ph = *static_cast<Phase*>(data);
-  const int n = ph.n(), dim = ph.model.contact_dim();
+  const int n = ph.n(), dim = ph.model.contact_dim(), nc = ph.model.ncontacts();
+  const int ns = static_cast<int>(ph.sides.size());
   try {
     const auto Y = view(y);
     const Eigen::VectorXd q = Y.head(n), qd = Y.tail(n);
     const Eigen::MatrixXd pos = ph.model.contact_positions(q, ph.p);
-    for (int c = 0; c < ph.model.ncontacts(); ++c) g[c] = pos(c, dim - 1);
+    for (int c = 0; c < nc; ++c) g[c] = pos(c, dim - 1);
+    for (int k = 0; k < ns; ++k) {
+      const StopSide& sd = ph.sides[k];
+      g[nc + k] = sd.sign * (q[sd.coordinate] - sd.bound);
+    }
     const std::vector<double> N = ph.normals(t, q, qd);
-    for (size_t i = 0; i < N.size(); ++i) g[ph.active.active[i]] = N[i];
+    const size_t na = ph.active.active.size();
+    for (size_t i = 0; i < na; ++i) g[ph.active.active[i]] = N[i];
+    for (size_t h = 0; h < ph.held.size(); ++h) g[nc + ph.side_index(ph.held[h])] = N[na + h];
     for (size_t h = 0; h < ph.opt.hooks.size(); ++h)
-      g[ph.model.ncontacts() + static_cast<int>(h)] = ph.opt.hooks[h].guard(t, q, qd);
+      g[nc + ns + static_cast<int>(h)] = ph.opt.hooks[h].guard(t, q, qd);
     return 0;
   } catch (...) {
     ph.error = std::current_exception();
@@ -147,7 +174,7 @@ int projection(sunrealtype, N_Vector ycur, N_Vector corr, sunrealtype, N_Vector 
     if (err && ph.values(q).size() > 0) {
       // the error estimate loses its components normal to the manifold, as the state did
       auto E = view(err);
-      const Eigen::MatrixXd J = ph.model.stack(q, Eigen::VectorXd(), ph.p, ph.active).J;
+      const Eigen::MatrixXd J = ph.stack(q, Eigen::VectorXd()).J;
       for (int half = 0; half < 2; ++half) {
         const Eigen::VectorXd e = E.segment(half * n, n);
         E.segment(half * n, n) = e - solve_least_squares(J, J * e, 1e-12).x;
@@ -205,6 +232,9 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
                     const SimulationOptions& opt, const Controller& controller) {
   const int n = model.nq(), nc = model.ncontacts(), dim = model.contact_dim();
   const int nh = static_cast<int>(opt.hooks.size());
+  check_joint_stops(opt.stops, n);
+  const std::vector<StopSide> sides = stop_sides(opt.stops);
+  const int ns = static_cast<int>(sides.size());
   for (const EventHook& h : opt.hooks)
     if (!h.guard || !h.action || h.direction < -1 || h.direction > 1)
       throw std::invalid_argument("simulate: event hook '" + h.name +
@@ -222,7 +252,8 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
         "Integrator::Bdf or Stabilisation::Baumgarte");
   model.check(initial_contacts);
 
-  Phase ph{model, p, opt, controller, initial_contacts, Eigen::MatrixXd::Zero(nc, dim), nullptr};
+  Phase ph{model, p, opt, controller, initial_contacts, Eigen::MatrixXd::Zero(nc, dim), nullptr,
+           sides, {}};
   Eigen::VectorXd q = q0, qd = qd0;
   auto anchor = [&](int c) {
     ph.anchors.row(c) = model.contact_positions(q, p).row(c);
@@ -254,11 +285,14 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
   cv.ls = SUNLinSol_Dense(cv.y, cv.A, cv.ctx);
   cv.check(CVodeSetLinearSolver(cv.mem, cv.ls, cv.A), "CVodeSetLinearSolver");
   cv.check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
-  if (nc + nh > 0) {
-    cv.check(CVodeRootInit(cv.mem, nc + nh, roots), "CVodeRootInit");
-    std::vector<int> direction(nc, -1);
+  if (nc + ns + nh > 0) {
+    cv.check(CVodeRootInit(cv.mem, nc + ns + nh, roots), "CVodeRootInit");
+    std::vector<int> direction(nc + ns, -1);
     for (const EventHook& h : opt.hooks) direction.push_back(h.direction);
     cv.check(CVodeSetRootDirection(cv.mem, direction.data()), "CVodeSetRootDirection");
+    // a coordinate released from its stop at rest starts on its guard's zero, and stays
+    // there to round-off for the first step: expected, not worth CVODE's warning
+    cv.check(CVodeSetNoInactiveRootWarn(cv.mem), "CVodeSetNoInactiveRootWarn");
   }
   if (opt.stabilisation == Stabilisation::Projection)
     cv.check(CVodeSetProjFn(cv.mem, projection), "CVodeSetProjFn");
@@ -279,9 +313,16 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
     s.energy = s.kinetic + model.potential(q, p);
     const Eigen::VectorXd C = ph.values(q);
     s.constraint_residual = C.size() ? C.cwiseAbs().maxCoeff() : 0.0;
-    const Eigen::MatrixXd J = model.stack(q, Eigen::VectorXd(), p, ph.active).J;
+    const Eigen::MatrixXd J = ph.stack(q, Eigen::VectorXd()).J;
     s.velocity_residual = J.rows() ? (J * qd).cwiseAbs().maxCoeff() : 0.0;
     s.contacts = ph.active.active;
+    if (!ph.held.empty()) {
+      const std::vector<double> N = ph.normals(t, q, qd);
+      for (size_t h = 0; h < ph.held.size(); ++h) {
+        s.held.push_back(ph.held[h].coordinate);
+        s.stop_reactions.push_back(N[ph.active.active.size() + h]);
+      }
+    }
     tr.samples.push_back(std::move(s));
     return !opt.progress || opt.progress(t, q, qd);
   };
@@ -292,24 +333,123 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
     e.contact = c;
     e.after = a;
   };
-  // Contacts that would pull right after an event leave, most negative first.
+  const std::vector<std::string>& qn = opt.stops.names;
+  auto stop_name = [&](const StopSide& sd) {
+    return "'" + qn[sd.coordinate] + "' " + (sd.sign > 0 ? "lower" : "upper") + " stop " +
+           format_number(sd.bound);
+  };
+  auto stop_event_base = [&](const StopSide& sd, SimulationEvent::Kind kind) {
+    SimulationEvent e;
+    e.kind = kind;
+    e.t = t;
+    e.coordinate = sd.coordinate;
+    e.side = sd.sign > 0 ? -1 : 1;
+    e.bound = sd.bound;
+    e.before = e.after = ph.active.active;
+    e.velocity_before = e.velocity_after = qd[sd.coordinate];
+    e.kinetic_before = e.kinetic_after = model.kinetic_energy(q, qd, p);
+    return e;
+  };
+  auto release_stop = [&](const StopSide sd, const std::string& why) {  // sd: a copy, erased
+    ph.held.erase(std::find(ph.held.begin(), ph.held.end(), sd));
+    SimulationEvent e = stop_event_base(sd, SimulationEvent::Kind::StopRelease);
+    e.message = "release of " + stop_name(sd) + " at t = " + format_number(t) + ": " + why;
+    tr.events.push_back(e);
+  };
+  // Contacts and held stops that would pull right after an event leave, most negative first.
   auto release_pulling = [&] {
     for (;;) {
       const std::vector<double> N = ph.normals(t, q, qd);
       const auto it = std::min_element(N.begin(), N.end());
       if (it == N.end() || *it >= -opt.dynamics.sign_tol) return;
+      const size_t k = static_cast<size_t>(it - N.begin()), na = ph.active.active.size();
+      if (k >= na) {
+        release_stop(ph.held[k - na],
+                     "its reaction would pull (" + format_number(*it) + ")");
+        continue;
+      }
       SimulationEvent e;
       e.t = t;
       e.before = ph.active.active;
       e.kinetic_before = e.kinetic_after = model.kinetic_energy(q, qd, p);
-      const int c = ph.active.active[it - N.begin()];
+      const int c = ph.active.active[k];
       release(c, e);
       e.message = "release of '" + model.contact_name(c) + "' at t = " + format_number(t) +
                   ": it would pull (N = " + format_number(*it) + " N)";
       tr.events.push_back(e);
     }
   };
+  // A coordinate reaching stop k (its guard's root): the end of the run (StopAction::End:
+  // returns false), a release when it is held, else the impact, held after it when plastic
+  // or slower than rest_speed.
+  auto stop_event = [&](int k) {
+    const StopSide& sd = sides[k];
+    const int i = sd.coordinate;
+    if (std::find(ph.held.begin(), ph.held.end(), sd) != ph.held.end()) {
+      release_stop(sd, "its reaction would pull");
+      return true;
+    }
+    const StopAction action = opt.stops.action_of(i);
+    if (action == StopAction::End) {
+      SimulationEvent e = stop_event_base(sd, SimulationEvent::Kind::StopEnd);
+      e.message = stop_name(sd) + " reached at t = " + format_number(t) + " (qd = " +
+                  format_number(qd[i]) + "): the run ends at a stop without an impact law";
+      tr.events.push_back(e);
+      return false;
+    }
+    q[i] = sd.bound;
+    SimulationEvent e = stop_event_base(sd, SimulationEvent::Kind::StopImpact);
+    const double restitution = opt.stops.restitution_of(i);
+    StopImpactResult r =
+        stop_impact(model, q, qd, p, ph.active, ph.held, sd, restitution, opt.dynamics);
+    const bool hold = restitution == 0 || std::fabs(r.qd_plus[i]) < opt.stops.rest_speed;
+    if (hold && restitution > 0)
+      r = stop_impact(model, q, qd, p, ph.active, ph.held, sd, 0, opt.dynamics);
+    qd = r.qd_plus;
+    ph.active = r.contacts;
+    ph.held = r.held;
+    if (hold) {
+      ph.held.push_back(sd);
+      qd[i] = 0;
+    } else {
+      // restart just inside the range: CVODE ignores a guard that is exactly 0 at a restart
+      // until it moves away from 0, so a short rebound that falls back through the stop
+      // within one step would go unseen; from > 0 any return is a sign change
+      q[i] = sd.bound + sd.sign * 1e-10 * (1 + std::fabs(sd.bound));
+    }
+    e.after = ph.active.active;
+    e.velocity_after = qd[i];
+    e.impulse = r.impulse;
+    e.held = hold;
+    e.kinetic_after = model.kinetic_energy(q, qd, p);
+    e.message = "impact on " + stop_name(sd) + " at t = " + format_number(t) + ": qd " +
+                format_number(e.velocity_before) + " -> " + format_number(e.velocity_after) +
+                (hold ? ", held on the stop" : "");
+    for (const std::string& w : r.released) e.message += "; released " + w;
+    tr.events.push_back(e);
+    return true;
+  };
+  // A start on a stop, at rest or moving into it, is an impact there; outside a range, none.
+  for (int k = 0; k < ns; ++k) {
+    const StopSide& sd = sides[k];
+    const double inside = sd.sign * (q[sd.coordinate] - sd.bound),
+                 tol = 1e-9 * (1 + std::fabs(sd.bound));
+    if (inside < -tol) {
+      count();
+      return stop("the initial state is outside the range: " + stop_name(sd) + ", " +
+                  qn[sd.coordinate] + " = " + format_number(q[sd.coordinate]));
+    }
+    if (inside <= tol && sd.sign * qd[sd.coordinate] <= 0 && !stop_event(k)) {
+      count();
+      sample();
+      return stop("stopped: " + tr.events.back().message);
+    }
+  }
   release_pulling();
+  if (!ph.held.empty() || ns > 0) {
+    Y << q, qd;
+    cv.check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit");
+  }
 
   for (double tout : output_times) {
     while (t < tout) {
@@ -324,10 +464,10 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
         return stop("CVODE failed at t = " + format_number(t) + ": " + flag_name(flag));
       }
       if (flag != CV_ROOT_RETURN) continue;
-      std::vector<int> found(nc + nh, 0);
+      std::vector<int> found(nc + ns + nh, 0);
       CVodeGetRootInfo(cv.mem, found.data());
       for (int h = 0; h < nh; ++h) {  // the caller's events first: a switch moves the feet
-        if (found[nc + h] == 0) continue;
+        if (found[nc + ns + h] == 0) continue;
         if (static_cast<int>(tr.events.size()) >= opt.max_events) {
           count();
           return stop("stopped at t = " + format_number(t) + ": more than " +
@@ -352,6 +492,24 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
           return stop("stopped by event '" + opt.hooks[h].name + "' at t = " + format_number(t));
         }
       }
+      for (int k = 0; k < ns; ++k) {
+        if (found[nc + k] == 0) continue;
+        if (static_cast<int>(tr.events.size()) >= opt.max_events) {
+          count();
+          return stop("stopped at t = " + format_number(t) + ": more than " +
+                      std::to_string(opt.max_events) + " events");
+        }
+        if (!stop_event(k)) {
+          count();
+          sample();
+          return stop("stopped: " + tr.events.back().message);
+        }
+        if (opt.stabilisation != Stabilisation::None && !ph.project(q, qd)) {
+          count();
+          return stop("after the stop event at t = " + format_number(t) +
+                      " the state cannot be projected onto the constraints");
+        }
+      }
       for (int c = 0; c < nc; ++c) {
         if (found[c] == 0) continue;
         if (static_cast<int>(tr.events.size()) >= opt.max_events) {
@@ -368,7 +526,8 @@ Trajectory simulate(const DynamicModel& model, const Eigen::VectorXd& q0,
           e.message = "lift-off of '" + model.contact_name(c) + "' at t = " + format_number(t);
         } else {
           const ImpactOutcomes o =
-              plastic_impact(model, q, qd, p, ContactSet{{c}}, ph.active, opt.dynamics);
+              plastic_impact(model, q, qd, p, ContactSet{{c}}, ph.active, opt.dynamics,
+                             ph.stack(q, Eigen::VectorXd()).coordinates);
           const int count_outcomes = static_cast<int>(o.outcomes.size());
           int pick = -1;
           for (int i = 0; i < count_outcomes && pick < 0; ++i) {

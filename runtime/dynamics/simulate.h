@@ -13,6 +13,9 @@
 // all-lift-off end, or from the all-stay end with ImpactPreference::Stay);
 // an active contact's normal force crossing 0 downward is a lift-off. After every event
 // the integrator restarts, and contacts that would pull are released one at a time.
+// Joint stops (SimulationOptions::stops, runtime/dynamics/joint_stops.h): one root function
+// per bounded side of a coordinate, sign * (q_i - bound) while free (an impact, or the end
+// of the run) and sign * reaction while held on the stop (a release when it would pull).
 // The caller's own events (SimulationOptions::hooks: a support switch of massless legs, a
 // push, a fall) are root functions of (t, q, qd) found by the same rootfinding; their
 // action may change the state and whatever discrete state the controller reads.
@@ -26,6 +29,7 @@
 
 #include "runtime/dynamics/dynamic_model.h"
 #include "runtime/dynamics/forward_dynamics.h"
+#include "runtime/dynamics/joint_stops.h"
 
 namespace sinew {
 
@@ -64,7 +68,8 @@ struct SimulationOptions {
   DynamicsOptions dynamics;
   // Called at every output sample with (t, q, qd); returning false stops the run.
   std::function<bool(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)> progress;
-  std::vector<EventHook> hooks;        // the caller's events, after the contacts' roots
+  JointStops stops;                    // joint ranges as stops; empty: none
+  std::vector<EventHook> hooks;        // the caller's events, after the stops' roots
 };
 
 struct TrajectorySample {
@@ -74,14 +79,24 @@ struct TrajectorySample {
   double constraint_residual = 0;     // max |Phi| over loops and active contacts (m)
   double velocity_residual = 0;       // max |J qd| of the stacked rows
   std::vector<int> contacts;          // active contact indices
+  std::vector<int> held;              // coordinates held on a joint stop
+  std::vector<double> stop_reactions; // per held coordinate: N m or N, pushing into the range
 };
 
 struct SimulationEvent {
-  enum class Kind { Impact, LiftOff, Hook };
+  // StopImpact: a coordinate reached a stop (rebound, or held after it: `held`); StopRelease:
+  // a held coordinate leaves its stop (the reaction would pull); StopEnd: a stop with
+  // StopAction::End ended the run.
+  enum class Kind { Impact, LiftOff, Hook, StopImpact, StopRelease, StopEnd };
   Kind kind = Kind::Impact;
   double t = 0;                       // s
   int contact = -1;                   // the contact touching down / lifting off
   int hook = -1;                      // Kind::Hook: index into SimulationOptions::hooks
+  // the stop events: the coordinate, its side (-1 lower, +1 upper) and bound, its velocity
+  // before / after, the impulse (into the range > 0, N s or N m s), held after it
+  int coordinate = -1, side = 0;
+  double bound = 0, velocity_before = 0, velocity_after = 0, impulse = 0;
+  bool held = false;
   std::vector<int> before, after;     // active contacts
   double kinetic_before = 0, kinetic_after = 0;  // J
   std::string message;  // "impact of 'foot' at t = 0.452: contacts now 'foot' (outcome 1 of 1)"

@@ -1,9 +1,11 @@
 // Joint ranges as stops in the simulator (runtime/dynamics/joint_stops.h): a uniform bar
-// (m = 1 kg, l = 0.5 m, I about the pivot m l^2 / 3) released horizontally falls onto a stop
-// at q = -0.5 rad, where energy conservation gives its kinetic energy m g (l / 2) sin 0.5.
-// The run ends there naming the joint, or the bar rebounds with qd+ = -e qd- (kinetic energy
-// times e^2) and returns to the stop at the speed it left it; a plastic stop ends the run at
-// rest on the stop.
+// (m = 1 kg, l = 0.5 m, I about the pivot m l^2 / 3, q = 0 horizontal) released
+// horizontally falls onto a stop at q = -0.5 rad, where energy conservation gives its kinetic
+// energy m g (l / 2) sin 0.5. The run ends there naming the joint (StopAction::End), or the
+// bar rebounds with qd+ = -e qd- (kinetic energy times e^2) until it is slower than
+// rest_speed and is held; held, the stop carries gravity's moment m g (l / 2) cos 0.5 less
+// any applied torque, and a torque ramp k t releases it at t = m g (l / 2) cos 0.5 / k.
+// The impact keeps an active ground contact closed (a three-link chain with its tip pinned).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <limits>
 
 #include "runtime/dynamics/joint_stops.h"
+#include "runtime/dynamics/simulate.h"
 #include "tests/support/toy_dynamics.h"
 
 namespace sinew {
@@ -20,68 +23,163 @@ using Eigen::VectorXd;
 
 constexpr double kG = 9.81, kStop = -0.5;
 const double kKineticAtStop = 1.0 * kG * 0.25 * std::sin(0.5);
+const double kGravityMomentAtStop = 1.0 * kG * 0.25 * std::cos(0.5);  // N m, onto the stop
 
 struct Bar {
   toy::PlanarTree tree{toy::chain({0.5}, {1.0})};
   DynamicModel model{tree};
   VectorXd p = model.default_params();
-  std::vector<double> times = {0, 0.25, 0.5, 0.75, 1.0};
 
-  Trajectory run(StopAction action, double e) {
-    JointStops stops;
-    stops.lower = VectorXd::Constant(1, kStop);
-    stops.upper = VectorXd::Constant(1, std::numeric_limits<double>::infinity());
-    stops.names = {"q1"};
-    stops.action = action;
-    stops.restitution = e;
+  Trajectory run(StopAction action, double e, const std::vector<double>& times,
+                 const Controller& control = {}) {
     SimulationOptions opt;
     opt.rtol = opt.atol = 1e-11;
-    opt.hooks = joint_stop_hooks(model, p, stops);
-    return simulate(model, VectorXd::Zero(1), VectorXd::Zero(1), p, {}, times, opt);
+    opt.stops.lower = VectorXd::Constant(1, kStop);
+    opt.stops.upper = VectorXd::Constant(1, std::numeric_limits<double>::infinity());
+    opt.stops.names = {"q1"};
+    opt.stops.action = {action};
+    opt.stops.restitution = {e};
+    return simulate(model, VectorXd::Zero(1), VectorXd::Zero(1), p, {}, times, opt, control);
   }
 };
 
+const std::vector<double> kTimes = {0, 0.25, 0.5, 0.75, 1.0};
+
 TEST(DynamicsJointStops, LeavingTheRangeEndsTheRunNamingTheJoint) {
   Bar bar;
-  const Trajectory tr = bar.run(StopAction::End, 0);
+  const Trajectory tr = bar.run(StopAction::End, 0, kTimes);
   EXPECT_FALSE(tr.completed);
   ASSERT_EQ(tr.events.size(), 1u);
+  EXPECT_EQ(tr.events[0].kind, SimulationEvent::Kind::StopEnd);
   EXPECT_NEAR(tr.events[0].kinetic_before, kKineticAtStop, 1e-8);
-  EXPECT_NE(tr.message.find("stopped by event 'q1 reached its lower stop -0.5'"), std::string::npos)
-      << tr.message;
+  EXPECT_NE(tr.message.find("'q1' lower stop -0.5 reached"), std::string::npos) << tr.message;
   EXPECT_NEAR(tr.samples.back().q[0], kStop, 1e-8);  // the last sample is at the stop
+
+  SimulationOptions bad;
+  bad.stops.lower = VectorXd::Constant(1, 1.0);
+  bad.stops.upper = VectorXd::Constant(1, 0.0);
+  bad.stops.names = {"q1"};
+  EXPECT_THROW(simulate(bar.model, VectorXd::Zero(1), VectorXd::Zero(1), bar.p, {}, kTimes, bad),
+               std::invalid_argument);
+  bad.stops.upper[0] = 2;
+  bad.stops.action = {StopAction::Restitution};
+  bad.stops.restitution = {1.5};
+  EXPECT_THROW(simulate(bar.model, VectorXd::Zero(1), VectorXd::Zero(1), bar.p, {}, kTimes, bad),
+               std::invalid_argument);
 }
 
-TEST(DynamicsJointStops, RestitutionReversesTheVelocityAndAPlasticStopEndsAtRest) {
+TEST(DynamicsJointStops, RestitutionBouncesUntilTheBarRestsHeldOnTheStop) {
   Bar bar;
-  const Trajectory tr = bar.run(StopAction::Restitution, 0.5);
+  const Trajectory tr = bar.run(StopAction::Restitution, 0.5, kTimes);
+  ASSERT_TRUE(tr.completed) << tr.message;
   ASSERT_GE(tr.events.size(), 2u) << tr.message;
-  EXPECT_NEAR(tr.events[0].kinetic_before, kKineticAtStop, 1e-8);
-  EXPECT_NEAR(tr.events[0].kinetic_after, 0.25 * kKineticAtStop, 1e-8);  // e^2
+  const SimulationEvent& first = tr.events[0];
+  EXPECT_EQ(first.kind, SimulationEvent::Kind::StopImpact);
+  EXPECT_NEAR(first.kinetic_before, kKineticAtStop, 1e-8);
+  EXPECT_NEAR(first.kinetic_after, 0.25 * kKineticAtStop, 1e-8);  // e^2
+  EXPECT_NEAR(first.velocity_after, -0.5 * first.velocity_before, 1e-9);
+  EXPECT_FALSE(first.held);
+  // the impulse stops the bar and sends it back: I (qd+ - qd-), I = m l^2 / 3
+  EXPECT_NEAR(first.impulse, 0.25 / 3 * (first.velocity_after - first.velocity_before), 1e-9);
   // the flight between two impacts conserves energy: back at the stop at the speed it left
-  EXPECT_NEAR(tr.events[1].kinetic_before, tr.events[0].kinetic_after, 1e-8);
+  EXPECT_NEAR(tr.events[1].kinetic_before, first.kinetic_after, 1e-8);
   for (const TrajectorySample& s : tr.samples) EXPECT_GE(s.q[0], kStop - 1e-8);
-  // the bounces shrink by e each time until the bar rests on the stop: the run says so
-  std::cout << "bar on a stop, e = 0.5: " << tr.events.size() << " impacts; " << tr.message << '\n';
-  EXPECT_FALSE(tr.completed);
-  EXPECT_NE(tr.message.find("stopped by event 'q1 reached its lower stop -0.5'"), std::string::npos);
-  EXPECT_GE(tr.samples.back().q[0], kStop - 1e-8);
+  // the bounces shrink by e until one is slower than rest_speed: that one is held
+  const SimulationEvent& last = tr.events.back();
+  EXPECT_EQ(last.kind, SimulationEvent::Kind::StopImpact);
+  EXPECT_TRUE(last.held);
+  EXPECT_LT(std::fabs(last.velocity_before) * 0.5, 1e-3);
+  std::cout << "bar on a stop, e = 0.5: " << tr.events.size() << " impacts, held from t = "
+            << last.t << "; " << tr.message << '\n';
+  const TrajectorySample& end = tr.samples.back();
+  EXPECT_NEAR(end.q[0], kStop, 1e-12);
+  EXPECT_NEAR(end.qd[0], 0, 1e-12);
+  ASSERT_EQ(end.held.size(), 1u);
+  EXPECT_NEAR(end.stop_reactions[0], kGravityMomentAtStop, 1e-9);
 
-  const Trajectory plastic = bar.run(StopAction::Restitution, 0);
-  EXPECT_FALSE(plastic.completed);
+  // plastic: one impact, held from there on
+  const Trajectory plastic = bar.run(StopAction::Plastic, 0, kTimes);
+  ASSERT_TRUE(plastic.completed) << plastic.message;
   ASSERT_EQ(plastic.events.size(), 1u);
-  EXPECT_NEAR(plastic.events[0].kinetic_after, 0, 1e-20);
-  EXPECT_NE(plastic.message.find("q1 reached its lower stop"), std::string::npos);
-  EXPECT_NEAR(plastic.samples.back().qd[0], 0, 1e-12);
+  EXPECT_NEAR(plastic.events[0].kinetic_before, kKineticAtStop, 1e-8);
+  EXPECT_EQ(plastic.events[0].kinetic_after, 0);
+  EXPECT_TRUE(plastic.events[0].held);
+  EXPECT_NE(plastic.events[0].message.find("held on the stop"), std::string::npos);
+}
 
-  JointStops bad;
-  bad.lower = VectorXd::Constant(1, 1.0);
-  bad.upper = VectorXd::Constant(1, 0.0);
-  bad.names = {"q1"};
-  EXPECT_THROW(joint_stop_hooks(bar.model, bar.p, bad), std::invalid_argument);
-  bad.upper[0] = 2;
-  bad.restitution = 1.5;
-  EXPECT_THROW(joint_stop_hooks(bar.model, bar.p, bad), std::invalid_argument);
+TEST(DynamicsJointStops, AHeldStopCarriesGravityLessTheTorqueAndReleasesWhenItWouldPull) {
+  Bar bar;
+  constexpr double k = 2;  // N m / s: the applied torque k t lifts the bar
+  const double release = kGravityMomentAtStop / k;  // 1.076 s
+  std::vector<double> times;
+  for (int i = 0; i <= 30; ++i) times.push_back(0.05 * i);
+  const Trajectory tr = bar.run(StopAction::Plastic, 0, times, [](double t, const VectorXd&,
+                                                                  const VectorXd&) {
+    return VectorXd::Constant(1, k * t);
+  });
+  ASSERT_TRUE(tr.completed) << tr.message;
+  ASSERT_EQ(tr.events.size(), 2u) << tr.message;
+  EXPECT_EQ(tr.events[0].kind, SimulationEvent::Kind::StopImpact);
+  EXPECT_TRUE(tr.events[0].held);
+  EXPECT_EQ(tr.events[1].kind, SimulationEvent::Kind::StopRelease);
+  EXPECT_NEAR(tr.events[1].t, release, 1e-7);
+  int held = 0;
+  for (const TrajectorySample& s : tr.samples) {
+    if (s.t <= tr.events[0].t || s.t >= release) {
+      EXPECT_TRUE(s.held.empty()) << s.t;
+      continue;
+    }
+    ++held;
+    ASSERT_EQ(s.held.size(), 1u) << s.t;
+    EXPECT_NEAR(s.q[0], kStop, 1e-12);
+    EXPECT_NEAR(s.stop_reactions[0], kGravityMomentAtStop - k * s.t, 1e-9) << s.t;
+  }
+  EXPECT_GE(held, 5);
+  EXPECT_GT(tr.samples.back().q[0], kStop + 1e-3);  // lifted off the stop
+  EXPECT_GT(tr.samples.back().qd[0], 0);
+}
+
+TEST(DynamicsJointStops, TheStopImpactKeepsTheActiveGroundContactClosed) {
+  // three bars of 0.5 m from the ground origin, the tip pinned on the ground (height
+  // 0.5 (sin a1 + sin a2 + sin a3) = 0, a the absolute angles): a one-dof linkage
+  toy::TreeConfig cfg = toy::chain({0.5, 0.5, 0.5}, {1, 1, 1});
+  cfg.contacts = {{"tip", 2, {0.5, 0}}};
+  toy::PlanarTree tree(cfg);
+  const DynamicModel model(tree);
+  const double q1 = 1.2, q2 = -2.0, a3 = std::asin(-(std::sin(q1) + std::sin(q1 + q2)));
+  const VectorXd p = model.default_params(),
+                 q = (VectorXd(3) << q1, q2, a3 - (q1 + q2)).finished();
+  ASSERT_NEAR(model.contact_positions(q, p)(0, 1), 0, 1e-12);
+  const Eigen::MatrixXd Jc = model.contact_jacobian(q, p);
+  // a velocity the pin allows, moving q2 down onto its stop
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jc, Eigen::ComputeFullV);
+  VectorXd qd = svd.matrixV().col(2);
+  if (qd[1] > 0) qd = -qd;
+  ASSERT_LT(qd[1], -0.1);
+  const StopSide stop{1, -2, 1};
+  const double e = 0.5;
+  for (double scale : {1.0, -1.0}) {  // the impulse is linear in qd-: one of them pulls
+    const VectorXd qdm = scale * qd;
+    const StopImpactResult r = stop_impact(model, q, qdm, p, ContactSet{{0}}, {}, stop, e);
+    EXPECT_NEAR(r.qd_plus[1], -e * qdm[1], 1e-12);
+    const Eigen::MatrixXd M = model.mass_matrix(q, p);
+    if (r.contacts.active.size() == 1) {  // kept: the pin moves neither before nor after
+      EXPECT_LT((Jc * r.qd_plus).norm(), 1e-12);
+      EXPECT_TRUE(r.released.empty());
+      // a one-dof linkage with qd2 given has one velocity: qd+ = -e qd-
+      EXPECT_LT((r.qd_plus + e * qdm).norm(), 1e-12);
+    } else {  // released: it would have pulled; the free chain's impact then
+      ASSERT_EQ(r.released.size(), 1u);
+      EXPECT_NE(r.released[0].find("contact '"), std::string::npos);
+      // leaves the momentum orthogonal to the stop's row unchanged: M (qd+ - qd-) ~ e_2
+      VectorXd dp = M * (r.qd_plus - qdm);
+      EXPECT_NEAR(dp[0], 0, 1e-12);
+      EXPECT_NEAR(dp[2], 0, 1e-12);
+    }
+    // plastic (e = 0) never adds kinetic energy, with or without the contact
+    const StopImpactResult r0 = stop_impact(model, q, qdm, p, ContactSet{{0}}, {}, stop, 0);
+    EXPECT_LE(model.kinetic_energy(q, r0.qd_plus, p), model.kinetic_energy(q, qdm, p) + 1e-15);
+  }
 }
 
 }  // namespace
