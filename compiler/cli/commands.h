@@ -20,12 +20,14 @@ Command add_eval(CLI::App& app);
 Command add_reproduce(CLI::App& app);
 Command add_equilibrium(CLI::App& app);
 Command add_stability(CLI::App& app);
+Command add_simulate(CLI::App& app);
 Command add_sweep(CLI::App& app);
 Command add_verify(CLI::App& app);
 
 inline std::vector<Command> register_commands(CLI::App& app) {
   return {add_check(app),       add_compile(app),   add_eval(app), add_reproduce(app),
-          add_equilibrium(app), add_stability(app), add_sweep(app), add_verify(app)};
+          add_equilibrium(app), add_stability(app), add_sweep(app), add_simulate(app),
+          add_verify(app)};
 }
 
 }  // namespace sinew::cli

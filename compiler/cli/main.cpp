@@ -5,6 +5,7 @@
 //   sinew equilibrium SPEC [--set n=v]... [--cable NAME=LENGTH]... [--guess ...] [--json]
 //   sinew stability SPEC --q ... [--order ...] [--stiffness CABLE=K]... [--json]
 //   sinew sweep SPEC --vary NAME=FROM:TO:STEPS [--json FILE] [--plot FILE.png]
+//   sinew simulate SPEC --t T [--dt DT] [--q ...] [--qd ...] [--contacts ...] [--json]
 //   sinew reproduce bird-leg [--json FILE] [--out DIR]
 //   sinew verify SPEC [--states N] [--seed S] [--json]
 // (docs/cli.md)

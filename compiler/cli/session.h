@@ -27,8 +27,10 @@ struct Session {
   std::vector<double> p;                  // kernel parameters with the --set values applied
 };
 
+// dynamics: derive the dynamics kernels (mass_matrix, bias, ...) whatever the spec declares
+// (BuildOptions::dynamics On; sinew simulate).
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose);
+                     Backend backend, bool verbose, bool dynamics = false);
 
 // The --set assignments that name folded spec parameters (they need a recompile), checked
 // against the spec and its kernel parameters (kernel_parameter_names): UserError "--set

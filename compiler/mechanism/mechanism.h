@@ -194,6 +194,11 @@ struct Coordinate {
   // (unactuated) decides which equations the reduced model keeps (docs/spec.md).
   bool prescribed = false;
   GiNaC::ex program = 0;          // q(t), rad or m
+  // What the simulator does when the coordinate reaches an end of its range (the joint's
+  // 'stops'): None ends the run there; Plastic and Restitution are impacts, the coordinate
+  // held on the stop after a plastic one (docs/spec.md, docs/dynamics_runtime.md).
+  enum class Stop { None, Plastic, Restitution } stop = Stop::None;
+  double restitution = 0;         // e in [0, 1], Stop::Restitution
 };
 
 struct Mechanism {

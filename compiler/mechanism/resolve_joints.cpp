@@ -32,7 +32,7 @@ namespace {
 
 const std::vector<std::string> kJointKeys = {"name",     "type",     "at",       "axis",
                                              "offset",   "names",    "rotation", "actuated",
-                                             "range",    "prescribed"};
+                                             "range",    "stops",    "prescribed"};
 
 const JointType kJointTypes[] = {JointType::Revolute, JointType::Prismatic, JointType::Fixed,
                                  JointType::PlanarFloating, JointType::Free};
@@ -234,6 +234,7 @@ Joint Resolver::read_joint(const BodyDraft& d) {
   }
   read_joint_actuation(jm, j);
   read_joint_range(jm, j);
+  read_joint_stops(jm, j);
   read_joint_program(jm, j);
   return j;
 }
@@ -286,6 +287,53 @@ void Resolver::read_joint_range(const MapReader& jm, const Joint& j) {
                       "joint '" + j.name + "' has no coordinate '" + s + "'",
                       did_you_mean(s, candidates) + "give ranges for some of: " + join(candidates));
     read_pair(item.second, j.coord + static_cast<int>(k));
+  }
+}
+
+// 'stops: plastic' or 'stops: {restitution: e}' (e in [0, 1]): the simulator's impact law at
+// the ends of the joint's range, for every coordinate of the joint that has a range.
+void Resolver::read_joint_stops(const MapReader& jm, const Joint& j) {
+  if (!jm.has("stops")) return;
+  const YAML::Node node = jm.get("stops");
+  const std::string& element = jm.element();
+  const char* hint = "write stops: plastic (held on the stop after the impact) or stops: "
+                     "{restitution: e} with e in [0, 1]";
+  if (j.type == JointType::Fixed)
+    throw UserError(loc(node), element, "a fixed joint has no coordinate to stop",
+                    "remove 'stops', or give the joint a moving type and a range");
+  const size_t n = static_cast<size_t>(joint_dofs(j.type));
+  bool ranged = false;
+  for (size_t i = 0; i < n; ++i) ranged = ranged || m_.coords[j.coord + i].has_range;
+  if (!ranged)
+    throw UserError(loc(node), element,
+                    "'stops' needs a range: joint '" + j.name + "' has none",
+                    "give the joint range: [lo, hi] (the stops are its ends), or remove 'stops'");
+  Coordinate::Stop stop = Coordinate::Stop::Plastic;
+  double e = 0;
+  if (node.IsScalar()) {
+    const std::string s = node.Scalar();
+    if (s != "plastic")
+      throw UserError(loc(node), element, "unknown stops value '" + s + "'",
+                      did_you_mean(s, {"plastic", "restitution"}) + hint);
+  } else if (node.IsMap()) {
+    const MapReader sm(node, file(), element, {"restitution"}, "stops");
+    const YAML::Node en = sm.required("restitution", hint);
+    e = values_.value(expr(en, element, "'restitution'"));
+    if (!(e >= 0 && e <= 1))
+      throw UserError(loc(en), element,
+                      "restitution " + format_number(e) + " is outside [0, 1]",
+                      "give e in [0, 1]: 0 is plastic (held on the stop), 1 elastic");
+    stop = Coordinate::Stop::Restitution;
+  } else {
+    throw UserError(loc(node), element, "'stops' must be plastic or {restitution: e}, found " +
+                                            describe(node),
+                    hint);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    Coordinate& c = m_.coords[j.coord + i];
+    if (!c.has_range) continue;
+    c.stop = stop;
+    c.restitution = e;
   }
 }
 

@@ -117,6 +117,7 @@ class Resolver {
   MapReader open_joint(const MapReader& body) const;  // the body's 'joint:' mapping
   void scan_joint(BodyDraft& d, std::set<std::string>& joint_names);
   void read_joint_range(const MapReader& jm, const Joint& j);
+  void read_joint_stops(const MapReader& jm, const Joint& j);  // 'stops:', after the range
   JointType joint_type(const MapReader& joint) const;
   Joint read_joint(const BodyDraft& d);
   Vec read_axis(const MapReader& jm, JointType type);
