@@ -184,6 +184,9 @@ int run(const Opts& o) {
     std::cout << tr.message << '\n';
   }
   if (!tr.completed) std::cerr << "sinew: the run ended early: " << tr.message << '\n';
+  if (!tr.events.empty() && tr.events.back().kind == SimulationEvent::Kind::StopEnd)
+    std::cerr << "  hint: give joint '" << joint_of(tr.events.back().coordinate)
+              << "' stops: plastic or stops: {restitution: e} to simulate the impact\n";
   return tr.completed ? 0 : kEndedEarly;
 }
 

@@ -184,3 +184,51 @@ TEST(DynamicsJointStops, TheStopImpactKeepsTheActiveGroundContactClosed) {
 
 }  // namespace
 }  // namespace sinew
+
+namespace sinew {
+namespace {
+
+TEST(DynamicsJointStops, ALinkageWithItsTipOnTheGroundStopsWithThePinKept) {
+  // the linkage of the test above, released at rest: it folds under gravity with the tip
+  // held (a no-slip contact); a stop on q2 a little ahead of its motion is hit with the
+  // contact active, and the plastic impact keeps the pin and holds q2: the linkage stops
+  toy::TreeConfig cfg = toy::chain({0.5, 0.5, 0.5}, {1, 1, 1});
+  cfg.contacts = {{"tip", 2, {0.5, 0}}};
+  toy::PlanarTree tree(cfg);
+  const DynamicModel model(tree);
+  const double q1 = 1.2, q2 = -2.0, a3 = std::asin(-(std::sin(q1) + std::sin(q1 + q2)));
+  const VectorXd p = model.default_params(),
+                 q0 = (VectorXd(3) << q1, q2, a3 - (q1 + q2)).finished();
+  SimulationOptions opt;
+  const std::vector<double> probe_times = {0, 0.05};
+  const Trajectory free = simulate(model, q0, VectorXd::Zero(3), p, ContactSet{{0}}, probe_times, opt);
+  ASSERT_TRUE(free.completed) << free.message;
+  ASSERT_EQ(free.samples.back().contacts.size(), 1u) << "the tip must stay on the ground";
+  const double dq2 = free.samples.back().q[1] - q2;
+  ASSERT_GT(std::fabs(dq2), 1e-3);
+  const double inf = std::numeric_limits<double>::infinity();
+  opt.stops.lower = VectorXd::Constant(3, -inf);
+  opt.stops.upper = VectorXd::Constant(3, inf);
+  (dq2 < 0 ? opt.stops.lower : opt.stops.upper)[1] = q2 + dq2 / 2;
+  opt.stops.names = {"q1", "q2", "q3"};
+  opt.stops.action = {StopAction::End, StopAction::Plastic, StopAction::End};
+  const std::vector<double> times = {0, 0.05, 0.1};
+  const Trajectory tr = simulate(model, q0, VectorXd::Zero(3), p, ContactSet{{0}}, times, opt);
+  ASSERT_TRUE(tr.completed) << tr.message;
+  ASSERT_GE(tr.events.size(), 1u);
+  const SimulationEvent& hit = tr.events[0];
+  EXPECT_EQ(hit.kind, SimulationEvent::Kind::StopImpact) << hit.message;
+  EXPECT_EQ(hit.before, std::vector<int>{0});
+  EXPECT_EQ(hit.after, std::vector<int>{0});  // the pin is kept through the impact
+  EXPECT_TRUE(hit.held);
+  // a one-dof linkage with q2 held cannot move: at rest from the impact on, the pin closed
+  const TrajectorySample& end = tr.samples.back();
+  EXPECT_LT(end.qd.norm(), 1e-9);
+  EXPECT_LT(end.constraint_residual, 1e-10);
+  EXPECT_EQ(end.contacts, std::vector<int>{0});
+  EXPECT_EQ(end.held, std::vector<int>{1});
+  std::cout << "pinned linkage: " << hit.message << "; " << tr.message << '\n';
+}
+
+}  // namespace
+}  // namespace sinew
