@@ -90,30 +90,17 @@ void BM_EvaluateAll(benchmark::State& state) {
 // with an initial tension guess F0 = 0.5 N: a start near the answer, as continuation sweeps
 // make it.
 // Counts the kernel calls of a solve: forwards to the linked model.
-class CountingModel : public sinew::KernelModel {
+class CountingModel : public sinew::ForwardingKernelModel {
  public:
-  explicit CountingModel(const sinew::KernelModel& m) : m_(m), calls(m.nkernels(), 0) {}
-  const std::string& name() const override { return m_.name(); }
-  int nq() const override { return m_.nq(); }
-  int np() const override { return m_.np(); }
-  const std::vector<std::string>& q_names() const override { return m_.q_names(); }
-  const std::vector<std::string>& p_names() const override { return m_.p_names(); }
-  const std::vector<double>& p_defaults() const override { return m_.p_defaults(); }
-  int nkernels() const override { return m_.nkernels(); }
-  const std::string& kernel_name(int k) const override { return m_.kernel_name(k); }
-  sinew::KernelShape shape(int k) const override { return m_.shape(k); }
+  explicit CountingModel(const sinew::KernelModel& m)
+      : ForwardingKernelModel(m), calls(static_cast<size_t>(m.nkernels()), 0) {}
   void eval(int k, const double* q, const double* qd, const double* p,
             double* out) const override {
     ++calls[static_cast<size_t>(k)];
-    m_.eval(k, q, qd, p, out);
+    inner().eval(k, q, qd, p, out);
   }
-  std::string backend() const override { return m_.backend(); }
-  const sinew::ModelDescription& description() const override { return m_.description(); }
 
   mutable std::vector<int> calls;  // per kernel
-
- private:
-  const sinew::KernelModel& m_;
 };
 
 sinew::EquilibriumInput solve_input() {

@@ -1,7 +1,12 @@
 // The one way to open a model for an analysis, from a spec:
 //   - the generated kernels linked into the program (generated/registry.h) when it links a
 //     model of that name whose spec hash (sinew_model_info::spec_hash) is the spec's;
-//   - otherwise the spec compiled just in time (cached, compiler/codegen/jit.h).
+//   - otherwise the spec compiled just in time (cached, compiler/codegen/jit.h). A spec
+//     compiled before with the same build options by the same compiler binary is opened
+//     from the cache without deriving (jit_cached): milliseconds instead of the seconds of
+//     symbolic work. A Mechanism is known by its spec_hash (the file's bytes and the --set
+//     overrides), here as for the linked models: code that changes a loaded Mechanism must
+//     clear its spec_hash, and then neither linked nor cached kernels are used.
 // A linked model of another version of the spec is never used silently: it is recompiled
 // with a message, or refused (OpenOptions::stale). The returned KernelModel describes itself
 // (KernelModel::description(), read from the ABI): static_model_info(model) and
@@ -14,6 +19,7 @@
 #include <memory>
 #include <string>
 
+#include "compiler/diagnostics.h"
 #include "compiler/pipeline.h"
 #include "runtime/analysis/static_model.h"
 
@@ -40,6 +46,12 @@ std::shared_ptr<KernelModel> open_model(const std::string& spec_path,
                                         const OpenOptions& opt = {});
 // The same for a spec already loaded (load_mechanism(path, opt.compile.load)).
 std::shared_ptr<KernelModel> open_model(const Mechanism& mech, const OpenOptions& opt = {});
+
+// The error for a kernel name the model does not have (`sinew eval`, the Python module): the
+// known kernels, and when the model has no dynamics kernels, how to get them (dynamics_hint,
+// e.g. "--dynamics on").
+UserError unknown_kernel(const KernelModel& model, const std::string& kernel,
+                         const std::string& dynamics_hint);
 
 // info with the spec's joint ranges (StaticModelInfo::q_lower / q_upper), which the ABI does
 // not carry; unchanged when no coordinate has a range.

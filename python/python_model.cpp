@@ -14,7 +14,9 @@
 #include <sstream>
 
 #include "compiler/diagnostics.h"
-#include "compiler/pipeline.h"
+#include "compiler/mechanism/resolve.h"
+#include "compiler/model/symbolic_model.h"
+#include "compiler/open_model.h"
 #include "runtime/checked_eval.h"
 #include "runtime/dynamics/dynamic_model.h"
 #include "runtime/dynamics/forward_dynamics.h"
@@ -25,7 +27,6 @@
 namespace sinew::python {
 
 struct Session {
-  CompiledSpec spec;
   std::shared_ptr<KernelModel> model;
   std::vector<double> p;
   ModelLabels labels;
@@ -101,41 +102,38 @@ Model::Model(const std::string& spec, const std::map<std::string, double>& set,
              const std::string& dynamics, bool interpreted)
     : spec_(spec), set_(set), s_(std::make_unique<Session>()) {
   translated([&] {
-    CompileOptions opt;
+    OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
+    opt.backend = interpreted ? Backend::Interpreted : Backend::Jit;
     if (dynamics == "on")
-      opt.build.dynamics = DynamicsMode::On;
+      opt.compile.build.dynamics = DynamicsMode::On;
     else if (dynamics == "off")
-      opt.build.dynamics = DynamicsMode::Off;
+      opt.compile.build.dynamics = DynamicsMode::Off;
     else if (dynamics != "auto")
       throw Error(Error::Kind::User, "sinew: error: dynamics=\"" + dynamics +
                                          "\": give \"auto\", \"on\" or \"off\"");
-    s_->spec = compile_spec(spec, opt);
-    // a name that is not a kernel input is a folded spec parameter: recompile with it, as
-    // `--set` of the program does (compile_spec reports an unknown name)
-    for (const auto& [n, v] : set) {
-      const auto& in = s_->spec.kernels.in.p_names;
-      if (std::find(in.begin(), in.end(), n) == in.end()) opt.load.set[n] = v;
-    }
-    if (!opt.load.set.empty()) s_->spec = compile_spec(spec, opt);
-    s_->model = make_model(s_->spec, interpreted ? Backend::Interpreted : Backend::Jit);
+    Mechanism mech = load_mechanism(spec);
+    // a name that is not a kernel input is a folded spec parameter: load again with it, as
+    // `--set` of the program does (load_mechanism reports an unknown name)
+    const std::vector<std::string> inputs = kernel_parameter_names(mech);
+    for (const auto& [n, v] : set)
+      if (std::find(inputs.begin(), inputs.end(), n) == inputs.end()) opt.compile.load.set[n] = v;
+    if (!opt.compile.load.set.empty()) mech = load_mechanism(spec, opt.compile.load);
+    s_->model = open_model(mech, opt);
     s_->p = s_->model->p_defaults();
     for (const auto& [n, v] : set) {
       const int i = s_->model->find_param(n);
       if (i >= 0) s_->p[i] = v;
     }
-    for (const Kernel& k : s_->spec.kernels.kernels) {
-      kernels_.push_back({k.name, k.doc, k.rows(), k.cols(), k.row_names, k.col_names,
-                          k.uses_qd});
+    // everything else from what the model says about itself (the ABI), as every analysis
+    const ModelDescription& d = s_->model->description();
+    for (const KernelDescription& k : d.kernels) {
+      kernels_.push_back({k.name, k.doc, k.rows, k.cols, k.row_names, k.col_names,
+                          (k.reads & SINEW_READS_QD) != 0});
       s_->labels.kernels[k.name] = KernelLabels{k.row_names, k.col_names};
     }
-    for (const auto& [key, values] : s_->spec.kernels.meta)
-      if (key == "cables") s_->labels.cables = values;
-    // the contact names for DynamicModel's lookups (as examples/common/loaded_model.cpp)
-    DynamicModelInfo info;
-    info.contact_dim = s_->spec.mech->dim;
-    for (const Contact& c : s_->spec.mech->contacts) info.contact_names.push_back(c.name);
+    s_->labels.cables = d.cable_names;
     try {
-      s_->dynamics = std::make_unique<DynamicModel>(*s_->model, info);
+      s_->dynamics = std::make_unique<DynamicModel>(*s_->model, dynamic_model_info(*s_->model));
     } catch (const std::exception& e) {
       s_->dynamics_error = e.what();
     }
@@ -156,13 +154,8 @@ const std::vector<double>& Model::p() const { return s_->p; }
 int Model::kernel(const std::string& name) const {
   const int k = s_->model->find(name);
   if (k >= 0) return k;
-  std::vector<std::string> known;
-  for (const KernelDesc& d : kernels_) known.push_back(d.name);
-  // the message of `sinew eval` (compiler/cli/cmd_eval.cpp)
-  throw Error(Error::Kind::User,
-              UserError({}, "kernel '" + name + "'", "model '" + this->name() + "' has no such kernel",
-                        "known kernels: " + join_names(known))
-                  .what());
+  // the message of `sinew eval`
+  throw Error(Error::Kind::User, unknown_kernel(*s_->model, name, "dynamics=\"on\"").what());
 }
 
 std::vector<double> Model::with_params(const std::map<std::string, double>& values) const {

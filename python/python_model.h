@@ -1,5 +1,5 @@
 // What the Python module (sinew_python.cpp) sees of Sinew: a spec opened as a model (its
-// kernels JIT-compiled, names and shapes from the compiled spec), checked and batched
+// kernels JIT-compiled by sinew::open_model, names and shapes from the model's ABI description), checked and batched
 // evaluation, the dynamics, and the analyses run by the sinew program (so that they take its
 // options, print its JSON and fail with its messages; the program is found next to the
 // module, program() below). Plain C++ types and JSON

@@ -262,7 +262,7 @@ Eigen::MatrixXd eval_checked(const KernelModel& m, const std::string& kernel,
 }
 
 CheckedKernelModel::CheckedKernelModel(std::shared_ptr<const KernelModel> inner, ModelLabels labels)
-    : inner_(std::move(inner)), labels_(std::move(labels)) {}
+    : ForwardingKernelModel(std::move(inner)), labels_(std::move(labels)) {}
 
 namespace {
 

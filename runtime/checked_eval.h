@@ -93,28 +93,18 @@ Eigen::MatrixXd eval_checked(const KernelModel& m, const std::string& kernel,
 // configurations (an eval, a stability verdict); a solver that must be able to step into an
 // infeasible region and back (line searches) should see the unchecked model, which returns
 // NaN and lets the solver's own non-finite handling reject the step.
-class CheckedKernelModel : public KernelModel {
+class CheckedKernelModel : public ForwardingKernelModel {
  public:
   CheckedKernelModel(std::shared_ptr<const KernelModel> inner, ModelLabels labels = {});
 
-  const std::string& name() const override { return inner_->name(); }
-  int nq() const override { return inner_->nq(); }
-  int np() const override { return inner_->np(); }
-  const std::vector<std::string>& q_names() const override { return inner_->q_names(); }
-  const std::vector<std::string>& p_names() const override { return inner_->p_names(); }
-  const std::vector<double>& p_defaults() const override { return inner_->p_defaults(); }
-  int nkernels() const override { return inner_->nkernels(); }
-  const std::string& kernel_name(int k) const override { return inner_->kernel_name(k); }
-  KernelShape shape(int k) const override { return inner_->shape(k); }
   void eval(int k, const double* q, const double* qd, const double* p,
             double* out) const override {
-    eval_checked(*inner_, k, q, qd, p, out, &labels_);
+    eval_checked(inner(), k, q, qd, p, out, &labels_);
   }
-  std::string backend() const override { return inner_->backend() + ", checked"; }
+  std::string backend() const override { return inner().backend() + ", checked"; }
   const ModelLabels& labels() const { return labels_; }
 
  private:
-  std::shared_ptr<const KernelModel> inner_;
   ModelLabels labels_;
 };
 

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/model_description.h"
@@ -48,6 +49,40 @@ class KernelModel {
   int find_param(const std::string& name) const;
   // Like find, but throws std::runtime_error naming the model and the known kernels.
   int require(const std::string& kernel) const;
+};
+
+// A model that hands every call to another one. A wrapper that checks, counts or corrupts
+// evaluations derives from it and overrides only what it changes, so a new virtual of
+// KernelModel (and the description) reaches the inner model through every wrapper.
+class ForwardingKernelModel : public KernelModel {
+ public:
+  // Owns the inner model.
+  explicit ForwardingKernelModel(std::shared_ptr<const KernelModel> inner)
+      : owned_(std::move(inner)), inner_(owned_.get()) {}
+  // Borrows it: inner must outlive this model.
+  explicit ForwardingKernelModel(const KernelModel& inner) : inner_(&inner) {}
+
+  const std::string& name() const override { return inner_->name(); }
+  int nq() const override { return inner_->nq(); }
+  int np() const override { return inner_->np(); }
+  const std::vector<std::string>& q_names() const override { return inner_->q_names(); }
+  const std::vector<std::string>& p_names() const override { return inner_->p_names(); }
+  const std::vector<double>& p_defaults() const override { return inner_->p_defaults(); }
+  int nkernels() const override { return inner_->nkernels(); }
+  const std::string& kernel_name(int k) const override { return inner_->kernel_name(k); }
+  KernelShape shape(int k) const override { return inner_->shape(k); }
+  void eval(int k, const double* q, const double* qd, const double* p,
+            double* out) const override {
+    inner_->eval(k, q, qd, p, out);
+  }
+  std::string backend() const override { return inner_->backend(); }
+  const ModelDescription& description() const override { return inner_->description(); }
+
+  const KernelModel& inner() const { return *inner_; }
+
+ private:
+  std::shared_ptr<const KernelModel> owned_;
+  const KernelModel* inner_;
 };
 
 // The ABI table in C++ types. Throws std::runtime_error when info's abi_version is not this

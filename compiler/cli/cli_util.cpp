@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <CLI/CLI.hpp>
+
 #include "compiler/diagnostics.h"
+#include "compiler/model/symbolic_model.h"
 
 namespace sinew::cli {
 
@@ -48,6 +51,17 @@ std::map<std::string, double> parse_assignments(const std::vector<std::string>& 
     out[name] = parse_number(item.substr(eq + 1), option + " " + name);
   }
   return out;
+}
+
+void add_dynamics_option(CLI::App& sub, std::string& value) {
+  sub.add_option("--dynamics", value,
+                 "auto: dynamics kernels (mass_matrix, bias, ...) when the spec has loops, "
+                 "contacts, actuators, floating joints or is spatial; on; off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+}
+
+DynamicsMode dynamics_mode(const std::string& value) {
+  return value == "on" ? DynamicsMode::On : value == "off" ? DynamicsMode::Off : DynamicsMode::Auto;
 }
 
 }  // namespace sinew::cli

@@ -6,6 +6,13 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+namespace sinew {
+enum class DynamicsMode;  // compiler/model/symbolic_model.h
+}
+
 namespace sinew::cli {
 
 // "0.1,-0.2,3" -> {0.1, -0.2, 3}; option names the flag for messages (e.g. "--q").
@@ -17,5 +24,11 @@ std::map<std::string, double> parse_assignments(const std::vector<std::string>& 
 
 // A strict double: the whole string, finite.
 double parse_number(const std::string& text, const std::string& what);
+
+// --dynamics auto|on|off (compile, eval, verify): whether the dynamics kernels (mass_matrix,
+// bias, ...) are derived. auto: when the spec has loops, contacts, actuators, floating
+// joints or is spatial (compiler/model/build.cpp).
+void add_dynamics_option(CLI::App& sub, std::string& value);
+DynamicsMode dynamics_mode(const std::string& value);
 
 }  // namespace sinew::cli

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <thread>
 
+#include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/codegen/codegen.h"
 #include "compiler/codegen/emit_mex.h"
@@ -178,10 +179,7 @@ Command add_compile(CLI::App& app) {
                   "spec: as declared; symbolic: all spec parameters are kernel inputs; "
                   "folded: all fold to numbers")
       ->check(CLI::IsMember({"spec", "symbolic", "folded"}));
-  sub->add_option("--dynamics", o->dynamics,
-                  "auto: dynamics kernels (mass_matrix, bias, ...) when the spec has loops, "
-                  "contacts, actuators, floating joints or is spatial; on; off")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
+  add_dynamics_option(*sub, o->dynamics);
   sub->add_flag("--nlp-derivatives", o->nlp_derivatives,
                 "with dynamics, also bias_dq, bias_dqd, mass_matrix_dq and the q, qd derivatives "
                 "of the constraint and contact kernels (docs/dynamics.md)");
@@ -220,9 +218,7 @@ Command add_compile(CLI::App& app) {
         opt.build.parameters = o->params == "symbolic" ? ParameterMode::Symbolic
                                : o->params == "folded" ? ParameterMode::Folded
                                                        : ParameterMode::Spec;
-        opt.build.dynamics = o->dynamics == "on"    ? DynamicsMode::On
-                             : o->dynamics == "off" ? DynamicsMode::Off
-                                                    : DynamicsMode::Auto;
+        opt.build.dynamics = dynamics_mode(o->dynamics);
         opt.build.nlp_derivatives = o->nlp_derivatives;
         opt.build.kernels = o->kernels;
         // compile_spec (compiler/pipeline.cpp), stage by stage

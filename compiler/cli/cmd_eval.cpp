@@ -13,6 +13,7 @@
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/cli/session.h"
+#include "compiler/open_model.h"
 
 namespace sinew::cli {
 
@@ -44,6 +45,7 @@ void add_eval_options(CLI::App& sub, EvalArgs& o) {
   sub.add_flag("--json", o.json, "print {\"kernel\", \"shape\", \"value\"}");
   sub.add_flag("--interpreted", o.interpreted,
                "evaluate with GiNaC instead of the JIT-compiled generated code");
+  add_dynamics_option(sub, o.dynamics);
   sub.add_flag("--unchecked", o.unchecked,
                "print NaN or Inf entries instead of reporting the configuration as infeasible");
 }
@@ -51,12 +53,7 @@ void add_eval_options(CLI::App& sub, EvalArgs& o) {
 EvalInputs eval_inputs(const EvalArgs& o, const KernelModel& m) {
   EvalInputs in;
   in.kernel = m.find(o.kernel);
-  if (in.kernel < 0) {
-    std::string known;
-    for (int i = 0; i < m.nkernels(); ++i) known += (i ? ", " : "") + m.kernel_name(i);
-    throw UserError({}, "kernel '" + o.kernel + "'", "model '" + m.name() + "' has no such kernel",
-                    "known kernels: " + known);
-  }
+  if (in.kernel < 0) throw unknown_kernel(m, o.kernel, "--dynamics on");
   if (o.q.empty())
     throw UserError({}, "--q", "a configuration is required", "for example --q 0,0,0,0");
   in.q = vector_arg(o, o.q, "--q", m);
@@ -122,7 +119,7 @@ Command add_eval(CLI::App& app) {
   return {sub, [o] {
             const Session s = open_session(o->spec, parse_assignments(o->set, "--set"),
                                            o->interpreted ? Backend::Interpreted : Backend::Jit,
-                                           false);
+                                           false, dynamics_mode(o->dynamics));
             return run_eval(*o, s, std::cout, std::cerr);
           }};
 }

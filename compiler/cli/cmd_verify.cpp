@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/cli/session.h"
 #include "compiler/mechanism/mechanism.h"
@@ -21,6 +22,7 @@ Command add_verify(CLI::App& app) {
     int states = 8;
     uint64_t seed = 1;
     bool json = false;
+    std::string dynamics = "auto";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub =
@@ -32,11 +34,13 @@ Command add_verify(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "seed of the random states (default 1)");
   sub->add_flag("--json", o->json, "print the report as JSON instead of a table");
+  add_dynamics_option(*sub, o->dynamics);
   return {
       sub, [o] {
-        Session s = open_session(o->spec, {}, Backend::Jit, false);
+        Session s = open_session(o->spec, {}, Backend::Jit, false, dynamics_mode(o->dynamics));
         OpenOptions interpreted_opt;
         interpreted_opt.backend = Backend::Interpreted;
+        interpreted_opt.compile.build.dynamics = dynamics_mode(o->dynamics);
         const std::shared_ptr<KernelModel> reference = open_model(*s.mech, interpreted_opt);
         const KernelModel& interpreted = *reference;
         const Mechanism& mech = *s.mech;

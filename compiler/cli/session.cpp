@@ -33,11 +33,12 @@ std::map<std::string, double> folded_assignments(const Mechanism& mech,
 }
 
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose) {
+                     Backend backend, bool verbose, DynamicsMode dynamics) {
   Session s;
   OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
   opt.backend = backend;
   opt.verbose = verbose;
+  opt.compile.build.dynamics = dynamics;
   auto mech = std::make_shared<Mechanism>(load_mechanism(path));
   opt.compile.load.set = folded_assignments(*mech, set);
   if (!opt.compile.load.set.empty()) {

@@ -27,8 +27,9 @@ struct Session {
   std::vector<double> p;                  // kernel parameters with the --set values applied
 };
 
+// dynamics: whether the dynamics kernels are derived (BuildOptions::dynamics).
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose);
+                     Backend backend, bool verbose, DynamicsMode dynamics = DynamicsMode::Auto);
 
 // The --set assignments that name folded spec parameters (they need a recompile), checked
 // against the spec and its kernel parameters (kernel_parameter_names): UserError "--set
@@ -53,6 +54,7 @@ std::vector<std::string> switch_warnings(const Session& s, const std::vector<dou
 // (fuzz/fuzz_eval_args.cpp) can drive the same parsing and checks on a fixed model.
 struct EvalArgs {
   std::string spec, kernel, q, qd;
+  std::string dynamics = "auto";  // --dynamics auto|on|off
   std::vector<std::string> set;
   bool json = false, interpreted = false, unchecked = false;
 };

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -53,21 +54,65 @@ int run(const std::string& cmd, std::string& output) {
   return pclose(pipe);
 }
 
-}  // namespace
-
-std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts) {
-  const codegen::LowerOptions lower = codegen::LowerOptions::for_vector_trig(opts.emit.vector_trig);
-  GeneratedFiles files = emit_model(ks, codegen::lower_model(ks, {}, lower), opts.emit);
-  const std::string cxx = compiler_of(opts);
+std::vector<std::string> flags_of(const JitOptions& opts) {
   std::vector<std::string> flags = {"-O2",   "-std=c++17", "-shared", "-fPIC",
                                     "-Wall", "-Wextra",    "-Werror"};
   flags.insert(flags.end(), opts.extra_flags.begin(), opts.extra_flags.end());
+  return flags;
+}
+
+// What of opts changes the shared object: the compiler, its flags and libraries, the emit
+// options.
+std::string options_key(const JitOptions& opts) {
+  std::string key = compiler_of(opts);
+  for (const auto& f : flags_of(opts)) key += '\0' + f;
+  for (const auto& l : opts.libs) key += "\0lib " + l;
+  key += opts.emit.vector_trig ? "\0vector_trig" : "";
+  return key;
+}
+
+fs::path cache_root(const JitOptions& opts) {
+  return opts.cache_dir.empty() ? default_cache_dir() : opts.cache_dir;
+}
+
+// cache_root/by-spec/<hash of spec_key and opts>: a one-line file naming the shared object
+// (relative to cache_root, so that the cache directory can move)
+fs::path record_of(const std::string& spec_key, const JitOptions& opts) {
+  return cache_root(opts) / "by-spec" / hex_hash(spec_key + '\0' + options_key(opts));
+}
+
+}  // namespace
+
+std::shared_ptr<KernelModel> jit_cached(const std::string& spec_key, const std::string& model,
+                                        const std::string& spec_hash, const JitOptions& opts) {
+  if (spec_key.empty()) return nullptr;
+  std::ifstream in(record_of(spec_key, opts));
+  std::string rel;
+  if (!std::getline(in, rel) || rel.empty()) return nullptr;
+  const fs::path so = cache_root(opts) / rel;
+  std::error_code ec;
+  if (!fs::exists(so, ec)) return nullptr;
+  try {
+    auto m = open_model_library(so.string(), model, spec_hash, "generated (jit: " + so.string() + ")");
+    if (opts.verbose) std::cerr << "compiling " << model << " kernels (cached: yes, spec unchanged)\n";
+    return m;
+  } catch (const std::runtime_error&) {
+    return nullptr;  // another model or spec under this record: derive and record again
+  }
+}
+
+std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts,
+                                         const std::string& spec_key) {
+  const codegen::LowerOptions lower = codegen::LowerOptions::for_vector_trig(opts.emit.vector_trig);
+  GeneratedFiles files = emit_model(ks, codegen::lower_model(ks, {}, lower), opts.emit);
+  const std::string cxx = compiler_of(opts);
+  const std::vector<std::string> flags = flags_of(opts);
   std::string key = files.header + '\0' + files.source + '\0' + cxx;
   for (const auto& f : flags) key += '\0' + f;
   for (const auto& l : opts.libs) key += "\0lib " + l;
 
-  const fs::path dir =
-      fs::path(opts.cache_dir.empty() ? default_cache_dir() : opts.cache_dir) / hex_hash(key);
+  const std::string dir_name = hex_hash(key);
+  const fs::path dir = cache_root(opts) / dir_name;
   const fs::path so = dir / ("lib" + ks.model + ".so");
   const bool cached = fs::exists(so);
   if (opts.verbose)
@@ -98,13 +143,24 @@ std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& 
 
   // the cache key hashes the source, which carries the spec hash: a model of another
   // spec here means the cache directory was tampered with
+  std::shared_ptr<KernelModel> model;
   try {
-    return open_model_library(so.string(), ks.model, ks.desc.spec_hash,
-                              "generated (jit: " + so.string() + ")");
+    model = open_model_library(so.string(), ks.model, ks.desc.spec_hash,
+                               "generated (jit: " + so.string() + ")");
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("jit: ") + e.what() + " (cache directory " +
                              dir.string() + ")");
   }
+  if (!spec_key.empty()) {  // best effort: without the record the next open derives again
+    const fs::path record = record_of(spec_key, opts);
+    std::error_code ec;
+    fs::create_directories(record.parent_path(), ec);
+    const fs::path tmp = record.string() + ".tmp." + std::to_string(getpid());
+    std::ofstream(tmp) << dir_name << "/lib" << ks.model << ".so\n";
+    fs::rename(tmp, record, ec);
+    if (ec) fs::remove(tmp, ec);
+  }
+  return model;
 }
 
 }  // namespace sinew

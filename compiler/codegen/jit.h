@@ -32,7 +32,18 @@ struct JitOptions {
 
 // Throws std::runtime_error with the compiler's output when compilation fails, and when
 // the shared object cannot be loaded. The returned model keeps the library loaded; its
-// backend() is "generated (jit: <path of the .so>)".
-std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts = {});
+// backend() is "generated (jit: <path of the .so>)". spec_key, when not empty, records the
+// shared object under that key (and opts) for jit_cached.
+std::shared_ptr<KernelModel> jit_compile(const KernelSet& ks, const JitOptions& opts = {},
+                                         const std::string& spec_key = "");
+
+// The model jit_compile recorded under spec_key and the same opts, without deriving or
+// emitting anything: what lets `sinew` open a spec it has compiled before in milliseconds
+// instead of seconds of symbolic work. spec_key must identify everything the kernels depend
+// on (compiler/open_model.cpp makes it from the spec hash, the build options and the
+// compiler's own binary). Null when nothing is recorded, the file is gone, or it is not
+// model `model` of the spec with hash spec_hash.
+std::shared_ptr<KernelModel> jit_cached(const std::string& spec_key, const std::string& model,
+                                        const std::string& spec_hash, const JitOptions& opts = {});
 
 }  // namespace sinew

@@ -1,5 +1,5 @@
 # `sinew compile --mex` from Octave: compiles a spec with the gateway, builds it with
-# mkoctfile --mex, and calls it from octave-cli for a few kernels, comparing with
+# mkoctfile --mex, and calls it from octave-cli for a few static and dynamics kernels, comparing with
 # `sinew eval --json` (the C++ values) to 1e-14; its help lists the kernels.
 # cmake -DSINEW=<program> -DSPEC=<spec> -DWORK=<scratch dir> -P mex.cmake
 function(run what)
@@ -13,7 +13,7 @@ endfunction()
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 get_filename_component(model "${SPEC}" NAME_WE)
-run("sinew compile --mex" "${SINEW}" compile "${SPEC}" -o "${WORK}" --mex)
+run("sinew compile --mex" "${SINEW}" compile "${SPEC}" -o "${WORK}" --mex --dynamics on)
 set(dir "${WORK}/${model}")
 run("mkoctfile --mex" mkoctfile --mex -o "${dir}/${model}" "${dir}/${model}_mex.cpp"
     "${dir}/${model}.cpp")
@@ -21,8 +21,11 @@ run("mkoctfile --mex" mkoctfile --mex -o "${dir}/${model}" "${dir}/${model}_mex.
 set(q "0.3,-0.7")
 set(qd "0.5,-1.1")
 set(script "addpath('${dir}'); bad = 0;\n")
-foreach(kernel potential potential_gradient potential_hessian cable_length_jacobian com_jacobian)
-  run("sinew eval ${kernel}" "${SINEW}" eval "${SPEC}" ${kernel} --q ${q} --qd ${qd} --json)
+# static kernels, and dynamics kernels that read qd (bias) or only q (mass_matrix)
+foreach(kernel potential potential_gradient potential_hessian cable_length_jacobian com_jacobian
+               mass_matrix bias gravity kinetic_energy)
+  run("sinew eval ${kernel}" "${SINEW}" eval "${SPEC}" ${kernel} --q ${q} --qd ${qd} --json
+      --dynamics on)
   file(WRITE "${WORK}/${kernel}.json" "${out}")
   string(APPEND script
     "e = jsondecode(fileread('${WORK}/${kernel}.json')).value;\n"

@@ -85,7 +85,9 @@ def test_errors_carry_the_programs_message(pendulum):
     assert status == 1
     with pytest.raises(sinew.UserError) as e:
         pendulum.eval("no_such_kernel", [0, 0])
-    assert str(e.value) == err.strip()
+    # the same message; its hint names the module's argument instead of the program's option
+    assert str(e.value) == err.strip().replace("--dynamics on", 'dynamics="on"')
+    assert 'with dynamics="on")' in str(e.value)
     with pytest.raises(sinew.UserError, match="q: give 2 coordinates"):
         pendulum.eval("potential", [0, 0, 0])
     with pytest.raises(sinew.UserError, match="no kernel parameter 'nope'"):

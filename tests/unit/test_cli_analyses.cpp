@@ -249,6 +249,26 @@ TEST(CliEquilibrium, TheSupportFollowsASetOfItsSymbolicParameter) {
   EXPECT_NE(r.out.find(" the support [-0.01, 0.035]"), std::string::npos) << r.out << r.err;
 }
 
+// ---- eval --dynamics ---------------------------------------------------------------------
+
+// specs/double_pendulum_plus.yaml has no loops, contacts or actuators, so `auto` derives no
+// dynamics; --dynamics on does. Its only mass is the point m = 1/g at l_c along the thigh, so
+// M(q) = m [l_j^2 + l_c^2 + 2 l_j l_c cos q2, l_c^2 + l_j l_c cos q2; ., l_c^2].
+TEST(CliEval, DynamicsOnDerivesTheMassMatrixOfASpecWithoutDynamics) {
+  const char* spec = "specs/double_pendulum_plus.yaml";
+  const Outcome none = sinew(std::string("eval ") + spec + " mass_matrix --q 0.3,-0.7");
+  EXPECT_NE(none.status, 0);
+  EXPECT_TRUE(none.err_has("with --dynamics on")) << none.err;
+  const json j = run_json(std::string("eval ") + spec + " mass_matrix --q 0.3,-0.7 --json --dynamics on");
+  const double m = 1 / 9.81, lj = 0.0511, lc = 0.04, c2 = std::cos(-0.7);
+  const double M[2][2] = {{m * (lj * lj + lc * lc + 2 * lj * lc * c2), m * (lc * lc + lj * lc * c2)},
+                          {m * (lc * lc + lj * lc * c2), m * lc * lc}};
+  ASSERT_EQ(j.at("shape"), json::array({2, 2})) << j.dump();
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c)
+      EXPECT_NEAR(j.at("value")[r][c].get<double>(), M[r][c], 1e-15) << r << "," << c;
+}
+
 // ---- the bird-leg paper, section 2.5, through the command line -------------------------
 
 // The long cable's length at the measured configuration for the given spec and r_d.

@@ -11,6 +11,7 @@
 #include "compiler/codegen/codegen.h"
 #include "compiler/pipeline.h"
 #include "generated/registry.h"
+#include "tests/unit/sanitizer_build.h"
 
 namespace sinew {
 namespace {
@@ -71,6 +72,11 @@ TEST(Generated, EverySpecIsLinked) {
 // The committed kernels compile warning-free as C++17 with both compilers, on their own
 // (the header carries the ABI block: no Sinew include path needed).
 TEST(Generated, CompileWarningFreeWithGccAndClang) {
+  // It only spawns the system's compilers on committed files: the sanitizer pass would repeat
+  // the Release pass's work exactly (57 s of its CPU) and instrument nothing.
+#ifdef SINEW_UNDER_ASAN
+  GTEST_SKIP() << "spawns uninstrumented compilers only; run by the Release pass";
+#endif
   for (const char* cxx : {"g++", "clang++"}) {
     if (std::system((std::string("command -v ") + cxx + " > /dev/null").c_str()) != 0) {
       ADD_FAILURE() << cxx << " not found (.ci/setup installs it)";

@@ -12,6 +12,7 @@
 #include "compiler/codegen/interpret.h"
 #include "compiler/pipeline.h"
 #include "generated/registry.h"
+#include "tests/unit/sanitizer_build.h"
 
 namespace sinew {
 namespace {
@@ -191,7 +192,14 @@ TEST_P(Derivatives, Identities) {
 TEST_P(Derivatives, GeneratedEqualsInterpreted) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-2, 2);
-  for (int trial = 0; trial < 5; ++trial) {
+  // GiNaC's interpreted evaluation costs 3.6 s per state of the biped under ASan; the
+  // sanitizer pass looks for memory errors, which two states exercise as well as five
+#ifdef SINEW_UNDER_ASAN
+  const int trials = 2;
+#else
+  const int trials = 5;
+#endif
+  for (int trial = 0; trial < trials; ++trial) {
     std::vector<double> q, p, qd(gen->nq());
     draw(rng, q, p);
     for (double& v : qd) v = u(rng);

@@ -101,6 +101,42 @@ TEST_F(OpenModelEdited, IsRefusedWhenAsked) {
   }
 }
 
+// A spec compiled before opens from the JIT cache without deriving (jit_cached says "spec
+// unchanged"; a compile that finds its shared object says only "cached: yes"); an edited
+// spec, or a record that names a missing file, derives again and gives the spec's value.
+TEST_F(OpenModelEdited, ASpecCompiledBeforeOpensFromTheCacheWithoutDeriving) {
+  OpenOptions o;
+  o.cache_dir = (dir_ / "cache").string();
+  o.verbose = true;
+  o.compile.build.kernels = {"joint_positions"};
+  auto open = [&](std::string* err) {
+    ::testing::internal::CaptureStderr();
+    auto m = open_model(path_, o);
+    *err = ::testing::internal::GetCapturedStderr();
+    return m;
+  };
+  std::string err;
+  const auto first = open(&err);
+  EXPECT_EQ(err, "compiling quail_leg kernels (cached: no)\n");
+  const auto second = open(&err);
+  EXPECT_EQ(err, "compiling quail_leg kernels (cached: yes, spec unchanged)\n");
+  EXPECT_EQ(second->backend(), first->backend());
+  EXPECT_NEAR(joint_position(*second, 1, 1), 0.002 + 0.0330, 1e-15);
+
+  std::string text = read(path_);
+  text.replace(text.find("l_p: {value: 0.0330,"), 20, "l_p: {value: 0.0331,");
+  std::ofstream(path_, std::ios::binary) << text;
+  const auto edited = open(&err);
+  EXPECT_EQ(err, "compiling quail_leg kernels (cached: no)\n");
+  EXPECT_NEAR(joint_position(*edited, 1, 1), 0.002 + 0.0331, 1e-15);
+
+  for (const auto& record : fs::directory_iterator(dir_ / "cache" / "by-spec"))
+    std::ofstream(record.path()) << "no-such-dir/libquail_leg.so\n";
+  const auto rederived = open(&err);
+  EXPECT_EQ(err, "compiling quail_leg kernels (cached: yes)\n");  // derived, object found
+  EXPECT_NEAR(joint_position(*rederived, 1, 1), 0.002 + 0.0331, 1e-15);
+}
+
 TEST(OpenModel, SharedObjectOfAnotherSpecIsRefused) {
   // the JIT cache's object of the spec (compiled, or found, by open_model without linking)
   OpenOptions o;

@@ -31,26 +31,17 @@ std::vector<std::string> committed_specs() {
 }
 
 // One entry of one kernel with its sign flipped: the corrupted kernel a user could ship.
-class FlippedModel : public KernelModel {
+class FlippedModel : public ForwardingKernelModel {
  public:
-  FlippedModel(const KernelModel& m, int kernel, int entry) : m_(m), k_(kernel), e_(entry) {}
-  const std::string& name() const override { return m_.name(); }
-  int nq() const override { return m_.nq(); }
-  int np() const override { return m_.np(); }
-  const std::vector<std::string>& q_names() const override { return m_.q_names(); }
-  const std::vector<std::string>& p_names() const override { return m_.p_names(); }
-  const std::vector<double>& p_defaults() const override { return m_.p_defaults(); }
-  int nkernels() const override { return m_.nkernels(); }
-  const std::string& kernel_name(int k) const override { return m_.kernel_name(k); }
-  KernelShape shape(int k) const override { return m_.shape(k); }
+  FlippedModel(const KernelModel& m, int kernel, int entry)
+      : ForwardingKernelModel(m), k_(kernel), e_(entry) {}
   void eval(int k, const double* q, const double* qd, const double* p, double* out) const override {
-    m_.eval(k, q, qd, p, out);
+    inner().eval(k, q, qd, p, out);
     if (k == k_) out[e_] = -out[e_];
   }
   std::string backend() const override { return "corrupted"; }
 
  private:
-  const KernelModel& m_;
   int k_, e_;
 };
 

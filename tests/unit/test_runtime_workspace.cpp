@@ -23,19 +23,13 @@
 #include "runtime/analysis/stability.h"
 #include "runtime/kernel_model.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SINEW_COUNT_WITH_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SINEW_COUNT_WITH_ASAN 1
-#endif
-#endif
+#include "tests/unit/sanitizer_build.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-#ifdef SINEW_COUNT_WITH_ASAN
+#ifdef SINEW_UNDER_ASAN
 // from <sanitizer/allocator_interface.h>, which gcc does not install; libasan exports it
 extern "C" int __sanitizer_install_malloc_and_free_hooks(
     void (*malloc_hook)(const volatile void*, size_t), void (*free_hook)(const volatile void*));
