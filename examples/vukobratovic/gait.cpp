@@ -60,17 +60,25 @@ Eigen::VectorXd forcing_guess(const Biped& b, double T, double alpha_m) {
   return x0;
 }
 
-GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0, int n,
-                     const FlowOptions& opt) {
-  GaitMeasures g;
+std::vector<double> sample_times(double T, int n) {
   std::vector<double> times;
   for (int i = 0; i < n; ++i) times.push_back(T * i / (n - 1));
-  // sample just before T/2 with part 1's parameters: the flow is continuous there, the
-  // reaction is not (the support changes)
-  const Flow flow = integrate_flow(b.half_step(T, alpha_m), 0, T, x0, false, opt, times);
+  return times;
+}
+
+GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0, int n,
+                     const FlowOptions& opt) {
+  const Flow flow =
+      integrate_flow(b.half_step(T, alpha_m), 0, T, x0, false, opt, sample_times(T, n));
   if (!flow.ok) throw std::runtime_error("measure: " + flow.message);
+  return measure(b, T, alpha_m, flow.samples);
+}
+
+GaitMeasures measure(const Biped& b, double T, double alpha_m,
+                     const std::vector<FlowSample>& samples) {
+  GaitMeasures g;
   g.min_normal = INFINITY;
-  for (const FlowSample& s : flow.samples) {
+  for (const FlowSample& s : samples) {
     const Eigen::VectorXd q = s.x.head(2), qd = s.x.tail(2);
     Eigen::VectorXd qdd;
     const Eigen::VectorXd p = b.params(T, alpha_m, s.t);
@@ -105,6 +113,21 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
 
 namespace sinew::vukobratovic {
 
+OrbitOptions diagram_options() {
+  OrbitOptions opt;
+  // looser than the listed orbits (1e-8): the flow error times |lambda| (up to ~15 at
+  // T = 1.2 s) sets the floor of the residual. A looser flow (rtol 1e-9) was measured to be
+  // no faster and to converge at 39 fewer points.
+  opt.tol = 5e-8;
+  opt.max_iterations = 15;
+  // a flow of a converged half-step takes at most 655 CVODE steps over the 50 x 50 grid; a
+  // Newton trial that runs into a near-singular mass matrix crawls on to the limit (80 such
+  // flows took 37 % of all the steps at the default 20000). No flow between 2000 and 20000
+  // steps ends well, so the diagram is the same at 2000.
+  opt.flow.max_steps = 2000;
+  return opt;
+}
+
 Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
                           const std::vector<double>& alpha_m, unsigned threads,
                           const OrbitOptions& opt) {
@@ -117,15 +140,17 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
   auto solve = [&](size_t i, size_t j, const std::vector<Eigen::VectorXd>& guesses) {
     DiagramPoint& pt = d.at[i][j];
     const VectorField field = b.half_step(T[i], alpha_m[j]);
+    OrbitOptions point_opt = opt;  // the measures come from the flow of the found orbit
+    point_opt.sample_times = sample_times(T[i], 61);
     for (const Eigen::VectorXd& guess : guesses) {
-      const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, opt);
+      const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, point_opt);
       pt.iterations += o.iterations;
       if (!o.converged) {
         pt.message = o.message;
         continue;
       }
       try {
-        pt.measures = measure(b, T[i], alpha_m[j], o.x0, 61, opt.flow);
+        pt.measures = measure(b, T[i], alpha_m[j], o.samples);
       } catch (const std::exception& e) {
         pt.message = e.what();
         continue;

@@ -65,6 +65,12 @@ struct GaitMeasures {
 // unloaded), so the friction it needs is |R_xy| / R_z.
 GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0,
                      int n = 201, const FlowOptions& opt = {});
+// The same from samples of the flow taken elsewhere (find_orbit's Orbit::samples at
+// sample_times(T, n)): no flow of its own
+GaitMeasures measure(const Biped& b, double T, double alpha_m,
+                     const std::vector<FlowSample>& samples);
+// n equally spaced times over [0, T], the first 0 and the last T
+std::vector<double> sample_times(double T, int n);
 
 }  // namespace sinew::vukobratovic
 
@@ -88,6 +94,10 @@ struct Diagram {
   double seconds = 0;
   int converged = 0;
 };
+
+// The Newton and flow options of the operating diagram (`sinew reproduce vukobratovic`,
+// bench/bench_vukobratovic.cpp)
+OrbitOptions diagram_options();
 
 // Solve every grid point: each row (one T) marches up in alpha_m from its converged
 // neighbour (continuation), falling back to forcing_guess; rows run in parallel on

@@ -180,13 +180,7 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   // ---- 3. operating diagram ------------------------------------------------------------
   const int n = opt.quick ? 4 : 50;
   const std::vector<double> Ts = linspace(0.4, 1.2, n), As = linspace(0.05, 1.0, n);
-  OrbitOptions diagram_opt;
-  // looser than the listed orbits (1e-8): the flow error times |lambda| (up to ~15 at
-  // T = 1.2 s) sets the floor of the residual. A looser flow (rtol 1e-9) was measured to be
-  // no faster and to converge at 39 fewer points.
-  diagram_opt.tol = 5e-8;
-  diagram_opt.max_iterations = 15;
-  const Diagram d = operating_diagram(b, Ts, As, 0, diagram_opt);
+  const Diagram d = operating_diagram(b, Ts, As, 0, diagram_options());
   std::cout << "operating diagram " << Ts.size() << " x " << As.size() << ": " << d.converged
             << " converged, " << d.seconds << " s\n";
   json grid;

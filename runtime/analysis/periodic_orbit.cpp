@@ -91,52 +91,60 @@ Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen:
   check(CVodeSetUserData(cv.mem, &data), "CVodeSetUserData");
   cv.nls = SUNNonlinSol_FixedPoint(cv.y, 0, cv.ctx);
   check(CVodeSetNonlinearSolver(cv.mem, cv.nls), "CVodeSetNonlinearSolver");
-  check(CVodeSetMaxNumSteps(cv.mem, opt.max_steps), "CVodeSetMaxNumSteps");
 
-  // stops: the breaks inside (t0, t1), then t1; samples are interpolated by CVODE
+  // stops: the breaks inside (t0, t1), then t1. CVODE steps to each stop one step at a
+  // time; the samples within a step come from its interpolating polynomial (CVodeGetDky),
+  // so asking for samples leaves the steps, and x(t1), as they are without them
   std::vector<double> stops;
   for (double b : field.breaks)
     if (b > t0 && b < t1) stops.push_back(b);
   std::sort(stops.begin(), stops.end());
   stops.push_back(t1);
   size_t next_sample = 0;
-  auto record = [&](double t) {
-    out.samples.push_back({t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(cv.y), n)});
-  };
-  while (next_sample < sample_times.size() && sample_times[next_sample] <= t0) {
-    record(t0);
+  N_Vector dense = sample_times.empty() ? nullptr : N_VNew_Serial(ny, cv.ctx);
+  struct DenseGuard {
+    N_Vector v;
+    ~DenseGuard() {
+      if (v) N_VDestroy(v);
+    }
+  } dense_guard{dense};
+  auto record = [&](double ts, N_Vector from) {
+    out.samples.push_back({ts, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(from), n)});
     ++next_sample;
-  }
+  };
+  while (next_sample < sample_times.size() && sample_times[next_sample] <= t0)
+    record(sample_times[next_sample], cv.y);
   double t = t0;
   for (double stop : stops) {
     check(CVodeSetStopTime(cv.mem, stop), "CVodeSetStopTime");
+    long steps = 0;  // of this segment
     while (t < stop) {
-      const double target =
-          next_sample < sample_times.size() && sample_times[next_sample] < stop
-              ? sample_times[next_sample]
-              : stop;
-      const int flag = CVode(cv.mem, target, cv.y, &t, CV_NORMAL);
-      if (flag < 0) {
-        out.message = "CVODE failed at t = " + std::to_string(t) + ": " + flag_name(flag);
-        long steps = 0;
-        CVodeGetNumSteps(cv.mem, &steps);
+      const int flag = CVode(cv.mem, stop, cv.y, &t, CV_ONE_STEP);
+      CVodeGetNumSteps(cv.mem, &steps);
+      if (flag < 0 || out.steps + steps >= opt.max_steps) {
+        out.message = "CVODE failed at t = " + std::to_string(t) + ": " +
+                      (flag < 0 ? flag_name(flag)
+                                : std::to_string(opt.max_steps) + " steps (max_steps)");
         out.steps += steps;
         return out;
       }
-      if (next_sample < sample_times.size() && t >= sample_times[next_sample] - 1e-14) {
-        record(t);
-        ++next_sample;
+      // the samples up to t (the last step's interpolant covers them: earlier ones were
+      // recorded after earlier steps); one at the stop itself is the returned state
+      while (next_sample < sample_times.size() && sample_times[next_sample] <= t) {
+        const double ts = sample_times[next_sample];
+        if (ts == t) {
+          record(ts, cv.y);
+        } else {
+          check(CVodeGetDky(cv.mem, ts, 0, dense), "CVodeGetDky");
+          record(ts, dense);
+        }
       }
     }
-    long steps = 0;
-    CVodeGetNumSteps(cv.mem, &steps);
     out.steps += steps;
     if (stop < t1) check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit");
   }
-  while (next_sample < sample_times.size()) {  // at t1 exactly
-    record(t1);
-    ++next_sample;
-  }
+  while (next_sample < sample_times.size())  // beyond t1 by rounding: at t1
+    record(sample_times[next_sample], cv.y);
   out.x = Eigen::Map<const Eigen::VectorXd>(y, n);
   if (sensitivity) out.S = Eigen::Map<const Eigen::MatrixXd>(y + n, n, n);
   out.ok = out.x.allFinite();
@@ -158,7 +166,7 @@ Orbit find_orbit(const VectorField& field, double t0, double T, const Eigen::Mat
                  const Eigen::VectorXd& guess, const OrbitOptions& opt) {
   Orbit o;
   o.x0 = guess;
-  Flow flow = integrate_flow(field, t0, t0 + T, o.x0, true, opt.flow);
+  Flow flow = integrate_flow(field, t0, t0 + T, o.x0, true, opt.flow, opt.sample_times);
   if (!flow.ok) {
     o.message = "the first flow failed: " + flow.message;
     return o;
@@ -179,7 +187,7 @@ Orbit find_orbit(const VectorField& field, double t0, double T, const Eigen::Mat
     bool accepted = false;
     for (int k = 0; k <= opt.max_halvings && !accepted; ++k, dx /= 2) {
       const Eigen::VectorXd x = o.x0 + dx;
-      Flow trial = integrate_flow(field, t0, t0 + T, x, true, opt.flow);
+      Flow trial = integrate_flow(field, t0, t0 + T, x, true, opt.flow, opt.sample_times);
       if (!trial.ok) continue;
       const Eigen::VectorXd rt = trial.x - D * x;
       const double res = rt.lpNorm<Eigen::Infinity>();
@@ -202,6 +210,7 @@ Orbit find_orbit(const VectorField& field, double t0, double T, const Eigen::Mat
     o.message = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
   o.xT = flow.x;
   o.S = flow.S;
+  o.samples = std::move(flow.samples);
   o.monodromy = D * flow.S;
   o.eigenvalues = sorted_eigenvalues(o.monodromy);
   return o;

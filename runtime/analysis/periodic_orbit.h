@@ -34,7 +34,7 @@ struct VectorField {
 struct FlowOptions {
   double rtol = 1e-11;
   double atol = 1e-12;
-  long max_steps = 20000;
+  long max_steps = 20000;  // CVODE steps of one flow, all segments together
 };
 
 struct FlowSample {
@@ -63,6 +63,9 @@ struct OrbitOptions {
   double max_step = 0.5;     // largest Newton step, |dx|_inf (steps are scaled down to it)
   int max_halvings = 8;      // of a step that does not decrease the residual
   FlowOptions flow;
+  // recorded in Orbit::samples from the flow of the solution (increasing, in [t0, t0 + T]):
+  // what the caller wants to know along the orbit, without integrating it once more
+  std::vector<double> sample_times;
 };
 
 struct Orbit {
@@ -76,6 +79,7 @@ struct Orbit {
   Eigen::MatrixXd monodromy;       // D S: the return map x0 -> D x(T) linearised
   Eigen::VectorXcd eigenvalues;    // of monodromy, largest modulus first
   std::vector<double> history;     // residual after each iteration
+  std::vector<FlowSample> samples;  // at OrbitOptions::sample_times, from x0 (the last flow)
 };
 
 // Newton on x0 for x(t0 + T) = D x0 from `guess`, with step limiting and halving.
