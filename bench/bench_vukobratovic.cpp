@@ -12,7 +12,9 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "examples/vukobratovic/gait.h"
@@ -79,11 +81,17 @@ void BM_OperatingDiagram(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const std::vector<double> Ts = linspace(0.4, 1.2, n), As = linspace(0.05, 1.0, n);
   int converged = 0;
+  std::vector<int> histogram(4, 0);  // points with 0, 1, 2, more Newton iterations
   for (auto _ : state) {
     const Diagram d = operating_diagram(b, Ts, As, 0, diagram_options());
     converged = d.converged;
+    histogram.assign(4, 0);
+    for (const auto& row : d.at)
+      for (const DiagramPoint& p : row) ++histogram[std::min(p.iterations, 3)];
   }
   state.counters["converged"] = converged;
+  for (int k = 0; k < 4; ++k)
+    state.counters["newton" + std::to_string(k) + (k == 3 ? "+" : "")] = histogram[k];
   state.counters["points"] = n * n;
 }
 

@@ -15,6 +15,7 @@ Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
   for (size_t i = 0; i < mech.coords.size(); ++i)
     (mech.coords[i].prescribed ? prescribed : free).push_back(static_cast<int>(i));
   reduced_ = std::make_unique<ReducedModel>(*model_.kernels, free, prescribed);
+  defaults_ = model_.defaults();
   iT_ = model_.param("T");
   ialpha_ = model_.param("alpha_m");
   isag_ = model_.param("sag");
@@ -25,19 +26,24 @@ Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
 }
 
 Eigen::VectorXd Biped::params(double T, double alpha_m, double t) const {
-  Eigen::VectorXd p = model_.defaults();
+  Eigen::VectorXd p;
+  params(T, alpha_m, t, p);
+  return p;
+}
+
+void Biped::params(double T, double alpha_m, double t, Eigen::VectorXd& p) const {
+  p = defaults_;  // no allocation when p has the size already (the flows' right-hand side)
   p[iT_] = T;
   p[ialpha_] = alpha_m;
   const double side = t < T / 2 ? 1.0 : -1.0;
   p[isag_] = side;
   p[ilat_] = side;
   p[reduced_->time_param()] = t;
-  return p;
 }
 
 VectorField Biped::half_step(double T, double alpha_m) const {
-  return reduced_->field([this, T, alpha_m](double t) { return params(T, alpha_m, t); },
-                         {T / 2});
+  return reduced_->field(
+      [this, T, alpha_m](double t, Eigen::VectorXd& p) { params(T, alpha_m, t, p); }, {T / 2});
 }
 
 Eigen::MatrixXd Biped::mirror() {

@@ -29,6 +29,7 @@ class Biped {
   VectorField half_step(double T, double alpha_m) const;
   // the kernel parameters at time t of the half-step
   Eigen::VectorXd params(double T, double alpha_m, double t) const;
+  void params(double T, double alpha_m, double t, Eigen::VectorXd& p) const;  // into p
   // the mirror of the state, y -> -y: (psi, -theta, psi', -theta')
   static Eigen::MatrixXd mirror();
 
@@ -41,6 +42,7 @@ class Biped {
  private:
   LoadedModel model_;
   std::unique_ptr<ReducedModel> reduced_;
+  Eigen::VectorXd defaults_;  // the kernel parameters' defaults
   int iT_ = -1, ialpha_ = -1, isag_ = -1, ilat_ = -1;
   double mass_ = 0, leg_ = 0, g_ = 0;
 };

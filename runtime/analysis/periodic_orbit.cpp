@@ -8,6 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "runtime/solvers/serial_vector_ops.h"
+
 namespace sinew {
 namespace {
 
@@ -30,7 +32,7 @@ int flow_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   Eigen::Map<Eigen::VectorXd>(out, n) = d.f;
   if (d.sensitivity) {
     Eigen::Map<const Eigen::MatrixXd> S(yv + n, n, n);
-    Eigen::Map<Eigen::MatrixXd>(out + n, n, n) = d.J * S;
+    Eigen::Map<Eigen::MatrixXd>(out + n, n, n).noalias() = d.J * S;
   }
   return 0;
 }
@@ -75,6 +77,7 @@ Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen:
   Cvode cv;
   if (SUNContext_Create(nullptr, &cv.ctx) != 0) throw std::runtime_error("SUNContext_Create");
   cv.y = N_VNew_Serial(ny, cv.ctx);
+  use_compiled_serial_ops(cv.y);  // before CVODE clones it (serial_vector_ops.h says why)
   double* y = N_VGetArrayPointer(cv.y);
   Eigen::Map<Eigen::VectorXd>(y, n) = x0;
   if (sensitivity) Eigen::Map<Eigen::MatrixXd>(y + n, n, n).setIdentity();
@@ -101,7 +104,7 @@ Flow integrate_flow(const VectorField& field, double t0, double t1, const Eigen:
   std::sort(stops.begin(), stops.end());
   stops.push_back(t1);
   size_t next_sample = 0;
-  N_Vector dense = sample_times.empty() ? nullptr : N_VNew_Serial(ny, cv.ctx);
+  N_Vector dense = sample_times.empty() ? nullptr : N_VClone(cv.y);
   struct DenseGuard {
     N_Vector v;
     ~DenseGuard() {

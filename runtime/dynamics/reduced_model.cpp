@@ -55,58 +55,112 @@ void ReducedModel::full_state(double t, const Eigen::VectorXd& qf, const Eigen::
   }
 }
 
+// The buffers of one evaluation of the reduced equations, one set per thread: the field's
+// right-hand side runs about 10^6 times for an operating diagram, and resizing an Eigen
+// object to the size it has allocates nothing.
+struct ReducedModel::Scratch {
+  Eigen::VectorXd p, q, qd, b, qdd;
+  RowMat motion, M, bq, bqd, mq;
+  Eigen::MatrixXd rhs, d;  // d = d qdd_F / d (q_F, qd_F), nf x 2 nf
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
+bool ReducedModel::solve(double t, const double* qf, const double* qdf, bool derivatives,
+                         Scratch& s) const {
+  const int nf = this->nf(), nq = k_.nq();
+  s.p[time_param()] = t;
+  s.q.setZero(nq);
+  s.qd.setZero(nq);
+  s.motion.resize(static_cast<Eigen::Index>(prescribed_.size()), 3);
+  k_.eval(motion_, s.q.data(), s.qd.data(), s.p.data(), s.motion.data());
+  for (size_t i = 0; i < prescribed_.size(); ++i) {
+    s.q[prescribed_[i]] = s.motion(static_cast<Eigen::Index>(i), 0);
+    s.qd[prescribed_[i]] = s.motion(static_cast<Eigen::Index>(i), 1);
+  }
+  for (size_t i = 0; i < free_.size(); ++i) {
+    s.q[free_[i]] = qf[i];
+    s.qd[free_[i]] = qdf[i];
+  }
+  auto eval_into = [&](int id, double* out) {
+    k_.eval(id, s.q.data(), s.qd.data(), s.p.data(), out);
+  };
+  s.M.resize(nf, nf);
+  s.b.resize(nf);
+  eval_into(mass_, s.M.data());
+  eval_into(bias_, s.b.data());
+  s.lu.compute(s.M);
+  const double det = std::abs(s.lu.determinant());
+  if (!(det > 1e-14 * std::max(1.0, s.M.cwiseAbs().maxCoeff()))) return false;
+  s.qdd = s.lu.solve(s.b);  // M qdd + b = 0
+  s.qdd *= -1;
+  if (derivatives) {
+    s.bq.resize(nf, nf);
+    s.bqd.resize(nf, nf);
+    s.mq.resize(nf * nf, nf);  // row r*nf + c, column k
+    eval_into(bias_dq_, s.bq.data());
+    eval_into(bias_dqd_, s.bqd.data());
+    eval_into(mass_dq_, s.mq.data());
+    // M qdd + b = 0 -> dM/dx qdd + M dqdd/dx + db/dx = 0
+    s.rhs.resize(nf, 2 * nf);
+    s.rhs.leftCols(nf) = s.bq;
+    s.rhs.rightCols(nf) = s.bqd;
+    for (int k = 0; k < nf; ++k)
+      for (int r = 0; r < nf; ++r)
+        for (int c = 0; c < nf; ++c) s.rhs(r, k) += s.mq(r * nf + c, k) * s.qdd[c];
+    s.d = s.lu.solve(s.rhs);
+    s.d *= -1;
+  }
+  return s.qdd.allFinite();
+}
+
 bool ReducedModel::acceleration(double t, const Eigen::VectorXd& qf, const Eigen::VectorXd& qdf,
                                 Eigen::VectorXd p, Eigen::VectorXd& qdd, Eigen::MatrixXd* dq,
                                 Eigen::MatrixXd* dqd) const {
-  Eigen::VectorXd q, qd;
-  full_state(t, qf, qdf, p, q, qd);
-  const Eigen::MatrixXd M = eval(mass_, q, qd, p);
-  const Eigen::VectorXd b = eval(bias_, q, qd, p);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
-  const double det = std::abs(lu.determinant());
-  if (!(det > 1e-14 * std::max(1.0, M.cwiseAbs().maxCoeff()))) return false;
-  qdd = lu.solve(-b);
-  if (dq || dqd) {
-    const int nf = this->nf();
-    const RowMat bq = eval(bias_dq_, q, qd, p), bqd = eval(bias_dqd_, q, qd, p);
-    const RowMat mq = eval(mass_dq_, q, qd, p);  // row r*nf + c, column k
-    // M qdd + b = 0 -> dM/dx qdd + M dqdd/dx + db/dx = 0
-    if (dq) {
-      Eigen::MatrixXd rhs = bq;
-      for (int k = 0; k < nf; ++k)
-        for (int r = 0; r < nf; ++r)
-          for (int c = 0; c < nf; ++c) rhs(r, k) += mq(r * nf + c, k) * qdd[c];
-      *dq = lu.solve(-rhs);
-    }
-    if (dqd) *dqd = lu.solve(-Eigen::MatrixXd(bqd));
-  }
-  return qdd.allFinite();
+  Scratch& s = scratch();
+  s.p = std::move(p);
+  if (!solve(t, qf.data(), qdf.data(), dq || dqd, s)) return false;
+  qdd = s.qdd;
+  if (dq) *dq = s.d.leftCols(nf());
+  if (dqd) *dqd = s.d.rightCols(nf());
+  return true;
 }
 
-VectorField ReducedModel::field(std::function<Eigen::VectorXd(double t)> params,
+VectorField ReducedModel::field(std::function<void(double t, Eigen::VectorXd& p)> params,
                                 std::vector<double> breaks) const {
   VectorField f;
   const int nf = this->nf();
   f.n = 2 * nf;
   f.breaks = std::move(breaks);
+  // here, not in the right-hand side: an exception must not cross CVODE
+  Eigen::VectorXd p0;
+  params(0, p0);
+  if (p0.size() != k_.np())
+    throw std::invalid_argument("ReducedModel::field: params gives " +
+                                std::to_string(p0.size()) + " parameters, model " + k_.name() +
+                                " has " + std::to_string(k_.np()));
   f.eval = [this, nf, params](double t, const Eigen::VectorXd& x, Eigen::VectorXd& xd,
                               Eigen::MatrixXd* J) {
-    Eigen::VectorXd qdd;
-    Eigen::MatrixXd dq, dqd;
-    if (!acceleration(t, x.head(nf), x.tail(nf), params(t), qdd, J ? &dq : nullptr,
-                      J ? &dqd : nullptr))
-      return false;
+    Scratch& s = scratch();
+    params(t, s.p);
+    if (s.p.size() != k_.np()) return false;
+    if (!solve(t, x.data(), x.data() + nf, J != nullptr, s)) return false;
     xd.resize(2 * nf);
-    xd << x.tail(nf), qdd;
+    xd.head(nf) = x.tail(nf);
+    xd.tail(nf) = s.qdd;
     if (J) {
-      J->setZero(2 * nf, 2 * nf);
+      J->resize(2 * nf, 2 * nf);
+      J->topLeftCorner(nf, nf).setZero();
       J->topRightCorner(nf, nf).setIdentity();
-      J->bottomLeftCorner(nf, nf) = dq;
-      J->bottomRightCorner(nf, nf) = dqd;
+      J->bottomRows(nf) = s.d;
     }
     return true;
   };
   return f;
+}
+
+ReducedModel::Scratch& ReducedModel::scratch() {
+  thread_local Scratch s;
+  return s;
 }
 
 Eigen::VectorXd ReducedModel::com_acceleration(double t, const Eigen::VectorXd& qf,

@@ -41,8 +41,10 @@ class ReducedModel {
                     Eigen::MatrixXd* dqd = nullptr) const;
 
   // x = (q_F, qd_F) -> x' = (qd_F, qdd_F) with its Jacobian, p(t) from `params` (so that
-  // the caller can switch parameters between parts of a period, e.g. the support foot)
-  VectorField field(std::function<Eigen::VectorXd(double t)> params,
+  // the caller can switch parameters between parts of a period, e.g. the support foot).
+  // params(t, p) sets every entry of p (np() of them; p arrives with unspecified values).
+  // The field's evaluation allocates nothing after its first call on a thread.
+  VectorField field(std::function<void(double t, Eigen::VectorXd& p)> params,
                     std::vector<double> breaks = {}) const;
 
   // centre of mass acceleration (world, m/s^2) at qdd_F: the resultant of the ground forces
@@ -55,6 +57,11 @@ class ReducedModel {
   using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   RowMat eval(int id, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
               const Eigen::VectorXd& p) const;
+  struct Scratch;  // reduced_model.cpp
+  static Scratch& scratch();  // this thread's
+  // qdd_F (and with `derivatives` d qdd_F / d (q_F, qd_F)) into s from s.p, time t
+  bool solve(double t, const double* qf, const double* qdf, bool derivatives,
+             Scratch& s) const;
   const KernelModel& k_;
   std::vector<int> free_, prescribed_;
   int motion_, mass_, bias_, bias_dq_, bias_dqd_, mass_dq_, com_jac_, com_bias_;
