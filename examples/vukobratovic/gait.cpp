@@ -92,6 +92,9 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m,
       throw std::runtime_error("measure: singular reduced mass matrix");
     const Eigen::VectorXd a = b.reduced().com_acceleration(s.t, q, qd, qdd, p);
     const Eigen::Vector3d r = b.total_mass() * (a - Eigen::Vector3d(0, 0, -b.gravity()));
+    // the support foot is the origin of the tree: gravity has no moment about the vertical
+    // through it, so the ground's yaw moment is the rate of L_z about the origin
+    const double mz = b.reduced().angular_momentum_rate(s.t, q, qd, qdd, p)[2];
     g.t.push_back(s.t);
     g.psi.push_back(q[0]);
     g.theta.push_back(q[1]);
@@ -100,6 +103,9 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m,
     g.rx.push_back(r[0]);
     g.ry.push_back(r[1]);
     g.rz.push_back(r[2]);
+    g.mz.push_back(mz);
+    g.yaw_torque = std::max(g.yaw_torque, std::abs(mz));
+    if (r[2] > 0) g.yaw_arm = std::max(g.yaw_arm, std::abs(mz) / r[2]);
     const double mu = std::hypot(r[0], r[1]) / r[2];
     g.mu.push_back(mu);
     g.psi_range = std::max(g.psi_range, std::abs(q[0]));
@@ -168,7 +174,7 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
       pt.max_eigenvalue = std::abs(o.eigenvalues[0]);
       for (auto* v : {&pt.measures.t, &pt.measures.psi, &pt.measures.theta,
                       &pt.measures.psi_dot, &pt.measures.theta_dot, &pt.measures.mu,
-                      &pt.measures.rx, &pt.measures.ry, &pt.measures.rz})
+                      &pt.measures.rx, &pt.measures.ry, &pt.measures.rz, &pt.measures.mz})
         v->clear();
       return;
     }

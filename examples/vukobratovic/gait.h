@@ -59,7 +59,13 @@ struct GaitMeasures {
   double friction = 0;       // max |R_xy| / R_z of the ground reaction where R_z > 0, -
   double min_normal = 0;     // min R_z, N (<= 0: the foot would lift off, infeasible)
   double speed = 0;          // mean forward speed 2 l sin(alpha_m/2) / T, m/s
-  std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz;  // the samples
+  // max |M_z| over the half-step, N m: the yaw moment the support foot must apply (the
+  // machine does not turn about the vertical; a point foot applies none, so it is carried
+  // by the friction of a foot of some size)
+  double yaw_torque = 0;
+  double yaw_arm = 0;        // max |M_z| / R_z where R_z > 0, m: a disc foot with uniform
+                             // pressure carries |M_z| <= (2/3) mu R_z r, so r >= 1.5 yaw_arm / mu
+  std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz, mz;  // the samples
 };
 
 // Samples the half-step from x0 (n samples) and evaluates the reactions: the resultant

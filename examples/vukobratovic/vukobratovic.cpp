@@ -188,17 +188,19 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
   grid["alpha_m"] = As;
   json conv = json::array(), fric = json::array(), prange = json::array(),
        trange = json::array(), feas = json::array(), speed = json::array(),
-       normal = json::array(), eig = json::array();
+       normal = json::array(), eig = json::array(), yaw = json::array(), arm = json::array();
   int feasible_count = 0, unstable = 0;
+  double feasible_yaw = 0, feasible_arm = 0;  // over the feasible points
   for (size_t i = 0; i < Ts.size(); ++i) {
     json c = json::array(), f = json::array(), pr = json::array(), tr = json::array(),
-         fe = json::array(), sp = json::array(), nz = json::array(), ev = json::array();
+         fe = json::array(), sp = json::array(), nz = json::array(), ev = json::array(),
+         yw = json::array(), ya = json::array();
     for (size_t j = 0; j < As.size(); ++j) {
       const DiagramPoint& p = d.at[i][j];
       c.push_back(p.converged);
       sp.push_back(2 * b.leg_length() * std::sin(As[j] / 2) / Ts[i]);
       if (!p.converged) {
-        for (json* a : {&f, &pr, &tr, &nz, &ev}) a->push_back(nullptr);
+        for (json* a : {&f, &pr, &tr, &nz, &ev, &yw, &ya}) a->push_back(nullptr);
         fe.push_back(false);
         continue;
       }
@@ -207,11 +209,17 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
       pr.push_back(g.psi_range);
       tr.push_back(g.theta_range);
       nz.push_back(g.min_normal);
+      yw.push_back(g.yaw_torque);
+      ya.push_back(g.yaw_arm);
       ev.push_back(p.max_eigenvalue);
       const bool ok = g.theta_range <= kThetaMax && g.psi_range <= kPsiMax && g.friction <= kMu &&
                       g.min_normal > 0;
       fe.push_back(ok);
       feasible_count += ok;
+      if (ok) {
+        feasible_yaw = std::max(feasible_yaw, g.yaw_torque);
+        feasible_arm = std::max(feasible_arm, g.yaw_arm);
+      }
       unstable += p.max_eigenvalue > 1;
     }
     conv.push_back(c);
@@ -221,14 +229,21 @@ int reproduce_vukobratovic(const ReproduceOptions& opt) {
     feas.push_back(fe);
     speed.push_back(sp);
     normal.push_back(nz);
+    yaw.push_back(yw);
+    arm.push_back(ya);
     eig.push_back(ev);
   }
+  std::cout << "support foot's yaw moment over the feasible points: up to " << feasible_yaw
+            << " N m, |M_z|/R_z up to " << feasible_arm << " m (a disc foot at mu = " << kMu
+            << " needs a radius of " << 1.5 * feasible_arm / kMu << " m)\n";
   grid["layout"] = "[i][j]: T[i], alpha_m[j]";
   grid["converged"] = conv;
   grid["friction"] = fric;
   grid["psi_range"] = prange;
   grid["theta_range"] = trange;
   grid["min_normal_force"] = normal;
+  grid["max_yaw_torque"] = yaw;  // N m, the support foot's moment about the vertical
+  grid["yaw_torque_per_normal_force"] = arm;  // m, max |M_z| / R_z
   grid["largest_monodromy_eigenvalue"] = eig;
   grid["feasible"] = feas;
   grid["speed"] = speed;

@@ -174,4 +174,22 @@ Eigen::VectorXd ReducedModel::com_acceleration(double t, const Eigen::VectorXd& 
   return J * qddf + b;
 }
 
+Eigen::VectorXd ReducedModel::angular_momentum_rate(double t, const Eigen::VectorXd& qf,
+                                                    const Eigen::VectorXd& qdf,
+                                                    const Eigen::VectorXd& qddf,
+                                                    Eigen::VectorXd p) const {
+  const int jac = k_.require("angular_momentum_jacobian"),
+            bias = k_.require("angular_momentum_bias");
+  Eigen::VectorXd q, qd;
+  full_state(t, qf, qdf, p, q, qd);
+  const RowMat motion = eval(motion_, q, qd, p);
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(k_.nq());
+  for (size_t i = 0; i < prescribed_.size(); ++i)
+    qdd[prescribed_[i]] = motion(static_cast<Eigen::Index>(i), 2);
+  for (size_t i = 0; i < free_.size(); ++i) qdd[free_[i]] = qddf[static_cast<Eigen::Index>(i)];
+  const RowMat A = eval(jac, q, qd, p);
+  const Eigen::VectorXd b = eval(bias, q, qd, p);
+  return A * qdd + b;
+}
+
 }  // namespace sinew

@@ -52,6 +52,13 @@ class ReducedModel {
   Eigen::VectorXd com_acceleration(double t, const Eigen::VectorXd& qf,
                                    const Eigen::VectorXd& qdf, const Eigen::VectorXd& qddf,
                                    Eigen::VectorXd p) const;
+  // rate of the angular momentum about the world origin (world frame, N m) at qddf, the
+  // prescribed coordinates moving by their program: the moment of the external forces
+  // about the origin. Throws std::runtime_error when the model has no
+  // angular_momentum_jacobian / angular_momentum_bias kernels.
+  Eigen::VectorXd angular_momentum_rate(double t, const Eigen::VectorXd& qf,
+                                        const Eigen::VectorXd& qdf,
+                                        const Eigen::VectorXd& qddf, Eigen::VectorXd p) const;
 
  private:
   using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

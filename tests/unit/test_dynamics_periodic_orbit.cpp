@@ -226,6 +226,42 @@ TEST_F(BipedOrbit, FieldMatchesAcceleration) {
                std::invalid_argument);
 }
 
+// The support foot's moment: angular_momentum_rate against central differences in time of
+// the angular_momentum kernel along a flow, and its tipping components against the balance
+// (no moment at a point foot: L'_O,xy is gravity's moment about the foot, m g (-c_y, c_x))
+TEST_F(BipedOrbit, SupportMomentIsTheRateOfAngularMomentum) {
+  const double T = 0.7, am = 0.3;
+  const ReducedModel& r = biped_->reduced();
+  const int L = r.kernels().require("angular_momentum"), com = r.kernels().require("com");
+  const Eigen::Vector4d x0(0, -0.07, 0.5, 0);
+  auto kernel = [&](int id, double t, const Eigen::VectorXd& x) {
+    Eigen::VectorXd p = biped_->params(T, am, t), q, qd;
+    r.full_state(t, x.head(2), x.tail(2), p, q, qd);
+    Eigen::Vector3d out;
+    r.kernels().eval(id, q.data(), qd.data(), p.data(), out.data());
+    return out;
+  };
+  const double h = 1e-4;
+  for (double t : {0.2, 0.5}) {  // both supports
+    const Flow f = integrate_flow(biped_->half_step(T, am), 0, T, x0, false, {},
+                                  {t - h, t, t + h});
+    ASSERT_TRUE(f.ok) << f.message;
+    const Eigen::VectorXd x = f.samples[1].x;
+    const Eigen::VectorXd p = biped_->params(T, am, t);
+    Eigen::VectorXd qdd;
+    ASSERT_TRUE(r.acceleration(t, x.head(2), x.tail(2), p, qdd));
+    const Eigen::Vector3d rate = r.angular_momentum_rate(t, x.head(2), x.tail(2), qdd, p);
+    const Eigen::Vector3d fd =
+        (kernel(L, t + h, f.samples[2].x) - kernel(L, t - h, f.samples[0].x)) / (2 * h);
+    EXPECT_LT((rate - fd).lpNorm<Eigen::Infinity>(), 1e-5 * rate.norm()) << rate << "\n" << fd;
+    const Eigen::Vector3d c = kernel(com, t, x);
+    const double mg = biped_->total_mass() * biped_->gravity();
+    EXPECT_NEAR(rate[0], -mg * c[1], 1e-8 * mg);
+    EXPECT_NEAR(rate[1], mg * c[0], 1e-8 * mg);
+    EXPECT_GT(std::abs(rate[2]), 1e-3);  // the yaw moment is not zero
+  }
+}
+
 TEST_F(BipedOrbit, HalfStepSymmetryAndUnstableMonodromy) {
   const double T = 0.7, am = 0.3;
   const Eigen::MatrixXd D = vukobratovic::Biped::mirror();
@@ -253,6 +289,8 @@ TEST_F(BipedOrbit, HalfStepSymmetryAndUnstableMonodromy) {
   EXPECT_GT(g.friction, 0.01);
   EXPECT_LT(g.friction, 2);
   EXPECT_NEAR(g.speed, 2 * 0.8 * std::sin(am / 2) / T, 1e-12);
+  EXPECT_GT(g.yaw_torque, 0);
+  EXPECT_GT(g.yaw_arm, 0);
 }
 
 }  // namespace

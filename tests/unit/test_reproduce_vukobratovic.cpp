@@ -34,7 +34,7 @@ TEST(ReproduceVukobratovic, JsonContractOnAReducedGrid) {
   }
   const auto& d = r["operating_diagram"];
   for (const char* k : {"T", "alpha_m", "converged", "friction", "psi_range", "theta_range",
-                        "feasible", "speed"})
+                        "feasible", "speed", "max_yaw_torque", "yaw_torque_per_normal_force"})
     ASSERT_TRUE(d.contains(k)) << k;
   ASSERT_EQ(d["T"].size(), 4u);
   const double theta_max = r["limits"]["theta_max"], psi_max = r["limits"]["psi_max"],
@@ -45,6 +45,10 @@ TEST(ReproduceVukobratovic, JsonContractOnAReducedGrid) {
       const bool c = d["converged"][i][j];
       converged += c;
       EXPECT_EQ(d["friction"][i][j].is_null(), !c);  // never filled in
+      EXPECT_EQ(d["max_yaw_torque"][i][j].is_null(), !c);
+      if (c) {
+        EXPECT_GT(d["max_yaw_torque"][i][j].get<double>(), 0);
+      }
       if (!c) {
         EXPECT_FALSE(d["feasible"][i][j].get<bool>());
         continue;
