@@ -39,7 +39,7 @@ void prod(N_Vector x, N_Vector y, N_Vector z) {
   for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
-void div(N_Vector x, N_Vector y, N_Vector z) {
+void divide(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
   const sunindextype n = len(x);
@@ -53,7 +53,7 @@ void scale(Real c, N_Vector x, N_Vector z) {
   for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
 }
 
-void abs(N_Vector x, N_Vector z) {
+void absolute(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
   const sunindextype n = len(x);
@@ -149,9 +149,9 @@ void use_compiled_serial_ops(N_Vector v) {
   ops->nvlinearsum = linear_sum;
   ops->nvconst = constant;
   ops->nvprod = prod;
-  ops->nvdiv = div;
+  ops->nvdiv = divide;
   ops->nvscale = scale;
-  ops->nvabs = abs;
+  ops->nvabs = absolute;
   ops->nvinv = inv;
   ops->nvaddconst = add_const;
   ops->nvwrmsnorm = wrms_norm;
