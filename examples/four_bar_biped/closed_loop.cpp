@@ -574,11 +574,16 @@ ClosedLoopResult simulate_closed_loop(const BipedKernels& b, const GaitProblem& 
   // closed loop has converged there when it is stable), refined by a Newton step.
   const StepMap map = make_map(plan, w);
   Vec xs = plan.reduce(q, qd);  // the start of the step after the last
-  MapLinearisation L = linearise_map(map, xs, opt.fd_step);
+  double h = opt.fd_step;
+  MapLinearisation L = linearise_map(map, xs, h);
+  for (int retry = 0; retry < 2 && !L.ok; ++retry) {
+    h /= 10;
+    L = linearise_map(map, xs, h);
+  }
   if (L.ok && opt.newton_step && (L.image - xs).lpNorm<Eigen::Infinity>() > 1e-9) {
     const Mat I = Mat::Identity(2 * m, 2 * m);
     const Vec x1 = xs + (I - L.jacobian).fullPivLu().solve(L.image - xs);
-    MapLinearisation L1 = linearise_map(map, x1, opt.fd_step);
+    MapLinearisation L1 = linearise_map(map, x1, h);
     if (L1.ok && (L1.image - x1).lpNorm<Eigen::Infinity>() < (L.image - xs).lpNorm<Eigen::Infinity>()) {
       xs = x1;
       L = L1;
@@ -586,6 +591,7 @@ ClosedLoopResult simulate_closed_loop(const BipedKernels& b, const GaitProblem& 
   }
   res.poincare_ok = L.ok;
   res.poincare_message = L.message;
+  res.fd_step_used = L.ok ? h : 0;
   if (!L.ok) return res;
   res.fixed_point = xs;
   res.fixed_point_residual = (L.image - xs).lpNorm<Eigen::Infinity>();
@@ -657,7 +663,8 @@ nlohmann::json closed_loop_json(const ClosedLoopResult& r) {
                    {"coordinates", r.reduced_coordinates},
                    {"fixed_point", std::vector<double>(r.fixed_point.data(), r.fixed_point.data() + r.fixed_point.size())},
                    {"fixed_point_residual", r.fixed_point_residual},
-                   {"fd_step", r.options.fd_step}};
+                   {"fd_step", r.options.fd_step},
+                   {"fd_step_used", r.fd_step_used}};
   return j;
 }
 

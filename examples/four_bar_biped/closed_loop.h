@@ -33,10 +33,13 @@ namespace sinew::biped {
 struct ClosedLoopOptions {
   int steps = 10;
   // PD gains of every actuated joint (tau = B (u_ff + kp (q_ref - q) + kd (qd_ref - qd))):
-  // with joint-space inertias of 0.3-2 kg m^2 about 55-150 rad/s, kd near critical damping
-  // for 1 kg m^2 (stiff: the joint errors die within a step)
+  // the swing leg's joints (0.3-2 kg m^2) at 55-150 rad/s; the stance ankle carries the whole
+  // walker in the flat foot (about 45 kg at 0.85 m, 30 kg m^2), where kd = 640 gives a
+  // damping ratio of 0.7 (kd = 160 gave 0.18: the errors left by the impacts rang through
+  // the flat foot, and the step-to-step map of the revolute step had an eigenvalue of -3.5;
+  // with 640 its spectral radius is 0.2)
   double kp = 6400;  // N m / rad
-  double kd = 160;   // N m s / rad
+  double kd = 640;   // N m s / rad
   double output_step = 0.005;  // s: samples where the reactions and the CoP are checked
   SimulationOptions simulation;  // BDF with projection, rtol = atol = 1e-10
   // the state at every step start within these of the optimised one (inf-norm over the
@@ -52,7 +55,10 @@ struct ClosedLoopOptions {
   // velocity near 0 makes the physical touchdown time ill-posed). 0: the physical touchdown only.
   double touchdown_gap = 0;
   bool poincare = true;           // linearise the step-to-step map
-  double fd_step = 1e-5;          // central differences, relative to max(1, |x_i|)
+  // central differences, relative to max(1, |x_i|); where a perturbed step fails (a contact
+  // event on a sign boundary of the plan) the map is linearised again with steps 10 and 100
+  // times smaller (ClosedLoopResult::fd_step_used)
+  double fd_step = 1e-6;
   bool newton_step = true;        // one Newton step towards the fixed point before that
   bool trajectories = true;       // keep the samples for the figures
 };
@@ -104,6 +110,7 @@ struct ClosedLoopResult {
   std::vector<std::string> reduced_coordinates;  // names of x
   Eigen::VectorXd fixed_point;                   // x*
   double fixed_point_residual = 0;               // |F(x*) - x*|_inf
+  double fd_step_used = 0;                       // the difference step that succeeded
   Eigen::VectorXcd eigenvalues;                  // largest modulus first
   double spectral_radius = 0;
   // for the figures: time over all steps, leg-1 (front-leg) hip, knee, ankle, simulated

@@ -25,6 +25,34 @@ struct GaitConfig {
   int nodes = 6;
   // Phase durations, s: lower bounds, so that the cubic segments stay well conditioned.
   double min_double_support = 0.04, min_single_support = 0.15;
+
+  // The free foot points between the nodes. With rows at the Gauss nodes alone the optimum's
+  // swing heel touched the ground at two nodes and dipped 1.3-1.9 mm into it between them,
+  // and the simulated heel struck 0.2 s early. So the no-penetration rows are also evaluated
+  // at extra instants, enough that no two checked instants of a phase are more than
+  // clearance_spacing apart in tau = t / (phase duration) (16 per phase with 6 nodes; in the
+  // single support every 26 ms or closer). Each costs one closure of the loops, positions
+  // only. Without a margin the heel then grazes the checked instants and dips 11 um between
+  // them (four-bar), still enough for an early strike.
+  double clearance_spacing = 0.05;
+  // So in the single support the swing foot's heel and toe also stay this high above the
+  // ground (m): 50 times that dip, and far above the closed loop's tracking error (microns).
+  // The margin rises linearly from 0 over clearance_ramp (in tau) from the end where the
+  // point is on the ground by design (toe 2 at its take-off, heel 2 at its impact). In the
+  // double support (0.04 s; the free points are the rolling feet's free ends, near the ground
+  // throughout) the rows keep margin 0.
+  double clearance = 5e-4;
+  double clearance_ramp = 0.1;
+  // The swing heel comes down at least this fast just before its impact (m/s): a transversal
+  // touchdown, so that the simulated touchdown happens where the plan puts it (a height error
+  // of 10 um moves it by 2 ms). Without the row the optimum arrives at 1e-4 m/s, an almost
+  // impulse-free strike that the closed loop misses. The row is costly (C_W +50 % at 0.005
+  // m/s, more above: docs/four_bar_biped.md): at the heel impact the stance foot, flat until
+  // then, rolls onto its toe, and the toe's impulse must lie in the friction cone; through the
+  // light foot and the torque-free ankle it would act along the line from the toe to the
+  // ankle, 65 degrees from the vertical, outside the cone (mu = 0.7), so the optimum must
+  // strike with no impulse at the stance toe at all.
+  double touchdown_speed = 0.005;
 };
 
 }  // namespace sinew::biped

@@ -142,6 +142,13 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
   }
   const Impact im2 = impact(b_, impact2_held_, Se);
   {
+    // a transversal touchdown (gait_config.h): heel 2 comes down at least touchdown_speed
+    Vec g;
+    const double vy = vertical_velocity(Se, Se.qd, Se.Jqd, l2.heel, g);
+    in.add("heel 2 comes down at least touchdown_speed at the heel impact",
+           vy + cfg_.touchdown_speed, g);
+  }
+  {
     const int nl = b_.nloop();
     const double s = 1 / (b_.total_mass() * 1.0);  // N s per (kg m/s)
     for (int f = 0; f < 2; ++f) {  // heel 2, toe 1
@@ -267,22 +274,50 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
     Vec guess = ph == 0 ? Vec(guess_ds_) : Vec(guess_ss_);
     for (size_t i = 0; i < pc.dependent.size(); ++i) guess[static_cast<Eigen::Index>(i)] = A.q[pc.dependent[i]];
     const char* pname = ph == 0 ? "double support" : "flat foot";
-    double acc = 0;
-    for (Eigen::Index k = 0; k < tau.size(); ++k) {
+    // the phase's state at tau (the independents on their cubics, the rest by the closure,
+    // continued from `guess`); with rates false the positions only
+    auto at_tau = [&](double t, bool rates) {
       State X = empty_state(n);
       for (int c : pc.independent) {
-        const Hermite hm = hermite(tau[k], A.q[c], Aqd[c], Bst.q[c], Bst.qd[c], h);
-        X.q[c] = hm.q;
-        X.qd[c] = hm.qd;
-        X.qdd[c] = hm.qdd;
+        const Hermite hm = hermite(t, A.q[c], Aqd[c], Bst.q[c], Bst.qd[c], h);
         Mat src(5, nP);
         src << A.Jq.row(c), AJqd.row(c), Bst.Jq.row(c), Bst.Jqd.row(c), dh.transpose();
+        X.q[c] = hm.q;
         X.Jq.row(c) = hm.d.row(0) * src;
+        if (!rates) continue;
+        X.qd[c] = hm.qd;
+        X.qdd[c] = hm.qdd;
         X.Jqd.row(c) = hm.d.row(1) * src;
         X.Jqdd.row(c) = hm.d.row(2) * src;
       }
-      complete_state(b_, pc, target, Jtarget, guess, X, true);
+      complete_state(b_, pc, target, Jtarget, guess, X, rates);
       for (size_t i = 0; i < pc.dependent.size(); ++i) guess[static_cast<Eigen::Index>(i)] = X.q[pc.dependent[i]];
+      return X;
+    };
+    // the free foot points of the phase, each with the end (tau 0 or 1) where it is on the
+    // ground by design, and its clearance margin at tau (gait_config.h: single support only)
+    struct FreePoint {
+      int contact;
+      std::string who;
+      double ground_tau;
+    };
+    const std::vector<FreePoint> free =
+        ph == 0 ? std::vector<FreePoint>{{l1.toe, "toe 1", 1.0}, {l2.heel, "heel 2", 0.0}}
+                : std::vector<FreePoint>{{l2.heel, "heel 2", 1.0}, {l2.toe, "toe 2", 0.0}};
+    auto margin = [&](const FreePoint& f, double t) {
+      if (ph == 0) return 0.0;
+      return cfg_.clearance * std::min(1.0, std::abs(t - f.ground_tau) / cfg_.clearance_ramp);
+    };
+    auto clear_of_ground = [&](const State& X, const FreePoint& f, double t,
+                               const std::string& at) {
+      double y;
+      Vec gy;
+      contact_row(X, f.contact, 1, y, gy);
+      in.add(f.who + " not below the ground" + at, margin(f, t) - y, -gy);
+    };
+    double acc = 0;
+    for (Eigen::Index k = 0; k < tau.size(); ++k) {
+      const State X = at_tau(tau[k], true);
       // the phase's last node is its end state, which the impact took: on another branch of
       // the closure (the flat foot's end is solved from a fixed start), the step is
       // inconsistent and not evaluated
@@ -325,10 +360,8 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
         foot({0}, {1, 2}, "foot 1");
       }
       // free points above the ground
-      const std::vector<std::pair<int, std::string>> free =
-          ph == 0 ? std::vector<std::pair<int, std::string>>{{l1.toe, "toe 1"}, {l2.heel, "heel 2"}}
-                  : std::vector<std::pair<int, std::string>>{{l2.heel, "heel 2"}, {l2.toe, "toe 2"}};
-      for (const auto& [c, who] : free) {
+      for (const FreePoint& f : free) {
+        const int c = f.contact;
         // where the equalities already put the point on the ground, the row would be a
         // combination of them (toe 1 at the end of the double support, and again at the start
         // of the flat foot through the flat foot's closure; heel 2 at the heel impact, and at
@@ -340,10 +373,7 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
                                (ph == 1 && k == 0 && c == l2.toe) ||
                                (ph == 1 && k == tau.size() - 1 && c == l2.heel);
         if (on_ground) continue;
-        double y;
-        Vec gy;
-        contact_row(X, c, 1, y, gy);
-        in.add(who + " not below the ground" + at, -y, -gy);
+        clear_of_ground(X, f, tau[k], at);
       }
       // joint stops
       auto stop = [&](const std::string& who, double val, const Vec& g, double lo, double hi) {
@@ -399,6 +429,19 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
         }
         gs.zmp = num / den;
         ev.samples.push_back(gs);
+      }
+      // the free points at check instants between this node and the next (positions only):
+      // no two checked instants more than clearance_spacing apart
+      if (k + 1 < tau.size()) {
+        const double gap = tau[k + 1] - tau[k];
+        const int pieces = static_cast<int>(std::ceil(gap / cfg_.clearance_spacing - 1e-9));
+        for (int j = 1; j < pieces; ++j) {
+          const double tc = tau[k] + gap * j / pieces;
+          const State C = at_tau(tc, false);
+          const std::string atc = std::string(" (") + pname + ", between the nodes, tau " +
+                                  std::to_string(tc) + ")";
+          for (const FreePoint& f : free) clear_of_ground(C, f, tc, atc);
+        }
       }
     }
     ev.phase_criterion[ph] = acc / d;

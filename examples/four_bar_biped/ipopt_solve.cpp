@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <sstream>
 
 namespace sinew::biped {
@@ -166,6 +167,27 @@ class GaitTnlp : public Ipopt::TNLP {
     out_.objective = obj;
     double viol = 0;
     for (Index j = 0; j < m; ++j) viol = std::max(viol, j < p_.n_eq ? std::abs(g[j]) : g[j]);
+    // the violation of the x returned, rows and bounds, evaluated again: IPOPT's g is of its
+    // own last iterate (with honor_original_bounds off below they coincide; an x moved onto
+    // its bounds afterwards violated a torque row by 3e-6 where g said 1e-8)
+    const bool again = guard([&] {
+      Eigen::VectorXd c;
+      if (p_.n_eq) {
+        c.resize(p_.n_eq);
+        p_.equality(out_.x, c, nullptr);
+        viol = std::max(viol, c.cwiseAbs().maxCoeff());
+      }
+      if (p_.n_ineq) {
+        c.resize(p_.n_ineq);
+        p_.inequality(out_.x, c, nullptr);
+        viol = std::max(viol, c.maxCoeff());
+      }
+    });
+    if (!again) viol = std::numeric_limits<double>::infinity();
+    for (Index i = 0; i < n; ++i) {
+      if (p_.lower.size()) viol = std::max(viol, p_.lower[i] - x[i]);
+      if (p_.upper.size()) viol = std::max(viol, x[i] - p_.upper[i]);
+    }
     out_.constraint_violation = std::max(viol, 0.0);
     status_ = status;
   }
@@ -216,13 +238,22 @@ IpoptResult solve_ipopt(const NlpProblem& problem, const Eigen::VectorXd& x0,
   app->Options()->SetStringValue("hessian_approximation",
                                  opt.hessian == IpoptHessian::Differences ? "exact"
                                                                           : "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("mu_strategy", opt.warm_start ? "monotone" : "adaptive");
+  if (opt.warm_start) {
+    app->Options()->SetNumericValue("mu_init", 1e-6);
+    for (const char* o : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"})
+      app->Options()->SetNumericValue(o, 1e-8);
+  }
   app->Options()->SetNumericValue("tol", opt.tol);
   app->Options()->SetNumericValue("constr_viol_tol", opt.constraint_tol);
   app->Options()->SetIntegerValue("max_iter", opt.max_iterations);
   app->Options()->SetNumericValue("acceptable_tol", 1e-4);
   app->Options()->SetIntegerValue("acceptable_iter", 10);
   app->Options()->SetNumericValue("acceptable_constr_viol_tol", opt.constraint_tol);
+  // return IPOPT's iterate as it is (within bound_relax_factor, 1e-8 relative, of the variable
+  // bounds), not moved onto the bounds afterwards: at a bound where a row is steep in that
+  // variable (the double support's duration at its minimum) the move violates the row
+  app->Options()->SetStringValue("honor_original_bounds", "no");
   Ipopt::ApplicationReturnStatus st = app->Initialize();
   if (st == Ipopt::Solve_Succeeded) st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();

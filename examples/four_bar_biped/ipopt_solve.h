@@ -29,6 +29,11 @@ struct IpoptOptions {
   IpoptHessian hessian = IpoptHessian::Differences;
   double hessian_step = 1e-6;     // relative step of the differences: h_i = step max(1, |x_i|)
   int print_level = 0;            // IPOPT's print_level (5: the iteration log, on stdout)
+  // From a converged step: IPOPT's barrier parameter starts small and falls monotonically
+  // (mu_init 1e-6), and the start is pushed off its active bounds and rows by 1e-8 only
+  // (bound_push, bound_frac and their slack_ variants; IPOPT's defaults 1e-2), so the first
+  // iterations stay near the step instead of moving into the interior and back.
+  bool warm_start = false;
 };
 
 struct IpoptResult {

@@ -270,22 +270,25 @@ int reproduce_four_bar_biped(const ReproduceOptions& opt) {
     }
     k["sensitivity_2_2"] = sens;
     // the independent check (closed_loop.h): the stored 2.2 km/h step in closed loop, with the
-    // physical touchdown of the swing heel, then with the touchdown imposed at the planned end
+    // physical touchdown of the swing heel (the figures), then for comparison with the
+    // touchdown imposed at the planned end
     {
       GaitConfig cfg;
       cfg.speed = 2.2 / 3.6;
       const GaitProblem prob(b, cfg);
       biped::ClosedLoopOptions co;
       if (quick) co.steps = 1, co.poincare = false;
-      const biped::ClosedLoopResult physical =
-          biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee);
-      co.touchdown_gap = 1e-3;
       loops.push_back(biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee));
+      const biped::ClosedLoopResult& physical = loops.back();
+      co.touchdown_gap = 1e-3;
+      const biped::ClosedLoopResult imposed =
+          biped::simulate_closed_loop(b, prob, biped::stored_step(knee), co, knee);
       k["closed_loop"] = biped::closed_loop_json(physical);
-      k["closed_loop"]["imposed_touchdown"] = biped::closed_loop_json(loops.back());
+      k["closed_loop"]["imposed_touchdown"] = biped::closed_loop_json(imposed);
       std::cerr << knee << " stored 2.2 km/h step in closed loop: " << physical.message
-                << "; touchdown imposed within 1 mm: " << loops.back().message
-                << ", spectral radius " << loops.back().spectral_radius << "\n";
+                << ", spectral radius " << physical.spectral_radius
+                << "; touchdown imposed within 1 mm: " << imposed.message << ", spectral radius "
+                << imposed.spectral_radius << "\n";
     }
     result[knee] = k;
     if (!opt.out.empty()) {

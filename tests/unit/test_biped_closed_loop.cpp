@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "examples/four_bar_biped/closed_loop.h"
+#include "examples/four_bar_biped/stored_steps.h"
 #include "runtime/gait/walking.h"
 
 namespace sinew::biped {
@@ -80,8 +81,40 @@ TEST(BipedClosedLoop, OneStepEndsWithThePlannedImpacts) {
   EXPECT_TRUE(s.heel_outcome_planned || s.heel_outcome_marginal) << s.heel_outcome;
   EXPECT_LT(s.heel_touchdown_gap, 1e-4);
   EXPECT_EQ(s.unplanned_events, 0) << s.message;
-  // on the plan the feedback does almost nothing
-  EXPECT_LT(s.max_feedback_torque, 1.0);
+  // on the plan the feedback does almost nothing (1.2 N m with kd = 640; the optimised
+  // torques reach 150 N m)
+  EXPECT_LT(s.max_feedback_torque, 2.0);
+}
+
+// The stored revolute step (examples/four_bar_biped/stored_steps.cpp), whose swing heel clears
+// the ground between the optimiser's nodes and comes down at 5 mm/s: one closed-loop step with
+// the physical touchdown (none imposed) strikes where and when the plan does.
+TEST(BipedClosedLoop, StoredStepTouchesDownWherePlanned) {
+  const BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
+  const GaitProblem prob(b, config());
+  ClosedLoopOptions o;
+  o.steps = 1;
+  o.poincare = false;
+  o.trajectories = false;
+  const ClosedLoopResult r = simulate_closed_loop(b, prob, stored_step("revolute"), o, "revolute");
+  ASSERT_EQ(r.steps.size(), 1u) << r.message;
+  const ClosedLoopStep& s = r.steps[0];
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(s.unplanned_events, 0) << s.message;
+  EXPECT_LT(std::abs(s.toe_impact_time_error), 1e-5);
+  EXPECT_LT(std::abs(s.heel_impact_time_error), 1e-5);
+  EXPECT_LT(std::abs(s.toe_position_error), 1e-6);
+  EXPECT_LT(std::abs(s.step_length_error), 1e-6);
+  EXPECT_TRUE(s.toe_outcome_planned) << s.toe_outcome;
+  // the stance toe's impulse at the heel impact sits at 0 (docs/four_bar_biped.md): the
+  // planned outcome within the impact tolerances
+  EXPECT_TRUE(s.heel_outcome_planned || s.heel_outcome_marginal) << s.heel_outcome;
+  EXPECT_EQ(s.zmp_violation, 0.0);
+  EXPECT_LT(s.friction_violation, 1e-4);
+  EXPECT_EQ(s.normal_violation, 0.0);
+  // the plan's free foot points between the nodes, sampled finely: above the ground
+  for (const ClosedLoopResult::Clearance& c : r.plan_clearance)
+    EXPECT_GT(c.height, 0.0) << c.point << " in the " << c.phase;
 }
 
 // a result written by hand: every field of the JSON must carry its own number

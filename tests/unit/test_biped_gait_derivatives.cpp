@@ -1,10 +1,13 @@
 // The gait optimisation's derivatives (examples/four_bar_biped/): the criterion's gradient
-// and the Jacobians of the equality and inequality constraints, carried through the kernels
-// by the chain rule, against central differences of the whole problem at random P around the
-// heuristic start; and the Hermite segments against their defining conditions.
+// and the Jacobians of the equality and inequality constraints (among them the swing foot's
+// clearance between the nodes and the touchdown velocity of the swing heel), carried through
+// the kernels by the chain rule, against central differences of the whole problem at random
+// P around the stored steps; and the Hermite segments against their defining conditions.
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <vector>
 
 #include "examples/four_bar_biped/biped_kernels.h"
 #include "examples/four_bar_biped/gait_problem.h"
@@ -93,6 +96,27 @@ void check_derivatives(const std::string& spec) {
     EXPECT_LE(err, 1e-5 * (1 + fd_in.cwiseAbs().maxCoeff()))
         << spec << ": inequality row " << r << " column " << c << " exact " << e.Jin(r, c)
         << " fd " << fd_in(r, c);
+    // the rows of the swing foot between the nodes (positions only, through the closure) and
+    // of the touchdown velocity are there, move with P, and have their own derivatives right
+    const std::vector<std::string> names = prob.evaluate(P, false, true).in_names;
+    ASSERT_EQ(names.size(), static_cast<size_t>(e.in.size()));
+    int between = 0, touchdown = 0;
+    for (size_t i = 0; i < names.size(); ++i) {
+      const bool is_between = names[i].find("between the nodes") != std::string::npos;
+      const bool is_touchdown = names[i].find("comes down") != std::string::npos;
+      if (!is_between && !is_touchdown) continue;
+      between += is_between;
+      touchdown += is_touchdown;
+      const Eigen::Index ri = static_cast<Eigen::Index>(i);
+      EXPECT_GT(fd_in.row(ri).cwiseAbs().maxCoeff(), 1e-3) << names[i];
+      EXPECT_LE((e.Jin.row(ri) - fd_in.row(ri)).cwiseAbs().maxCoeff(),
+                1e-6 * (1 + fd_in.row(ri).cwiseAbs().maxCoeff()))
+          << spec << ": " << names[i];
+    }
+    // 3 nodes: gaps of 0.11, 0.39, 0.39, 0.11 in tau, 2 + 7 + 7 + 2 check instants per phase
+    // (spacing 0.05), two free points each, in both phases
+    EXPECT_EQ(between, 2 * 2 * 18) << spec;
+    EXPECT_EQ(touchdown, 1) << spec;
   }
 }
 

@@ -55,24 +55,25 @@ TEST(BipedGaitReproduce, JsonContract) {
   }
 }
 
-// The stored steps are converged local optima: a short solve from the stored revolute step
-// reaches IPOPT's Solve_Succeeded (45 iterations: the interior point method leaves the
-// optimum for the interior first, then comes back) at the stored 422.53 N^2 m s (within 2 %;
-// IPOPT is deterministic, the tolerance allows other floating-point roundings), feasible to
-// 1e-6.
+// The stored steps are converged local optima: a short solve from the stored revolute step,
+// warm-started (IpoptOptions::warm_start: 11 iterations, where the default start's push into
+// the interior takes 70), reaches IPOPT's Solve_Succeeded at the stored 631.19 N^2 m s (within
+// 2 %; IPOPT is deterministic, the tolerance allows other floating-point roundings), feasible
+// to 1e-6 (rows and bounds, at the x returned).
 TEST(BipedGaitReproduce, SolveFromStoredStepSucceeds) {
   const biped::BipedKernels b(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
   const biped::GaitProblem prob(b, biped::GaitConfig{});
   const Eigen::VectorXd P = biped::stored_step("revolute");
   ASSERT_EQ(P.size(), biped::Layout::size);
-  EXPECT_NEAR(prob.evaluate(P, false).criterion, 422.53, 0.01);
+  EXPECT_NEAR(prob.evaluate(P, false).criterion, 631.19, 0.01);
   biped::IpoptOptions o;
-  o.max_iterations = 60;
+  o.max_iterations = 30;
+  o.warm_start = true;
   const biped::IpoptResult r = biped::solve_ipopt(prob.nlp(), P, o);
   EXPECT_TRUE(r.success) << r.status;
   EXPECT_NE(r.status.find("Solve_Succeeded"), std::string::npos) << r.status;
   EXPECT_LE(r.constraint_violation, 1e-6) << r.status;
-  EXPECT_NEAR(prob.evaluate(r.x, false).criterion, 422.53, 0.02 * 422.53) << r.status;
+  EXPECT_NEAR(prob.evaluate(r.x, false).criterion, 631.19, 0.02 * 631.19) << r.status;
 }
 
 }  // namespace
