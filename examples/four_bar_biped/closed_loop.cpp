@@ -727,9 +727,11 @@ nlohmann::json closed_loop_figures(const std::vector<ClosedLoopResult>& results)
     }
     eig.push_back(series(er, ei,
                          r.knee + " knee: " +
-                             (er.empty() ? std::string("no periodic orbit (fails in step ") +
-                                               std::to_string(r.steps_completed + 1) + ")"
-                                         : "spectral radius " + fmt(r.spectral_radius)),
+                             (!er.empty() ? "spectral radius " + fmt(r.spectral_radius)
+                              : r.steps_completed < r.options.steps
+                                  ? std::string("no periodic orbit (fails in step ") +
+                                        std::to_string(r.steps_completed + 1) + ")"
+                                  : std::string("not linearised (a perturbed step fails)")),
                          "points", color));
   }
   bool any = false;

@@ -9,8 +9,10 @@
 //     rows imply a positive normal force), for the flat foot also both normal forces >= 0
 //     (the ZMP inside the foot, eqs 11 and 37), impulses in the cone (eq 36; at the flat
 //     foot's toe impact both normal impulses >= 0, eq 17), the
-//     take-off velocity of the leaving point upward, no penetration of the free foot points,
-//     joint stops and the torque-velocity template (gait_config.h). Rows that would be
+//     take-off velocity of the leaving point upward, no penetration of the free foot points
+//     (also between the nodes, with a clearance margin in the single support), the swing
+//     heel coming down at touchdown, joint stops and the torque-velocity template
+//     (gait_config.h). Rows that would be
 //     combinations of others are left out (docs/four_bar_biped.md): they break the
 //     constraint qualification of the interior point method.
 #pragma once
