@@ -31,9 +31,9 @@ struct GaitConfig {
   // and the simulated heel struck 0.2 s early. So the no-penetration rows are also evaluated
   // at extra instants, enough that no two checked instants of a phase are more than
   // clearance_spacing apart in tau = t / (phase duration) (16 per phase with 6 nodes; in the
-  // single support every 26 ms or closer). Each costs one closure of the loops, positions
-  // only. Without a margin the heel then grazes the checked instants and dips 11 um between
-  // them (four-bar), still enough for an early strike.
+  // single support of the stored steps every 29 ms or closer). Each costs one closure of the
+  // loops, positions only. Without a margin the heel then grazes the checked instants and
+  // dips 11 um between them (four-bar), still enough for an early strike.
   double clearance_spacing = 0.05;
   // So in the single support the swing foot's heel and toe also stay this high above the
   // ground (m): 50 times that dip, and far above the closed loop's tracking error (microns).
