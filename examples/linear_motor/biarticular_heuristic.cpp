@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,7 +50,8 @@ double eq21_on_branch(double dA, double dB, double q_peak, int branch, double qm
   return std::clamp(eq21_qab(dA, dB, q_peak, branch), lo, hi);
 }
 
-// the sec 4.3 mono-articular design on the branch that needs the smaller force for tau
+// the sec 4.3 mono-articular design on the branch that needs the smaller force for tau; NaN
+// where neither branch keeps the motor off its singularity over D
 double mono_design(const std::vector<DesignSample>& d, int joint, const std::vector<double>& tau,
                    double dB, double q_peak, double qmin, double qmax) {
   double best = std::numeric_limits<double>::infinity(), qab_best = std::nan("");
@@ -62,11 +62,7 @@ double mono_design(const std::vector<DesignSample>& d, int joint, const std::vec
         d, tau, [&](const Eigen::Vector3d& q) { return mono_lever(kRadius, dB, qab + q[joint]); });
     if (f < best) best = f, qab_best = qab;
   }
-  if (!std::isfinite(best))
-    throw std::runtime_error(
-        "bi-articular heuristic: eq 21 leaves a mono-articular motor no "
-        "singularity-free branch");
-  return qab_best;
+  return std::isfinite(best) ? qab_best : std::nan("");
 }
 
 }  // namespace
@@ -97,8 +93,12 @@ BiarticularHeuristic biarticular_heuristic(const LegDesigner& designer) {
     });
     if (f < h.knee_force) h.knee_force = f, h.qB = qB;
   }
-  if (!std::isfinite(h.knee_force))
-    throw std::runtime_error("bi-articular heuristic: no q_B keeps M_ak off its singularity");
+  if (!std::isfinite(h.knee_force)) {
+    h.failure =
+        "step 1: no q_B keeps M_ak's knee lever arm off its singularity over D (the knee's "
+        "range is 180 deg or more)";
+    return h;
+  }
   h.sign_knee = std::sin(qmin[1] + h.qB) > 0 ? 1 : -1;
 
   // step 2: the extreme ratios +-r_A/r_B = +-1 (Fig. 14); the one with the smaller maximum
@@ -123,9 +123,17 @@ BiarticularHeuristic biarticular_heuristic(const LegDesigner& designer) {
   }
   h.dBa = 0.11;  // the paper's choice (sec 5.3: a small range and an off-centre peak)
   h.qABa = mono_design(d, 0, gam, h.dBa, h.qa_peak_am, qmin[0], qmax[0]);
+  if (std::isnan(h.qABa)) {
+    h.failure = "step 3: eq 21 leaves M_a no singularity-free branch over D";
+    return h;
+  }
   // the hip as in sec 4.3: d_Bh = 0.13 m
   h.dBh = 0.13;
   h.qABh = mono_design(d, 2, gh, h.dBh, h.qh_peak, qmin[2], qmax[2]);
+  if (std::isnan(h.qABh)) {
+    h.failure = "step 3: eq 21 leaves M_h no singularity-free branch over D";
+    return h;
+  }
   h.hip_lever_at_peak = std::abs(mono_lever(kRadius, h.dBh, h.qABh + h.qh_peak));
 
   h.p = designer.defaults();
@@ -145,6 +153,7 @@ BiarticularHeuristic biarticular_heuristic(const LegDesigner& designer) {
 }
 
 nlohmann::json biarticular_heuristic_json(const BiarticularHeuristic& h) {
+  if (!h.failure.empty()) return {{"architecture", 3}, {"failure", h.failure}};
   // the paper's Table 3, heuristic rows: C1 N, C2 1e5 N^2 s
   struct Row {
     const char* motor;

@@ -16,6 +16,8 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 #include "examples/linear_motor/design.h"
 
 namespace sinew::linear_motor {
@@ -36,13 +38,16 @@ struct BiarticularHeuristic {
   double qh_peak = 0, hip_lever_at_peak = 0;  // q_h at the hip's largest |torque|, |J_hh| there
   Eigen::VectorXd p;                          // kernel parameters of the design
   DesignResult result;  // architecture 3 at p, on the designer's samples (all of D)
+  // empty, or which step found no singularity-free choice (then the fields after it are unset)
+  std::string failure;
 };
 
-// Runs the three steps on designer's samples (all of D). Throws std::runtime_error if a step
-// finds no singularity-free choice.
+// Runs the three steps on designer's samples (all of D); a step that finds no
+// singularity-free choice ends it with `failure` set (never throws for that).
 BiarticularHeuristic biarticular_heuristic(const LegDesigner& designer);
 
-// The JSON key heuristic.table3: the design, its per-motor C1 and C2 and the paper's values.
+// The JSON key heuristic.table3: the design, its per-motor C1 and C2 and the paper's values
+// (only {"architecture", "failure"} after a failure).
 nlohmann::json biarticular_heuristic_json(const BiarticularHeuristic& h);
 
 // Figs 5 (|J_jj| against q_AB + q for d_A = 0.1 m and several d_B: closed form, eqs 16-17),

@@ -398,8 +398,30 @@ double LegDesigner::max_force(const Architecture& arch, const Eigen::VectorXd& p
   return c1;
 }
 
+double LegDesigner::cost(const Architecture& arch, const Eigen::VectorXd& p, double limit) const {
+  double c1 = 0, c2 = 0;
+  for (const DesignSample& s : samples_) {
+    const Eigen::Vector3d f = sample_forces(arch, p, s);
+    if (!f.allFinite()) return std::numeric_limits<double>::infinity();
+    c1 = std::max(c1, f.cwiseAbs().maxCoeff());
+    if (opt_.mu * c1 > limit) return opt_.mu * c1;
+    c2 += s.weight * f.squaredNorm();
+  }
+  return opt_.mu * c1 + c2;
+}
+
 DesignResult LegDesigner::optimise(const Architecture& arch,
                                    const std::vector<Eigen::VectorXd>& extra) const {
+  return run(arch, extra, false);
+}
+
+DesignResult LegDesigner::refine(const Architecture& arch,
+                                 const std::vector<Eigen::VectorXd>& starts) const {
+  return run(arch, starts, true);
+}
+
+DesignResult LegDesigner::run(const Architecture& arch, const std::vector<Eigen::VectorXd>& extra,
+                              bool extra_only) const {
   DesignResult best;
   best.arch = arch;
   best.lower_bound = lower_bound(arch);
@@ -467,7 +489,8 @@ DesignResult LegDesigner::optimise(const Architecture& arch,
       if (!is_mono(arch.motors[b.pr.var_motor[v]]) && k_.p_names()[b.pr.var_param[v]][0] == 'q')
         angle_vars.push_back(v);
     std::vector<std::pair<double, Eigen::VectorXd>> candidates;
-    if (angle_vars.empty()) {
+    if (extra_only) {
+    } else if (angle_vars.empty()) {
       candidates.push_back({0.0, b.x_start});
     } else {
       // a full 8-point grid per angle for one bi-articular motor; for two, 512 points drawn
@@ -506,7 +529,7 @@ DesignResult LegDesigner::optimise(const Architecture& arch,
   // Phase 2, only where phase 1 stayed far above the lower bound: a global screen. Points
   // drawn uniformly (fixed seed) from the boxes of all branches, ranked by C1 (early exit
   // once a point is worse than the ones kept), the best few each a start.
-  if (!best.motors.empty() && opt_.screen_points > 0 && opt_.screen_starts > 0 &&
+  if (!extra_only && !best.motors.empty() && opt_.screen_points > 0 && opt_.screen_starts > 0 &&
       best.c1 > best.lower_bound * (1 + opt_.screen_gap)) {
     struct Point {
       double c1;
@@ -534,7 +557,9 @@ DesignResult LegDesigner::optimise(const Architecture& arch,
     }
     for (Point& p : kept) local(*branches[p.branch], p.x);
   }
-  if (best.motors.empty()) best.message = "no singularity-free start for this architecture";
+  if (best.motors.empty())
+    best.message = extra_only ? "no start inside a singularity-free box of this architecture"
+                              : "no singularity-free start for this architecture";
   return best;
 }
 

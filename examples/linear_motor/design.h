@@ -98,6 +98,14 @@ class LegDesigner {
   // holds it
   DesignResult optimise(const Architecture& arch,
                         const std::vector<Eigen::VectorXd>& extra = {}) const;
+  // SLSQP from the given starts only (no grid, no screen): each start in every branch whose
+  // box holds it; the best result by mu C1 + C2 (the polish step of the global searches,
+  // examples/linear_motor/certificate.h)
+  DesignResult refine(const Architecture& arch, const std::vector<Eigen::VectorXd>& starts) const;
+  // mu C1 + C2 at kernel parameters p on this designer's samples; stops early (returning a
+  // value > limit) once mu C1 alone exceeds limit; infinite where a force is not finite
+  double cost(const Architecture& arch, const Eigen::VectorXd& p,
+              double limit = std::numeric_limits<double>::infinity()) const;
   // Forces of every motor of arch at every sample, for the kernel parameters p (N x 3).
   Eigen::MatrixXd forces(const Architecture& arch, const Eigen::VectorXd& p) const;
   // An architecture's criteria at kernel parameters p, on this designer's samples.
@@ -137,6 +145,8 @@ class LegDesigner {
   double max_force(const Architecture& arch, const Eigen::VectorXd& p,
                    double limit = std::numeric_limits<double>::infinity()) const;
   Eigen::VectorXd heuristic(const Architecture& arch, const std::vector<int>& branch) const;
+  DesignResult run(const Architecture& arch, const std::vector<Eigen::VectorXd>& extra,
+                   bool extra_only) const;
   void evaluate_motors(const Architecture& arch, const Eigen::VectorXd& p, MotorDesign* out) const;
 
   const KernelModel& k_;

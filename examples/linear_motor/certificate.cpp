@@ -1,0 +1,669 @@
+#include "examples/linear_motor/certificate.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <random>
+
+#include "runtime/parallel_for.h"
+
+namespace sinew::linear_motor {
+namespace {
+
+constexpr double kPi = M_PI;
+// specs/human_leg_motors.yaml (checked against the generated lever arms in
+// tests/unit/test_linear_motor_certificate.cpp)
+constexpr double kCalf = 0.426, kThigh = 0.424;
+
+// One attachment point: joint centre `origin` (0 ankle, 1 knee, 2 hip) plus d (cos, sin) of
+// the angle theta_body + offset + sign * x[angle] (sign 0: no angle variable).
+struct End {
+  int origin, body;
+  double offset;
+  int sign, d, angle;
+};
+struct MotorGeometry {
+  End a, b;
+};
+// the motors of specs/human_leg_motors.yaml; bodies 0 ground, 1 calf, 2 thigh, 3 trunk
+const MotorGeometry kGeometry[kMotorTypes] = {
+    {{0, 0, kPi / 2, -1, 0, 1}, {0, 1, kPi / 2, 0, 2, -1}},   // Ma
+    {{0, 0, -kPi / 2, 1, 0, 1}, {1, 2, kPi / 2, 1, 2, 3}},    // Mak
+    {{1, 1, kPi / 2, -1, 0, 1}, {1, 2, kPi / 2, 0, 2, -1}},   // Mk
+    {{1, 1, -kPi / 2, 1, 0, 1}, {2, 3, kPi / 2, 1, 2, 3}},    // Mkh
+    {{2, 2, kPi / 2, -1, 0, 1}, {2, 3, kPi / 2, 0, 2, -1}}};  // Mh
+
+struct Pose {
+  Eigen::Vector2d joint[3];
+  double theta[4];
+};
+Pose pose(const Eigen::Vector3d& q) {
+  Pose p;
+  p.theta[0] = 0;
+  p.theta[1] = q[0];
+  p.theta[2] = q[0] + q[1];
+  p.theta[3] = q[0] + q[1] + q[2];
+  p.joint[0] = Eigen::Vector2d(0, 0);  // only differences matter
+  p.joint[1] = p.joint[0] + kCalf * Eigen::Vector2d(-std::sin(p.theta[1]), std::cos(p.theta[1]));
+  p.joint[2] = p.joint[1] + kThigh * Eigen::Vector2d(-std::sin(p.theta[2]), std::cos(p.theta[2]));
+  return p;
+}
+
+struct Iv {
+  double lo, hi;
+};
+Iv operator+(Iv a, Iv b) { return {a.lo + b.lo, a.hi + b.hi}; }
+Iv operator-(Iv a) { return {-a.hi, -a.lo}; }
+Iv operator*(Iv a, Iv b) {
+  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+Iv operator+(double c, Iv a) { return {c + a.lo, c + a.hi}; }
+double max_abs(Iv a) { return std::max(std::abs(a.lo), std::abs(a.hi)); }
+double min_sq(Iv a) { return a.lo > 0 ? a.lo * a.lo : a.hi < 0 ? a.hi * a.hi : 0; }
+double max_sq(Iv a) { return std::max(a.lo * a.lo, a.hi * a.hi); }
+// the exact range of cos over [a, b]
+Iv cos_iv(Iv x) {
+  if (x.hi - x.lo >= 2 * kPi) return {-1, 1};
+  const double ca = std::cos(x.lo), cb = std::cos(x.hi);
+  Iv r{std::min(ca, cb), std::max(ca, cb)};
+  if (2 * kPi * std::ceil(x.lo / (2 * kPi)) <= x.hi) r.hi = 1;
+  if (kPi + 2 * kPi * std::ceil((x.lo - kPi) / (2 * kPi)) <= x.hi) r.lo = -1;
+  return r;
+}
+Iv sin_iv(Iv x) { return cos_iv({x.lo - kPi / 2, x.hi - kPi / 2}); }
+
+// the end point relative to joint j, as intervals over the box
+void end_iv(const End& e, const Pose& p, int j, const double* lo, const double* hi, Iv* x,
+            Iv* y, double* reach) {
+  const Eigen::Vector2d c = p.joint[e.origin] - p.joint[j];
+  const double base = p.theta[e.body] + e.offset;
+  Iv phi{base, base};
+  if (e.sign > 0) phi = {base + lo[e.angle], base + hi[e.angle]};
+  if (e.sign < 0) phi = {base - hi[e.angle], base - lo[e.angle]};
+  const Iv d{lo[e.d], hi[e.d]};
+  *x = c.x() + d * cos_iv(phi);
+  *y = c.y() + d * sin_iv(phi);
+  *reach = c.norm() + hi[e.d];
+}
+
+Eigen::Vector2d end_point(const End& e, const Pose& p, int j, const double* x) {
+  const double phi = p.theta[e.body] + e.offset + (e.sign ? e.sign * x[e.angle] : 0.0);
+  return p.joint[e.origin] - p.joint[j] + x[e.d] * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+}
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+double lever_arm(int motor, int joint, const Eigen::Vector3d& q, const double* x) {
+  const MotorGeometry& g = kGeometry[motor];
+  const Pose p = pose(q);
+  const Eigen::Vector2d a = end_point(g.a, p, joint, x), b = end_point(g.b, p, joint, x);
+  const double len = (b - a).norm();
+  return len > 0 ? std::abs(cross(b, -a)) / len : 0.0;
+}
+
+double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const double* lo,
+                       const double* hi) {
+  const MotorGeometry& g = kGeometry[motor];
+  const Pose p = pose(q);
+  Iv ax, ay, bx, by;
+  double ra, rb;
+  end_iv(g.a, p, joint, lo, hi, &ax, &ay, &ra);
+  end_iv(g.b, p, joint, lo, hi, &bx, &by, &rb);
+  // u = B - O_j, v = O_j - A: lever = |cross(u, v)| / |u + v|
+  const Iv vx = -ax, vy = -ay;
+  const Iv n = bx * vy + -(by * vx);
+  const double len2 = min_sq(bx + vx) + min_sq(by + vy);
+  const double reach_a = std::min(ra, std::sqrt(max_sq(ax) + max_sq(ay)));
+  const double reach_b = std::min(rb, std::sqrt(max_sq(bx) + max_sq(by)));
+  double ub = std::min(reach_a, reach_b);
+  if (len2 > 0) ub = std::min(ub, max_abs(n) / std::sqrt(len2));
+  return ub + 1e-12;
+}
+
+namespace {
+
+// the branch and bound on the samples (q, |tau_j|) only: a lower bound over them, and the best
+// attachment found with its value over them
+MotorBound bound_on(const LegDesigner& d, int motor, int joint, const std::vector<Eigen::Vector3d>& q,
+                    const std::vector<double>& tau, double tol, long max_boxes) {
+  MotorBound out;
+  out.motor = motor;
+  out.joint = joint;
+  const int n = is_mono(motor) ? 3 : 4;
+  struct Box {
+    double bound;
+    std::array<double, 4> lo, hi;
+    bool operator<(const Box& o) const { return bound > o.bound; }  // smallest on top
+  };
+  std::priority_queue<Box> open;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x(static_cast<size_t>(n));
+  // max over the samples of |tau| / lever at x; stops once above limit
+  auto value = [&](const double* x, double limit) {
+    double f = 0;
+    for (size_t t = 0; t < q.size() && f <= limit; ++t) {
+      const double h = lever_arm(motor, joint, q[t], x);
+      f = std::max(f, h > 0 ? tau[t] / h : std::numeric_limits<double>::infinity());
+    }
+    return f;
+  };
+  auto bound = [&](const Box& b, double limit) {
+    double f = 0;
+    for (size_t t = 0; t < q.size() && f <= limit; ++t)
+      f = std::max(f, tau[t] / lever_arm_bound(motor, joint, q[t], b.lo.data(), b.hi.data()));
+    return f;
+  };
+  // a box: bound it; keep it unless it cannot beat the incumbent; try its centre
+  auto consider = [&](Box b) {
+    ++out.boxes;
+    std::array<double, 4> c{};
+    for (int v = 0; v < n; ++v) c[static_cast<size_t>(v)] = 0.5 * (b.lo[v] + b.hi[v]);
+    const double fc = value(c.data(), best);
+    if (fc < best) {
+      best = fc;
+      best_x.assign(c.begin(), c.begin() + n);
+    }
+    b.bound = bound(b, best);
+    if (b.bound < best) open.push(b);
+  };
+  for (int branch : is_mono(motor) ? std::vector<int>{1, -1} : std::vector<int>{0}) {
+    std::vector<double> lo, hi;
+    d.region(motor, branch, lo, hi);
+    if (!is_mono(motor)) lo[1] = lo[3] = -kPi, hi[1] = hi[3] = kPi;
+    Box b{};
+    bool empty = false;
+    for (int v = 0; v < n; ++v) {
+      b.lo[static_cast<size_t>(v)] = lo[static_cast<size_t>(v)];
+      b.hi[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)];
+      empty = empty || lo[static_cast<size_t>(v)] > hi[static_cast<size_t>(v)];
+    }
+    if (!empty) consider(b);
+  }
+  const MotorGeometry& g = kGeometry[motor];
+  while (!open.empty() && out.boxes < max_boxes) {
+    const Box b = open.top();
+    if (b.bound >= best * (1 - tol)) break;
+    open.pop();
+    if (b.bound >= best) continue;  // the incumbent improved since it was queued
+    // split the widest side, an angle measured as the arc it sweeps at its end's largest d
+    int split = 0;
+    double widest = -1;
+    for (int v = 0; v < n; ++v) {
+      double w = b.hi[v] - b.lo[v];
+      if (v == g.a.angle) w *= b.hi[g.a.d];
+      if (v == g.b.angle) w *= b.hi[g.b.d];
+      if (w > widest) widest = w, split = v;
+    }
+    const double mid = 0.5 * (b.lo[split] + b.hi[split]);
+    Box left = b, right = b;
+    left.hi[split] = mid;
+    right.lo[split] = mid;
+    consider(left);
+    consider(right);
+  }
+  out.upper = best;
+  out.lower = open.empty() ? best : std::min(best, open.top().bound);
+  out.x = best_x;
+  return out;
+}
+
+}  // namespace
+
+MotorBound single_motor_bound(const LegDesigner& d, int motor, int joint, double tol,
+                              long max_boxes) {
+  // Cutting planes on the samples: a bound over any subset S of D is a bound over D. Start
+  // from the 16 largest |tau_j|; after each branch and bound, evaluate its design on all of D
+  // and add the samples where it needs more than over S, until it needs no more (within tol).
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& s = d.samples();
+  std::vector<size_t> order(s.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t i, size_t k) {
+    return std::abs(s[i].tau[joint]) > std::abs(s[k].tau[joint]);
+  });
+  std::vector<char> in(s.size(), 0);
+  std::vector<Eigen::Vector3d> q;
+  std::vector<double> tau;
+  auto add = [&](size_t i) {
+    if (in[i]) return;
+    in[i] = 1;
+    q.push_back(s[i].q);
+    tau.push_back(std::abs(s[i].tau[joint]));
+  };
+  for (size_t k = 0; k < std::min<size_t>(16, order.size()); ++k) add(order[k]);
+  MotorBound out;
+  long boxes = 0;
+  for (int round = 0;; ++round) {
+    out = bound_on(d, motor, joint, q, tau, tol, max_boxes - boxes);
+    boxes += out.boxes;
+    // the design on all of D
+    std::vector<std::pair<double, size_t>> need;
+    double f_all = 0;
+    for (size_t i = 0; i < s.size(); ++i) {
+      const double h = lever_arm(motor, joint, s[i].q, out.x.data());
+      const double f = h > 0 ? std::abs(s[i].tau[joint]) / h : std::numeric_limits<double>::infinity();
+      f_all = std::max(f_all, f);
+      if (f > out.upper * (1 + 1e-12) && !in[i]) need.push_back({f, i});
+    }
+    out.upper = f_all;
+    if (need.empty() || out.lower >= f_all * (1 - tol) || boxes >= max_boxes || round > 50)
+      break;
+    std::sort(need.rbegin(), need.rend());
+    for (size_t k = 0; k < std::min<size_t>(8, need.size()); ++k) add(need[k].second);
+  }
+  out.boxes = boxes;
+  out.lower = std::min(out.lower, out.upper);
+  out.closed = out.lower >= out.upper * (1 - tol);
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+namespace {
+
+// The global stage's box over all branches of an architecture: a mono-articular motor's
+// angle u in [0, w+ + w-) maps to the + branch interval, then the - branch interval.
+struct GlobalBox {
+  std::vector<int> params;            // kernel parameter index per variable
+  std::vector<double> lo, hi;         // of the search variables
+  std::vector<int> split;             // per variable: -1, or the + branch width follows
+  std::vector<double> lo_plus, lo_minus, width_plus;
+};
+
+GlobalBox global_box(const LegDesigner& d, const Architecture& arch) {
+  GlobalBox g;
+  for (int m : arch.motors) {
+    const std::vector<std::string> names = d.motor_params(m);
+    std::vector<double> lp, hp, lm, hm;
+    d.region(m, 1, lp, hp);
+    if (is_mono(m)) d.region(m, -1, lm, hm);
+    for (size_t v = 0; v < names.size(); ++v) {
+      g.params.push_back(d.param(names[v]));
+      double lo = lp[v], hi = hp[v];
+      int split = -1;
+      double lplus = 0, lminus = 0, wplus = 0;
+      if (!is_mono(m) && names[v][0] == 'q') lo = -kPi, hi = kPi;
+      if (is_mono(m) && v == 1) {
+        // both branches, laid end to end (an empty branch has width 0)
+        wplus = std::max(0.0, hp[v] - lp[v]);
+        const double wminus = std::max(0.0, hm[v] - lm[v]);
+        lplus = lp[v];
+        lminus = lm[v];
+        lo = 0;
+        hi = wplus + wminus;
+        split = 1;
+      }
+      g.lo.push_back(lo);
+      g.hi.push_back(hi);
+      g.split.push_back(split);
+      g.lo_plus.push_back(lplus);
+      g.lo_minus.push_back(lminus);
+      g.width_plus.push_back(wplus);
+    }
+  }
+  return g;
+}
+
+Eigen::VectorXd kernel_params(const LegDesigner& d, const GlobalBox& g, const double* u) {
+  Eigen::VectorXd p = d.defaults();
+  for (size_t v = 0; v < g.params.size(); ++v) {
+    double x = u[v];
+    if (g.split[v] >= 0)
+      x = x < g.width_plus[v] ? g.lo_plus[v] + x : g.lo_minus[v] + (x - g.width_plus[v]);
+    p[g.params[v]] = x;
+  }
+  return p;
+}
+
+// the n best points of a stream, by value
+struct Keep {
+  size_t n;
+  std::vector<std::pair<double, Eigen::VectorXd>> best;
+  double limit() const {
+    return best.size() < n ? std::numeric_limits<double>::infinity() : best.back().first;
+  }
+  void offer(double v, const Eigen::VectorXd& p) {
+    if (!(v < limit())) return;
+    auto at = std::upper_bound(best.begin(), best.end(), v,
+                               [](double a, const auto& b) { return a < b.first; });
+    best.insert(at, {v, p});
+    if (best.size() > n) best.pop_back();
+  }
+};
+
+void polish(GlobalRun& run, const Keep& keep, const LegDesigner& judge, const LegDesigner& pol,
+            const Architecture& arch) {
+  std::vector<Eigen::VectorXd> starts;
+  for (const auto& k : keep.best) starts.push_back(k.second);
+  run.polish_starts = static_cast<int>(starts.size());
+  run.global_cost = keep.best.empty() ? std::numeric_limits<double>::infinity()
+                                      : keep.best.front().first;
+  const DesignResult r = pol.refine(arch, starts);
+  if (r.motors.empty()) {
+    run.result = r;
+    return;
+  }
+  DesignResult e = judge.evaluate(arch, pol.params(r));
+  e.converged = r.converged;
+  e.message = r.message;
+  e.starts = r.starts;
+  e.evaluations = r.evaluations;
+  run.result = e;
+}
+
+}  // namespace
+
+GlobalRun direct_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
+                        long budget, int polish_starts) {
+  return nlopt_search(judge, pol, arch, budget, polish_starts, false);
+}
+
+GlobalRun crs_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
+                     long budget, int polish_starts) {
+  return nlopt_search(judge, pol, arch, budget, polish_starts, true);
+}
+
+GlobalRun nlopt_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
+                       long budget, int polish_starts, bool crs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GlobalRun run;
+  run.method = crs ? "CRS2-LM" : "DIRECT-L";
+  run.budget = budget;
+  const GlobalBox g = global_box(judge, arch);
+  // DIRECT needs a value everywhere: points that need more than 5 times the paper's bound are
+  // cut short there (their value is mu times the largest force seen up to that sample)
+  const double cap = 5 * judge.options().mu * judge.lower_bound(arch);
+  Keep keep{static_cast<size_t>(polish_starts), {}};
+  struct Data {
+    const LegDesigner* d;
+    const GlobalBox* g;
+    const Architecture* arch;
+    Keep* keep;
+    double cap;
+    long evaluations;
+  } data{&judge, &g, &arch, &keep, cap, 0};
+  if (crs) nlopt::srand(2026);
+  nlopt::opt opt(crs ? nlopt::GN_CRS2_LM : nlopt::GN_DIRECT_L, static_cast<unsigned>(g.lo.size()));
+  opt.set_lower_bounds(g.lo);
+  opt.set_upper_bounds(g.hi);
+  opt.set_maxeval(static_cast<int>(budget));
+  opt.set_min_objective(
+      [](unsigned, const double* u, double*, void* raw) {
+        Data& dd = *static_cast<Data*>(raw);
+        ++dd.evaluations;
+        const Eigen::VectorXd p = kernel_params(*dd.d, *dd.g, u);
+        const double f = dd.d->cost(*dd.arch, p, dd.cap);
+        if (f <= dd.cap) dd.keep->offer(f, p);
+        // the logarithm (same minimiser): near-singular designs do not dominate DIRECT's
+        // estimate of the slope
+        return std::isfinite(f) ? std::log(f) : 100.0;
+      },
+      &data);
+  std::vector<double> u(g.lo.size());
+  for (size_t v = 0; v < u.size(); ++v) u[v] = 0.5 * (g.lo[v] + g.hi[v]);
+  double f = 0;
+  try {
+    opt.optimize(u, f);
+  } catch (const std::exception&) {
+    // NLopt reports a reached maxeval as a result, not an exception; anything else leaves
+    // the points evaluated so far, which the polish uses
+  }
+  run.evaluations = data.evaluations;
+  polish(run, keep, judge, pol, arch);
+  run.seconds = seconds_since(t0);
+  return run;
+}
+
+GlobalRun halton_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
+                        long points, int short_starts, int short_evaluations,
+                        int polish_starts) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GlobalRun run;
+  run.method = "Halton";
+  run.budget = points;
+  const GlobalBox g = global_box(judge, arch);
+  const size_t n = g.lo.size();
+  // scrambled Halton: base = the v-th prime, each digit through a fixed random permutation
+  // that keeps 0 (seed 2026), so the high dimensions do not correlate as plain Halton's do
+  static const int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
+  std::mt19937 rng(2026);
+  std::vector<std::vector<int>> perm(n);
+  for (size_t v = 0; v < n; ++v) {
+    perm[v].resize(static_cast<size_t>(kPrimes[v]));
+    std::iota(perm[v].begin(), perm[v].end(), 0);
+    std::shuffle(perm[v].begin() + 1, perm[v].end(), rng);
+  }
+  Keep keep{static_cast<size_t>(short_starts), {}};
+  std::vector<double> u(n);
+  for (long k = 1; k <= points; ++k) {
+    for (size_t v = 0; v < n; ++v) {
+      const int b = kPrimes[v];
+      double r = 0, f = 1.0 / b;
+      for (long i = k; i > 0; i /= b, f /= b) r += f * perm[v][static_cast<size_t>(i % b)];
+      u[v] = g.lo[v] + (g.hi[v] - g.lo[v]) * r;
+    }
+    const Eigen::VectorXd p = kernel_params(judge, g, u.data());
+    const double limit = keep.limit();
+    const double f = judge.cost(arch, p, limit);
+    if (f <= limit) keep.offer(f, p);
+  }
+  run.evaluations = points;
+  // multistart: an SLSQP run of at most short_evaluations from each kept point, on parallel
+  // threads; the polish_starts best of those are polished in full
+  DesignOptions o = pol.options();
+  o.max_evaluations = short_evaluations;
+  const LegDesigner quick(pol.kernels(), pol.samples(), o);
+  std::vector<std::pair<double, Eigen::VectorXd>> ends(keep.best.size());
+  parallel_for(keep.best.size(), 0, [&](size_t i) {
+    const DesignResult r = quick.refine(arch, {keep.best[i].second});
+    ends[i] = {r.motors.empty() ? std::numeric_limits<double>::infinity()
+                                : o.mu * r.c1 + r.c2,
+               r.motors.empty() ? keep.best[i].second : quick.params(r)};
+  });
+  Keep second{static_cast<size_t>(polish_starts), {}};
+  for (const auto& e : ends) second.offer(e.first, e.second);
+  polish(run, second, judge, pol, arch);
+  run.global_cost = keep.best.empty() ? run.global_cost : keep.best.front().first;
+  run.seconds = seconds_since(t0);
+  return run;
+}
+
+namespace {
+
+const char* const kJoint[3] = {"ankle", "knee", "hip"};
+
+nlohmann::json search_json(const GlobalRun& g, double mu) {
+  const bool ok = !g.result.motors.empty();
+  return {{"method", g.method},
+          {"budget", g.budget},
+          {"evaluations", g.evaluations},
+          {"global_stage_cost", std::isfinite(g.global_cost) ? nlohmann::json(g.global_cost)
+                                                             : nlohmann::json(nullptr)},
+          {"polish_starts", g.polish_starts},
+          {"polish_evaluations", g.result.evaluations},
+          {"C1", ok ? nlohmann::json(g.result.c1) : nlohmann::json(nullptr)},
+          {"C2", ok ? nlohmann::json(g.result.c2) : nlohmann::json(nullptr)},
+          {"cost", ok ? nlohmann::json(mu * g.result.c1 + g.result.c2) : nlohmann::json(nullptr)},
+          {"seconds", g.seconds}};
+}
+
+}  // namespace
+
+nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
+                       std::vector<DesignResult>& results, const CertificateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double mu = full.options().mu;
+  // the lone motors: a joint that one motor of an architecture spans alone
+  struct Pair {
+    int motor, joint;
+  };
+  std::vector<Pair> pairs;
+  for (const Architecture& a : architectures())
+    for (int j = 0; j < 3; ++j) {
+      int count = 0, lone = -1;
+      for (int m : a.motors)
+        for (int s : spanned_joints(m))
+          if (s == j) ++count, lone = m;
+      if (count != 1) continue;
+      bool seen = false;
+      for (const Pair& p : pairs) seen = seen || (p.motor == lone && p.joint == j);
+      if (!seen) pairs.push_back({lone, j});
+    }
+  std::vector<MotorBound> bounds(pairs.size());
+  parallel_for(pairs.size(), 0, [&](size_t i) {
+    bounds[i] = single_motor_bound(full, pairs[i].motor, pairs[i].joint, o.bound_tol,
+                                   o.bound_boxes);
+  });
+  nlohmann::json lone = nlohmann::json::array();
+  for (const MotorBound& b : bounds) {
+    nlohmann::json x = nlohmann::json::object();
+    const std::vector<std::string> names = full.motor_params(b.motor);
+    for (size_t v = 0; v < names.size() && v < b.x.size(); ++v) x[names[v]] = b.x[v];
+    lone.push_back({{"motor", motor_name(b.motor)},
+                    {"joint", kJoint[b.joint]},
+                    {"lower", b.lower},
+                    {"upper", b.upper},
+                    {"closed", b.closed},
+                    {"boxes", b.boxes},
+                    {"seconds", b.seconds},
+                    {"attachment", x}});
+  }
+  nlohmann::json archs = nlohmann::json::array();
+  for (DesignResult& r : results) {
+    const Architecture& a = r.arch;
+    nlohmann::json c = {{"number", a.number}};
+    const double paper = full.lower_bound(a);
+    double best_bound = paper;
+    nlohmann::json used = nlohmann::json::array();
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      int count = 0;
+      bool has = false;
+      for (int m : a.motors)
+        for (int s : spanned_joints(m))
+          if (s == pairs[i].joint) ++count, has = has || m == pairs[i].motor;
+      if (count != 1 || !has) continue;
+      used.push_back({{"motor", motor_name(pairs[i].motor)},
+                      {"joint", kJoint[pairs[i].joint]},
+                      {"lower", bounds[i].lower}});
+      best_bound = std::max(best_bound, bounds[i].lower);
+    }
+    c["bounds"] = {{"paper", paper}, {"lone_motors", used}, {"best", best_bound}};
+    if (r.motors.empty()) {
+      c["C1"] = nullptr;
+      archs.push_back(c);
+      continue;
+    }
+    c["optimiser"] = {{"C1", r.c1}, {"C2", r.c2}, {"cost", mu * r.c1 + r.c2},
+                      {"starts", r.starts}, {"evaluations", r.evaluations}};
+    std::string from = "optimiser";
+    nlohmann::json searches = nlohmann::json::array();
+    if (r.c1 > best_bound * (1 + o.search_gap)) {
+      std::vector<GlobalRun> runs;
+      runs.push_back(direct_search(full, fast, a, o.direct_budget, o.polish_starts));
+      runs.push_back(halton_search(full, fast, a, o.halton_points, o.halton_starts, 400, 1));
+      double lo = std::numeric_limits<double>::infinity(), hi = 0;
+      for (const GlobalRun& g : runs) {
+        searches.push_back(search_json(g, mu));
+        if (g.result.motors.empty()) continue;
+        const double cost = mu * g.result.c1 + g.result.c2;
+        lo = std::min(lo, cost);
+        hi = std::max(hi, cost);
+        if (cost < mu * r.c1 + r.c2 - 1e-9 * cost) {
+          DesignResult e = g.result;
+          e.heuristic_c1 = r.heuristic_c1;
+          e.heuristic_c2 = r.heuristic_c2;
+          e.starts += r.starts;
+          e.evaluations += r.evaluations;
+          e.message = g.method + " + SLSQP: " + g.result.message;
+          r = e;
+          from = g.method;
+        }
+      }
+      c["agreement_percent"] =
+          std::isfinite(lo) ? nlohmann::json(100 * (hi / lo - 1)) : nlohmann::json(nullptr);
+    }
+    c["searches"] = searches;
+    c["design_from"] = from;
+    c["C1"] = r.c1;
+    c["C2"] = r.c2;
+    c["cost"] = mu * r.c1 + r.c2;
+    c["gap_percent"] = 100 * (r.c1 / best_bound - 1);
+    c["paper_gap_percent"] = 100 * (r.c1 / paper - 1);
+    archs.push_back(c);
+  }
+  return {{"architectures", archs},
+          {"lone_motor_bounds", lone},
+          {"options",
+           {{"bound_tol", o.bound_tol},
+            {"bound_boxes", o.bound_boxes},
+            {"search_gap", o.search_gap},
+            {"direct_budget", o.direct_budget},
+            {"halton_points", o.halton_points},
+            {"halton_starts", o.halton_starts},
+            {"polish_starts", o.polish_starts}}},
+          {"seconds", seconds_since(t0)}};
+}
+
+nlohmann::json counter_examples(const KernelModel& kernels, const std::vector<Motion>& motions) {
+  struct Variant {
+    std::string name, description;
+    std::vector<Motion> motions;
+  };
+  std::vector<Variant> variants;
+  variants.push_back({"D", "all of D", motions});
+  {
+    Variant v{"without_stance", "D without the walking stance phase", {}};
+    for (const Motion& m : motions)
+      if (m.name != "walk_stance") v.motions.push_back(m);
+    variants.push_back(v);
+  }
+  {
+    Variant v{"without_loading_response",
+              "D without the stance samples where the ankle torque is negative (the loading "
+              "response after heel strike)",
+              motions};
+    for (Motion& m : v.motions)
+      if (m.name == "walk_stance") {
+        std::vector<MotionSample> keep;
+        for (const MotionSample& s : m.samples)
+          if (s.tau[0] >= 0) keep.push_back(s);
+        m.samples = keep;
+      }
+    variants.push_back(v);
+  }
+  const Architecture a5 = architectures()[4];
+  std::vector<nlohmann::json> out(variants.size());
+  parallel_for(variants.size(), 0, [&](size_t i) {
+    const std::vector<DesignSample> d = design_samples(variants[i].motions);
+    const LegDesigner judge(kernels, d), opt(kernels, thin_samples(d, 250));
+    const DesignResult r = opt.optimise(a5);
+    const DesignResult e = judge.evaluate(a5, opt.params(r));
+    const MotorBound b = single_motor_bound(judge, kMkh, 2, 0.005, 300000);
+    Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+    for (const DesignSample& s : d) peak = peak.cwiseMax(s.tau.cwiseAbs());
+    out[i] = {{"name", variants[i].name},
+              {"description", variants[i].description},
+              {"samples", d.size()},
+              {"max_torque", {{"ankle", peak[0]}, {"knee", peak[1]}, {"hip", peak[2]}}},
+              {"C1", e.c1},
+              {"paper_bound", e.lower_bound},
+              {"above_paper_bound_percent", 100 * (e.c1 / e.lower_bound - 1)},
+              {"Mkh_hip_bound", b.lower}};
+  });
+  return out;
+}
+
+}  // namespace sinew::linear_motor
