@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -115,6 +116,12 @@ double lever_arm(int motor, int joint, const Eigen::Vector3d& q, const double* x
   return len > 0 ? std::abs(cross(b, -a)) / len : 0.0;
 }
 
+double moment(int motor, int joint, const Eigen::Vector3d& q, const double* x) {
+  const MotorGeometry& g = kGeometry[motor];
+  const Pose p = pose(q);
+  return cross(end_point(g.b, p, joint, x), -end_point(g.a, p, joint, x));
+}
+
 double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const double* lo,
                        const double* hi) {
   const MotorGeometry& g = kGeometry[motor];
@@ -136,13 +143,27 @@ double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const dou
 
 namespace {
 
-// the branch and bound on the samples (q, |tau_j|) only: a lower bound over them, and the best
-// attachment found with its value over them
-MotorBound bound_on(const LegDesigner& d, int motor, int joint, const std::vector<Eigen::Vector3d>& q,
-                    const std::vector<double>& tau, double tol, long max_boxes) {
+Iv moment_iv(int motor, int joint, const Eigen::Vector3d& q, const double* lo, const double* hi) {
+  const MotorGeometry& g = kGeometry[motor];
+  const Pose p = pose(q);
+  Iv ax, ay, bx, by;
+  double ra, rb;
+  end_iv(g.a, p, joint, lo, hi, &ax, &ay, &ra);
+  end_iv(g.b, p, joint, lo, hi, &bx, &by, &rb);
+  return bx * -ay + -(by * -ax);
+}
+double min_abs(Iv a) { return a.lo > 0 ? a.lo : a.hi < 0 ? -a.hi : 0; }
+
+// what a design x of the motor needs at sample i (point), and a lower bound of that over a box
+using PointNeed = std::function<double(size_t, const double*)>;
+using BoxNeed = std::function<double(size_t, const double*, const double*)>;
+
+// the branch and bound over the motor's attachment box on the samples S only: a lower bound of
+// min over x of max over S of point(i, x), and the best x found with its value over S
+MotorBound bound_on(const LegDesigner& d, int motor, const std::vector<size_t>& S,
+                    const PointNeed& point, const BoxNeed& box_need, double tol, long max_boxes) {
   MotorBound out;
   out.motor = motor;
-  out.joint = joint;
   const int n = is_mono(motor) ? 3 : 4;
   struct Box {
     double bound;
@@ -152,19 +173,16 @@ MotorBound bound_on(const LegDesigner& d, int motor, int joint, const std::vecto
   std::priority_queue<Box> open;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x(static_cast<size_t>(n));
-  // max over the samples of |tau| / lever at x; stops once above limit
+  // max over S; stops once above limit
   auto value = [&](const double* x, double limit) {
     double f = 0;
-    for (size_t t = 0; t < q.size() && f <= limit; ++t) {
-      const double h = lever_arm(motor, joint, q[t], x);
-      f = std::max(f, h > 0 ? tau[t] / h : std::numeric_limits<double>::infinity());
-    }
+    for (size_t t = 0; t < S.size() && f <= limit; ++t) f = std::max(f, point(S[t], x));
     return f;
   };
   auto bound = [&](const Box& b, double limit) {
     double f = 0;
-    for (size_t t = 0; t < q.size() && f <= limit; ++t)
-      f = std::max(f, tau[t] / lever_arm_bound(motor, joint, q[t], b.lo.data(), b.hi.data()));
+    for (size_t t = 0; t < S.size() && f <= limit; ++t)
+      f = std::max(f, box_need(S[t], b.lo.data(), b.hi.data()));
     return f;
   };
   // a box: bound it; keep it unless it cannot beat the incumbent; try its centre
@@ -221,54 +239,104 @@ MotorBound bound_on(const LegDesigner& d, int motor, int joint, const std::vecto
   return out;
 }
 
-}  // namespace
-
-MotorBound single_motor_bound(const LegDesigner& d, int motor, int joint, double tol,
-                              long max_boxes) {
-  // Cutting planes on the samples: a bound over any subset S of D is a bound over D. Start
-  // from the 16 largest |tau_j|; after each branch and bound, evaluate its design on all of D
-  // and add the samples where it needs more than over S, until it needs no more (within tol).
+// Cutting planes on the samples: a bound over any subset S of D is a bound over D. S starts
+// as the 16 first of `order`; after each branch and bound its design is evaluated on all of
+// D and the (up to 8) samples where it needs more than over S join S, until none does or the
+// bound is within tol of the design's value on all of D.
+MotorBound cutting_planes(const LegDesigner& d, int motor, const std::vector<size_t>& order,
+                          const PointNeed& point, const BoxNeed& box_need, double tol,
+                          long max_boxes) {
   const auto t0 = std::chrono::steady_clock::now();
+  const size_t N = d.samples().size();
+  std::vector<char> in(N, 0);
+  std::vector<size_t> S;
+  for (size_t k = 0; k < std::min<size_t>(16, order.size()); ++k) in[order[k]] = 1, S.push_back(order[k]);
+  MotorBound out;
+  long boxes = 0;
+  for (int round = 0;; ++round) {
+    out = bound_on(d, motor, S, point, box_need, tol, max_boxes - boxes);
+    boxes += out.boxes;
+    std::vector<std::pair<double, size_t>> need;
+    double f_all = 0;
+    for (size_t i = 0; i < N; ++i) {
+      const double f = point(i, out.x.data());
+      f_all = std::max(f_all, f);
+      if (f > out.upper * (1 + 1e-12) && !in[i]) need.push_back({f, i});
+    }
+    out.upper = f_all;
+    if (need.empty() || out.lower >= f_all * (1 - tol) || boxes >= max_boxes || round > 50) break;
+    std::sort(need.rbegin(), need.rend());
+    for (size_t k = 0; k < std::min<size_t>(8, need.size()); ++k)
+      in[need[k].second] = 1, S.push_back(need[k].second);
+  }
+  out.boxes = boxes;
+  out.lower = std::min(out.lower, out.upper);
+  out.closed = out.lower >= out.upper * (1 - tol);
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+std::vector<size_t> by_torque(const LegDesigner& d, int joint) {
   const auto& s = d.samples();
   std::vector<size_t> order(s.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::sort(order.begin(), order.end(), [&](size_t i, size_t k) {
     return std::abs(s[i].tau[joint]) > std::abs(s[k].tau[joint]);
   });
-  std::vector<char> in(s.size(), 0);
-  std::vector<Eigen::Vector3d> q;
-  std::vector<double> tau;
-  auto add = [&](size_t i) {
-    if (in[i]) return;
-    in[i] = 1;
-    q.push_back(s[i].q);
-    tau.push_back(std::abs(s[i].tau[joint]));
+  return order;
+}
+
+}  // namespace
+
+MotorBound single_motor_bound(const LegDesigner& d, int motor, int joint, double tol,
+                              long max_boxes) {
+  const auto& s = d.samples();
+  const PointNeed point = [&](size_t i, const double* x) {
+    const double h = lever_arm(motor, joint, s[i].q, x);
+    return h > 0 ? std::abs(s[i].tau[joint]) / h : std::numeric_limits<double>::infinity();
   };
-  for (size_t k = 0; k < std::min<size_t>(16, order.size()); ++k) add(order[k]);
-  MotorBound out;
-  long boxes = 0;
-  for (int round = 0;; ++round) {
-    out = bound_on(d, motor, joint, q, tau, tol, max_boxes - boxes);
-    boxes += out.boxes;
-    // the design on all of D
-    std::vector<std::pair<double, size_t>> need;
-    double f_all = 0;
-    for (size_t i = 0; i < s.size(); ++i) {
-      const double h = lever_arm(motor, joint, s[i].q, out.x.data());
-      const double f = h > 0 ? std::abs(s[i].tau[joint]) / h : std::numeric_limits<double>::infinity();
-      f_all = std::max(f_all, f);
-      if (f > out.upper * (1 + 1e-12) && !in[i]) need.push_back({f, i});
-    }
-    out.upper = f_all;
-    if (need.empty() || out.lower >= f_all * (1 - tol) || boxes >= max_boxes || round > 50)
-      break;
-    std::sort(need.rbegin(), need.rend());
-    for (size_t k = 0; k < std::min<size_t>(8, need.size()); ++k) add(need[k].second);
+  const BoxNeed box = [&](size_t i, const double* lo, const double* hi) {
+    return std::abs(s[i].tau[joint]) / lever_arm_bound(motor, joint, s[i].q, lo, hi);
+  };
+  MotorBound out = cutting_planes(d, motor, by_torque(d, joint), point, box, tol, max_boxes);
+  out.joint = joint;
+  return out;
+}
+
+MotorBound pair_bound(const LegDesigner& d, int motor, int alone, int shared, int other,
+                      double tol, long max_boxes) {
+  const auto& s = d.samples();
+  // the other motor's largest lever arm at the shared joint over its whole box, per sample
+  std::vector<double> other_arm(s.size(), 0.0);
+  for (int branch : is_mono(other) ? std::vector<int>{1, -1} : std::vector<int>{0}) {
+    std::vector<double> lo, hi;
+    d.region(other, branch, lo, hi);
+    if (!is_mono(other)) lo[1] = lo[3] = -kPi, hi[1] = hi[3] = kPi;
+    bool empty = false;
+    for (size_t v = 0; v < lo.size(); ++v) empty = empty || lo[v] > hi[v];
+    if (empty) continue;
+    for (size_t i = 0; i < s.size(); ++i)
+      other_arm[i] = std::max(other_arm[i], lever_arm_bound(other, shared, s[i].q, lo.data(), hi.data()));
   }
-  out.boxes = boxes;
-  out.lower = std::min(out.lower, out.upper);
-  out.closed = out.lower >= out.upper * (1 - tol);
-  out.seconds = seconds_since(t0);
+  const PointNeed point = [&](size_t i, const double* x) {
+    const double h = lever_arm(motor, alone, s[i].q, x);
+    const double na = moment(motor, alone, s[i].q, x), ns = moment(motor, shared, s[i].q, x);
+    if (!(h > 0) || na == 0) return std::numeric_limits<double>::infinity();
+    const double rest = std::abs(s[i].tau[shared] - s[i].tau[alone] * ns / na);
+    return std::max(std::abs(s[i].tau[alone]) / h, rest / other_arm[i]);
+  };
+  const BoxNeed box = [&](size_t i, const double* lo, const double* hi) {
+    const double own = std::abs(s[i].tau[alone]) / lever_arm_bound(motor, alone, s[i].q, lo, hi);
+    const Iv na = moment_iv(motor, alone, s[i].q, lo, hi);
+    if (na.lo <= 0 && na.hi >= 0) return own;  // the ratio is unbounded over the box
+    const Iv ns = moment_iv(motor, shared, s[i].q, lo, hi);
+    const Iv ratio = ns * Iv{1 / na.hi, 1 / na.lo};
+    const Iv rest = s[i].tau[shared] + Iv{-s[i].tau[alone], -s[i].tau[alone]} * ratio;
+    // widened by 1e-9 relative for rounding
+    return std::max(own, min_abs(rest) * (1 - 1e-9) / other_arm[i]);
+  };
+  MotorBound out = cutting_planes(d, motor, by_torque(d, alone), point, box, tol, max_boxes);
+  out.joint = alone;
   return out;
 }
 
@@ -352,6 +420,7 @@ void polish(GlobalRun& run, const Keep& keep, const LegDesigner& judge, const Le
   run.global_cost = keep.best.empty() ? std::numeric_limits<double>::infinity()
                                       : keep.best.front().first;
   const DesignResult r = pol.refine(arch, starts);
+  run.local_evaluations += r.evaluations;
   if (r.motors.empty()) {
     run.result = r;
     return;
@@ -467,12 +536,15 @@ GlobalRun halton_search(const LegDesigner& judge, const LegDesigner& pol, const 
   o.max_evaluations = short_evaluations;
   const LegDesigner quick(pol.kernels(), pol.samples(), o);
   std::vector<std::pair<double, Eigen::VectorXd>> ends(keep.best.size());
+  std::vector<long> local(keep.best.size(), 0);
   parallel_for(keep.best.size(), 0, [&](size_t i) {
     const DesignResult r = quick.refine(arch, {keep.best[i].second});
+    local[i] = r.evaluations;
     ends[i] = {r.motors.empty() ? std::numeric_limits<double>::infinity()
                                 : o.mu * r.c1 + r.c2,
                r.motors.empty() ? keep.best[i].second : quick.params(r)};
   });
+  for (long e : local) run.local_evaluations += e;
   Keep second{static_cast<size_t>(polish_starts), {}};
   for (const auto& e : ends) second.offer(e.first, e.second);
   polish(run, second, judge, pol, arch);
@@ -493,7 +565,7 @@ nlohmann::json search_json(const GlobalRun& g, double mu) {
           {"global_stage_cost", std::isfinite(g.global_cost) ? nlohmann::json(g.global_cost)
                                                              : nlohmann::json(nullptr)},
           {"polish_starts", g.polish_starts},
-          {"polish_evaluations", g.result.evaluations},
+          {"local_evaluations", g.local_evaluations},
           {"C1", ok ? nlohmann::json(g.result.c1) : nlohmann::json(nullptr)},
           {"C2", ok ? nlohmann::json(g.result.c2) : nlohmann::json(nullptr)},
           {"cost", ok ? nlohmann::json(mu * g.result.c1 + g.result.c2) : nlohmann::json(nullptr)},
@@ -503,7 +575,7 @@ nlohmann::json search_json(const GlobalRun& g, double mu) {
 }  // namespace
 
 nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
-                       std::vector<DesignResult>& results, const CertificateOptions& o) {
+                       const std::vector<DesignResult>& results, const CertificateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const double mu = full.options().mu;
   // the lone motors: a joint that one motor of an architecture spans alone
@@ -541,8 +613,10 @@ nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
                     {"seconds", b.seconds},
                     {"attachment", x}});
   }
-  nlohmann::json archs = nlohmann::json::array();
-  for (DesignResult& r : results) {
+  // per architecture: its bounds and searches, on parallel threads (each in its own slot)
+  std::vector<nlohmann::json> slots(results.size());
+  parallel_for(results.size(), 0, [&](size_t slot) {
+    const DesignResult& r = results[slot];
     const Architecture& a = r.arch;
     nlohmann::json c = {{"number", a.number}};
     const double paper = full.lower_bound(a);
@@ -560,50 +634,87 @@ nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
                       {"lower", bounds[i].lower}});
       best_bound = std::max(best_bound, bounds[i].lower);
     }
-    c["bounds"] = {{"paper", paper}, {"lone_motors", used}, {"best", best_bound}};
+    // where the lone motors leave C1 more than search_gap above: the pair bounds, for a
+    // bi-articular motor alone on one joint that shares the other with one motor
+    nlohmann::json pair_json = nlohmann::json::array();
+    if (!r.motors.empty() && r.c1 > best_bound * (1 + o.search_gap))
+      for (int m : a.motors) {
+        if (is_mono(m)) continue;
+        const std::vector<int> js = spanned_joints(m);
+        for (int k = 0; k < 2; ++k) {
+          const int alone = js[static_cast<size_t>(k)], shared = js[static_cast<size_t>(1 - k)];
+          std::vector<int> on_alone, on_shared;
+          for (int x : a.motors)
+            for (int jj : spanned_joints(x)) {
+              if (jj == alone) on_alone.push_back(x);
+              if (jj == shared && x != m) on_shared.push_back(x);
+            }
+          if (on_alone.size() != 1 || on_shared.size() != 1) continue;
+          const MotorBound b =
+              pair_bound(full, m, alone, shared, on_shared[0], o.bound_tol, o.bound_boxes);
+          pair_json.push_back({{"motor", motor_name(m)},
+                               {"alone_on", kJoint[alone]},
+                               {"shares", kJoint[shared]},
+                               {"with", motor_name(on_shared[0])},
+                               {"lower", b.lower},
+                               {"upper", b.upper},
+                               {"closed", b.closed},
+                               {"boxes", b.boxes},
+                               {"seconds", b.seconds}});
+          best_bound = std::max(best_bound, b.lower);
+        }
+      }
+    c["bounds"] = {{"paper", paper}, {"lone_motors", used}, {"pairs", pair_json}, {"best", best_bound}};
     if (r.motors.empty()) {
       c["C1"] = nullptr;
-      archs.push_back(c);
-      continue;
+      slots[slot] = c;
+      return;
     }
     c["optimiser"] = {{"C1", r.c1}, {"C2", r.c2}, {"cost", mu * r.c1 + r.c2},
                       {"starts", r.starts}, {"evaluations", r.evaluations}};
     std::string from = "optimiser";
+    DesignResult best = r;  // the smallest mu C1 + C2 of the optimiser and the searches
     nlohmann::json searches = nlohmann::json::array();
     if (r.c1 > best_bound * (1 + o.search_gap)) {
+      // DIRECT-L; where it and the optimiser differ by more than 0.1 % in mu C1 + C2, the
+      // Halton multistart as well. The best two of the (two or three) methods must agree.
+      std::vector<double> costs{mu * r.c1 + r.c2};
       std::vector<GlobalRun> runs;
       runs.push_back(direct_search(full, fast, a, o.direct_budget, o.polish_starts));
-      runs.push_back(halton_search(full, fast, a, o.halton_points, o.halton_starts, 400, 1));
-      double lo = std::numeric_limits<double>::infinity(), hi = 0;
+      auto cost_of = [&](const GlobalRun& g) {
+        return g.result.motors.empty() ? std::numeric_limits<double>::infinity()
+                                       : mu * g.result.c1 + g.result.c2;
+      };
+      if (std::abs(cost_of(runs[0]) / costs[0] - 1) > 1e-3)
+        runs.push_back(halton_search(full, fast, a, o.halton_points, o.halton_starts, 400, 1));
       for (const GlobalRun& g : runs) {
         searches.push_back(search_json(g, mu));
-        if (g.result.motors.empty()) continue;
-        const double cost = mu * g.result.c1 + g.result.c2;
-        lo = std::min(lo, cost);
-        hi = std::max(hi, cost);
-        if (cost < mu * r.c1 + r.c2 - 1e-9 * cost) {
-          DesignResult e = g.result;
-          e.heuristic_c1 = r.heuristic_c1;
-          e.heuristic_c2 = r.heuristic_c2;
-          e.starts += r.starts;
-          e.evaluations += r.evaluations;
-          e.message = g.method + " + SLSQP: " + g.result.message;
-          r = e;
-          from = g.method;
-        }
+        const double cost = cost_of(g);
+        costs.push_back(cost);
+        if (cost < mu * best.c1 + best.c2 - 1e-9 * cost) best = g.result, from = g.method;
       }
-      c["agreement_percent"] =
-          std::isfinite(lo) ? nlohmann::json(100 * (hi / lo - 1)) : nlohmann::json(nullptr);
+      std::sort(costs.begin(), costs.end());
+      c["agreement_percent"] = std::isfinite(costs[1]) ? nlohmann::json(100 * (costs[1] / costs[0] - 1))
+                                                       : nlohmann::json(nullptr);
     }
     c["searches"] = searches;
+    nlohmann::json params = nlohmann::json::object(), per_motor = nlohmann::json::array();
+    for (const MotorDesign& m : best.motors) {
+      for (size_t i = 0; i < m.names.size(); ++i) params[m.names[i]] = m.values[i];
+      per_motor.push_back(m.c1);
+    }
     c["design_from"] = from;
-    c["C1"] = r.c1;
-    c["C2"] = r.c2;
-    c["cost"] = mu * r.c1 + r.c2;
-    c["gap_percent"] = 100 * (r.c1 / best_bound - 1);
-    c["paper_gap_percent"] = 100 * (r.c1 / paper - 1);
-    archs.push_back(c);
-  }
+    c["params"] = params;
+    c["C1_per_motor"] = per_motor;
+    c["C1"] = best.c1;
+    c["C2"] = best.c2;
+    c["cost"] = mu * best.c1 + best.c2;
+    c["gap_percent"] = 100 * (best.c1 / best_bound - 1);
+    c["paper_gap_percent"] = 100 * (best.c1 / paper - 1);
+    slots[slot] = c;
+  });
+  nlohmann::json archs = nlohmann::json::array();
+  for (const nlohmann::json& c : slots) archs.push_back(c);
   return {{"architectures", archs},
           {"lone_motor_bounds", lone},
           {"options",
@@ -623,11 +734,29 @@ nlohmann::json counter_examples(const KernelModel& kernels, const std::vector<Mo
     std::vector<Motion> motions;
   };
   std::vector<Variant> variants;
-  variants.push_back({"D", "all of D", motions});
   {
     Variant v{"without_stance", "D without the walking stance phase", {}};
     for (const Motion& m : motions)
       if (m.name != "walk_stance") v.motions.push_back(m);
+    variants.push_back(v);
+  }
+  {
+    // the push-off: the end of the stance, the only part of D where the ankle torque exceeds
+    // half its peak
+    double peak = 0;
+    for (const Motion& m : motions)
+      for (const MotionSample& s : m.samples) peak = std::max(peak, std::abs(s.tau[0]));
+    Variant v{"without_push_off",
+              "D without the stance samples where the ankle torque exceeds half its peak (the "
+              "push-off)",
+              motions};
+    for (Motion& m : v.motions)
+      if (m.name == "walk_stance") {
+        std::vector<MotionSample> keep;
+        for (const MotionSample& s : m.samples)
+          if (std::abs(s.tau[0]) <= 0.5 * peak) keep.push_back(s);
+        m.samples = keep;
+      }
     variants.push_back(v);
   }
   {
@@ -657,6 +786,7 @@ nlohmann::json counter_examples(const KernelModel& kernels, const std::vector<Mo
     out[i] = {{"name", variants[i].name},
               {"description", variants[i].description},
               {"samples", d.size()},
+              {"C2", e.c2},
               {"max_torque", {{"ankle", peak[0]}, {"knee", peak[1]}, {"hip", peak[2]}}},
               {"C1", e.c1},
               {"paper_bound", e.lower_bound},

@@ -26,6 +26,9 @@ namespace sinew::linear_motor {
 // |cross(B - O_j, O_j - A)| / |B - A|. x: the motor's design parameters, in
 // LegDesigner::motor_params order.
 double lever_arm(int motor, int joint, const Eigen::Vector3d& q, const double* x);
+// cross(B - O_j, O_j - A): the signed lever arm dL_i/dq_j times the motor's length L_i (B is
+// distal to every joint the motor spans, so the sign convention is the kernels' at each)
+double moment(int motor, int joint, const Eigen::Vector3d& q, const double* x);
 // An upper bound of that lever arm over the box lo <= x <= hi: interval arithmetic with the
 // exact ranges of cos and sin over an interval, capped by |O_j - A| and |O_j - B| (a distance
 // to a line is at most the distance to any of its points), widened by 1e-12 m for rounding.
@@ -47,12 +50,23 @@ struct MotorBound {
 MotorBound single_motor_bound(const LegDesigner& d, int motor, int joint, double tol,
                               long max_boxes);
 
+// A motor alone on joint `alone` that shares joint `shared` with one motor `other` (M_kh of
+// architecture 5: alone on the hip, the knee with M_ak): its force is tau_alone / B_alone and
+// the other motor must give the rest of the shared joint's torque, tau_shared - B_shared F,
+// with at most its largest lever arm at that instant over its whole box. So no design of the
+// pair needs less than min over the motor's box of max over D of
+//   max(|tau_alone| / |B_alone|, |tau_shared - tau_alone B_shared / B_alone| / max B_other).
+// (B_shared / B_alone = moment ratio: the motor's length cancels.) Same branch and bound.
+MotorBound pair_bound(const LegDesigner& d, int motor, int alone, int shared, int other,
+                      double tol, long max_boxes);
+
 struct GlobalRun {
   std::string method;        // "DIRECT-L" or "Halton"
   long budget = 0;           // criterion evaluations allowed to the global stage
   long evaluations = 0;      // used
   double global_cost = 0;    // best mu C1 + C2 of the global stage (before the polish)
   int polish_starts = 0;     // its best points, each an SLSQP start
+  long local_evaluations = 0;  // SLSQP evaluations (the multistart's and the polish's)
   DesignResult result;       // after the polish, evaluated on the judge's samples
   double seconds = 0;
 };
@@ -79,20 +93,21 @@ namespace sinew::linear_motor {
 
 struct CertificateOptions {
   double bound_tol = 0.005;     // relative gap at which a lone-motor branch and bound stops
-  long bound_boxes = 300000;    // boxes per lone-motor bound (then it reports its gap)
+  long bound_boxes = 1000000;   // boxes per lone-motor bound (then it reports its gap)
   double search_gap = 0.01;     // global searches where C1 is more above its bound than this
   long direct_budget = 3000;    // DIRECT-L evaluations
-  long halton_points = 100000;  // Halton screen
-  int halton_starts = 100;      // SLSQP multistart from its best points
+  long halton_points = 50000;   // Halton screen
+  int halton_starts = 60;       // SLSQP multistart from its best points
   int polish_starts = 10;       // DIRECT-L's best points polished
 };
 
 // The JSON key `certificate`: per architecture its bounds (the paper's and the lone-motor
-// ones), the global searches where results[i] stays more than search_gap above the best
-// bound, and what they certify. results (judged on full) is replaced by a search's design
-// where that has the smaller mu C1 + C2. fast: the optimiser's designer (the polish).
+// ones), the global searches where results[i] (the optimiser's, judged on full) stays more
+// than search_gap above the best bound, and the best design of them all (by mu C1 + C2).
+// fast: the optimiser's designer (the polish).
 nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
-                       std::vector<DesignResult>& results, const CertificateOptions& options = {});
+                       const std::vector<DesignResult>& results,
+                       const CertificateOptions& options = {});
 
 // D changed one way at a time, architecture 5 optimised on each (as the reproduction does,
 // with its screen) and judged on that D: which feature of D makes the gap to the bound.

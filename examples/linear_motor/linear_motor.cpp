@@ -20,6 +20,7 @@
 
 #include "examples/common/report_files.h"
 #include "examples/linear_motor/biarticular_heuristic.h"
+#include "examples/linear_motor/certificate.h"
 #include "examples/linear_motor/design.h"
 #include "examples/linear_motor/motions.h"
 #include "examples/linear_motor/paper_heuristic.h"
@@ -220,6 +221,50 @@ nlohmann::json redundant_json(const RedundantRun& run, const DesignResult& best3
   return out;
 }
 
+// the JSON key `certificate` as a table: per architecture C1, the paper's bound, the best
+// bound (lone motors), the gap, and the global searches
+void print_certificate(const nlohmann::json& c) {
+  std::cout << "\nCertificate: lower bounds of C1 (paper: peak torque / 0.1 m per joint; lone "
+               "motor: interval branch and bound over its attachment box) and global searches\n";
+  for (const auto& b : c["lone_motor_bounds"])
+    std::cout << "  " << std::left << std::setw(4) << b["motor"].get<std::string>() << " alone on the "
+              << std::setw(6) << b["joint"].get<std::string>() << std::right << std::setprecision(1)
+              << b["lower"].get<double>() << " N <= min <= " << b["upper"].get<double>() << " N ("
+              << b["boxes"].get<long>() << " boxes" << (b["closed"].get<bool>() ? "" : ", gap left open")
+              << ")\n";
+  for (const auto& a : c["architectures"])
+    for (const auto& b : a["bounds"]["pairs"])
+      std::cout << "  " << std::left << std::setw(4) << b["motor"].get<std::string>() << " alone on the "
+                << b["alone_on"].get<std::string>() << ", the " << b["shares"].get<std::string>()
+                << " shared with " << b["with"].get<std::string>() << ": " << std::right
+                << std::setprecision(1) << b["lower"].get<double>() << " N <= min <= "
+                << b["upper"].get<double>() << " N (" << b["boxes"].get<long>() << " boxes"
+                << (b["closed"].get<bool>() ? "" : ", gap left open") << ")\n";
+  for (const auto& a : c["architectures"]) {
+    if (a["C1"].is_null()) continue;
+    std::cout << "  arch " << a["number"].get<int>() << ": best C1 " << std::setprecision(1)
+              << a["C1"].get<double>() << " N (" << a["design_from"].get<std::string>()
+              << "), paper bound " << a["bounds"]["paper"].get<double>()
+              << " N, best bound " << a["bounds"]["best"].get<double>() << " N ("
+              << a["gap_percent"].get<double>() << "% above)";
+    for (const auto& s : a["searches"])
+      std::cout << "; " << s["method"].get<std::string>() << " " << s["evaluations"].get<long>()
+                << " evaluations + SLSQP: "
+                << (s["C1"].is_null() ? std::string("none") : std::to_string(s["C1"].get<double>()));
+    if (a.contains("agreement_percent") && !a["agreement_percent"].is_null())
+      std::cout << std::setprecision(3) << "; agree within " << a["agreement_percent"].get<double>()
+                << "% of mu C1 + C2";
+    std::cout << "\n";
+  }
+  for (const auto& e : c["counter_examples"])
+    std::cout << "  architecture 5 on " << e["description"].get<std::string>() << ": C1 "
+              << std::setprecision(1) << e["C1"].get<double>() << " N, paper bound "
+              << e["paper_bound"].get<double>() << " N ("
+              << e["above_paper_bound_percent"].get<double>() << "% above), Mkh alone on the hip "
+              << e["Mkh_hip_bound"].get<double>() << " N\n";
+  std::cout << "certificate: " << std::setprecision(2) << c["seconds"].get<double>() << " s\n";
+}
+
 }  // namespace
 
 int reproduce_linear_motor(const ReproduceOptions& opt) {
@@ -248,6 +293,15 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // lower bounds per lone motor, global searches where a result stays above its bound, and
+  // architecture 5 on changed D (certificate.h); --quick leaves them out (about 30 s)
+  nlohmann::json certificate = {{"skipped", "--quick"}};
+  if (!opt.quick) {
+    std::cerr << "sinew: linear-motor: certificate (bounds, global searches)...\n";
+    certificate = linear_motor::certify(fast, full, results);
+    std::cerr << "sinew: linear-motor: counter-examples (architecture 5 on changed D)...\n";
+    certificate["counter_examples"] = linear_motor::counter_examples(kernels, motions);
+  }
 
   int best = -1;
   for (size_t i = 0; i < results.size(); ++i)
@@ -293,9 +347,14 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
               << "), C1 = " << std::setprecision(1) << results[static_cast<size_t>(best)].c1
               << " N (paper: 5, Ma, Mak, Mkh, 485 N)\n";
   std::cout << "design of all eight: " << std::setprecision(2) << seconds << " s\n";
+  if (!opt.quick) print_certificate(certificate);
   // the paper's bi-articular heuristic (sec 5.3, Table 3) for architecture 3 on all of D
   const linear_motor::BiarticularHeuristic bi = linear_motor::biarticular_heuristic(full);
-  std::cout << "\nBi-articular heuristic (the paper's sec 5.3, Table 3) for architecture 3 on D: "
+  if (!bi.failure.empty())
+    std::cerr << "sinew: linear-motor: the bi-articular heuristic (sec 5.3) failed: " << bi.failure
+              << "\n";
+  else
+    std::cout << "\nBi-articular heuristic (the paper's sec 5.3, Table 3) for architecture 3 on D: "
                "q_B = "
             << std::setprecision(1) << bi.qB * kDeg << " deg (knee force " << bi.knee_force
             << " N), r_ak ~ " << std::showpos << bi.ratio << std::noshowpos << " at q_a = "
@@ -305,7 +364,8 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
               << linear_motor::motor_name(m.motor) << std::setw(58) << format_params(m)
               << std::right << std::setprecision(1) << std::setw(9) << m.c1
               << std::setprecision(2) << std::setw(12) << m.c2 / 1e5 << "\n";
-  std::cout << std::left << std::setw(6) << "3H" << std::setw(7) << "total" << std::setw(58)
+  if (bi.failure.empty())
+    std::cout << std::left << std::setw(6) << "3H" << std::setw(7) << "total" << std::setw(58)
             << "paper heuristic: C1 776.1 N, C2 6.4e5 N^2 s" << std::right
             << std::setprecision(1) << std::setw(9) << bi.result.c1 << std::setprecision(2)
             << std::setw(12) << bi.result.c2 / 1e5 << "\n";
@@ -353,6 +413,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
       {"max_torque", {{"ankle", peak[0]}, {"knee", peak[1]}, {"hip", peak[2]}}},
       {"architectures", archs},
       {"heuristic", linear_motor::paper_heuristic_json()},
+      {"certificate", certificate},
       {"seconds", seconds}};
   result["heuristic"]["table3"] = linear_motor::biarticular_heuristic_json(bi);
   if (best >= 0) {
@@ -539,7 +600,9 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
            {"xlabel", "time along D (s)"},
            {"panels", panels}});
     }
-    for (const auto& f : linear_motor::biarticular_heuristic_figures(bi, full)) figures.push_back(f);
+    if (bi.failure.empty())
+      for (const auto& f : linear_motor::biarticular_heuristic_figures(bi, full))
+        figures.push_back(f);
     std::ofstream csv(opt.out + "/architectures.csv");
     csv << "architecture,motors,C1_N,C2_N2s,lower_bound_N,above_bound_percent,paper_C1_N\n";
     for (const DesignResult& r : results)
@@ -562,7 +625,7 @@ int reproduce_linear_motor(const ReproduceOptions& opt) {
                        figures, opt.plots))
       return 1;
   }
-  bool all_ok = best >= 0;
+  bool all_ok = best >= 0 && bi.failure.empty();
   for (const DesignResult& r : results) all_ok = all_ok && !r.motors.empty();
   return all_ok ? 0 : 1;
 }

@@ -66,6 +66,26 @@ TEST(LinearMotorBiarticular, StepsDoWhatTheyClaim) {
   EXPECT_NEAR(F.cwiseAbs().maxCoeff(), h.result.c1, 1e-9 * h.result.c1);
 }
 
+// a D whose knee sweeps 190 deg: every q_B puts M_ak's knee lever arm through zero, so step 1
+// has no singularity-free choice; the heuristic says so instead of throwing
+TEST(LinearMotorBiarticular, StepWithoutSingularityFreeChoiceIsReported) {
+  std::vector<DesignSample> d;
+  for (int i = 0; i <= 40; ++i) {
+    DesignSample s;
+    s.q = Eigen::Vector3d(0, -0.1 + 190.0 * M_PI / 180 * i / 40, 0);
+    s.qd.setZero();
+    s.tau = Eigen::Vector3d(10, 20, 10);
+    s.weight = 0.01;
+    d.push_back(s);
+  }
+  const FunctionTableModel kernels(linked_model("human_leg_motors"), "linked");
+  const LegDesigner designer(kernels, d);
+  BiarticularHeuristic h;
+  ASSERT_NO_THROW(h = biarticular_heuristic(designer));
+  EXPECT_NE(h.failure.find("step 1"), std::string::npos) << h.failure;
+  EXPECT_TRUE(biarticular_heuristic_json(h).contains("failure"));
+}
+
 TEST(LinearMotorBiarticular, DocQuotesTable3) {
   const nlohmann::json j = biarticular_heuristic_json(fx().h);
   namespace dq = doc_quotes;

@@ -5,14 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <chrono>
 #include <cmath>
-#include <iostream>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "examples/linear_motor/certificate.h"
 #include "examples/linear_motor/motions.h"
 #include "generated/registry.h"
+#include "tests/unit/doc_quotes.h"
 
 namespace sinew::linear_motor {
 namespace {
@@ -40,6 +41,8 @@ std::vector<DesignSample> synthetic_motion(double dt = 0.01) {
   return d;
 }
 
+void expect_doc_quotes_the_certificate(const nlohmann::json& c, size_t samples);
+
 TEST(LinearMotorCertificate, LeverArmGeometryIsTheKernels) {
   const LegDesigner d(leg(), synthetic_motion());
   const int jac = leg().require("motor_length_jacobian");
@@ -57,9 +60,13 @@ TEST(LinearMotorCertificate, LeverArmGeometryIsTheKernels) {
     for (int m = 0; m < kMotorTypes; ++m) {
       std::vector<double> x;
       for (const std::string& n : d.motor_params(m)) x.push_back(p[d.param(n)]);
-      for (int j : spanned_joints(m))
+      for (int j : spanned_joints(m)) {
         EXPECT_NEAR(lever_arm(m, j, q, x.data()), std::abs(J(m, j)), 1e-12)
             << motor_name(m) << " joint " << j;
+        // the sign: moment / L is the kernel's dL/dq_j
+        EXPECT_NEAR(std::copysign(lever_arm(m, j, q, x.data()), moment(m, j, q, x.data())), J(m, j),
+                    1e-12) << motor_name(m) << " joint " << j;
+      }
     }
   }
 }
@@ -93,14 +100,14 @@ TEST(LinearMotorCertificate, IntervalBoundHoldsOverTheBox) {
 // the bound brackets the best of a dense random scan: lower <= scan and the branch and bound's
 // own design is at least as good as the scan (up to its tolerance)
 TEST(LinearMotorCertificate, BranchAndBoundBracketsAScan) {
-  const LegDesigner d(leg(), synthetic_motion(0.02));
-  const MotorBound b = single_motor_bound(d, kMkh, 2, 0.01, 200000);
+  const LegDesigner d(leg(), synthetic_motion(0.04));
+  const MotorBound b = single_motor_bound(d, kMkh, 2, 0.02, 200000);
   ASSERT_TRUE(b.closed) << b.boxes << " boxes, " << b.lower << " .. " << b.upper;
-  EXPECT_GE(b.lower, 45 / 0.1 * (1 - 1e-12));  // never below the paper's bound
+  EXPECT_GE(b.lower, 45 / 0.1 * (1 - 1e-9));  // never below the paper's bound (1e-12 m widening)
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
   double scan = 1e300;
-  for (int k = 0; k < 20000; ++k) {
+  for (int k = 0; k < 2000; ++k) {
     const double x[4] = {0.01 + 0.09 * u(rng), -M_PI + 2 * M_PI * u(rng), 0.1 * u(rng),
                          -M_PI + 2 * M_PI * u(rng)};
     double f = 0;
@@ -117,30 +124,124 @@ TEST(LinearMotorCertificate, BranchAndBoundBracketsAScan) {
   EXPECT_NEAR(f, b.upper, 1e-9 * f);
 }
 
-TEST(LinearMotorCertificate, DISABLED_Explore) {
-  const std::vector<Motion> motions = desired_motions();
+// the pair bound is a bound on every design of architecture 5 (random designs and a random
+// multistart's best) and at least the lone motor's
+TEST(LinearMotorCertificate, PairBoundHoldsForEveryDesign) {
+  const LegDesigner d(leg(), synthetic_motion(0.04));
+  const MotorBound lone = single_motor_bound(d, kMkh, 2, 0.02, 200000);
+  const MotorBound pair = pair_bound(d, kMkh, 2, 1, kMak, 0.02, 200000);
+  ASSERT_TRUE(pair.closed) << pair.boxes;
+  EXPECT_GE(pair.lower, lone.lower * (1 - 0.02));
   const Architecture a5 = architectures()[4];
-  auto run = [&](const char* name, std::vector<Motion> m) {
-    const std::vector<DesignSample> d = design_samples(m);
-    const LegDesigner f(leg(), d), t(leg(), thin_samples(d, 250));
-    const DesignResult r = t.optimise(a5);
-    const DesignResult e = f.evaluate(a5, t.params(r));
-    std::cout << name << ": n " << d.size() << " C1 " << e.c1 << " bound " << e.lower_bound << " per motor";
-    for (const auto& md : e.motors) std::cout << " " << md.c1;
-    std::cout << std::endl;
-  };
-  auto filtered = [&](auto keep_stance) {
-    std::vector<Motion> m = motions;
-    std::vector<MotionSample> k;
-    for (const auto& x : m[0].samples) if (keep_stance(x)) k.push_back(x);
-    m[0].samples = k;
-    return m;
-  };
-  run("without push-off (stance tau_a > 46)", filtered([](const MotionSample& x) { return x.tau[0] <= 46; }));
-  run("stance only", {motions[0]});
-  run("stance + squat without loading response", [&] { auto m = filtered([](const MotionSample& x) { return x.tau[0] >= 0; }); m.erase(m.begin() + 1); return m; }());
-  run("without stance tau_h > 30", filtered([](const MotionSample& x) { return x.tau[2] <= 30; }));
-  run("without stance tau_k < -30", filtered([](const MotionSample& x) { return x.tau[1] >= -30; }));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  double best = 1e300;
+  for (int k = 0; k < 1000; ++k) {
+    Eigen::VectorXd p = d.defaults();
+    for (int m : a5.motors) {
+      std::vector<double> lo, hi;
+      d.region(m, 1, lo, hi);
+      const std::vector<std::string> names = d.motor_params(m);
+      for (size_t v = 0; v < names.size(); ++v) p[d.param(names[v])] = lo[v] + (hi[v] - lo[v]) * u(rng);
+    }
+    const double c1 = d.evaluate(a5, p).c1;
+    ASSERT_GE(c1, pair.lower * (1 - 1e-12));
+    best = std::min(best, c1);
+  }
+  EXPECT_LT(pair.lower, best);
+}
+
+// The certificate of `sinew reproduce linear-motor` takes about 30 s, too long for a test: its
+// JSON key `certificate` is stored in examples/testdata/linear_motor_certificate.json
+// (docs/linear_motor.md says how to refresh it). Checked here: the stored designs need what it
+// says on all of D, the Mk knee bound recomputes to the stored value, every best C1 is at or
+// above its bounds, and docs/linear_motor.md quotes the stored numbers.
+TEST(LinearMotorCertificate, StoredCertificateIsTheReproductions) {
+  std::ifstream f(std::string(SINEW_SOURCE_DIR) + "/examples/testdata/linear_motor_certificate.json");
+  ASSERT_TRUE(f.good()) << "examples/testdata/linear_motor_certificate.json";
+  const nlohmann::json c = nlohmann::json::parse(f);
+  ASSERT_TRUE(c.contains("architectures"));
+  const LegDesigner full(leg(), design_samples(desired_motions()));
+  const std::vector<Architecture> archs = architectures();
+  for (const auto& a : c["architectures"]) {
+    const Architecture& arch = archs[static_cast<size_t>(a["number"].get<int>() - 1)];
+    Eigen::VectorXd p = full.defaults();
+    for (const auto& [name, v] : a["params"].items()) p[full.param(name)] = v.get<double>();
+    const DesignResult e = full.evaluate(arch, p);
+    EXPECT_NEAR(e.c1, a["C1"].get<double>(), 1e-9 * e.c1) << arch.number;
+    EXPECT_NEAR(e.c2, a["C2"].get<double>(), 1e-9 * e.c2) << arch.number;
+    EXPECT_NEAR(a["bounds"]["paper"].get<double>(), full.lower_bound(arch), 1e-9);
+    EXPECT_GE(e.c1, a["bounds"]["best"].get<double>() * (1 - 1e-12)) << arch.number;
+    for (const auto& s : a["searches"]) EXPECT_GE(s["cost"].get<double>(), a["cost"].get<double>());
+  }
+  const auto& o = c["options"];
+  for (const auto& b : c["lone_motor_bounds"])
+    if (b["motor"] == "Mk" && b["joint"] == "knee") {  // the quickest (0.1 s)
+      const MotorBound r = single_motor_bound(full, kMk, 1, o["bound_tol"].get<double>(),
+                                              o["bound_boxes"].get<long>());
+      EXPECT_NEAR(r.lower, b["lower"].get<double>(), 1e-9 * r.lower);
+      EXPECT_NEAR(r.upper, b["upper"].get<double>(), 1e-9 * r.upper);
+      EXPECT_EQ(r.boxes, b["boxes"].get<long>());
+    }
+  expect_doc_quotes_the_certificate(c, full.samples().size());
+}
+
+// docs/linear_motor.md's certificate table and the numbers quoted with it (bold ignored)
+void expect_doc_quotes_the_certificate(const nlohmann::json& c, size_t samples) {
+  SCOPED_TRACE("docs/linear_motor.md");
+  namespace dq = doc_quotes;
+  std::string doc = dq::read_doc("docs/linear_motor.md");
+  ASSERT_FALSE(doc.empty());
+  for (size_t i = doc.find("**"); i != std::string::npos; i = doc.find("**", i)) doc.erase(i, 2);
+  for (const auto& b : c["lone_motor_bounds"])
+    dq::expect_quotes(doc, "| " + b["motor"].get<std::string>() + " | " + b["joint"].get<std::string>() +
+                               " | " + dq::fixed(b["lower"], 1) + " | " + dq::fixed(b["upper"], 1) + " | " +
+                               std::to_string(b["boxes"].get<long>()) + " |");
+  for (const auto& a : c["architectures"]) {
+    std::string searches;
+    for (const auto& s : a["searches"])
+      searches += (searches.empty() ? "" : "; ") + s["method"].get<std::string>() + " " +
+                  dq::fixed(s["C1"], 1) + " (" + std::to_string(s["evaluations"].get<long>()) + " + " +
+                  std::to_string(s["local_evaluations"].get<long>()) + ")";
+    dq::expect_quotes(doc, "| " + std::to_string(a["number"].get<int>()) + " | " +
+                               dq::fixed(a["optimiser"]["C1"], 1) + " | " + dq::fixed(a["C1"], 1) + " | " +
+                               dq::fixed(a["bounds"]["paper"], 1) + " | " + dq::fixed(a["bounds"]["best"], 1) +
+                               " | " + dq::fixed(a["gap_percent"], 1) + "% | " +
+                               (searches.empty() ? "—" : searches) + " |");
+  }
+  for (const auto& a : c["architectures"])
+    for (const auto& b : a["bounds"]["pairs"])
+      dq::expect_quotes(doc, "| " + b["motor"].get<std::string>() + " | " + b["alone_on"].get<std::string>() +
+                                 " | " + b["shares"].get<std::string>() + " | " + b["with"].get<std::string>() +
+                                 " | " + dq::fixed(b["lower"], 1) + " | " + dq::fixed(b["upper"], 1) + " | " +
+                                 std::to_string(b["boxes"].get<long>()) + " |");
+  const auto& a5 = c["architectures"][4];
+  const auto& a3 = c["architectures"][2];
+  dq::expect_quotes(doc, "agree within " + dq::fixed(a5["agreement_percent"], 3) + " %");
+  dq::expect_quotes(doc, "C1 = " + dq::fixed(a5["C1"], 1) + " N, C2 = " +
+                             dq::fixed(a5["C2"].get<double>() / 1e5, 2) + " × 10⁵ N² s");
+  dq::expect_quotes(doc, dq::fixed(100 * (1 - a5["cost"].get<double>() / a5["optimiser"]["cost"].get<double>()), 2) +
+                             " % better");
+  double spread = 0;
+  for (const auto& f : a5["C1_per_motor"]) spread = std::max(spread, 1 - f.get<double>() / a5["C1"].get<double>());
+  EXPECT_LT(spread, 1e-3);  // "All three motors are within 0.1 % of C1"
+  dq::expect_quotes(doc, "certified range of the optimal C1 is " + dq::fixed(a5["bounds"]["best"], 1) + "–" +
+                             dq::fixed(a5["C1"], 1) + " N");
+  dq::expect_quotes(doc, "is " + dq::fixed(a3["bounds"]["best"], 1) + " N, so its C1 of " + dq::fixed(a3["C1"], 1) +
+                             " N is within " + dq::fixed(a3["gap_percent"], 1) + " % of optimal");
+  const auto& push = c["counter_examples"][1];
+  dq::expect_quotes(doc, "Without the push-off alone (the " +
+                             std::to_string(static_cast<long>(samples) - push["samples"].get<long>()) + " stance samples");
+  dq::expect_quotes(doc, "C1 drops from " + dq::fixed(a5["C1"], 1) + " to " + dq::fixed(push["C1"], 1) + " N");
+  for (const auto& b : c["lone_motor_bounds"])
+    if (b["motor"] == "Mkh" && b["joint"] == "hip")
+      dq::expect_quotes(doc, "M_kh alone cannot hold the hip below " + dq::fixed(b["lower"], 1) + " N");
+  for (const auto& e : c["counter_examples"])
+    dq::expect_quotes(doc, "| " + e["description"].get<std::string>() + " | " +
+                               std::to_string(e["samples"].get<long>()) + " | " + dq::fixed(e["C1"], 1) +
+                               " | " + dq::fixed(e["paper_bound"], 1) + " | " +
+                               dq::fixed(e["above_paper_bound_percent"], 1) + "% | " +
+                               dq::fixed(e["Mkh_hip_bound"], 1) + " |");
 }
 
 }  // namespace

@@ -35,6 +35,9 @@ TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
   const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
   ReproduceOptions opt;
   opt.json = json;
+  // --quick leaves out only the certificate (lone-motor bounds, global searches, changed D:
+  // about 30 s); tests/unit/test_linear_motor_certificate.cpp checks its stored result
+  opt.quick = true;
   ASSERT_EQ(reproduce_linear_motor(opt), 0);
   nlohmann::json r;
   std::ifstream(json) >> r;
