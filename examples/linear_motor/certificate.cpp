@@ -437,19 +437,9 @@ void polish(GlobalRun& run, const Keep& keep, const LegDesigner& judge, const Le
 
 GlobalRun direct_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
                         long budget, int polish_starts) {
-  return nlopt_search(judge, pol, arch, budget, polish_starts, false);
-}
-
-GlobalRun crs_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
-                     long budget, int polish_starts) {
-  return nlopt_search(judge, pol, arch, budget, polish_starts, true);
-}
-
-GlobalRun nlopt_search(const LegDesigner& judge, const LegDesigner& pol, const Architecture& arch,
-                       long budget, int polish_starts, bool crs) {
   const auto t0 = std::chrono::steady_clock::now();
   GlobalRun run;
-  run.method = crs ? "CRS2-LM" : "DIRECT-L";
+  run.method = "DIRECT-L";
   run.budget = budget;
   const GlobalBox g = global_box(judge, arch);
   // DIRECT needs a value everywhere: points that need more than 5 times the paper's bound are
@@ -464,8 +454,7 @@ GlobalRun nlopt_search(const LegDesigner& judge, const LegDesigner& pol, const A
     double cap;
     long evaluations;
   } data{&judge, &g, &arch, &keep, cap, 0};
-  if (crs) nlopt::srand(2026);
-  nlopt::opt opt(crs ? nlopt::GN_CRS2_LM : nlopt::GN_DIRECT_L, static_cast<unsigned>(g.lo.size()));
+  nlopt::opt opt(nlopt::GN_DIRECT_L, static_cast<unsigned>(g.lo.size()));
   opt.set_lower_bounds(g.lo);
   opt.set_upper_bounds(g.hi);
   opt.set_maxeval(static_cast<int>(budget));

@@ -5,6 +5,7 @@
 //    joint, its force there is exactly tau_j / B_ji, so no design needs less than
 //    min over the motor's attachment box of max over D of |tau_j| / |B_ji|. Computed by
 //    interval branch and bound on the lever arm's planar geometry (single_motor_bound);
+//    per pair, the same where that motor shares its other joint with one motor (pair_bound);
 //  - the best design by two independent global methods, each polished by SLSQP: NLopt's
 //    DIRECT-L with an evaluation budget (deterministic) and a scrambled-Halton screen
 //    (fixed seed) whose best points are the starts. Their agreement is evidence that the
@@ -72,17 +73,15 @@ struct GlobalRun {
 };
 // The global stage evaluates mu C1 + C2 on judge's samples (all of D) over the box of all
 // the architecture's branches (a mono-articular angle ranges over both singularity-free
-// intervals laid end to end; bi-articular angles over [-pi, pi]); values above 2 mu times
-// the paper's lower bound are cut off there (a plateau for the search). polish refines
-// (LegDesigner::refine) the best points; the result is judged on all of D.
+// intervals laid end to end; bi-articular angles over [-pi, pi]). DIRECT-L minimises its
+// logarithm (points above 5 mu times the paper's bound cut short), budget evaluations, and
+// polishes its polish_starts best points. polish refines (LegDesigner::refine, SLSQP); the
+// result is judged on all of D.
 GlobalRun direct_search(const LegDesigner& judge, const LegDesigner& polish,
                         const Architecture& arch, long budget, int polish_starts);
-GlobalRun crs_search(const LegDesigner& judge, const LegDesigner& polish,
-                     const Architecture& arch, long budget, int polish_starts);
-GlobalRun nlopt_search(const LegDesigner& judge, const LegDesigner& polish,
-                       const Architecture& arch, long budget, int polish_starts, bool crs);
-// the Halton screen keeps its short_starts best points, runs a short SLSQP from each (a
-// multistart), and polishes the polish_starts best of those
+// The scrambled-Halton screen (points) keeps its short_starts best points, runs SLSQP of at
+// most short_evaluations from each (a multistart, on parallel threads), and polishes the
+// polish_starts best of those.
 GlobalRun halton_search(const LegDesigner& judge, const LegDesigner& polish,
                         const Architecture& arch, long points, int short_starts,
                         int short_evaluations, int polish_starts);
