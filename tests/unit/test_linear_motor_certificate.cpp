@@ -235,7 +235,9 @@ void expect_doc_quotes_the_certificate(const nlohmann::json& c, size_t samples) 
   dq::expect_quotes(doc, "C1 drops from " + dq::fixed(a5["C1"], 1) + " to " + dq::fixed(push["C1"], 1) + " N");
   for (const auto& b : c["lone_motor_bounds"])
     if (b["motor"] == "Mkh" && b["joint"] == "hip")
-      dq::expect_quotes(doc, "M_kh alone cannot hold the hip below " + dq::fixed(b["lower"], 1) + " N");
+      dq::expect_quotes(doc, "M_kh alone cannot hold the hip below " + dq::fixed(b["lower"], 1) +
+                                 " N with any attachment, and an attachment that needs " +
+                                 dq::fixed(b["upper"], 1) + " N exists");
   for (const auto& e : c["counter_examples"])
     dq::expect_quotes(doc, "| " + e["description"].get<std::string>() + " | " +
                                std::to_string(e["samples"].get<long>()) + " | " + dq::fixed(e["C1"], 1) +

@@ -60,8 +60,8 @@ TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
   EXPECT_EQ(r["best"]["number"].get<int>(), best);
   EXPECT_EQ(best, 5);  // Ma, Mak, Mkh, as in the paper
   // architecture 5 has many local optima: the starts from the heuristic end at 668 N; the
-  // global screen must bring it within 1 % of 627.0 N, the best of 100 screened starts from
-  // 300000 points (docs/linear_motor.md)
+  // global screen must bring it within 1 % of 627.0 N, where DIRECT-L and a Halton multistart
+  // agree (the certificate, docs/linear_motor.md)
   EXPECT_LT(r["architectures"][4]["C1"].get<double>(), 627.0 * 1.01);
   // a joint driven by one motor alone needs at least its peak torque / 0.1 m: architecture 1
   EXPECT_NEAR(r["architectures"][0]["C1"].get<double>(),
