@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <cmath>
 #include <limits>
@@ -668,24 +669,26 @@ nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
     if (r.c1 > best_bound * (1 + o.search_gap)) {
       // DIRECT-L; where it and the optimiser differ by more than 0.1 % in mu C1 + C2, the
       // Halton multistart as well. The best two of the (two or three) methods must agree.
-      std::vector<double> costs{mu * r.c1 + r.c2};
+      std::vector<std::pair<double, std::string>> costs{{mu * r.c1 + r.c2, "optimiser"}};
       std::vector<GlobalRun> runs;
       runs.push_back(direct_search(full, fast, a, o.direct_budget, o.polish_starts));
       auto cost_of = [&](const GlobalRun& g) {
         return g.result.motors.empty() ? std::numeric_limits<double>::infinity()
                                        : mu * g.result.c1 + g.result.c2;
       };
-      if (std::abs(cost_of(runs[0]) / costs[0] - 1) > 1e-3)
+      if (std::abs(cost_of(runs[0]) / costs[0].first - 1) > 1e-3)
         runs.push_back(halton_search(full, fast, a, o.halton_points, o.halton_starts, 400, 1));
       for (const GlobalRun& g : runs) {
         searches.push_back(search_json(g, mu));
         const double cost = cost_of(g);
-        costs.push_back(cost);
+        costs.push_back({cost, g.method});
         if (cost < mu * best.c1 + best.c2 - 1e-9 * cost) best = g.result, from = g.method;
       }
       std::sort(costs.begin(), costs.end());
-      c["agreement_percent"] = std::isfinite(costs[1]) ? nlohmann::json(100 * (costs[1] / costs[0] - 1))
-                                                       : nlohmann::json(nullptr);
+      const bool two = std::isfinite(costs[1].first);
+      c["agreement_percent"] =
+          two ? nlohmann::json(100 * (costs[1].first / costs[0].first - 1)) : nlohmann::json(nullptr);
+      c["agreeing"] = {costs[0].second, costs[1].second};
     }
     c["searches"] = searches;
     nlohmann::json params = nlohmann::json::object(), per_motor = nlohmann::json::array();
@@ -701,6 +704,21 @@ nlohmann::json certify(const LegDesigner& fast, const LegDesigner& full,
     c["cost"] = mu * best.c1 + best.c2;
     c["gap_percent"] = 100 * (best.c1 / best_bound - 1);
     c["paper_gap_percent"] = 100 * (best.c1 / paper - 1);
+    // what it certifies, in words
+    char text[320];
+    const double gap = 100 * (best.c1 / best_bound - 1);
+    if (gap <= 0.01)
+      std::snprintf(text, sizeof text, "C1 at a certified lower bound: optimal in C1");
+    else if (!c.contains("agreement_percent") || c["agreement_percent"].is_null())
+      std::snprintf(text, sizeof text, "C1 %.1f %% above a certified lower bound", gap);
+    else
+      std::snprintf(text, sizeof text,
+                    "C1 %.1f %% above a certified lower bound; the best design is evidence: %s "
+                    "and %s agree within %.3f %% of mu C1 + C2, not a proof",
+                    gap, c["agreeing"][0].get<std::string>().c_str(),
+                    c["agreeing"][1].get<std::string>().c_str(),
+                    c["agreement_percent"].get<double>());
+    c["certifies"] = text;
     slots[slot] = c;
   });
   nlohmann::json archs = nlohmann::json::array();

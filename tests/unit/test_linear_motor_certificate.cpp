@@ -173,6 +173,10 @@ TEST(LinearMotorCertificate, StoredCertificateIsTheReproductions) {
     EXPECT_NEAR(a["bounds"]["paper"].get<double>(), full.lower_bound(arch), 1e-9);
     EXPECT_GE(e.c1, a["bounds"]["best"].get<double>() * (1 - 1e-12)) << arch.number;
     for (const auto& s : a["searches"]) EXPECT_GE(s["cost"].get<double>(), a["cost"].get<double>());
+    EXPECT_FALSE(a["certifies"].get<std::string>().empty());
+    if (!a["searches"].empty()) {
+      EXPECT_LT(a["agreement_percent"].get<double>(), 0.1) << arch.number;
+    }
   }
   const auto& o = c["options"];
   for (const auto& b : c["lone_motor_bounds"])
