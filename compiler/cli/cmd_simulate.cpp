@@ -79,7 +79,7 @@ const char* kind_name(SimulationEvent::Kind k) {
 
 int run(const Opts& o) {
   Session s = open_session(o.spec, parse_assignments(o.set, "--set"), Backend::Jit, false,
-                           /*dynamics=*/true);
+                           DynamicsMode::On);
   const Mechanism& mech = *s.mech;
   const DynamicModel model(*s.model, dynamic_model_info(*s.model));
   const int n = model.nq();

@@ -15,6 +15,7 @@ Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
   for (size_t i = 0; i < mech.coords.size(); ++i)
     (mech.coords[i].prescribed ? prescribed : free).push_back(static_cast<int>(i));
   reduced_ = std::make_unique<ReducedModel>(*model_.kernels, free, prescribed);
+  defaults_ = model_.defaults();
   iT_ = model_.param("T");
   ialpha_ = model_.param("alpha_m");
   isag_ = model_.param("sag");
@@ -25,19 +26,24 @@ Biped::Biped(const std::string& spec_path) : model_(load_model(spec_path)) {
 }
 
 Eigen::VectorXd Biped::params(double T, double alpha_m, double t) const {
-  Eigen::VectorXd p = model_.defaults();
+  Eigen::VectorXd p;
+  params(T, alpha_m, t, p);
+  return p;
+}
+
+void Biped::params(double T, double alpha_m, double t, Eigen::VectorXd& p) const {
+  p = defaults_;  // no allocation when p has the size already (the flows' right-hand side)
   p[iT_] = T;
   p[ialpha_] = alpha_m;
   const double side = t < T / 2 ? 1.0 : -1.0;
   p[isag_] = side;
   p[ilat_] = side;
   p[reduced_->time_param()] = t;
-  return p;
 }
 
 VectorField Biped::half_step(double T, double alpha_m) const {
-  return reduced_->field([this, T, alpha_m](double t) { return params(T, alpha_m, t); },
-                         {T / 2});
+  return reduced_->field(
+      [this, T, alpha_m](double t, Eigen::VectorXd& p) { params(T, alpha_m, t, p); }, {T / 2});
 }
 
 Eigen::MatrixXd Biped::mirror() {
@@ -60,17 +66,25 @@ Eigen::VectorXd forcing_guess(const Biped& b, double T, double alpha_m) {
   return x0;
 }
 
-GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0, int n,
-                     const FlowOptions& opt) {
-  GaitMeasures g;
+std::vector<double> sample_times(double T, int n) {
   std::vector<double> times;
   for (int i = 0; i < n; ++i) times.push_back(T * i / (n - 1));
-  // sample just before T/2 with part 1's parameters: the flow is continuous there, the
-  // reaction is not (the support changes)
-  const Flow flow = integrate_flow(b.half_step(T, alpha_m), 0, T, x0, false, opt, times);
+  return times;
+}
+
+GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0, int n,
+                     const FlowOptions& opt) {
+  const Flow flow =
+      integrate_flow(b.half_step(T, alpha_m), 0, T, x0, false, opt, sample_times(T, n));
   if (!flow.ok) throw std::runtime_error("measure: " + flow.message);
+  return measure(b, T, alpha_m, flow.samples);
+}
+
+GaitMeasures measure(const Biped& b, double T, double alpha_m,
+                     const std::vector<FlowSample>& samples) {
+  GaitMeasures g;
   g.min_normal = INFINITY;
-  for (const FlowSample& s : flow.samples) {
+  for (const FlowSample& s : samples) {
     const Eigen::VectorXd q = s.x.head(2), qd = s.x.tail(2);
     Eigen::VectorXd qdd;
     const Eigen::VectorXd p = b.params(T, alpha_m, s.t);
@@ -78,6 +92,9 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
       throw std::runtime_error("measure: singular reduced mass matrix");
     const Eigen::VectorXd a = b.reduced().com_acceleration(s.t, q, qd, qdd, p);
     const Eigen::Vector3d r = b.total_mass() * (a - Eigen::Vector3d(0, 0, -b.gravity()));
+    // the support foot is the origin of the tree: gravity has no moment about the vertical
+    // through it, so the ground's yaw moment is the rate of L_z about the origin
+    const double mz = b.reduced().angular_momentum_rate(s.t, q, qd, qdd, p)[2];
     g.t.push_back(s.t);
     g.psi.push_back(q[0]);
     g.theta.push_back(q[1]);
@@ -86,6 +103,9 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
     g.rx.push_back(r[0]);
     g.ry.push_back(r[1]);
     g.rz.push_back(r[2]);
+    g.mz.push_back(mz);
+    g.yaw_torque = std::max(g.yaw_torque, std::abs(mz));
+    if (r[2] > 0) g.yaw_arm = std::max(g.yaw_arm, std::abs(mz) / r[2]);
     const double mu = std::hypot(r[0], r[1]) / r[2];
     g.mu.push_back(mu);
     g.psi_range = std::max(g.psi_range, std::abs(q[0]));
@@ -105,6 +125,21 @@ GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::Vect
 
 namespace sinew::vukobratovic {
 
+OrbitOptions diagram_options() {
+  OrbitOptions opt;
+  // looser than the listed orbits (1e-8): the flow error times |lambda| (up to ~15 at
+  // T = 1.2 s) sets the floor of the residual. A looser flow (rtol 1e-9) was measured to be
+  // no faster and to converge at 39 fewer points.
+  opt.tol = 5e-8;
+  opt.max_iterations = 15;
+  // a flow of a converged half-step takes at most 655 CVODE steps over the 50 x 50 grid; a
+  // Newton trial that runs into a near-singular mass matrix crawls on to the limit (80 such
+  // flows took 37 % of all the steps at the default 20000). No flow between 2000 and 20000
+  // steps ends well, so the diagram is the same at 2000.
+  opt.flow.max_steps = 2000;
+  return opt;
+}
+
 Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
                           const std::vector<double>& alpha_m, unsigned threads,
                           const OrbitOptions& opt) {
@@ -117,15 +152,17 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
   auto solve = [&](size_t i, size_t j, const std::vector<Eigen::VectorXd>& guesses) {
     DiagramPoint& pt = d.at[i][j];
     const VectorField field = b.half_step(T[i], alpha_m[j]);
+    OrbitOptions point_opt = opt;  // the measures come from the flow of the found orbit
+    point_opt.sample_times = sample_times(T[i], 61);
     for (const Eigen::VectorXd& guess : guesses) {
-      const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, opt);
+      const Orbit o = find_orbit(field, 0, T[i], Biped::mirror(), guess, point_opt);
       pt.iterations += o.iterations;
       if (!o.converged) {
         pt.message = o.message;
         continue;
       }
       try {
-        pt.measures = measure(b, T[i], alpha_m[j], o.x0, 61, opt.flow);
+        pt.measures = measure(b, T[i], alpha_m[j], o.samples);
       } catch (const std::exception& e) {
         pt.message = e.what();
         continue;
@@ -137,7 +174,7 @@ Diagram operating_diagram(const Biped& b, const std::vector<double>& T,
       pt.max_eigenvalue = std::abs(o.eigenvalues[0]);
       for (auto* v : {&pt.measures.t, &pt.measures.psi, &pt.measures.theta,
                       &pt.measures.psi_dot, &pt.measures.theta_dot, &pt.measures.mu,
-                      &pt.measures.rx, &pt.measures.ry, &pt.measures.rz})
+                      &pt.measures.rx, &pt.measures.ry, &pt.measures.rz, &pt.measures.mz})
         v->clear();
       return;
     }

@@ -29,6 +29,7 @@ class Biped {
   VectorField half_step(double T, double alpha_m) const;
   // the kernel parameters at time t of the half-step
   Eigen::VectorXd params(double T, double alpha_m, double t) const;
+  void params(double T, double alpha_m, double t, Eigen::VectorXd& p) const;  // into p
   // the mirror of the state, y -> -y: (psi, -theta, psi', -theta')
   static Eigen::MatrixXd mirror();
 
@@ -41,6 +42,7 @@ class Biped {
  private:
   LoadedModel model_;
   std::unique_ptr<ReducedModel> reduced_;
+  Eigen::VectorXd defaults_;  // the kernel parameters' defaults
   int iT_ = -1, ialpha_ = -1, isag_ = -1, ilat_ = -1;
   double mass_ = 0, leg_ = 0, g_ = 0;
 };
@@ -57,7 +59,13 @@ struct GaitMeasures {
   double friction = 0;       // max |R_xy| / R_z of the ground reaction where R_z > 0, -
   double min_normal = 0;     // min R_z, N (<= 0: the foot would lift off, infeasible)
   double speed = 0;          // mean forward speed 2 l sin(alpha_m/2) / T, m/s
-  std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz;  // the samples
+  // max |M_z| over the half-step, N m: the yaw moment the support foot must apply (the
+  // machine does not turn about the vertical; a point foot applies none, so it is carried
+  // by the friction of a foot of some size)
+  double yaw_torque = 0;
+  double yaw_arm = 0;        // max |M_z| / R_z where R_z > 0, m: a disc foot with uniform
+                             // pressure carries |M_z| <= (2/3) mu R_z r, so r >= 1.5 yaw_arm / mu
+  std::vector<double> t, psi, theta, psi_dot, theta_dot, mu, rx, ry, rz, mz;  // the samples
 };
 
 // Samples the half-step from x0 (n samples) and evaluates the reactions: the resultant
@@ -65,6 +73,12 @@ struct GaitMeasures {
 // unloaded), so the friction it needs is |R_xy| / R_z.
 GaitMeasures measure(const Biped& b, double T, double alpha_m, const Eigen::VectorXd& x0,
                      int n = 201, const FlowOptions& opt = {});
+// The same from samples of the flow taken elsewhere (find_orbit's Orbit::samples at
+// sample_times(T, n)): no flow of its own
+GaitMeasures measure(const Biped& b, double T, double alpha_m,
+                     const std::vector<FlowSample>& samples);
+// n equally spaced times over [0, T], the first 0 and the last T
+std::vector<double> sample_times(double T, int n);
 
 }  // namespace sinew::vukobratovic
 
@@ -88,6 +102,10 @@ struct Diagram {
   double seconds = 0;
   int converged = 0;
 };
+
+// The Newton and flow options of the operating diagram (`sinew reproduce vukobratovic`,
+// bench/bench_vukobratovic.cpp)
+OrbitOptions diagram_options();
 
 // Solve every grid point: each row (one T) marches up in alpha_m from its converged
 // neighbour (continuation), falling back to forcing_guess; rows run in parallel on
