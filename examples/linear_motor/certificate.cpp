@@ -748,39 +748,31 @@ nlohmann::json counter_examples(const KernelModel& kernels, const std::vector<Mo
       if (m.name != "walk_stance") v.motions.push_back(m);
     variants.push_back(v);
   }
-  {
-    // the push-off: the end of the stance, the only part of D where the ankle torque exceeds
-    // half its peak
-    double peak = 0;
-    for (const Motion& m : motions)
-      for (const MotionSample& s : m.samples) peak = std::max(peak, std::abs(s.tau[0]));
-    Variant v{"without_push_off",
-              "D without the stance samples where the ankle torque exceeds half its peak (the "
-              "push-off)",
-              motions};
+  // D with only the stance samples that keep(sample) holds
+  auto stance_without = [&](std::string name, std::string description, auto keep) {
+    Variant v{std::move(name), std::move(description), motions};
     for (Motion& m : v.motions)
       if (m.name == "walk_stance") {
-        std::vector<MotionSample> keep;
+        std::vector<MotionSample> kept;
         for (const MotionSample& s : m.samples)
-          if (std::abs(s.tau[0]) <= 0.5 * peak) keep.push_back(s);
-        m.samples = keep;
+          if (keep(s)) kept.push_back(s);
+        m.samples = kept;
       }
     variants.push_back(v);
-  }
-  {
-    Variant v{"without_loading_response",
-              "D without the stance samples where the ankle torque is negative (the loading "
-              "response after heel strike)",
-              motions};
-    for (Motion& m : v.motions)
-      if (m.name == "walk_stance") {
-        std::vector<MotionSample> keep;
-        for (const MotionSample& s : m.samples)
-          if (s.tau[0] >= 0) keep.push_back(s);
-        m.samples = keep;
-      }
-    variants.push_back(v);
-  }
+  };
+  // the push-off: the end of the stance, the only part of D where the ankle torque exceeds
+  // half its peak
+  double peak = 0;
+  for (const Motion& m : motions)
+    for (const MotionSample& s : m.samples) peak = std::max(peak, std::abs(s.tau[0]));
+  stance_without("without_push_off",
+                 "D without the stance samples where the ankle torque exceeds half its peak (the "
+                 "push-off)",
+                 [&](const MotionSample& s) { return std::abs(s.tau[0]) <= 0.5 * peak; });
+  stance_without("without_loading_response",
+                 "D without the stance samples where the ankle torque is negative (the loading "
+                 "response after heel strike)",
+                 [](const MotionSample& s) { return s.tau[0] >= 0; });
   const Architecture a5 = architectures()[4];
   std::vector<nlohmann::json> out(variants.size());
   parallel_for(variants.size(), 0, [&](size_t i) {

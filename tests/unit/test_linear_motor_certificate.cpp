@@ -14,6 +14,7 @@
 #include "examples/linear_motor/motions.h"
 #include "generated/registry.h"
 #include "tests/unit/doc_quotes.h"
+#include "tests/unit/linear_motor_synthetic.h"
 
 namespace sinew::linear_motor {
 namespace {
@@ -23,23 +24,7 @@ const KernelModel& leg() {
   return m;
 }
 
-// a short synthetic D (as tests/unit/test_linear_motor_design.cpp): one swing per joint
-std::vector<DesignSample> synthetic_motion(double dt = 0.01) {
-  std::vector<DesignSample> d;
-  const double w = 2 * M_PI;
-  for (double t = 0; t < 1.0; t += dt) {
-    DesignSample s;
-    s.q = Eigen::Vector3d(0.2 * std::sin(w * t), -0.5 + 0.4 * std::cos(w * t),
-                          0.3 * std::sin(w * t + 1));
-    s.qd = Eigen::Vector3d(0.2 * w * std::cos(w * t), -0.4 * w * std::sin(w * t),
-                           0.3 * w * std::cos(w * t + 1));
-    s.tau = Eigen::Vector3d(90 * std::pow(std::sin(w * t / 2), 4), -60 * std::sin(w * t),
-                            45 * std::cos(w * t));
-    s.weight = dt;
-    d.push_back(s);
-  }
-  return d;
-}
+std::vector<DesignSample> synthetic_motion(double dt = 0.01) { return testing::synthetic_cycle(dt); }
 
 void expect_doc_quotes_the_certificate(const nlohmann::json& c, size_t samples);
 

@@ -10,6 +10,7 @@
 
 #include "examples/linear_motor/design.h"
 #include "generated/registry.h"
+#include "tests/unit/linear_motor_synthetic.h"
 
 namespace sinew::linear_motor {
 namespace {
@@ -19,23 +20,7 @@ const KernelModel& leg() {
   return m;
 }
 
-std::vector<DesignSample> synthetic_motion() {
-  std::vector<DesignSample> d;
-  const double T = 1.0, dt = 0.005;
-  for (double t = 0; t < T; t += dt) {
-    const double w = 2 * M_PI / T;
-    DesignSample s;
-    s.q = Eigen::Vector3d(0.2 * std::sin(w * t), -0.5 + 0.4 * std::cos(w * t), 0.3 * std::sin(w * t + 1));
-    s.qd = Eigen::Vector3d(0.2 * w * std::cos(w * t), -0.4 * w * std::sin(w * t),
-                           0.3 * w * std::cos(w * t + 1));
-    // torque peaks of 90, 60 and 45 N m
-    s.tau = Eigen::Vector3d(90 * std::pow(std::sin(w * t / 2), 4), -60 * std::sin(w * t),
-                            45 * std::cos(w * t));
-    s.weight = dt;
-    d.push_back(s);
-  }
-  return d;
-}
+std::vector<DesignSample> synthetic_motion() { return testing::synthetic_cycle(0.005); }
 
 TEST(LinearMotorDesign, EightArchitecturesAndBounds) {
   const std::vector<Architecture> a = architectures();

@@ -12,6 +12,7 @@
 
 #include "examples/linear_motor/redundancy.h"
 #include "generated/registry.h"
+#include "tests/unit/linear_motor_synthetic.h"
 
 namespace sinew::linear_motor {
 namespace {
@@ -21,24 +22,7 @@ const KernelModel& leg() {
   return m;
 }
 
-// one smooth cycle with torque peaks of 90, 60 and 45 N m, 100 samples
-std::vector<DesignSample> cycle() {
-  std::vector<DesignSample> d;
-  const double T = 1.0, dt = 0.01, w = 2 * M_PI / T;
-  for (int k = 0; k < 100; ++k) {
-    const double t = k * dt;
-    DesignSample s;
-    s.q = Eigen::Vector3d(0.2 * std::sin(w * t), 0.6 + 0.4 * std::cos(w * t),
-                          -0.4 + 0.3 * std::sin(w * t + 1));
-    s.qd = Eigen::Vector3d(0.2 * w * std::cos(w * t), -0.4 * w * std::sin(w * t),
-                           0.3 * w * std::cos(w * t + 1));
-    s.tau = Eigen::Vector3d(90 * std::pow(std::sin(w * t / 2), 4), -60 * std::sin(w * t),
-                            45 * std::cos(w * t));
-    s.weight = dt;
-    d.push_back(s);
-  }
-  return d;
-}
+std::vector<DesignSample> cycle() { return testing::synthetic_cycle(0.01, 0.6, -0.4); }
 
 // kernel parameters near the defaults, perturbed (fixed seed)
 Eigen::VectorXd perturbed(const LegDesigner& d, unsigned seed) {
