@@ -12,6 +12,7 @@
 
 #include "examples/reproduce.h"
 #include "tests/unit/doc_quotes.h"
+#include "tests/unit/sanitizer_build.h"
 
 namespace sinew {
 namespace {
@@ -32,6 +33,11 @@ void expect_doc_quotes_the_reproduction(const nlohmann::json& r);
 
 // one test: the reproduction takes several seconds, and ctest runs each test in its own process
 TEST(ReproduceLinearMotor, EightArchitecturesBoundsAndBest) {
+#ifdef SINEW_UNDER_ASAN
+  // The sanitizer pass runs this same reproduction (--quick) once already, in
+  // ReproduceAll.WritesEveryPaper; the numbers checked here do not depend on the build
+  GTEST_SKIP() << "the reproduction runs under the sanitizers in ReproduceAll.WritesEveryPaper";
+#endif
   const std::string json = std::string(SINEW_BINARY_DIR) + "/linear_motor.json";
   ReproduceOptions opt;
   opt.json = json;
