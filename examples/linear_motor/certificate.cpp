@@ -124,14 +124,32 @@ double moment(int motor, int joint, const Eigen::Vector3d& q, const double* x) {
   return cross(end_point(g.b, p, joint, x), -end_point(g.a, p, joint, x));
 }
 
-double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const double* lo,
-                       const double* hi) {
+namespace {
+
+// Both attachment points of a motor relative to joint `joint` over the box [lo, hi], with
+// the radii they can reach
+struct EndsIv {
+  Iv ax, ay, bx, by;
+  double ra = 0, rb = 0;
+};
+
+EndsIv ends_iv(int motor, int joint, const Eigen::Vector3d& q, const double* lo,
+               const double* hi) {
   const MotorGeometry& g = kGeometry[motor];
   const Pose p = pose(q);
-  Iv ax, ay, bx, by;
-  double ra, rb;
-  end_iv(g.a, p, joint, lo, hi, &ax, &ay, &ra);
-  end_iv(g.b, p, joint, lo, hi, &bx, &by, &rb);
+  EndsIv e;
+  end_iv(g.a, p, joint, lo, hi, &e.ax, &e.ay, &e.ra);
+  end_iv(g.b, p, joint, lo, hi, &e.bx, &e.by, &e.rb);
+  return e;
+}
+
+}  // namespace
+
+double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const double* lo,
+                       const double* hi) {
+  const EndsIv e = ends_iv(motor, joint, q, lo, hi);
+  const Iv &ax = e.ax, &ay = e.ay, &bx = e.bx, &by = e.by;
+  const double ra = e.ra, rb = e.rb;
   // u = B - O_j, v = O_j - A: lever = |cross(u, v)| / |u + v|
   const Iv vx = -ax, vy = -ay;
   const Iv n = bx * vy + -(by * vx);
@@ -146,13 +164,8 @@ double lever_arm_bound(int motor, int joint, const Eigen::Vector3d& q, const dou
 namespace {
 
 Iv moment_iv(int motor, int joint, const Eigen::Vector3d& q, const double* lo, const double* hi) {
-  const MotorGeometry& g = kGeometry[motor];
-  const Pose p = pose(q);
-  Iv ax, ay, bx, by;
-  double ra, rb;
-  end_iv(g.a, p, joint, lo, hi, &ax, &ay, &ra);
-  end_iv(g.b, p, joint, lo, hi, &bx, &by, &rb);
-  return bx * -ay + -(by * -ax);
+  const EndsIv e = ends_iv(motor, joint, q, lo, hi);
+  return e.bx * -e.ay + -(e.by * -e.ax);
 }
 double min_abs(Iv a) { return a.lo > 0 ? a.lo : a.hi < 0 ? -a.hi : 0; }
 
