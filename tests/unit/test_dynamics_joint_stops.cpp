@@ -139,16 +139,27 @@ TEST(DynamicsJointStops, AHeldStopCarriesGravityLessTheTorqueAndReleasesWhenItWo
   EXPECT_GT(tr.samples.back().qd[0], 0);
 }
 
+// Three bars of 0.5 m from the ground origin with the tip pinned on the ground (height
+// 0.5 (sin a1 + sin a2 + sin a3) = 0, a the absolute angles): a one-dof linkage, at the
+// configuration q1 = 1.2, q2 = -2.0 where the tip is on the ground.
+struct PinnedLinkage {
+  toy::PlanarTree tree{[] {
+    toy::TreeConfig cfg = toy::chain({0.5, 0.5, 0.5}, {1, 1, 1});
+    cfg.contacts = {{"tip", 2, {0.5, 0}}};
+    return cfg;
+  }()};
+  DynamicModel model{tree};
+  VectorXd p = model.default_params();
+  VectorXd q = [] {
+    const double q1 = 1.2, q2 = -2.0, a3 = std::asin(-(std::sin(q1) + std::sin(q1 + q2)));
+    return (VectorXd(3) << q1, q2, a3 - (q1 + q2)).finished();
+  }();
+};
+
 TEST(DynamicsJointStops, TheStopImpactKeepsTheActiveGroundContactClosed) {
-  // three bars of 0.5 m from the ground origin, the tip pinned on the ground (height
-  // 0.5 (sin a1 + sin a2 + sin a3) = 0, a the absolute angles): a one-dof linkage
-  toy::TreeConfig cfg = toy::chain({0.5, 0.5, 0.5}, {1, 1, 1});
-  cfg.contacts = {{"tip", 2, {0.5, 0}}};
-  toy::PlanarTree tree(cfg);
-  const DynamicModel model(tree);
-  const double q1 = 1.2, q2 = -2.0, a3 = std::asin(-(std::sin(q1) + std::sin(q1 + q2)));
-  const VectorXd p = model.default_params(),
-                 q = (VectorXd(3) << q1, q2, a3 - (q1 + q2)).finished();
+  const PinnedLinkage linkage;
+  const DynamicModel& model = linkage.model;
+  const VectorXd &p = linkage.p, &q = linkage.q;
   ASSERT_NEAR(model.contact_positions(q, p)(0, 1), 0, 1e-12);
   const Eigen::MatrixXd Jc = model.contact_jacobian(q, p);
   // a velocity the pin allows, moving q2 down onto its stop
@@ -192,13 +203,10 @@ TEST(DynamicsJointStops, ALinkageWithItsTipOnTheGroundStopsWithThePinKept) {
   // the linkage of the test above, released at rest: it folds under gravity with the tip
   // held (a no-slip contact); a stop on q2 a little ahead of its motion is hit with the
   // contact active, and the plastic impact keeps the pin and holds q2: the linkage stops
-  toy::TreeConfig cfg = toy::chain({0.5, 0.5, 0.5}, {1, 1, 1});
-  cfg.contacts = {{"tip", 2, {0.5, 0}}};
-  toy::PlanarTree tree(cfg);
-  const DynamicModel model(tree);
-  const double q1 = 1.2, q2 = -2.0, a3 = std::asin(-(std::sin(q1) + std::sin(q1 + q2)));
-  const VectorXd p = model.default_params(),
-                 q0 = (VectorXd(3) << q1, q2, a3 - (q1 + q2)).finished();
+  const PinnedLinkage linkage;
+  const DynamicModel& model = linkage.model;
+  const VectorXd &p = linkage.p, &q0 = linkage.q;
+  const double q2 = q0[1];
   SimulationOptions opt;
   const std::vector<double> probe_times = {0, 0.05};
   const Trajectory free = simulate(model, q0, VectorXd::Zero(3), p, ContactSet{{0}}, probe_times, opt);
