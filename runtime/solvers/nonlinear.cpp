@@ -85,6 +85,46 @@ constexpr int kFixedCapacity = 24;
 using CapacityMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFixedCapacity, kFixedCapacity>;
 
+// The Newton step from an LU with partial pivoting, written out: at the sizes of these systems
+// (a few to a few tens of unknowns) Eigen's LU and its triangular solves, tuned for large
+// blocked matrices, cost several times the arithmetic. Returns false, leaving dx undefined,
+// when the smallest pivot is below kPivotRatio times the largest: J is then (nearly) singular
+// and the caller takes the step from the rank-revealing QR instead.
+constexpr double kPivotRatio = 1e-12;
+
+template <class Matrix>
+bool small_lu_step(const Eigen::MatrixXd& J, const Eigen::VectorXd& F, Matrix& lu,
+                   Eigen::VectorXi& perm, Eigen::VectorXd& dx) {
+  const Eigen::Index n = J.rows();
+  lu = J;
+  double largest = 0, smallest = INFINITY;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    for (Eigen::Index i = k + 1; i < n; ++i)
+      if (std::abs(lu(i, k)) > std::abs(lu(p, k))) p = i;
+    perm[k] = static_cast<int>(p);
+    if (p != k) lu.row(k).swap(lu.row(p));
+    const double pivot = lu(k, k);
+    largest = std::max(largest, std::abs(pivot));
+    smallest = std::min(smallest, std::abs(pivot));
+    if (pivot == 0) return false;
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      const double l = lu(i, k) /= pivot;
+      for (Eigen::Index j = k + 1; j < n; ++j) lu(i, j) -= l * lu(k, j);
+    }
+  }
+  if (!(smallest > kPivotRatio * largest)) return false;
+  dx = -F;
+  for (Eigen::Index k = 0; k < n; ++k) std::swap(dx[k], dx[perm[k]]);
+  for (Eigen::Index i = 1; i < n; ++i)
+    for (Eigen::Index j = 0; j < i; ++j) dx[i] -= lu(i, j) * dx[j];
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    for (Eigen::Index j = i + 1; j < n; ++j) dx[i] -= lu(i, j) * dx[j];
+    dx[i] /= lu(i, i);
+  }
+  return true;
+}
+
 // dx = the least-squares solution of J dx = -F that qr.solve(-F) gives, computed in the
 // caller's workspace c (n): Eigen's solve allocates its right-hand side on every call.
 // The same operations in the same order as ColPivHouseholderQR::_solve_impl, so the same
@@ -117,6 +157,8 @@ Attempt run_newton_with(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
   a.x = x0;
   Eigen::VectorXd F(n), Ft(n), dx(n), xt(n), c(n);
   Eigen::MatrixXd J(n, n);
+  QRMatrix lu(n, n);
+  Eigen::VectorXi perm(n);
   Eigen::ColPivHouseholderQR<QRMatrix> qr(n, n);
   sys.residual(a.x, F);
   if (!F.allFinite()) {
@@ -134,9 +176,14 @@ Attempt run_newton_with(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
       a.why = "J not finite";
       return a;
     }
-    // column-pivoting QR still gives a usable step when J is (nearly) singular
-    qr.compute(J);
-    solve_in_place(qr, F, c, dx);
+    // A well-conditioned J gets the step from a partial-pivoting LU (a fifth of the QR's
+    // cost at these sizes, and the same step to rounding); a (nearly) singular one from the
+    // column-pivoting QR, whose least-squares step is still usable there.
+    const bool use_qr = !small_lu_step(J, F, lu, perm, dx);
+    if (use_qr) {
+      qr.compute(J);
+      solve_in_place(qr, F, c, dx);
+    }
     if (!dx.allFinite()) {
       a.why = "Newton step not finite (singular Jacobian)";
       return a;
@@ -152,6 +199,7 @@ Attempt run_newton_with(const NonlinearSystem& sys, const Eigen::VectorXd& x0,
       if (phit <= (1 - 2 * c * t) * phi) break;
     }
     if (!(phit < phi)) {
+      if (!use_qr) qr.compute(J);  // for the rank in the message
       a.why = qr.rank() < n ? "line search failed (singular Jacobian, rank " +
                                   std::to_string(qr.rank()) + " of " + std::to_string(n) + ")"
                             : "line search failed (no descent along the Newton step)";
@@ -208,9 +256,14 @@ NonlinearResult solve_nonlinear(const NonlinearSystem& sys, const Eigen::VectorX
       r.method = method;
     }
   };
-  if (opt.method != NonlinearMethod::DampedNewton) take(run_powell(sys, x0, opt), "Powell hybrid");
-  if (opt.method == NonlinearMethod::DampedNewton ||
-      (opt.method == NonlinearMethod::Auto && !best.converged)) {
+  // Auto: Powell's trust region first, Newton only when it fails. Newton first would be about
+  // half the cost where both converge (bench_quail), but from a poor start its full steps
+  // reach roots far from it: quail_leg_3cables' default rest lengths gave a critical point
+  // with joints turned by 2-5 rad where Powell reports that there is none nearby.
+  const bool newton = opt.method != NonlinearMethod::PowellHybrid;
+  const bool powell = opt.method != NonlinearMethod::DampedNewton;
+  if (powell) take(run_powell(sys, x0, opt), "Powell hybrid");
+  if (newton && !best.converged) {
     // Newton restarts from Powell's point only when that point is better than x0
     Eigen::VectorXd start = x0;
     if (best.x.size() == sys.n) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "runtime/solvers/nonlinear.h"
 
@@ -38,6 +39,45 @@ TEST_P(EachMethod, FindsTheRoot) {
 INSTANTIATE_TEST_SUITE_P(Methods, EachMethod,
                          ::testing::Values(NonlinearMethod::PowellHybrid,
                                            NonlinearMethod::DampedNewton, NonlinearMethod::Auto));
+
+// F = A x - b: one Newton step from the LU (6 unknowns: the fixed-capacity storage; 30: the
+// dynamic one) lands on A^-1 b.
+TEST(Nonlinear, NewtonSolvesALinearSystemInOneStep) {
+  for (int n : {6, 30}) {
+    std::srand(7);
+    const Eigen::MatrixXd A =
+        Eigen::MatrixXd::Random(n, n) + n * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    NonlinearSystem s;
+    s.n = n;
+    s.residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F) { F = A * x - b; };
+    s.jacobian = [&](const Eigen::VectorXd&, Eigen::MatrixXd& J) { J = A; };
+    NonlinearOptions opt;
+    opt.method = NonlinearMethod::DampedNewton;
+    opt.tol = 1e-12;
+    const NonlinearResult r = solve_nonlinear(s, Eigen::VectorXd::Zero(n), opt);
+    ASSERT_TRUE(r.converged) << r.message;
+    EXPECT_EQ(r.iterations, 1) << n;
+    EXPECT_LT((r.x - A.partialPivLu().solve(b)).norm(), 1e-14) << n;
+  }
+}
+
+// J = [1 1; 1 1] is singular everywhere: the LU has a zero pivot, the step comes from the
+// column-pivoting QR, whose least-squares step still reaches the line of roots x0 + x1 = 2.
+TEST(Nonlinear, NewtonStepsThroughASingularJacobianByTheQR) {
+  NonlinearSystem s;
+  s.n = 2;
+  s.residual = [](const Eigen::VectorXd& x, Eigen::VectorXd& F) {
+    F << x[0] + x[1] - 2, x[0] + x[1] - 2;
+  };
+  s.jacobian = [](const Eigen::VectorXd&, Eigen::MatrixXd& J) { J << 1, 1, 1, 1; };
+  NonlinearOptions opt;
+  opt.method = NonlinearMethod::DampedNewton;
+  const NonlinearResult r = solve_nonlinear(s, Eigen::Vector2d(5, -1), opt);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_NEAR(r.x[0] + r.x[1], 2, 1e-14);
+}
 
 // F = x^2 + 1 has no real root: the best either method can do is |F| = 1 at x = 0.
 NonlinearSystem no_root() {
