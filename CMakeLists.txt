@@ -78,12 +78,20 @@ target_include_directories(sinew_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinew_compiler PRIVATE ${SINEW_WARNINGS})
 # No path of the source tree reaches the program (compiler/program_files.h); only tests/ and
 # bench/ get SINEW_SOURCE_DIR.
-# The compiler the JIT spawns for a spec whose kernels are not linked in. The sanitizer build
-# (.ci/sanitize, clang) sets it to the main build's compiler: the spawned compiler is not
-# instrumented either way, and the same compiler makes the same cache key, so both trees share
-# one cache of JIT-compiled kernels.
-set(SINEW_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE FILEPATH "C++ compiler the JIT spawns")
-target_compile_definitions(sinew_compiler PUBLIC SINEW_CXX_COMPILER="${SINEW_JIT_CXX}")
+# The compiler the JIT spawns for a spec whose kernels are not linked in: clang++ where it is
+# installed, since it compiles the large generated sources in 0.6-0.8 of gcc's time
+# (bench/jit_latency.cpp; docs/codegen.md), else the compiler of this build. The sanitizer
+# build (.ci/sanitize) sets it to the main build's: the spawned compiler is not instrumented
+# either way, and the same compiler makes the same cache key, so both trees share one cache
+# of JIT-compiled kernels. Private to the one file that reads it (compiler/codegen/jit.cpp).
+find_program(SINEW_JIT_CLANGXX NAMES clang++ clang++-14)
+if(SINEW_JIT_CLANGXX)
+  set(sinew_jit_default "${SINEW_JIT_CLANGXX}")
+else()
+  set(sinew_jit_default "${CMAKE_CXX_COMPILER}")
+endif()
+set(SINEW_JIT_CXX "${sinew_jit_default}" CACHE FILEPATH "C++ compiler the JIT spawns")
+target_compile_definitions(sinew_compiler PRIVATE SINEW_CXX_COMPILER="${SINEW_JIT_CXX}")
 target_link_libraries(sinew_compiler PUBLIC sinew_runtime PkgConfig::GINAC yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt)
 sinew_precompile(sinew_compiler <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>

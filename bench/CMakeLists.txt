@@ -13,3 +13,19 @@ foreach(src ${SINEW_BENCH_SRC})
     sinew_link_mujoco(${name})
   endif()
 endforeach()
+
+# The in-process JIT measurement (bench/jit_latency.cpp): only on request, since it links
+# libclang-cpp and LLVM (Debian's libclang-cpp14, llvm-14-dev), which nothing else needs.
+# Found by path: Debian's ClangConfig.cmake fails without every clang -dev package.
+find_path(SINEW_CLANG_INCLUDE clang/Driver/Driver.h PATHS /usr/lib/llvm-14/include NO_DEFAULT_PATH)
+find_library(SINEW_LIBCLANG_CPP NAMES clang-cpp libclang-cpp.so.14 PATHS /usr/lib/llvm-14/lib)
+find_library(SINEW_LIBLLVM NAMES LLVM-14 LLVM PATHS /usr/lib/llvm-14/lib)
+find_program(SINEW_CLANGXX NAMES clang++-14 clang++)
+if(SINEW_CLANG_INCLUDE AND SINEW_LIBCLANG_CPP AND SINEW_LIBLLVM AND SINEW_CLANGXX)
+  add_executable(jit_latency EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/jit_latency.cpp)
+  target_include_directories(jit_latency PRIVATE ${CMAKE_SOURCE_DIR})
+  target_include_directories(jit_latency SYSTEM PRIVATE ${SINEW_CLANG_INCLUDE})
+  target_compile_definitions(jit_latency PRIVATE SINEW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             SINEW_CLANGXX="${SINEW_CLANGXX}")
+  target_link_libraries(jit_latency PRIVATE ${SINEW_LIBCLANG_CPP} ${SINEW_LIBLLVM} ${CMAKE_DL_LIBS})
+endif()

@@ -20,7 +20,7 @@ struct JitOptions {
   std::string cache_dir;
   // Print "compiling <model> kernels (cached: no|yes)" to stderr.
   bool verbose = false;
-  // C++ compiler; empty: the one sinew was built with (SINEW_CXX_COMPILER), else "c++".
+  // C++ compiler; empty: the CMake cache's SINEW_JIT_CXX (clang++ where installed), else "c++".
   std::string compiler;
   // Added after the fixed flags -O2 -std=c++17 -shared -fPIC -Wall -Wextra -Werror.
   std::vector<std::string> extra_flags;
