@@ -53,6 +53,15 @@ struct GaitConfig {
   // ankle, 65 degrees from the vertical, outside the cone (mu = 0.7), so the optimum must
   // strike with no impulse at the stance toe at all.
   double touchdown_speed = 0.005;
+
+  // The single support's underactuated toe-rotation sub-phase (eqs 18-29; parametrisation.h,
+  // ToeLayout). Off: foot 1 is flat until the heel impact (the stored steps and results).
+  bool toe_phase = false;
+  // |sigma| = |I sdot| >= this along the toe phase (kg m^2/s): the walker reaches s = 1 with
+  // a margin (eq 28's radicand stays positive).
+  double toe_min_momentum = 1.0;
+  // |I(s)| >= this (kg m^2): I keeps the sign it has at s = 0.
+  double toe_min_inertia = 0.5;
 };
 
 }  // namespace sinew::biped

@@ -30,10 +30,11 @@ namespace sinew::biped {
 // One sample of the step, for the tables and figures.
 struct GaitSample {
   double t = 0;
-  int phase = 0;  // 0 double support, 1 flat foot
+  int phase = 0;  // 0 double support, 1 flat foot, 2 toe phase
   Vec q, qd, qdd, u;
   Vec ground;     // fx, fy of foot 1 then foot 2 (sum over its held points), N
   double zmp = 0; // x of the centre of pressure of foot 1 relative to its ankle (flat foot), m
+  double s = 0, sdot = 0, sddot = 0;  // the toe phase's path parameter (phase 2 only)
 };
 
 struct GaitImpact {
@@ -46,7 +47,7 @@ struct GaitImpact {
 
 struct GaitEvaluation {
   double criterion = 0;           // C_W, N^2 m s (the paper's unit N^2 . m . s)
-  double phase_criterion[2] = {0, 0};  // (1/d) int over double support / flat foot
+  double phase_criterion[3] = {0, 0, 0};  // (1/d) int over double support / flat foot / toe
   Vec grad;
   Vec eq, in;                     // values
   Mat Jeq, Jin;
@@ -54,6 +55,8 @@ struct GaitEvaluation {
   std::vector<GaitSample> samples;
   std::vector<GaitImpact> impacts;
   double T = 0, T_ds = 0, d = 0;
+  double T_ff = 0, T_toe = 0;  // flat foot and toe phase (0 without it), s
+  double foot_angle_end = 0;   // of the stance foot at the heel impact, rad (toe up > 0)
 };
 
 class GaitProblem {
@@ -62,8 +65,17 @@ class GaitProblem {
 
   // Throws std::runtime_error where the configuration cannot be closed (Newton).
   GaitEvaluation evaluate(const Vec& P, bool derivatives, bool samples = false) const;
-  // The problem for solve_nlp (objective, equalities, inequalities, bounds).
-  NlpProblem nlp() const;
+  // The problem for solve_nlp (objective, equalities, inequalities, bounds); probe_at: a P
+  // that evaluates (the row counts are taken there), the heuristic start if empty.
+  NlpProblem nlp(const Vec& probe_at = Vec()) const;
+  // The number of variables: Layout::size, or ToeLayout::size with the toe phase.
+  int size() const;
+  // A start for the problem with the toe phase from a step without it (Layout): the last
+  // toe_share of its single support becomes the toe phase, the end pose turned about toe 1
+  // towards foot_angle (rad) as far as the swing leg reaches heel 2's place, the mid
+  // positions halfway, the s-derivatives from the rates with sdot about 1 / T_toe (raised
+  // where the walker would not reach s = 1).
+  Vec with_toe_phase(const Vec& P, double toe_share = 0.3, double foot_angle = -0.3) const;
   // A start: a symmetric, kinematically consistent step of length d with the feet on the
   // ground where the phases need them (computed, not tuned).
   Vec heuristic_start(double d) const;
@@ -75,7 +87,7 @@ class GaitProblem {
  private:
   const BipedKernels& b_;
   GaitConfig cfg_;
-  PhaseConstraints ds_, ss_;
+  PhaseConstraints ds_, ss_, toe_;
   std::vector<ContactRow> impact1_held_, impact2_held_;
   Vec guess_ds_, guess_ss_;  // dependent coordinates where Newton starts
 };
