@@ -3,6 +3,8 @@
 // quadrature of the criterion. The biped specs carry no joint ranges, so the stops are here.
 #pragma once
 
+#include <limits>
+
 namespace sinew::biped {
 
 struct GaitConfig {
@@ -62,6 +64,11 @@ struct GaitConfig {
   double toe_min_momentum = 1.0;
   // |I(s)| >= this (kg m^2): I keeps the sign it has at s = 0.
   double toe_min_inertia = 0.5;
+  // The stance foot's angle at the heel impact <= this (rad; negative: heel up), a row only
+  // where finite. Unbounded, the optimum shrinks the toe phase towards nothing
+  // (docs/four_bar_biped.md); bounded, it gives the cost of the paper's rotated foot (Fig. 7:
+  // -18 to -24 degrees).
+  double toe_foot_angle_max = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace sinew::biped

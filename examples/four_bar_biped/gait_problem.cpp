@@ -289,6 +289,12 @@ GaitEvaluation GaitProblem::evaluate(const Vec& P, bool derivatives, bool sample
     complete_state(b_, ss_, zero3, zero3J, guess_ss_, Se, true);
   }
   ev.foot_angle_end = b_.foot_angle(0, Se.q);
+  if (toe && std::isfinite(cfg_.toe_foot_angle_max)) {
+    Vec g = Vec::Zero(nP);
+    for (int c : l1.chain) g += Se.Jq.row(c).transpose();
+    in.add("stance foot turned at least to its angle at the heel impact",
+           ev.foot_angle_end - cfg_.toe_foot_angle_max, g);
+  }
   {
     double x, y;
     Vec gx, gy;
@@ -872,21 +878,22 @@ Vec GaitProblem::with_toe_phase(const Vec& P24, double toe_share, double foot_an
   }
   complete_state(b_, ss_, Vec::Zero(3), Mat(3, 0), guess_ss_, Sf, false);
   // the heel impact: the step's pose with foot 1 turned about its toe towards foot_angle by
-  // its ankle, heel 2 kept at (d, 0) by the swing hip and knee
+  // its ankle, heel 2 kept at (d, 0) by the swing hip and the stance knee (the swing leg is
+  // nearly stretched at its heel strike)
   PhaseConstraints pc;
   pc.held = {{l1.toe, 0}, {l1.toe, 1}, {l2.heel, 0}, {l2.heel, 1}};
-  pc.independent = {2, l1.hip, l1.knee, l1.ankle, l2.ankle};
+  pc.independent = {2, l1.hip, l2.knee, l1.ankle, l2.ankle};
   pc.dependent = {0, 1};
   for (const Leg* l : {&l1, &l2})
     for (int c : l->passive) pc.dependent.push_back(c);
   pc.dependent.push_back(l2.hip);
-  pc.dependent.push_back(l2.knee);
+  pc.dependent.push_back(l1.knee);
   Vec target(4);
   target << b_.foot_length(), 0, P24[Layout::d], 0;
   State Y = zero_state(n, 0);
   Y.q = heel_im->q;
   const int steps = 8;
-  for (int k = 0; k < steps; ++k) {
+  for (int k = 0; k < 4 * steps && b_.foot_angle(0, Y.q) > foot_angle; ++k) {
     State Z = Y;
     Z.q[l1.ankle] += foot_angle / steps;
     Vec guess(static_cast<Eigen::Index>(pc.dependent.size()));
@@ -907,7 +914,8 @@ Vec GaitProblem::with_toe_phase(const Vec& P24, double toe_share, double foot_an
     P[end_qs] = heel_im->qd_minus[c] * Ttoe;  // dq/ds with sdot about 1 / Ttoe
     P[ToeLayout::mid + j] = 0.5 * (Sf.q[c] + Y.q[c]);
   }
-  // a faster start where the walker would not reach s = 1
+  // sdot0 only scales the path's s (p'(0) = qd / sdot0; the momentum sigma0 is the flat
+  // foot's): about 1 / Ttoe; faster where the walker would not reach s = 1
   P[ToeLayout::sdot0] = 1 / Ttoe;
   for (int k = 0; k < 10; ++k) {
     try {

@@ -154,6 +154,7 @@ void check_derivatives(bool four_bar) {
   GaitConfig cfg;
   cfg.toe_phase = true;
   cfg.nodes = 3;  // fewer samples: the same code paths, a quicker test
+  cfg.toe_foot_angle_max = -0.1;  // its row too
   const GaitProblem prob(b, cfg);
   const Vec P0 = toe_step(prob, four_bar);
   std::mt19937 rng(four_bar ? 29 : 28);
@@ -197,7 +198,9 @@ void check_derivatives(bool four_bar) {
   // each toe-phase row against its own size, and it moves with P
   int toe_rows = 0;
   for (size_t i = 0; i < names.size(); ++i) {
-    if (names[i].find("toe phase") == std::string::npos) continue;
+    if (names[i].find("toe phase") == std::string::npos &&
+        names[i].find("stance foot turned") == std::string::npos)
+      continue;
     ++toe_rows;
     const Eigen::Index ri = static_cast<Eigen::Index>(i);
     EXPECT_GT(fd_in.row(ri).cwiseAbs().maxCoeff(), 1e-6) << names[i];
@@ -208,7 +211,8 @@ void check_derivatives(bool four_bar) {
   // 5 points (s = 0, 3 nodes, 1): momentum 4, inertia 5, cone 10, template 24 each, stops
   // 14 and free points 3 at the 4 after s = 0 but heel 2 at s = 1; between the points
   // (gaps 0.11, 0.39, 0.39, 0.11: 2 + 7 + 7 + 2 instants) 3 free points each
-  EXPECT_EQ(toe_rows, 4 + 5 + 10 + 5 * 24 + 4 * 14 + 4 * 3 - 1 + 18 * 3);
+  // and the foot angle's row
+  EXPECT_EQ(toe_rows, 4 + 5 + 10 + 5 * 24 + 4 * 14 + 4 * 3 - 1 + 18 * 3 + 1);
 }
 
 TEST(BipedToePhaseDerivatives, RevoluteKneeAgainstDifferences) { check_derivatives(false); }
