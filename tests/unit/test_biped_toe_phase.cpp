@@ -137,7 +137,7 @@ void check_eq29(bool four_bar) {
   }
   // duration and sdot(1): the optimisation's Gauss rules against RK4 of eqs 27-28
   ToePhaseOptions o;
-  o.steps = 200;
+  o.steps = 60;
   const ToePhase ph = tr.integrate(path, toe.front().sdot, toe.front().q, o);
   ASSERT_TRUE(ph.ok) << ph.message;
   EXPECT_NEAR(ev.T_toe, ph.duration, 1e-4 * ph.duration) << ph.message;
