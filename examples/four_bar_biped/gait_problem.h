@@ -15,6 +15,8 @@
 //     (gait_config.h). Rows that would be
 //     combinations of others are left out (docs/four_bar_biped.md): they break the
 //     constraint qualification of the interior point method.
+// With GaitConfig::toe_phase the single support ends with the underactuated toe-rotation
+// sub-phase (parametrisation.h ToeLayout, toe_phase.h) and its rows.
 #pragma once
 
 #include <string>

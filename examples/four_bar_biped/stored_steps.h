@@ -11,5 +11,8 @@ namespace sinew::biped {
 
 // knee: "four_bar" or "revolute"; empty when none is stored.
 Eigen::VectorXd stored_step(const std::string& knee);
+// The same with the toe phase (ToeLayout), a local optimum with the stance foot's angle at the
+// heel impact bounded by -0.314 rad (GaitConfig::toe_foot_angle_max).
+Eigen::VectorXd stored_toe_step(const std::string& knee);
 
 }  // namespace sinew::biped

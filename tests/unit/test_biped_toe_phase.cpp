@@ -6,6 +6,7 @@
 //    (sigmadot - dI/ds sdot^2) / I with I, dI/ds and sigmadot from the angular-momentum
 //    kernels (runtime/gait/toe_rotation.h, an independent route: the optimisation takes I from
 //    the mass matrix), along a path; and the optimisation's I and sigmadot equal those;
+//  - the stored optima with the toe phase (stored_toe_step) evaluate to their C_W, feasible;
 //  - the toe phase's duration and sdot(1) from the optimisation's Gauss rules against
 //    ToeRotation::integrate (RK4 of eqs 27-28) along the same quartics;
 //  - the gradient and Jacobians of the problem with the toe phase (every row, among them the
@@ -98,6 +99,20 @@ Vec toe_step(const GaitProblem& prob, bool four_bar) {
 
 void check_eq29(bool four_bar) {
   const BipedKernels b(spec_path(four_bar));
+  {
+    // the stored optimum with the toe phase evaluates to its C_W, feasible (rows within
+    // IPOPT's relaxation), the foot-angle row active, the toe phase the costliest
+    GaitConfig cfg;
+    cfg.toe_phase = true;
+    cfg.toe_foot_angle_max = -0.314;
+    const GaitEvaluation e = GaitProblem(b, cfg).evaluate(
+        stored_toe_step(four_bar ? "four_bar" : "revolute"), false);
+    EXPECT_NEAR(e.criterion, four_bar ? 1224.054 : 1060.848, 1e-3);
+    EXPECT_LE(e.in.maxCoeff(), 2e-8);
+    EXPECT_LE(e.eq.cwiseAbs().maxCoeff(), 2e-8);
+    EXPECT_NEAR(e.foot_angle_end, -0.314, 1e-5);
+    EXPECT_GT(e.phase_criterion[2], 0.75 * e.criterion);
+  }
   GaitConfig cfg;
   cfg.toe_phase = true;
   const GaitProblem prob(b, cfg);
