@@ -25,6 +25,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kIntervals = 400;
 constexpr double kTauMax = 1.25;
 
+// the gains in actuator order (hip_1, knee_1, ankle_1, hip_2, knee_2, ankle_2)
+void gains(const ClosedLoopOptions& o, Vec& kp, Vec& kd) {
+  kp.resize(6);
+  kd.resize(6);
+  kp << Vec::Constant(3, o.kp_stance), Vec::Constant(3, o.kp_swing);
+  kd << Vec::Constant(3, o.kd_stance), Vec::Constant(3, o.kd_swing);
+}
+
 State blank(int n) {
   State s;
   s.q = s.qd = s.qdd = Vec::Zero(n);
@@ -238,16 +246,17 @@ struct Walker {
   Vec p;
   double mu = 0, mg = 0;
   Controller control[2];
+  Vec kp, kd;  // actuator order
   Mat swap;
 
   Walker(const BipedKernels& bk, const Plan& pl, const ClosedLoopOptions& o, double friction)
       : b(bk), plan(pl), opt(o), model(bk.kernels(), dynamic_model_info(bk.kernels())),
         p(model.default_params()), mu(friction), mg(bk.total_mass() * 9.81) {
+    gains(opt, kp, kd);
     for (int ph = 0; ph < 2; ++ph)
       control[ph] = tracking_controller(
           model, p, b.actuated(),
-          [this, ph](double t, JointReference& r) { plan.reference(ph, t, r); },
-          Vec::Constant(6, opt.kp), Vec::Constant(6, opt.kd));
+          [this, ph](double t, JointReference& r) { plan.reference(ph, t, r); }, kp, kd);
     const int n = b.n();
     swap = Mat::Zero(n, n);
     for (int c : {0, 1, 2}) swap(c, c) = 1;
@@ -443,7 +452,7 @@ struct Walker {
           const int c = b.actuated()[static_cast<size_t>(j)];
           rep.max_feedback_torque =
               std::max(rep.max_feedback_torque,
-                       std::abs(opt.kp * (r.q[j] - x.q[c]) + opt.kd * (r.qd[j] - x.qd[c])));
+                       std::abs(kp[j] * (r.q[j] - x.q[c]) + kd[j] * (r.qd[j] - x.qd[c])));
         }
         const ForwardDynamics fd = forward_dynamics(model, x.q, x.qd, tau, p, ContactSet{x.contacts});
         const Mat cp = model.contact_positions(x.q, p);
@@ -615,8 +624,11 @@ nlohmann::json closed_loop_json(const ClosedLoopResult& r) {
   j["steps_completed"] = r.steps_completed;
   j["cyclic"] = r.cyclic;
   j["message"] = r.message;
-  j["gains"] = {{"kp", r.options.kp}, {"kd", r.options.kd}, {"kp_unit", "N m/rad"},
-                {"kd_unit", "N m s/rad"}, {"joints", "every actuated joint (hip, knee motor, ankle)"}};
+  j["gains"] = {{"stance", {{"kp", r.options.kp_stance}, {"kd", r.options.kd_stance}}},
+                {"swing", {{"kp", r.options.kp_swing}, {"kd", r.options.kd_swing}}},
+                {"kp_unit", "N m/rad"}, {"kd_unit", "N m s/rad"},
+                {"joints", "stance: hip_1, knee motor 1, ankle_1 (the front leg of the double "
+                           "support, the stance leg of the flat foot); swing: those of leg 2"}};
   j["touchdown_gap"] = r.options.touchdown_gap;
   j["impact_tolerance"] = {{"impulse", r.options.impulse_tolerance}, {"takeoff_velocity", r.options.takeoff_tolerance},
                            {"what", "the planned impact outcome is applied when its normal impulses >= -impulse (N s), "

@@ -32,14 +32,20 @@ namespace sinew::biped {
 
 struct ClosedLoopOptions {
   int steps = 10;
-  // PD gains of every actuated joint (tau = B (u_ff + kp (q_ref - q) + kd (qd_ref - qd))):
-  // the swing leg's joints (0.3-2 kg m^2) at 55-150 rad/s; the stance ankle carries the whole
-  // walker in the flat foot (about 45 kg at 0.85 m, 30 kg m^2), where kd = 640 gives a
-  // damping ratio of 0.7 (kd = 160 gave 0.18: the errors left by the impacts rang through
-  // the flat foot, and the step-to-step map of the revolute step had an eigenvalue of -3.5;
-  // with 640 its spectral radius is 0.2)
-  double kp = 6400;  // N m / rad
-  double kd = 640;   // N m s / rad
+  // PD gains, tau = B (u_ff + kp (q_ref - q) + kd (qd_ref - qd)), per leg. Leg 1 (hip_1,
+  // knee_1, ankle_1: the front leg of the double support, the stance leg of the flat foot)
+  // carries the walker: its ankle sees about 30 kg m^2 in the flat foot, where (25600, 1280)
+  // gives 29 rad/s at a damping ratio of 0.73. Leg 2 (the swing leg, 0.3-2 kg m^2) has
+  // (6400, 640), 55-150 rad/s. Why the stance leg must be that fast: the heel strikes
+  // nearly tangentially (5 mm/s, and the planned path dips only ~4 um below the ground
+  // before rising again), so the strike time moves by 1/(5 mm/s) per metre of heel-height
+  // error left at the planned end, and the clock-indexed reference turns that time into a
+  // state error of the next step; the step-to-step map is about rank one, with its
+  // eigenvalue proportional to what is left at the planned end of the slowest (stance leg)
+  // tracking mode, exp(-zeta omega T_ff). With the stance leg at (6400, 640), 15 rad/s, the
+  // four-bar's eigenvalue was -2.6 (docs/four_bar_biped.md, "Why the stance leg's gains").
+  double kp_stance = 25600, kd_stance = 1280;  // N m / rad, N m s / rad
+  double kp_swing = 6400, kd_swing = 640;
   double output_step = 0.005;  // s: samples where the reactions and the CoP are checked
   SimulationOptions simulation;  // BDF with projection, rtol = atol = 1e-10
   // the state at every step start within these of the optimised one (inf-norm over the

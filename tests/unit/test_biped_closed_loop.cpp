@@ -121,8 +121,10 @@ TEST(BipedClosedLoop, StoredStepTouchesDownWherePlanned) {
 TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
   ClosedLoopResult r;
   r.options.steps = 2;
-  r.options.kp = 1234;
-  r.options.kd = 56;
+  r.options.kp_stance = 1234;
+  r.options.kd_stance = 56;
+  r.options.kp_swing = 78;
+  r.options.kd_swing = 9;
   r.steps_completed = 1;
   ClosedLoopStep a;
   a.ok = true;
@@ -149,8 +151,10 @@ TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"], 2);
   EXPECT_EQ(j["steps_completed"], 1);
-  EXPECT_EQ(j["gains"]["kp"].get<double>(), 1234);
-  EXPECT_EQ(j["gains"]["kd"].get<double>(), 56);
+  EXPECT_EQ(j["gains"]["stance"]["kp"].get<double>(), 1234);
+  EXPECT_EQ(j["gains"]["stance"]["kd"].get<double>(), 56);
+  EXPECT_EQ(j["gains"]["swing"]["kp"].get<double>(), 78);
+  EXPECT_EQ(j["gains"]["swing"]["kd"].get<double>(), 9);
   EXPECT_EQ(j["start_error_q"][0].get<double>(), 1e-3);
   EXPECT_EQ(j["start_error_qd"][0].get<double>(), 2e-3);
   EXPECT_EQ(j["toe_impact_time_error"][0].get<double>(), -3e-4);
@@ -185,6 +189,33 @@ TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
   ASSERT_EQ(f.size(), 1u);  // no trajectory kept: only the eigenvalue plot
   EXPECT_EQ(f[0]["id"], "closed_loop_poincare");
   EXPECT_EQ(f[0]["panels"][0]["series"].size(), 2u);
+}
+
+// The stored steps' closed-loop orbits are stable under the default gains: a start 10^-5 rad
+// off in hip_1 comes back within three steps. The first step amplifies it (the map is about
+// rank one, w g^T with |w| |g| ~ 6 and g.w small), the next two shrink it below its start.
+// With the stance leg at the swing leg's gains (kp 6400, kd 640) the four-bar errors grew
+// 2.6 times per step (ratios 90, 240, 590 here).
+TEST(BipedClosedLoop, StoredStepsOrbitsAreStable) {
+  const BipedKernels rev(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
+  for (const char* knee : {"four_bar", "revolute"}) {
+    const BipedKernels& b = std::string(knee) == "four_bar" ? four_bar() : rev;
+    const GaitProblem prob(b, config());
+    const StepToStepMap m = step_to_step_map(b, prob, stored_step(knee), ClosedLoopOptions{});
+    const double d = 1e-5;
+    Eigen::VectorXd x = m.x_ref, next;
+    x[0] += d;
+    std::vector<double> err;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(m.map(x, next)) << knee << ": step " << k + 1 << " fails";
+      err.push_back((next - m.x_ref).lpNorm<Eigen::Infinity>());
+      x = next;
+    }
+    // measured: four-bar 6.1, 0.68, 0.05 d; revolute 2.0, 0.15, 0.15 d (the simulation's
+    // floor, 10^-7-10^-6, is reached)
+    EXPECT_LT(err[1], err[0]) << knee;
+    EXPECT_LT(err[2], 0.3 * d) << knee;
+  }
 }
 
 TEST(BipedClosedLoop, StepMapLinearisationOnAReducedCase) {
