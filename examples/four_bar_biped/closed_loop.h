@@ -63,8 +63,10 @@ struct ClosedLoopOptions {
   bool poincare = true;           // linearise the step-to-step map
   // central differences, relative to max(1, |x_i|); where a perturbed step fails (a contact
   // event on a sign boundary of the plan) the map is linearised again with steps 10 and 100
-  // times smaller (ClosedLoopResult::fd_step_used)
-  double fd_step = 1e-6;
+  // times smaller (ClosedLoopResult::fd_step_used). 1e-5: the simulated map's floor is
+  // 1e-7-1e-6 (the strike time's sensitivity to the integration error), so smaller steps
+  // give derivatives of the noise; the differences are converged between 1e-5 and 1e-4.
+  double fd_step = 1e-5;
   bool newton_step = true;        // one Newton step towards the fixed point before that
   bool trajectories = true;       // keep the samples for the figures
 };
