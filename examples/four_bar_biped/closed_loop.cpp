@@ -24,6 +24,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // by cubic Lagrange polynomials: error ~ (T/kIntervals)^4 u'''' ~ 1e-10 N m here
 constexpr int kIntervals = 400;
 constexpr double kTauMax = 1.25;
+// output times every kDipGrid over [T - kDipBefore, T + kDipAfter] around a phase's planned
+// end T (Walker::run_phase), s
+constexpr double kDipGrid = 1e-4, kDipBefore = 2e-3, kDipAfter = 1e-2;
 
 // the gains in actuator order (hip_1, knee_1, ankle_1, hip_2, knee_2, ankle_2)
 void gains(const ClosedLoopOptions& o, Vec& kp, Vec& kd) {
@@ -305,7 +308,16 @@ struct Walker {
     const double tmax = 2 * plan.duration(ph) + 0.2;
     std::vector<double> times;
     for (int i = 0; i * output_step < tmax; ++i) times.push_back(i * output_step);
+    // CVODE looks for a sign change of the touchdown root only between its step ends and the
+    // output times, and the planned swing heel dips only ~4 um below the ground for ~3 ms
+    // after the planned end before its (extrapolated) path rises again: a BDF step across the
+    // whole dip misses the touchdown (seen in step 7 of the four-bar with samples every 5 ms).
+    // Output times every kDipGrid around the planned end resolve the dip.
+    const double h = plan.duration(ph);
+    for (double t = h - kDipBefore; t < h + kDipAfter; t += kDipGrid) times.push_back(t);
     times.push_back(tmax);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
     Phase r;
     r.tr = simulate(model, q, qd, p, ContactSet{contacts}, times, so, control[ph]);
     const Trajectory& tr = r.tr;
