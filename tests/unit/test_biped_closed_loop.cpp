@@ -81,8 +81,7 @@ TEST(BipedClosedLoop, OneStepEndsWithThePlannedImpacts) {
   EXPECT_TRUE(s.heel_outcome_planned || s.heel_outcome_marginal) << s.heel_outcome;
   EXPECT_LT(s.heel_touchdown_gap, 1e-4);
   EXPECT_EQ(s.unplanned_events, 0) << s.message;
-  // on the plan the feedback does almost nothing (1.2 N m with kd = 640; the optimised
-  // torques reach 150 N m)
+  // on the plan the feedback does almost nothing (the optimised torques reach 150 N m)
   EXPECT_LT(s.max_feedback_torque, 2.0);
 }
 
@@ -194,8 +193,8 @@ TEST(BipedClosedLoop, JsonFieldsSayWhatTheyHold) {
 // The stored steps' closed-loop orbits are stable under the default gains: a start 10^-5 rad
 // off in hip_1 comes back within three steps. The first step amplifies it (the map is about
 // rank one, w g^T with |w| |g| ~ 6 and g.w small), the next two shrink it below its start.
-// With the stance leg at the swing leg's gains (kp 6400, kd 640) the four-bar errors grew
-// 2.6 times per step (ratios 90, 240, 590 here).
+// With the stance leg at the swing leg's gains (kp 6400, kd 640) the four-bar errors grow
+// 2.6 times per step (ratios 91, 242, 593 here: the test fails).
 TEST(BipedClosedLoop, StoredStepsOrbitsAreStable) {
   const BipedKernels rev(std::string(SINEW_SOURCE_DIR) + "/specs/revolute_knee_biped.yaml");
   for (const char* knee : {"four_bar", "revolute"}) {
@@ -211,8 +210,8 @@ TEST(BipedClosedLoop, StoredStepsOrbitsAreStable) {
       err.push_back((next - m.x_ref).lpNorm<Eigen::Infinity>());
       x = next;
     }
-    // measured: four-bar 6.1, 0.68, 0.05 d; revolute 2.0, 0.15, 0.15 d (the simulation's
-    // floor, 10^-7-10^-6, is reached)
+    // measured: four-bar 6.1, 0.68, 0.065 d; revolute 2.0, 0.11, 0.028 d (near the
+    // simulation's floor, 10^-7-10^-6)
     EXPECT_LT(err[1], err[0]) << knee;
     EXPECT_LT(err[2], 0.3 * d) << knee;
   }
