@@ -43,7 +43,7 @@ struct ClosedLoopOptions {
   // state error of the next step; the step-to-step map is about rank one, with its
   // eigenvalue proportional to what is left at the planned end of the slowest (stance leg)
   // tracking mode, exp(-zeta omega T_ff). With the stance leg at (6400, 640), 15 rad/s, the
-  // four-bar's eigenvalue was -2.6 (docs/four_bar_biped.md, "Why the stance leg's gains").
+  // four-bar's eigenvalue is -2.6 (docs/four_bar_biped.md, "Why the stance leg's gains").
   double kp_stance = 25600, kd_stance = 1280;  // N m / rad, N m s / rad
   double kp_swing = 6400, kd_swing = 640;
   double output_step = 0.005;  // s: samples where the reactions and the CoP are checked
