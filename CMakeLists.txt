@@ -127,12 +127,20 @@ target_compile_options(sinew-embedded-check PRIVATE ${SINEW_WARNINGS})
 target_link_libraries(sinew-embedded-check PRIVATE sinew_embedded_check)
 
 # ---- the command-line program ---------------------------------------------------------
+# Its commands are a library (everything of compiler/cli/ but main.cpp) that the Python module
+# links too: the analyses (compiler/cli/analyses.h) run in-process there, with the program's
+# options, JSON documents and messages. A module links only the objects it uses.
 file(GLOB SINEW_CLI_SRC CONFIGURE_DEPENDS compiler/cli/*.cpp)
-add_executable(sinew ${SINEW_CLI_SRC})
-target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
-target_link_libraries(sinew PRIVATE sinew_examples sinew_compiler sinew_embedded_check CLI11::CLI11)
-sinew_precompile(sinew <CLI/CLI.hpp> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
+list(REMOVE_ITEM SINEW_CLI_SRC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/cli/main.cpp)
+add_library(sinew_cli STATIC ${SINEW_CLI_SRC})
+target_compile_options(sinew_cli PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew_cli PUBLIC sinew_examples sinew_compiler sinew_embedded_check
+                      CLI11::CLI11)
+sinew_precompile(sinew_cli <CLI/CLI.hpp> <ginac/ginac.h> <Eigen/Dense> <nlohmann/json.hpp>
                  ${SINEW_STD_HEADERS})
+add_executable(sinew compiler/cli/main.cpp)
+target_compile_options(sinew PRIVATE ${SINEW_WARNINGS})
+target_link_libraries(sinew PRIVATE sinew_cli)
 
 # ---- the program's run-time files and `cmake --install build --prefix P` -------------------
 # The program reads specs/ (the reproductions) and examples/plot_figures.py from share/sinew/

@@ -2,8 +2,9 @@
 # python3-numpy; docs/library.md). Built into <build>/python/ (PYTHONPATH=<build>/python
 # imports it from the build tree) and installed into P/lib/python3.X/site-packages/.
 # python_model.cpp holds the model (it includes the compiler's headers); sinew_python.cpp,
-# the only file that includes pybind11, holds the bindings. The module runs the program for
-# the analyses: <build>/sinew from the build tree, P/bin/sinew installed.
+# the only file that includes pybind11, holds the bindings. The analyses run in-process: the
+# module links the program's commands (sinew_cli, compiler/cli/analyses.h). sinew.run() runs
+# the program itself: <build>/sinew from the build tree, P/bin/sinew installed.
 # Debian's interpreter, whose python3-numpy and python3-pybind11 these are, unless told
 # otherwise: a python earlier in PATH (pyenv's, a virtual environment) may have neither.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -13,16 +14,19 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
 # The module is a shared object: what it links must be position-independent code. It links
-# the compiler and the runtime only; the analyses are run by the program (python_model.h).
-set_target_properties(sinew_runtime sinew_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# the commands' library, the compiler and the runtime (of sinew_cli's other dependencies, the
+# paper reproductions and the embedded check, no object is used: the linker takes none, and
+# --as-needed, gcc's default on Debian, drops their shared libraries).
+set_target_properties(sinew_runtime sinew_compiler sinew_cli PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON)
 
 # NO_EXTRAS: no link-time optimisation (pybind11 adds -flto in Release otherwise: a slow link)
 pybind11_add_module(sinew_python MODULE NO_EXTRAS sinew_python.cpp python_model.cpp)
 set_target_properties(sinew_python PROPERTIES OUTPUT_NAME sinew
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_compile_options(sinew_python PRIVATE ${SINEW_WARNINGS})
-target_link_libraries(sinew_python PRIVATE sinew_compiler)
-add_dependencies(sinew_python sinew)  # the program it runs for the analyses
+target_link_libraries(sinew_python PRIVATE sinew_cli)
+add_dependencies(sinew_python sinew)  # the program sinew.run() runs
 
 set(SINEW_PYTHON_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages
     CACHE STRING "where `cmake --install` puts the Python module, under the prefix")

@@ -13,8 +13,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "compiler/cli/analyses.h"
+#include "compiler/cli/session.h"
 #include "compiler/diagnostics.h"
-#include "compiler/mechanism/resolve.h"
 #include "compiler/model/symbolic_model.h"
 #include "compiler/open_model.h"
 #include "runtime/checked_eval.h"
@@ -27,11 +28,14 @@
 namespace sinew::python {
 
 struct Session {
-  std::shared_ptr<KernelModel> model;
-  std::vector<double> p;
+  cli::Session cli;  // the spec, its kernels and p, as the program opens them
+  std::map<std::string, double> set;
+  DynamicsMode mode = DynamicsMode::On;
   ModelLabels labels;
   std::unique_ptr<DynamicModel> dynamics;  // null when the model has no mass_matrix / bias
   std::string dynamics_error;              // why, for the message
+  // the static analyses' view of the same kernels, made at the first static analysis
+  std::unique_ptr<cli::StaticSession> statics;
 };
 
 namespace {
@@ -60,17 +64,10 @@ Eigen::VectorXd vec(const std::vector<double>& v) {
 }
 std::vector<double> std_vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 const DynamicModel& dynamics_of(const Session& s) {
   if (!s.dynamics)
     throw Error(Error::Kind::User,
-                "sinew: error: model '" + s.model->name() + "' has no dynamics (" +
+                "sinew: error: model '" + s.cli.model->name() + "' has no dynamics (" +
                     s.dynamics_error + "): open it with dynamics=\"on\"");
   return *s.dynamics;
 }
@@ -81,10 +78,10 @@ void check_size(const std::vector<double>& v, int n, const std::string& what) {
                                        " values, the model expects " + std::to_string(n));
 }
 
-ContactSet contact_set(const DynamicModel& d, const std::vector<std::string>& names) {
-  ContactSet c;
-  for (const std::string& n : names) c.active.push_back(d.contact(n));
-  return c;
+const cli::StaticSession& statics_of(const Model& m, Session& s) {
+  if (!s.statics)
+    s.statics = std::make_unique<cli::StaticSession>(cli::static_session(s.cli, s.set, m.spec()));
+  return *s.statics;
 }
 
 nlohmann::json forces_json(const DynamicModel& d, const std::vector<ContactForce>& forces) {
@@ -100,32 +97,25 @@ nlohmann::json forces_json(const DynamicModel& d, const std::vector<ContactForce
 
 Model::Model(const std::string& spec, const std::map<std::string, double>& set,
              const std::string& dynamics, bool interpreted)
-    : spec_(spec), set_(set), s_(std::make_unique<Session>()) {
+    : spec_(spec), s_(std::make_unique<Session>()) {
   translated([&] {
-    OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
-    opt.backend = interpreted ? Backend::Interpreted : Backend::Jit;
     if (dynamics == "on")
-      opt.compile.build.dynamics = DynamicsMode::On;
+      s_->mode = DynamicsMode::On;
     else if (dynamics == "off")
-      opt.compile.build.dynamics = DynamicsMode::Off;
-    else if (dynamics != "auto")
+      s_->mode = DynamicsMode::Off;
+    else if (dynamics == "auto")
+      s_->mode = DynamicsMode::Auto;
+    else
       throw Error(Error::Kind::User, "sinew: error: dynamics=\"" + dynamics +
                                          "\": give \"auto\", \"on\" or \"off\"");
-    Mechanism mech = load_mechanism(spec);
-    // a name that is not a kernel input is a folded spec parameter: load again with it, as
-    // `--set` of the program does (load_mechanism reports an unknown name)
-    const std::vector<std::string> inputs = kernel_parameter_names(mech);
-    for (const auto& [n, v] : set)
-      if (std::find(inputs.begin(), inputs.end(), n) == inputs.end()) opt.compile.load.set[n] = v;
-    if (!opt.compile.load.set.empty()) mech = load_mechanism(spec, opt.compile.load);
-    s_->model = open_model(mech, opt);
-    s_->p = s_->model->p_defaults();
-    for (const auto& [n, v] : set) {
-      const int i = s_->model->find_param(n);
-      if (i >= 0) s_->p[i] = v;
-    }
+    // set: a kernel input changes p, a folded spec parameter recompiles (the program's --set;
+    // its note on the recompile is not printed)
+    std::ostringstream notes;
+    s_->cli = cli::open_session(spec, set, interpreted ? Backend::Interpreted : Backend::Jit,
+                                false, s_->mode, &notes);
+    s_->set = set;
     // everything else from what the model says about itself (the ABI), as every analysis
-    const ModelDescription& d = s_->model->description();
+    const ModelDescription& d = s_->cli.model->description();
     for (const KernelDescription& k : d.kernels) {
       kernels_.push_back({k.name, k.doc, k.rows, k.cols, k.row_names, k.col_names,
                           (k.reads & SINEW_READS_QD) != 0});
@@ -133,7 +123,8 @@ Model::Model(const std::string& spec, const std::map<std::string, double>& set,
     }
     s_->labels.cables = d.cable_names;
     try {
-      s_->dynamics = std::make_unique<DynamicModel>(*s_->model, dynamic_model_info(*s_->model));
+      const KernelModel& k = *s_->cli.model;
+      s_->dynamics = std::make_unique<DynamicModel>(k, dynamic_model_info(k));
     } catch (const std::exception& e) {
       s_->dynamics_error = e.what();
     }
@@ -143,25 +134,25 @@ Model::Model(const std::string& spec, const std::map<std::string, double>& set,
 
 Model::~Model() = default;
 
-const std::string& Model::name() const { return s_->model->name(); }
-std::string Model::backend() const { return s_->model->backend(); }
-int Model::nq() const { return s_->model->nq(); }
-int Model::np() const { return s_->model->np(); }
-const std::vector<std::string>& Model::q_names() const { return s_->model->q_names(); }
-const std::vector<std::string>& Model::p_names() const { return s_->model->p_names(); }
-const std::vector<double>& Model::p() const { return s_->p; }
+const std::string& Model::name() const { return s_->cli.model->name(); }
+std::string Model::backend() const { return s_->cli.model->backend(); }
+int Model::nq() const { return s_->cli.model->nq(); }
+int Model::np() const { return s_->cli.model->np(); }
+const std::vector<std::string>& Model::q_names() const { return s_->cli.model->q_names(); }
+const std::vector<std::string>& Model::p_names() const { return s_->cli.model->p_names(); }
+const std::vector<double>& Model::p() const { return s_->cli.p; }
 
 int Model::kernel(const std::string& name) const {
-  const int k = s_->model->find(name);
+  const int k = s_->cli.model->find(name);
   if (k >= 0) return k;
   // the message of `sinew eval`
-  throw Error(Error::Kind::User, unknown_kernel(*s_->model, name, "dynamics=\"on\"").what());
+  throw Error(Error::Kind::User, unknown_kernel(*s_->cli.model, name, "dynamics=\"on\"").what());
 }
 
 std::vector<double> Model::with_params(const std::map<std::string, double>& values) const {
-  std::vector<double> p = s_->p;
+  std::vector<double> p = s_->cli.p;
   for (const auto& [n, v] : values) {
-    const int i = s_->model->find_param(n);
+    const int i = s_->cli.model->find_param(n);
     if (i < 0)
       throw Error(Error::Kind::User, "sinew: error: model '" + name() +
                                          "' has no kernel parameter '" + n +
@@ -173,14 +164,14 @@ std::vector<double> Model::with_params(const std::map<std::string, double>& valu
 
 void Model::eval(int k, const double* q, const double* qd, const double* p, double* out) const {
   translated([&] {
-    eval_checked(*s_->model, k, q, qd, p, out, &s_->labels);
+    eval_checked(*s_->cli.model, k, q, qd, p, out, &s_->labels);
     return 0;
   });
 }
 
 void Model::eval_batch(int k, size_t n, const double* q, const double* qd, const double* p,
                        double* out, unsigned threads) const {
-  const KernelModel& m = *s_->model;
+  const KernelModel& m = *s_->cli.model;
   const size_t nq = static_cast<size_t>(m.nq()), size = static_cast<size_t>(m.shape(k).size());
   // blocks of states per task: one atomic increment per block, not per state
   const size_t block = 256, blocks = (n + block - 1) / block;
@@ -244,24 +235,50 @@ int run_program(const std::vector<std::string>& args, std::string& out, std::str
   return WIFEXITED(status) ? WEXITSTATUS(status) : 2;
 }
 
-nlohmann::json Model::run(const std::string& command, const std::vector<std::string>& args) const {
-  std::vector<std::string> argv = {command, spec_};
-  argv.insert(argv.end(), args.begin(), args.end());
-  for (const auto& [n, v] : set_) {
-    argv.push_back("--set");
-    argv.push_back(n + "=" + number(v));
-  }
-  std::string out, err;
-  const int status = run_program(argv, out, err);
-  nlohmann::json j = nlohmann::json::parse(out, nullptr, false);
-  if (!j.is_discarded() && !out.empty()) return j;
-  // the program's message: what it printed on stderr
-  while (!err.empty() && err.back() == '\n') err.pop_back();
-  const Error::Kind kind = status == 1   ? Error::Kind::User
-                           : status == 3 ? Error::Kind::Domain
-                                         : Error::Kind::Other;
-  throw Error(kind, err.empty() ? "sinew " + command + ": exit status " + std::to_string(status)
-                                : err);
+nlohmann::json Model::equilibrium(const std::vector<std::string>& cable, const std::string& guess,
+                                  bool respect_ranges) const {
+  return translated([&] {
+    const cli::StaticSession& s = statics_of(*this, *s_);
+    std::ostringstream notes;  // the program's notes on stderr; the document has its warnings
+    return cli::equilibrium_json(s, cli::run_equilibrium(s, {cable, guess, respect_ranges}, notes));
+  });
+}
+
+nlohmann::json Model::stability(const std::string& q, const std::string& order,
+                                const std::vector<std::string>& stiffness,
+                                bool respect_ranges) const {
+  return translated([&] {
+    std::ostringstream notes;
+    return cli::run_stability(statics_of(*this, *s_), {q, order, stiffness, respect_ranges},
+                              notes);
+  });
+}
+
+nlohmann::json Model::sweep(const std::string& vary, const std::vector<std::string>& cable,
+                            const std::string& guess, const std::vector<std::string>& stiffness,
+                            const std::string& method, bool respect_ranges) const {
+  return translated([&] {
+    cli::check_vary(vary);  // before the first static analysis opens its view, as the program
+    std::ostringstream notes;
+    cli::SweepArgs a;
+    a.vary = vary;
+    a.guess = guess;
+    a.method = method.empty() ? "auto" : method;
+    a.cable = cable;
+    a.stiffness = stiffness;
+    a.respect_ranges = respect_ranges;
+    cli::SweepRun run = cli::run_sweep(statics_of(*this, *s_), a, notes);
+    if (!run.failure.empty()) throw Error(Error::Kind::Domain, run.failure);
+    return std::move(run.doc);
+  });
+}
+
+nlohmann::json Model::verify(int states, unsigned long long seed) const {
+  return translated([&] {
+    if (states < 1)
+      throw Error(Error::Kind::User, "sinew: error: states: give a positive number of states");
+    return cli::run_verify(s_->cli, states, seed, s_->mode).json();
+  });
 }
 
 nlohmann::json Model::forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
@@ -273,7 +290,7 @@ nlohmann::json Model::forward_dynamics(const std::vector<double>& q, const std::
     check_size(qd, nq(), "qd");
     check_size(tau, nq(), "tau");
     const ForwardDynamics f =
-        sinew::forward_dynamics(d, vec(q), vec(qd), vec(tau), vec(p), contact_set(d, contacts));
+        sinew::forward_dynamics(d, vec(q), vec(qd), vec(tau), vec(p), cli::contacts_by_name(d, contacts));
     return nlohmann::json{{"qdd", std_vec(f.qdd)},
                           {"loop_forces", std_vec(f.loop_forces)},
                           {"contact_forces", forces_json(d, f.contact_forces)},
@@ -304,7 +321,7 @@ nlohmann::json Model::inverse_dynamics(const std::vector<double>& q, const std::
       B = Eigen::MatrixXd::Identity(nq(), nq());
     }
     const InverseDynamics r = sinew::inverse_dynamics(d, vec(q), vec(qd), vec(qdd), vec(p), B,
-                                                      contact_set(d, contacts));
+                                                      cli::contacts_by_name(d, contacts));
     return nlohmann::json{{"u", std_vec(r.u)},
                           {"tau", std_vec(r.tau)},
                           {"loop_forces", std_vec(r.loop_forces)},
@@ -327,42 +344,17 @@ nlohmann::json Model::simulate(const std::vector<double>& q0, const std::vector<
     const DynamicModel& d = dynamics_of(*s_);
     check_size(q0, nq(), "q0");
     check_size(qd0, nq(), "qd0");
-    SimulationOptions opt;
-    opt.rtol = rtol;
-    opt.atol = atol;
-    // no loops and no contacts: nothing to project onto
-    if (d.nloop_rows() == 0 && contacts.empty() && d.ncontacts() == 0)
-      opt.stabilisation = Stabilisation::None;
+    const Mechanism& mech = *s_->cli.mech;
+    const SimulationOptions opt = cli::simulate_options(mech, rtol, atol);
     Controller control;
     if (!tau.empty()) {
       check_size(tau, nq(), "tau");
       const Eigen::VectorXd t = vec(tau);
       control = [t](double, const Eigen::VectorXd&, const Eigen::VectorXd&) { return t; };
     }
-    const Trajectory tr = sinew::simulate(d, vec(q0), vec(qd0), vec(p), contact_set(d, contacts),
-                                          times, opt, control);
-    nlohmann::json t = nlohmann::json::array(), q = t, qd = t, kin = t, energy = t, res = t;
-    for (const TrajectorySample& s : tr.samples) {
-      t.push_back(s.t);
-      q.push_back(std_vec(s.q));
-      qd.push_back(std_vec(s.qd));
-      kin.push_back(s.kinetic);
-      energy.push_back(s.energy);
-      res.push_back(s.constraint_residual);
-    }
-    nlohmann::json events = nlohmann::json::array();
-    for (const SimulationEvent& e : tr.events)
-      events.push_back({{"kind", e.kind == SimulationEvent::Kind::Impact ? "impact" : "lift-off"},
-                        {"t", e.t},
-                        {"contact", d.contact_name(e.contact)},
-                        {"kinetic_before", e.kinetic_before},
-                        {"kinetic_after", e.kinetic_after},
-                        {"message", e.message}});
-    return nlohmann::json{{"t", t},           {"q", q},
-                          {"qd", qd},         {"kinetic", kin},
-                          {"energy", energy}, {"constraint_residual", res},
-                          {"events", events}, {"completed", tr.completed},
-                          {"steps", tr.steps}, {"message", tr.message}};
+    const Trajectory tr = sinew::simulate(d, vec(q0), vec(qd0), vec(p),
+                                          cli::contacts_by_name(d, contacts), times, opt, control);
+    return cli::simulation_json(mech, d, tr);
   });
 }
 

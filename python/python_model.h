@@ -1,10 +1,10 @@
-// What the Python module (sinew_python.cpp) sees of Sinew: a spec opened as a model (its
-// kernels JIT-compiled by sinew::open_model, names and shapes from the model's ABI description), checked and batched
-// evaluation, the dynamics, and the analyses run by the sinew program (so that they take its
-// options, print its JSON and fail with its messages; the program is found next to the
-// module, program() below). Plain C++ types and JSON
-// only, so that the pybind11 translation unit does not parse GiNaC or Eigen; every error
-// leaves here as a python::Error carrying the message the program prints.
+// What the Python module (sinew_python.cpp) sees of Sinew: a spec opened as the program opens
+// it (compiler/cli/session.h: its kernels JIT-compiled by sinew::open_model, names and shapes
+// from the model's ABI description), checked and batched evaluation, the dynamics, and the
+// program's analyses run in-process on the same kernels (compiler/cli/analyses.h: the
+// functions the commands call, so the same options, JSON documents and messages). Plain C++
+// types and JSON only, so that the pybind11 translation unit does not parse GiNaC or Eigen;
+// every error leaves here as a python::Error carrying the message the program prints.
 #pragma once
 
 #include <cstddef>
@@ -68,10 +68,18 @@ class Model {
   void eval_batch(int k, size_t n, const double* q, const double* qd, const double* p,
                   double* out, unsigned threads) const;
 
-  // `sinew <command> <spec> <args> --set ...`; returns the JSON it prints
-  // (a document on stdout; an unconverged solve still returns its document). Error with the
-  // program's message when it prints none.
-  nlohmann::json run(const std::string& command, const std::vector<std::string>& args) const;
+  // The program's analyses on this model, their options as the command line spells them
+  // (cable "NAME=LENGTH", a configuration "0.1,0.2", ...): the document `sinew <command>
+  // --json` prints. A solve that does not converge returns its document ("valid": false);
+  // Error with the program's message where the program prints none.
+  nlohmann::json equilibrium(const std::vector<std::string>& cable, const std::string& guess,
+                             bool respect_ranges) const;
+  nlohmann::json stability(const std::string& q, const std::string& order,
+                           const std::vector<std::string>& stiffness, bool respect_ranges) const;
+  nlohmann::json sweep(const std::string& vary, const std::vector<std::string>& cable,
+                       const std::string& guess, const std::vector<std::string>& stiffness,
+                       const std::string& method, bool respect_ranges) const;
+  nlohmann::json verify(int states, unsigned long long seed) const;
 
   // The dynamics (runtime/dynamics/), results as JSON objects; contacts by name.
   nlohmann::json forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
@@ -81,6 +89,8 @@ class Model {
                                   const std::vector<double>& qdd, const std::vector<double>& p,
                                   const std::vector<std::string>& actuated,
                                   const std::vector<std::string>& contacts) const;
+  // The document of `sinew simulate --json` (the spec's joint ranges as stops), at the given
+  // output times, p and constant generalized forces tau (empty: none).
   nlohmann::json simulate(const std::vector<double>& q0, const std::vector<double>& qd0,
                           const std::vector<double>& times, const std::vector<double>& tau,
                           const std::vector<double>& p, const std::vector<std::string>& contacts,
@@ -88,12 +98,11 @@ class Model {
 
  private:
   std::string spec_;
-  std::map<std::string, double> set_;
   std::unique_ptr<Session> s_;
   std::vector<KernelDesc> kernels_;
 };
 
-// `sinew <args>` with stdout and stderr captured; returns the exit status.
+// `sinew <args>` with stdout and stderr captured; returns the exit status (sinew.run).
 int run_program(const std::vector<std::string>& args, std::string& out, std::string& err);
 // The path of the program: $SINEW_EXE, else found next to the module (build tree, prefix).
 std::string program();

@@ -2,9 +2,10 @@
 //   m = sinew.open_model("leg.yaml", set={"K": 2e4})
 //   m.eval("mass_matrix", q, qd=None, p=None)    q (nq,) -> (rows, cols); q (N, nq) -> (N, rows,
 //                                                cols), the states on threads, no Python loop
-//   m.equilibrium(...), m.stability(q, ...), m.sweep(vary, ...), m.verify(...): the program's
-//   analyses (`sinew <command> --json`, the program next to the module), its JSON as a dict
-//   m.forward_dynamics(...), m.inverse_dynamics(...), m.simulate(...): dicts of arrays
+//   m.equilibrium(...), m.stability(q, ...), m.sweep(vary, ...), m.simulate(q0, times, ...),
+//   m.verify(...): the program's analyses in-process, the document `sinew <command> --json`
+//   prints as a dict (numbers arrays as NumPy arrays)
+//   m.forward_dynamics(...), m.inverse_dynamics(...): dicts of arrays
 // Errors raise sinew.UserError (a bad spec, name or size) or sinew.DomainError (a kernel has
 // no value at the state), both sinew.Error, with the message the program prints.
 // Only this file includes pybind11; the model behind it is python_model.h.
@@ -105,14 +106,16 @@ std::vector<std::string> names_arg(const py::object& o) {
   return o.cast<std::vector<std::string>>();
 }
 
-// "NAME=VALUE" options of the program from a dict
-void add_assignments(std::vector<std::string>& args, const char* flag, const py::object& d) {
-  if (d.is_none()) return;
-  for (const auto& [k, v] : d.cast<std::map<std::string, double>>()) {
-    args.push_back(flag);
-    args.push_back(k + "=" + py::str(py::float_(v)).cast<std::string>());
-  }
+// "NAME=VALUE" items of an option of the program (--cable, --stiffness) from a dict
+std::vector<std::string> assignments(const py::object& d) {
+  std::vector<std::string> items;
+  if (d.is_none()) return items;
+  for (const auto& [k, v] : d.cast<std::map<std::string, double>>())
+    items.push_back(k + "=" + py::repr(py::float_(v)).cast<std::string>());
+  return items;
 }
+
+std::string str_arg(const py::object& o) { return o.is_none() ? "" : o.cast<std::string>(); }
 
 std::string csv(const std::vector<double>& v) {
   std::string s;
@@ -222,38 +225,32 @@ PYBIND11_MODULE(sinew, mod) {
 velocities); p: None (model.p), (np,) or a dict {name: value} over model.p.)")
       .def("equilibrium", [](const Model& m, const py::object& cable, const py::object& guess,
                              bool respect_ranges) {
-        std::vector<std::string> a = {"--json"};
-        add_assignments(a, "--cable", cable);
-        if (!guess.is_none()) a.insert(a.end(), {"--guess", csv(vector_arg(guess, m.nq(), "guess", {}))});
-        if (respect_ranges) a.push_back("--respect-ranges");
-        return to_python(m.run("equilibrium", a));
+        const std::string g = guess.is_none() ? "" : csv(vector_arg(guess, m.nq(), "guess", {}));
+        return to_python(m.equilibrium(assignments(cable), g, respect_ranges));
       }, py::arg("cable") = py::none(), py::arg("guess") = py::none(),
          py::arg("respect_ranges") = false,
          "`sinew equilibrium --json`: cable={name: held length}, guess=q0")
       .def("stability", [](const Model& m, const py::object& q, const py::object& order,
-                           const py::object& stiffness) {
-        std::vector<std::string> a = {"--json", "--q", csv(vector_arg(q, m.nq(), "q", {}))};
-        if (!order.is_none()) a.insert(a.end(), {"--order", order.cast<std::string>()});
-        add_assignments(a, "--stiffness", stiffness);
-        return to_python(m.run("stability", a));
+                           const py::object& stiffness, bool respect_ranges) {
+        return to_python(m.stability(csv(vector_arg(q, m.nq(), "q", {})), str_arg(order),
+                                     assignments(stiffness), respect_ranges));
       }, py::arg("q"), py::arg("order") = py::none(), py::arg("stiffness") = py::none(),
-         "`sinew stability --json` at q; stiffness={cable: N/m}")
+         py::arg("respect_ranges") = false,
+         "`sinew stability --json` at q; order=\"q2,q1,...\", stiffness={cable: N/m}")
       .def("sweep", [](const Model& m, const std::string& vary, const py::object& cable,
                        const py::object& guess, const py::object& stiffness,
-                       const py::object& method) {
-        std::vector<std::string> a = {"--json", "-", "--vary", vary};
-        add_assignments(a, "--cable", cable);
-        if (!guess.is_none()) a.insert(a.end(), {"--guess", csv(vector_arg(guess, m.nq(), "guess", {}))});
-        add_assignments(a, "--stiffness", stiffness);
-        if (!method.is_none()) a.insert(a.end(), {"--method", method.cast<std::string>()});
-        return to_python(m.run("sweep", a));
+                       const py::object& method, bool respect_ranges) {
+        const std::string g = guess.is_none() ? "" : csv(vector_arg(guess, m.nq(), "guess", {}));
+        return to_python(m.sweep(vary, assignments(cable), g, assignments(stiffness),
+                                 str_arg(method), respect_ranges));
       }, py::arg("vary"), py::arg("cable") = py::none(), py::arg("guess") = py::none(),
          py::arg("stiffness") = py::none(), py::arg("method") = py::none(),
+         py::arg("respect_ranges") = false,
          "`sinew sweep --json -`: vary=\"NAME=FROM:TO:STEPS\"")
-      .def("verify", [](const Model& m, int states, long long seed) {
-        return to_python(m.run("verify", {"--json", "--states", std::to_string(states), "--seed",
-                                          std::to_string(seed)}));
-      }, py::arg("states") = 8, py::arg("seed") = 1, "`sinew verify --json`")
+      .def("verify", [](const Model& m, int states, unsigned long long seed) {
+        return to_python(m.verify(states, seed));
+      }, py::arg("states") = 8, py::arg("seed") = 1,
+         "`sinew verify --json` of this model's kernels (at model.p)")
       .def("forward_dynamics", [](const Model& m, const py::object& q, const py::object& qd,
                                   const py::object& tau, const py::object& p,
                                   const py::object& contacts) {
@@ -293,8 +290,8 @@ velocities); p: None (model.p), (np,) or a dict {name: value} over model.p.)")
       }, py::arg("q0"), py::arg("times"), py::arg("qd0") = py::none(), py::arg("tau") = py::none(),
          py::arg("p") = py::none(), py::arg("contacts") = py::none(), py::arg("rtol") = 1e-10,
          py::arg("atol") = 1e-10,
-         "the trajectory from (q0, qd0) at the output times (CVODE); tau: constant generalized "
-         "forces (default none)");
+         "`sinew simulate --json` from (q0, qd0) at the output times (CVODE, the joint ranges as "
+         "stops); tau: constant generalized forces (default none)");
 
   mod.def("open_model", [](const std::string& spec, const py::object& set,
                            const std::string& dynamics, bool interpreted) {
@@ -306,6 +303,7 @@ velocities); p: None (model.p), (np,) or a dict {name: value} over model.p.)")
      R"(Compiles a spec (YAML) into a model. set: {parameter: value} (`--set`); dynamics: "on"
 (default: mass_matrix, bias, ... for every spec), "auto" or "off" (`sinew compile --dynamics`);
 interpreted: evaluate with GiNaC instead of the generated code.)");
+  // The program itself, for what the module does not offer (compile, reproduce, ...).
   mod.def("run", [](const std::vector<std::string>& args) {
     std::string out, err;
     const int status = sinew::python::run_program(args, out, err);
@@ -313,5 +311,5 @@ interpreted: evaluate with GiNaC instead of the generated code.)");
   }, py::arg("args"), "the program: sinew.run([\"check\", \"leg.yaml\"]) -> "
                       "(exit status, stdout, stderr)");
   mod.def("program", &sinew::python::program,
-          "the path of the sinew program the module runs ($SINEW_EXE, else next to the module)");
+          "the path of the sinew program sinew.run runs ($SINEW_EXE, else next to the module)");
 }

@@ -8,21 +8,20 @@
 #include <sstream>
 #include <memory>
 
+#include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
-#include "compiler/cli/static_session.h"
 
 namespace sinew::cli {
 
 namespace {
 
 struct Opts {
-  std::string spec, guess;
-  std::vector<std::string> set, cable;
-  bool json = false, respect_ranges = false;
+  std::string spec;
+  std::vector<std::string> set;
+  EquilibriumArgs args;
+  bool json = false;
 };
-
-constexpr int kNoEquilibrium = 3;
 
 void print_text(const StaticSession& s, const EquilibriumResult& r) {
   const Mechanism& mech = s.mech();
@@ -58,62 +57,68 @@ void print_text(const StaticSession& s, const EquilibriumResult& r) {
 
 int run(const Opts& o) {
   const StaticSession s = open_static_session(o.spec, o.set);
+  const EquilibriumResult r = run_equilibrium(s, o.args, std::cerr);
+  if (o.json)
+    std::cout << equilibrium_json(s, r).dump() << '\n';
+  else
+    print_text(s, r);
+  return r.valid ? 0 : kNoResult;
+}
+
+}  // namespace
+
+EquilibriumResult run_equilibrium(const StaticSession& s, const EquilibriumArgs& a,
+                                  std::ostream& notes) {
   const StaticModel& m = *s.statics;
   const Eigen::VectorXd q0 =
-      o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
+      a.guess.empty() ? s.reference_q : parse_configuration(s, a.guess, "--guess");
 
   EquilibriumResult r;
-  if (o.respect_ranges && !s.ranges.any())
-    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
-              << " has a range; solving without bounds\n";
-  if (o.respect_ranges && s.ranges.any()) {
+  if (a.respect_ranges && !s.ranges.any())
+    notes << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+          << " has a range; solving without bounds\n";
+  if (a.respect_ranges && s.ranges.any()) {
     EquilibriumInput in;
     in.p = s.p;
     in.target_lengths = m.inextensible_cables().empty() ? Eigen::VectorXd(0)
-                                                        : held_lengths(s, o.cable);
-    if (m.inextensible_cables().empty() && !o.cable.empty()) held_lengths(s, o.cable);
+                                                        : held_lengths(s, a.cable, notes);
+    if (m.inextensible_cables().empty() && !a.cable.empty()) held_lengths(s, a.cable, notes);
     in.q0 = q0;
     r = solve_bounded_equilibrium(m, in, s.ranges);
   } else if (m.inextensible_cables().empty()) {
-    if (!o.cable.empty()) held_lengths(s, o.cable);  // reports the unknown or elastic cable
-    std::cerr << "sinew: " << m.kernels().name()
-              << " has no inextensible cable: solving for a critical point of the potential\n";
+    if (!a.cable.empty()) held_lengths(s, a.cable, notes);  // reports the unknown or elastic cable
+    notes << "sinew: " << m.kernels().name()
+          << " has no inextensible cable: solving for a critical point of the potential\n";
     r = solve_critical_point(m, s.p, q0);
   } else {
     EquilibriumInput in;
     in.p = s.p;
-    in.target_lengths = held_lengths(s, o.cable);
+    in.target_lengths = held_lengths(s, a.cable, notes);
     in.q0 = q0;
     in.F0 = tension_guess(s, q0, s.p);
     r = solve_equilibrium(m, in);
   }
   review_equilibrium(s, q0, r);
-  for (const std::string& w : r.warnings) std::cerr << "sinew: warning: " << w << '\n';
+  for (const std::string& w : r.warnings) notes << "sinew: warning: " << w << '\n';
   if (!r.converged)
-    std::cerr << "sinew: no equilibrium found: " << r.message << '\n';
+    notes << "sinew: no equilibrium found: " << r.message << '\n';
   else if (!r.valid)
-    std::cerr << "sinew: not a valid equilibrium: " << r.message << '\n';
-
-  if (o.json)
-    std::cout << equilibrium_json(s, r).dump() << '\n';
-  else
-    print_text(s, r);
-  return r.valid ? 0 : kNoEquilibrium;
+    notes << "sinew: not a valid equilibrium: " << r.message << '\n';
+  return r;
 }
 
-}  // namespace
 
 Command add_equilibrium(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("equilibrium", "solve for the static equilibrium of a spec");
   sub->add_option("spec", o->spec, "spec file (YAML)")->required();
   sub->add_option("--set", o->set, "name=value for a parameter (repeatable)");
-  sub->add_option("--cable", o->cable,
+  sub->add_option("--cable", o->args.cable,
                   "NAME=LENGTH: hold inextensible cable NAME at LENGTH m (repeatable; default: "
                   "its length at reference_q)");
-  sub->add_option("--guess", o->guess,
+  sub->add_option("--guess", o->args.guess,
                   "initial configuration, comma-separated (default: reference_q)");
-  sub->add_flag("--respect-ranges", o->respect_ranges,
+  sub->add_flag("--respect-ranges", o->args.respect_ranges,
                 "solve with the joints' ranges as bounds (a local minimum of the potential "
                 "on the box, SLSQP) and report the coordinates held at a bound");
   sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/cli/session.h"
@@ -28,8 +29,6 @@ struct Opts {
   double t_end = 0, dt = 0.01, rtol = 1e-10, atol = 1e-10;
   bool json = false;
 };
-
-constexpr int kEndedEarly = 3;
 
 // The spec's ranges as the simulator's stops, with each joint's 'stops' law.
 JointStops spec_stops(const Mechanism& mech) {
@@ -77,6 +76,10 @@ const char* kind_name(SimulationEvent::Kind k) {
   return "?";
 }
 
+std::string joint_of(const Mechanism& mech, int coordinate) {
+  return mech.bodies[mech.coords[coordinate].body].joint.name;
+}
+
 int run(const Opts& o) {
   Session s = open_session(o.spec, parse_assignments(o.set, "--set"), Backend::Jit, false,
                            DynamicsMode::On);
@@ -93,82 +96,27 @@ int run(const Opts& o) {
   if (!o.q.empty()) q0 = state(o.q, "--q", n, names);
   const Eigen::VectorXd qd0 =
       o.qd.empty() ? Eigen::VectorXd::Zero(n) : state(o.qd, "--qd", n, names);
-  ContactSet contacts;
+  std::vector<std::string> contact_names;
   if (!o.contacts.empty()) {
     size_t start = 0;
     for (;;) {
       const size_t comma = o.contacts.find(',', start);
-      const std::string name = o.contacts.substr(start, comma - start);
-      try {
-        contacts.active.push_back(model.contact(name));
-      } catch (const std::invalid_argument& e) {
-        throw UserError({}, "--contacts", e.what(), "name contacts of the spec's 'contacts'");
-      }
+      contact_names.push_back(o.contacts.substr(start, comma - start));
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
   }
+  const ContactSet contacts = contacts_by_name(model, contact_names);
   std::vector<double> times;
   const long steps = std::lround(std::ceil(o.t_end / o.dt - 1e-9));
   for (long k = 0; k <= steps; ++k) times.push_back(std::min(o.t_end, k * o.dt));
 
-  SimulationOptions opt;
-  opt.rtol = o.rtol;
-  opt.atol = o.atol;
-  opt.stops = spec_stops(mech);
+  const SimulationOptions opt = simulate_options(mech, o.rtol, o.atol);
   const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.p.data(), model.np());
   const Trajectory tr = simulate(model, q0, qd0, p, contacts, times, opt);
 
-  auto coordinate_json = [&](int i) { return nlohmann::json(names.at(i)); };
-  auto joint_of = [&](int i) { return mech.bodies[mech.coords[i].body].joint.name; };
   if (o.json) {
-    nlohmann::json j;
-    j["model"] = model.kernels().name();
-    j["coordinates"] = names;
-    j["completed"] = tr.completed;
-    j["message"] = tr.message;
-    j["steps"] = tr.steps;
-    nlohmann::json t = nlohmann::json::array(), q = t, qd = t, energy = t, held = t;
-    for (const TrajectorySample& x : tr.samples) {
-      t.push_back(x.t);
-      q.push_back(std::vector<double>(x.q.data(), x.q.data() + n));
-      qd.push_back(std::vector<double>(x.qd.data(), x.qd.data() + n));
-      energy.push_back(std::isfinite(x.energy) ? nlohmann::json(x.energy) : nlohmann::json());
-      nlohmann::json h = nlohmann::json::array();
-      for (size_t k = 0; k < x.held.size(); ++k)
-        h.push_back({{"coordinate", coordinate_json(x.held[k])},
-                     {"reaction", x.stop_reactions[k]}});
-      held.push_back(h);
-    }
-    j["t"] = t;
-    j["q"] = q;
-    j["qd"] = qd;
-    j["energy"] = energy;
-    j["held"] = held;
-    nlohmann::json events = nlohmann::json::array(), impacts = nlohmann::json::array();
-    for (const SimulationEvent& e : tr.events) {
-      nlohmann::json ej = {{"kind", kind_name(e.kind)}, {"t", e.t}, {"message", e.message}};
-      if (e.coordinate >= 0) {
-        ej["joint"] = joint_of(e.coordinate);
-        ej["coordinate"] = coordinate_json(e.coordinate);
-        ej["side"] = e.side < 0 ? "lower" : "upper";
-        ej["bound"] = e.bound;
-        ej["velocity_before"] = e.velocity_before;
-        ej["velocity_after"] = e.velocity_after;
-      }
-      if (e.kind == SimulationEvent::Kind::StopImpact) {
-        ej["impulse"] = e.impulse;
-        ej["held"] = e.held;
-        ej["kinetic_before"] = e.kinetic_before;
-        ej["kinetic_after"] = e.kinetic_after;
-        impacts.push_back(ej);
-      }
-      if (e.contact >= 0) ej["contact"] = model.contact_name(e.contact);
-      events.push_back(ej);
-    }
-    j["events"] = events;
-    j["stop_impacts"] = impacts;
-    std::cout << j.dump() << '\n';
+    std::cout << simulation_json(mech, model, tr).dump() << '\n';
   } else {
     std::cout << std::setprecision(10);
     for (const SimulationEvent& e : tr.events) std::cout << kind_name(e.kind) << ": " << e.message << '\n';
@@ -185,12 +133,91 @@ int run(const Opts& o) {
   }
   if (!tr.completed) std::cerr << "sinew: the run ended early: " << tr.message << '\n';
   if (!tr.events.empty() && tr.events.back().kind == SimulationEvent::Kind::StopEnd)
-    std::cerr << "  hint: give joint '" << joint_of(tr.events.back().coordinate)
+    std::cerr << "  hint: give joint '" << joint_of(mech, tr.events.back().coordinate)
               << "' stops: plastic or stops: {restitution: e} to simulate the impact\n";
-  return tr.completed ? 0 : kEndedEarly;
+  return tr.completed ? 0 : kNoResult;
 }
 
 }  // namespace
+
+SimulationOptions simulate_options(const Mechanism& mech, double rtol, double atol) {
+  SimulationOptions opt;
+  opt.rtol = rtol;
+  opt.atol = atol;
+  opt.stops = spec_stops(mech);
+  return opt;
+}
+
+ContactSet contacts_by_name(const DynamicModel& model, const std::vector<std::string>& names) {
+  ContactSet contacts;
+  for (const std::string& name : names) {
+    try {
+      contacts.active.push_back(model.contact(name));
+    } catch (const std::invalid_argument& e) {
+      throw UserError({}, "--contacts", e.what(), "name contacts of the spec's 'contacts'");
+    }
+  }
+  return contacts;
+}
+
+nlohmann::json simulation_json(const Mechanism& mech, const DynamicModel& model,
+                               const Trajectory& tr) {
+  const int n = model.nq();
+  const std::vector<std::string>& names = model.kernels().q_names();
+  auto coordinate_json = [&](int i) { return nlohmann::json(names.at(i)); };
+  nlohmann::json j;
+  j["model"] = model.kernels().name();
+  j["coordinates"] = names;
+  j["completed"] = tr.completed;
+  j["message"] = tr.message;
+  j["steps"] = tr.steps;
+  nlohmann::json t = nlohmann::json::array(), q = t, qd = t, kinetic = t, energy = t, held = t,
+                 residual = t;
+  for (const TrajectorySample& x : tr.samples) {
+    t.push_back(x.t);
+    q.push_back(std::vector<double>(x.q.data(), x.q.data() + n));
+    qd.push_back(std::vector<double>(x.qd.data(), x.qd.data() + n));
+    kinetic.push_back(x.kinetic);
+    energy.push_back(std::isfinite(x.energy) ? nlohmann::json(x.energy) : nlohmann::json());
+    residual.push_back(x.constraint_residual);
+    nlohmann::json h = nlohmann::json::array();
+    for (size_t k = 0; k < x.held.size(); ++k)
+      h.push_back({{"coordinate", coordinate_json(x.held[k])},
+                   {"reaction", x.stop_reactions[k]}});
+    held.push_back(h);
+  }
+  j["t"] = t;
+  j["q"] = q;
+  j["qd"] = qd;
+  j["kinetic"] = kinetic;
+  j["energy"] = energy;
+  j["constraint_residual"] = residual;
+  j["held"] = held;
+  nlohmann::json events = nlohmann::json::array(), impacts = nlohmann::json::array();
+  for (const SimulationEvent& e : tr.events) {
+    nlohmann::json ej = {{"kind", kind_name(e.kind)}, {"t", e.t}, {"message", e.message}};
+    if (e.coordinate >= 0) {
+      ej["joint"] = joint_of(mech, e.coordinate);
+      ej["coordinate"] = coordinate_json(e.coordinate);
+      ej["side"] = e.side < 0 ? "lower" : "upper";
+      ej["bound"] = e.bound;
+      ej["velocity_before"] = e.velocity_before;
+      ej["velocity_after"] = e.velocity_after;
+    }
+    if (e.kind == SimulationEvent::Kind::StopImpact) {
+      ej["impulse"] = e.impulse;
+      ej["held"] = e.held;
+      ej["kinetic_before"] = e.kinetic_before;
+      ej["kinetic_after"] = e.kinetic_after;
+      impacts.push_back(ej);
+    }
+    if (e.contact >= 0) ej["contact"] = model.contact_name(e.contact);
+    events.push_back(ej);
+  }
+  j["events"] = events;
+  j["stop_impacts"] = impacts;
+  return j;
+}
 
 Command add_simulate(CLI::App& app) {
   auto o = std::make_shared<Opts>();

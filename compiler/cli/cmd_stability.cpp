@@ -14,9 +14,9 @@
 #include <iostream>
 #include <memory>
 
+#include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
-#include "compiler/cli/static_session.h"
 #include "runtime/analysis/result_json.h"
 #include "runtime/analysis/stability.h"
 
@@ -25,9 +25,10 @@ namespace sinew::cli {
 namespace {
 
 struct Opts {
-  std::string spec, q, order;
-  std::vector<std::string> set, stiffness;
-  bool json = false, respect_ranges = false;
+  std::string spec;
+  std::vector<std::string> set;
+  StabilityArgs args;
+  bool json = false;
 };
 
 // A configuration this far from the static balance is probably not an equilibrium.
@@ -78,8 +79,48 @@ nlohmann::json matrix_rows(const Eigen::MatrixXd& H) {
   return rows;
 }
 
+// The text output, from the document (a null, a non-finite number, prints as nan).
+void print_text(const StaticSession& s, const nlohmann::json& j) {
+  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+  const nlohmann::json& H = j["hessian"];
+  std::cout << std::setprecision(10) << "stiffness matrix H (" << s.q_list() << "):\n";
+  for (const nlohmann::json& row : H) {
+    std::cout << ' ';
+    for (const nlohmann::json& v : row) std::cout << "  " << std::setw(18) << num(v);
+    std::cout << '\n';
+  }
+  std::cout << "leading principal minors (order";
+  for (const nlohmann::json& n : j["order_names"]) std::cout << ' ' << n.get<std::string>();
+  std::cout << "):\n";
+  for (size_t k = 0; k < j["minors"].size(); ++k)
+    std::cout << "  D" << k + 1 << " = " << num(j["minors"][k]) << '\n';
+  std::cout << "eigenvalues:";
+  for (const nlohmann::json& v : j["eigenvalues"]) std::cout << ' ' << num(v);
+  std::cout << '\n'
+            << (j["stable"].get<bool>() ? "stable: " : "NOT stable: ")
+            << j["message"].get<std::string>() << '\n';
+  for (const nlohmann::json& b : j.value("active_bounds", nlohmann::json::array()))
+    std::cout << b["coordinate"].get<std::string>() << " held at its "
+              << b["side"].get<std::string>() << " bound " << num(b["value"])
+              << " (the stop exerts " << format_number(num(b["reaction"])) << ")\n";
+  for (const nlohmann::json& o : j.value("outside_range", nlohmann::json::array()))
+    std::cout << "NOT a valid configuration: " << o.get<std::string>() << '\n';
+}
+
 int run(const Opts& o) {
   const StaticSession s = open_static_session(o.spec, o.set);
+  const nlohmann::json j = run_stability(s, o.args, std::cerr);
+  if (o.json) {
+    std::cout << j.dump() << '\n';
+    return 0;
+  }
+  print_text(s, j);
+  return 0;
+}
+
+}  // namespace
+
+nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std::ostream& notes) {
   const StaticModel& m = *s.checked;  // every number printed comes from a checked evaluation
   const StaticModelInfo& info = m.info();
   if (o.q.empty())
@@ -96,7 +137,7 @@ int run(const Opts& o) {
   const Eigen::VectorXd q_report = wrap_for_report(s.ranges, q, s.reference_q);
   const Eigen::VectorXd static_res = m.static_residual(q, s.p);
   if (o.respect_ranges && !s.ranges.any())
-    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+    notes << "sinew: --respect-ranges: no joint of " << m.kernels().name()
               << " has a range; no coordinate is held\n";
   StopsAtQ stops;
   stops.mask.assign(static_cast<size_t>(m.nq()), false);
@@ -117,7 +158,7 @@ int run(const Opts& o) {
       jc["kind"] = "elastic";
       jc["treated_as"] = "elastic (in the potential)";
       if (info.tension_only[c] && tension[c] < 0)
-        std::cerr << "sinew: warning: elastic cable '" << name << "' pushes at q ("
+        notes << "sinew: warning: elastic cable '" << name << "' pushes at q ("
                   << format_number(tension[c]) << " N) but is in the potential; --set active_"
                   << name << "=0 removes it\n";
     } else if (stiffness.count(c)) {
@@ -130,7 +171,7 @@ int run(const Opts& o) {
       const MinStiffnessResult k = min_stiffness_for_definiteness(
           free_block(H, stops.mask), free_block(J.row(c).transpose() * J.row(c), stops.mask));
       jc["min_stiffness"] = k.exists ? nlohmann::json(k.k) : nlohmann::json();
-      std::cerr << "sinew: cable '" << name
+      notes << "sinew: cable '" << name
                 << "' is treated as a constant force F = " << format_number(tension[c])
                 << " N (no stiffness), so the verdict holds for a "
                 << "cable of negligible stiffness; --stiffness " << name << "=K adds K J^T J. "
@@ -139,7 +180,7 @@ int run(const Opts& o) {
                 << '\n';
     }
     if (info.inextensible[c] && !s.set.count(force))
-      std::cerr << "sinew: warning: " << force << " not given: using " << format_number(tension[c])
+      notes << "sinew: warning: " << force << " not given: using " << format_number(tension[c])
                 << " N; give --set " << force << "=F with the tension at this equilibrium "
                 << "(sinew equilibrium prints it)\n";
     cables[name] = jc;
@@ -151,7 +192,7 @@ int run(const Opts& o) {
     if (!stops.mask[i]) residual += static_res[i] * static_res[i];
   residual = std::sqrt(residual);
   if (residual > kResidualNote)
-    std::cerr << "sinew: warning: q is not a static equilibrium at these parameters (|static "
+    notes << "sinew: warning: q is not a static equilibrium at these parameters (|static "
                  "residual| = "
               << format_number(residual) << "); the verdict is about H at q only\n";
 
@@ -164,74 +205,50 @@ int run(const Opts& o) {
   }
   for (const std::string& w : stops.pulling) warnings.push_back(w);
   const std::vector<std::string> outside = outside_ranges(s.ranges, q_report);
-  for (const std::string& w : warnings) std::cerr << "sinew: warning: " << w << '\n';
+  for (const std::string& w : warnings) notes << "sinew: warning: " << w << '\n';
   for (const std::string& o : outside)
-    std::cerr << "sinew: not a valid configuration: " << o << '\n';
+    notes << "sinew: not a valid configuration: " << o << '\n';
 
   std::vector<std::string> order_names;
   for (int i : st.order) order_names.push_back(s.q_names()[i]);
-  if (o.json) {
-    nlohmann::json j = to_json(st);
-    j["coordinates"] = s.q_names();
-    j["q"] = std::vector<double>(q_report.data(), q_report.data() + q_report.size());
-    if (q_report != q) j["q_given"] = std::vector<double>(q.data(), q.data() + q.size());
-    j["valid"] = outside.empty();
-    if (!outside.empty()) j["outside_range"] = outside;
-    j["warnings"] = warnings;
-    if (o.respect_ranges) {
-      nlohmann::json held = nlohmann::json::array();
-      for (const ActiveBound& b : stops.held)
-        held.push_back({{"coordinate", b.coordinate},
-                        {"side", b.side},
-                        {"value", b.value},
-                        {"reaction", b.reaction}});
-      j["active_bounds"] = held;
-    }
-    j["order_names"] = order_names;
-    j["min_eigenvalue"] = st.min_eigenvalue;
-    j["hessian"] = matrix_rows(H);
-    j["cables"] = cables;
-    j["static_residual"] = residual;
-    std::cout << j.dump() << '\n';
-    return 0;
+  nlohmann::json j = to_json(st);
+  j["coordinates"] = s.q_names();
+  j["q"] = std::vector<double>(q_report.data(), q_report.data() + q_report.size());
+  if (q_report != q) j["q_given"] = std::vector<double>(q.data(), q.data() + q.size());
+  j["valid"] = outside.empty();
+  if (!outside.empty()) j["outside_range"] = outside;
+  j["warnings"] = warnings;
+  if (o.respect_ranges) {
+    nlohmann::json held = nlohmann::json::array();
+    for (const ActiveBound& b : stops.held)
+      held.push_back({{"coordinate", b.coordinate},
+                      {"side", b.side},
+                      {"value", b.value},
+                      {"reaction", b.reaction}});
+    j["active_bounds"] = held;
   }
-  std::cout << std::setprecision(10) << "stiffness matrix H (" << s.q_list() << "):\n";
-  for (int r = 0; r < H.rows(); ++r) {
-    std::cout << ' ';
-    for (int c = 0; c < H.cols(); ++c) std::cout << "  " << std::setw(18) << H(r, c);
-    std::cout << '\n';
-  }
-  std::cout << "leading principal minors (order";
-  for (const std::string& n : order_names) std::cout << ' ' << n;
-  std::cout << "):\n";
-  for (size_t k = 0; k < st.minors.size(); ++k)
-    std::cout << "  D" << k + 1 << " = " << st.minors[k] << '\n';
-  std::cout << "eigenvalues:";
-  for (int i = 0; i < st.eigenvalues.size(); ++i) std::cout << ' ' << st.eigenvalues[i];
-  std::cout << '\n' << (st.stable ? "stable: " : "NOT stable: ") << st.message << '\n';
-  for (const ActiveBound& b : stops.held)
-    std::cout << b.coordinate << " held at its " << b.side << " bound " << b.value
-              << " (the stop exerts " << format_number(b.reaction) << ")\n";
-  for (const std::string& o : outside) std::cout << "NOT a valid configuration: " << o << '\n';
-  return 0;
+  j["order_names"] = order_names;
+  j["min_eigenvalue"] = st.min_eigenvalue;
+  j["hessian"] = matrix_rows(H);
+  j["cables"] = cables;
+  j["static_residual"] = residual;
+  return j;
 }
-
-}  // namespace
 
 Command add_stability(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub =
       app.add_subcommand("stability", "minors, eigenvalues and verdict of the stiffness at q");
   sub->add_option("spec", o->spec, "spec file (YAML)")->required();
-  sub->add_option("--q", o->q, "configuration, comma-separated (rad, m)");
+  sub->add_option("--q", o->args.q, "configuration, comma-separated (rad, m)");
   sub->add_option("--set", o->set,
                   "name=value for a parameter (repeatable); F_<cable> = tension of an "
                   "inextensible cable at this equilibrium");
-  sub->add_option("--order", o->order,
+  sub->add_option("--order", o->args.order,
                   "coordinate order of the minors: 1-based indices or names, comma-separated");
-  sub->add_option("--stiffness", o->stiffness,
+  sub->add_option("--stiffness", o->args.stiffness,
                   "CABLE=K: inextensible cable of stiffness K N/m, adds K J^T J (repeatable)");
-  sub->add_flag("--respect-ranges", o->respect_ranges,
+  sub->add_flag("--respect-ranges", o->args.respect_ranges,
                 "hold the coordinates on a bound whose stop pushes: the verdict is on the free "
                 "coordinates");
   sub->add_flag("--json", o->json, "print one JSON document (docs/cli.md)");

@@ -30,7 +30,7 @@
 
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
-#include "compiler/cli/static_session.h"
+#include "compiler/cli/analyses.h"
 #include "compiler/program_files.h"
 #include "runtime/analysis/continuation.h"
 #include "runtime/analysis/joint_ranges.h"
@@ -43,12 +43,10 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Opts {
-  std::string spec, vary, guess, json, plot, method = "auto";
-  std::vector<std::string> set, cable, stiffness;
-  bool respect_ranges = false;
+  std::string spec, json, plot;
+  std::vector<std::string> set;
+  SweepArgs args;
 };
-
-constexpr int kStoppedEarly = 3;
 constexpr const char* kVaryHint =
     "for example --vary r_d=0:0.0074:20 (a symbolic parameter) or --vary cable:long=0.17:0.18:10 "
     "(the length of an inextensible cable)";
@@ -173,9 +171,10 @@ nlohmann::json sweep_json(const StaticSession& s, const SweepResult& r, const Va
           {"message", r.message}};
 }
 
-void print_table(const StaticSession& s, const SweepResult& r, const Vary& v, bool bounded) {
+void print_table(const StaticSession& s, const SweepResult& r, const std::string& name,
+                 bool bounded) {
   const bool stab = !r.points.empty() && r.points.front().stability.has_value();
-  std::cout << std::setw(14) << v.name;
+  std::cout << std::setw(14) << name;
   for (const std::string& n : s.q_names()) std::cout << ' ' << std::setw(14) << n;
   for (const std::string& n : s.statics->info().cable_names)
     std::cout << ' ' << std::setw(14) << ("T_" + n);
@@ -203,9 +202,9 @@ void print_table(const StaticSession& s, const SweepResult& r, const Vary& v, bo
     std::cout << '\n';
   }
   for (const auto& e : r.limit_points)
-    std::cout << "limit point at " << v.name << " = " << e.lambda << '\n';
+    std::cout << "limit point at " << name << " = " << e.lambda << '\n';
   for (const auto& e : r.branch_points)
-    std::cout << "branch point at " << v.name << " = " << e.lambda << '\n';
+    std::cout << "branch point at " << name << " = " << e.lambda << '\n';
 }
 
 nlohmann::json series(const std::string& label, const std::vector<double>& x,
@@ -292,32 +291,64 @@ void plot(const nlohmann::json& figures, const std::string& png) {
 }
 
 int run(const Opts& o) {
-  if (o.vary.empty()) throw UserError({}, "--vary", "what to vary is required", kVaryHint);
-  const Vary v = parse_vary(o.vary);
+  check_vary(o.args.vary);  // before the spec is opened
   const StaticSession s = open_static_session(o.spec, o.set);
+  const SweepRun run = run_sweep(s, o.args, std::cerr);
+  if (!run.failure.empty()) {
+    std::cerr << run.failure << '\n';
+    return kNoResult;
+  }
+  const SweepResult& r = run.result;
+  if (o.json == "-") {
+    std::cout << run.doc.dump() << '\n';
+  } else {
+    if (!o.json.empty()) {
+      std::ofstream out(o.json);
+      if (!(out << run.doc.dump(1) << '\n'))
+        throw UserError({}, "--json " + o.json, "cannot write the file");
+      std::cerr << "sinew: wrote " << o.json << '\n';
+    }
+    print_table(s, r, run.name, run.bounded);
+  }
+  if (!o.plot.empty()) plot(figure_json(s, r), o.plot);
+  return r.completed ? 0 : kNoResult;
+}
+
+}  // namespace
+
+void check_vary(const std::string& vary) {
+  if (vary.empty()) throw UserError({}, "--vary", "what to vary is required", kVaryHint);
+  parse_vary(vary);
+}
+
+SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& notes) {
+  check_vary(a.vary);
+  const Vary v = parse_vary(a.vary);
+  SweepRun run;
+  run.name = v.name;
   const StaticModel& m = *s.statics;
-  const SweepQuantity qty = resolve(s, v, o.vary);
-  const std::map<int, double> stiffness = parse_stiffnesses(s, o.stiffness);
+  const SweepQuantity qty = resolve(s, v, a.vary);
+  const std::map<int, double> stiffness = parse_stiffnesses(s, a.stiffness);
   const bool can_trace = qty.kind == SweepQuantity::Kind::CableLength || m.has_residual_dp();
-  if (o.method == "arclength" && !can_trace)
+  if (a.method == "arclength" && !can_trace)
     throw UserError({}, "--method arclength",
                     "model '" + m.kernels().name() + "' has no static_residual_dp kernel",
                     "use --method natural");
-  const bool bounded = o.respect_ranges && s.ranges.any();
-  if (o.respect_ranges && !bounded)
-    std::cerr << "sinew: --respect-ranges: no joint of " << m.kernels().name()
+  const bool bounded = a.respect_ranges && s.ranges.any();
+  if (a.respect_ranges && !bounded)
+    notes << "sinew: --respect-ranges: no joint of " << m.kernels().name()
               << " has a range; sweeping without bounds\n";
-  if (bounded && o.method == "arclength")
+  if (bounded && a.method == "arclength")
     throw UserError({}, "--method arclength --respect-ranges",
                     "the arclength trace cannot hold the joint ranges as bounds",
                     "use --method natural (or auto) with --respect-ranges");
-  const bool trace = !bounded && (o.method == "arclength" || (o.method == "auto" && can_trace));
+  const bool trace = !bounded && (a.method == "arclength" || (a.method == "auto" && can_trace));
   const std::string method = trace ? "arclength" : "natural";
 
   EquilibriumInput base;
   base.p = s.p;
   base.target_lengths =
-      held_lengths(s, o.cable, qty.kind == SweepQuantity::Kind::CableLength ? qty.index : -1);
+      held_lengths(s, a.cable, notes, qty.kind == SweepQuantity::Kind::CableLength ? qty.index : -1);
   const auto& inext = m.inextensible_cables();
   if (qty.kind == SweepQuantity::Kind::Parameter) {
     base.p[qty.index] = v.from;
@@ -325,7 +356,7 @@ int run(const Opts& o) {
     for (size_t i = 0; i < inext.size(); ++i)
       if (inext[i] == qty.index) base.target_lengths[static_cast<Eigen::Index>(i)] = v.from;
   }
-  base.q0 = o.guess.empty() ? s.reference_q : parse_configuration(s, o.guess, "--guess");
+  base.q0 = a.guess.empty() ? s.reference_q : parse_configuration(s, a.guess, "--guess");
   base.F0 = tension_guess(s, base.q0, base.p);
 
   SweepOptions opt;
@@ -335,11 +366,12 @@ int run(const Opts& o) {
     // cables released, as solve_equilibrium finds it
     const EquilibriumResult start = solve_equilibrium(m, base);
     if (!start.converged) {
-      std::cerr << "sinew: no equilibrium at " << qty.name << " = " << v.from << ": "
-                << start.message << '\n';
-      return kStoppedEarly;
+      std::ostringstream why;
+      why << "sinew: no equilibrium at " << qty.name << " = " << v.from << ": " << start.message;
+      run.failure = why.str();
+      return run;
     }
-    for (const std::string& w : start.warnings) std::cerr << "sinew: at the start: " << w << '\n';
+    for (const std::string& w : start.warnings) notes << "sinew: at the start: " << w << '\n';
     base.p = start.p;
     base.q0 = start.q;
     for (size_t i = 0; i < inext.size(); ++i)
@@ -355,20 +387,21 @@ int run(const Opts& o) {
   const ProgressFn progress = [&](int point, double value) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last >= std::chrono::seconds(1)) {
-      std::cerr << "sinew: sweep: point " << point + 1 << ", " << qty.name << " = " << value
+      notes << "sinew: sweep: point " << point + 1 << ", " << qty.name << " = " << value
                 << '\n';
       last = now;
     }
     return true;
   };
-  SweepResult r = trace ? trace_equilibrium(m, base, qty, v.from, v.to, opt, progress)
+  SweepResult& r = run.result;
+  r = trace ? trace_equilibrium(m, base, qty, v.from, v.to, opt, progress)
                         : sweep_equilibrium(m, base, qty, v.from, v.to, v.steps, opt, progress);
 
   bool stability = true;
   for (int c : inext)
     if (!stiffness.count(c)) {
       if (stability)
-        std::cerr << "sinew: stability not analysed: inextensible cable '"
+        notes << "sinew: stability not analysed: inextensible cable '"
                   << m.info().cable_names[c] << "' has no stiffness (give --stiffness "
                   << m.info().cable_names[c] << "=K)\n";
       stability = false;
@@ -387,71 +420,58 @@ int run(const Opts& o) {
     }
   }
   if (outside)
-    std::cerr << "sinew: warning: " << outside
+    notes << "sinew: warning: " << outside
               << " point(s) lie outside the joint ranges (\"outside_range\" in the JSON)\n";
   if (on_switch)
-    std::cerr << "sinew: warning: " << on_switch
+    notes << "sinew: warning: " << on_switch
               << " point(s) sit on a cable's lift-off switch (see the points' warnings)\n";
   if (turned)
-    std::cerr << "sinew: warning: at " << turned
+    notes << "sinew: warning: at " << turned
               << " point(s) a coordinate turned more than a full turn from the start\n";
 
-  std::cerr << "sinew: " << method << " sweep of " << qty.name << ": " << r.points.size()
+  notes << "sinew: " << method << " sweep of " << qty.name << ": " << r.points.size()
             << " points, " << r.limit_points.size() << " limit point(s), " << r.branch_points.size()
             << " branch point(s); " << r.message << '\n';
   for (const auto& e : r.limit_points)
-    std::cerr << "sinew: limit point at " << qty.name << " = " << e.lambda << '\n';
+    notes << "sinew: limit point at " << qty.name << " = " << e.lambda << '\n';
   for (const auto& e : r.branch_points)
-    std::cerr << "sinew: branch point at " << qty.name << " = " << e.lambda << '\n';
+    notes << "sinew: branch point at " << qty.name << " = " << e.lambda << '\n';
   int invalid = 0;
   for (const SweepPoint& pt : r.points) invalid += pt.equilibrium.valid ? 0 : 1;
   bool slackable = false;  // a cable the natural sweep could release
   for (int c = 0; c < m.ncables(); ++c)
     slackable = slackable || (!m.info().inextensible[c] && m.info().tension_only[c]);
   if (invalid)
-    std::cerr << "sinew: warning: " << invalid << " point(s) are not valid equilibria (see "
+    notes << "sinew: warning: " << invalid << " point(s) are not valid equilibria (see "
               << "\"valid\" and \"message\" per point)"
               << (trace && slackable ? "; --method natural releases slack cables at every point"
                                      : "")
               << '\n';
 
-  const nlohmann::json doc = sweep_json(s, r, v, method, bounded);
-  if (o.json == "-") {
-    std::cout << doc.dump() << '\n';
-  } else {
-    if (!o.json.empty()) {
-      std::ofstream out(o.json);
-      if (!(out << doc.dump(1) << '\n'))
-        throw UserError({}, "--json " + o.json, "cannot write the file");
-      std::cerr << "sinew: wrote " << o.json << '\n';
-    }
-    print_table(s, r, v, bounded);
-  }
-  if (!o.plot.empty()) plot(figure_json(s, r), o.plot);
-  return r.completed ? 0 : kStoppedEarly;
+  run.bounded = bounded;
+  run.doc = sweep_json(s, r, v, method, bounded);
+  return run;
 }
-
-}  // namespace
 
 Command add_sweep(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("sweep", "continuation of the equilibrium along a parameter");
   sub->add_option("spec", o->spec, "spec file (YAML)")->required();
-  sub->add_option("--vary", o->vary,
+  sub->add_option("--vary", o->args.vary,
                   "NAME=FROM:TO:STEPS (symbolic parameter) or cable:NAME=FROM:TO:STEPS (held "
                   "length of an inextensible cable, m)");
   sub->add_option("--set", o->set, "name=value for a parameter (repeatable)");
-  sub->add_option("--cable", o->cable,
+  sub->add_option("--cable", o->args.cable,
                   "NAME=LENGTH: hold inextensible cable NAME at LENGTH m (default: its length "
                   "at reference_q)");
-  sub->add_option("--guess", o->guess, "initial configuration at FROM (default: reference_q)");
-  sub->add_option("--stiffness", o->stiffness,
+  sub->add_option("--guess", o->args.guess, "initial configuration at FROM (default: reference_q)");
+  sub->add_option("--stiffness", o->args.stiffness,
                   "CABLE=K: stiffness of an inextensible cable for the stability (N/m)");
-  sub->add_option("--method", o->method, "auto (default), arclength or natural")
+  sub->add_option("--method", o->args.method, "auto (default), arclength or natural")
       ->check(CLI::IsMember({"auto", "arclength", "natural"}));
   sub->add_option("--json", o->json, "write the sweep as JSON to FILE ('-': stdout, no table)");
   sub->add_option("--plot", o->plot, "write a figure of q, tensions, min eigenvalue to FILE.png");
-  sub->add_flag("--respect-ranges", o->respect_ranges,
+  sub->add_flag("--respect-ranges", o->args.respect_ranges,
                 "solve every point with the joints' ranges as bounds (natural sweep) and list "
                 "the coordinates held on their stops");
   return {sub, [o] { return run(*o); }};

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
 #include "compiler/cli/session.h"
@@ -15,6 +16,20 @@
 #include "runtime/verify/verify.h"
 
 namespace sinew::cli {
+
+VerifyReport run_verify(const Session& s, int states, uint64_t seed, DynamicsMode dynamics) {
+  OpenOptions interpreted_opt;
+  interpreted_opt.backend = Backend::Interpreted;
+  interpreted_opt.compile.build.dynamics = dynamics;
+  const std::shared_ptr<KernelModel> reference = open_model(*s.mech, interpreted_opt);
+  VerifyOptions opt;
+  opt.states = states;
+  opt.seed = seed;
+  opt.p = s.p;
+  opt.reference = reference.get();
+  set_verify_ranges(*s.mech, s.model->nq(), opt);
+  return verify_model(*s.model, opt);
+}
 
 Command add_verify(CLI::App& app) {
   struct Opts {
@@ -37,25 +52,14 @@ Command add_verify(CLI::App& app) {
   add_dynamics_option(*sub, o->dynamics);
   return {
       sub, [o] {
-        Session s = open_session(o->spec, {}, Backend::Jit, false, dynamics_mode(o->dynamics));
-        OpenOptions interpreted_opt;
-        interpreted_opt.backend = Backend::Interpreted;
-        interpreted_opt.compile.build.dynamics = dynamics_mode(o->dynamics);
-        const std::shared_ptr<KernelModel> reference = open_model(*s.mech, interpreted_opt);
-        const KernelModel& interpreted = *reference;
-        const Mechanism& mech = *s.mech;
-        VerifyOptions opt;
-        opt.states = o->states;
-        opt.seed = o->seed;
-        opt.p = s.p;
-        opt.reference = reference.get();
-        set_verify_ranges(mech, s.model->nq(), opt);
-        const VerifyReport r = verify_model(*s.model, opt);
+        const DynamicsMode dynamics = dynamics_mode(o->dynamics);
+        const Session s = open_session(o->spec, {}, Backend::Jit, false, dynamics);
+        const VerifyReport r = run_verify(s, o->states, o->seed, dynamics);
         if (o->json) {
           std::cout << r.json().dump(2) << "\n";
         } else {
           std::cout << "model " << r.model << ": " << r.states << " states (seed " << r.seed
-                    << "), " << s.model->backend() << " against " << interpreted.backend() << "\n"
+                    << "), " << s.model->backend() << " against interpreted (GiNaC)\n"
                     << r.table();
           int failed = 0;
           for (const VerifyRow& row : r.rows) failed += row.pass() ? 0 : 1;

@@ -33,7 +33,8 @@ std::map<std::string, double> folded_assignments(const Mechanism& mech,
 }
 
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose, DynamicsMode dynamics) {
+                     Backend backend, bool verbose, DynamicsMode dynamics,
+                     std::ostream* notes) {
   Session s;
   OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
   opt.backend = backend;
@@ -42,9 +43,10 @@ Session open_session(const std::string& path, const std::map<std::string, double
   auto mech = std::make_shared<Mechanism>(load_mechanism(path));
   opt.compile.load.set = folded_assignments(*mech, set);
   if (!opt.compile.load.set.empty()) {
-    std::cerr << "sinew: recompiling " << path << " with folded parameter(s)";
-    for (const auto& [name, value] : opt.compile.load.set) std::cerr << ' ' << name << '=' << value;
-    std::cerr << " (declare them symbolic: true to change them without recompiling)\n";
+    std::ostream& out = notes ? *notes : std::cerr;
+    out << "sinew: recompiling " << path << " with folded parameter(s)";
+    for (const auto& [name, value] : opt.compile.load.set) out << ' ' << name << '=' << value;
+    out << " (declare them symbolic: true to change them without recompiling)\n";
     mech = std::make_shared<Mechanism>(load_mechanism(path, opt.compile.load));
   }
   s.model = open_model(*mech, opt);

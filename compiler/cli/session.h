@@ -27,9 +27,11 @@ struct Session {
   std::vector<double> p;                  // kernel parameters with the --set values applied
 };
 
-// dynamics: whether the dynamics kernels are derived (BuildOptions::dynamics).
+// dynamics: whether the dynamics kernels are derived (BuildOptions::dynamics); notes: where
+// the note on a recompile goes (null: std::cerr).
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose, DynamicsMode dynamics = DynamicsMode::Auto);
+                     Backend backend, bool verbose, DynamicsMode dynamics = DynamicsMode::Auto,
+                     std::ostream* notes = nullptr);
 
 // The --set assignments that name folded spec parameters (they need a recompile), checked
 // against the spec and its kernel parameters (kernel_parameter_names): UserError "--set

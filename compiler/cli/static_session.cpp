@@ -5,7 +5,6 @@
 
 #include "compiler/cli/cli_util.h"
 #include "compiler/open_model.h"
-#include "examples/common/loaded_model.h"
 #include "runtime/analysis/result_json.h"
 
 namespace sinew::cli {
@@ -27,9 +26,15 @@ std::string StaticSession::q_list() const {
 }
 
 StaticSession open_static_session(const std::string& path, const std::vector<std::string>& set) {
+  const std::map<std::string, double> assignments = parse_assignments(set, "--set");
+  return static_session(open_session(path, assignments, Backend::Jit, false), assignments, path);
+}
+
+StaticSession static_session(Session session, const std::map<std::string, double>& set,
+                             const std::string& path) {
   StaticSession s;
-  s.set = parse_assignments(set, "--set");
-  s.session = open_session(path, s.set, Backend::Jit, false);
+  s.set = set;
+  s.session = std::move(session);
   StaticModelInfo info = add_joint_ranges(static_model_info(s.kernels()), s.mech());
   try {
     s.statics = std::make_unique<StaticModel>(s.kernels(), info);
@@ -109,7 +114,7 @@ int find_cable(const StaticSession& s, const std::string& name, const std::strin
 }
 
 Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::string>& lengths,
-                             int skip) {
+                             std::ostream& notes, int skip) {
   const StaticModel& m = *s.statics;
   std::map<int, double> given;
   for (const auto& [name, length] : parse_assignments(lengths, "--cable")) {
@@ -133,7 +138,7 @@ Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::stri
     const int c = inext[i];
     out[static_cast<Eigen::Index>(i)] = given.count(c) ? given[c] : at_ref[c];
     if (!given.count(c) && c != skip)
-      std::cerr << "sinew: cable '" << m.info().cable_names[c] << "' held at "
+      notes << "sinew: cable '" << m.info().cable_names[c] << "' held at "
                 << format_number(at_ref[c])
                 << " m, its length at the spec's reference_q (give --cable "
                 << m.info().cable_names[c] << "=LENGTH to choose)\n";

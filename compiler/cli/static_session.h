@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -42,6 +43,11 @@ struct StaticSession {
 // The support interval follows --set values of symbolic parameters: StaticModel::support(p)
 // evaluates the model's support_interval kernel at the session's p.
 StaticSession open_static_session(const std::string& path, const std::vector<std::string>& set);
+// The same from a spec already opened (open_session) with the assignments `set`: the Python
+// module's model, whose kernels it shares. UserError naming `path` when the model has no
+// static analyses (a spatial spec).
+StaticSession static_session(Session session, const std::map<std::string, double>& set,
+                             const std::string& path);
 
 // nq comma-separated numbers for `flag` (--q, --guess); UserError naming the coordinates
 // when the count is wrong.
@@ -53,11 +59,11 @@ int find_cable(const StaticSession& s, const std::string& name, const std::strin
 
 // The held length (m) of every inextensible cable, in the order of
 // StaticModel::inextensible_cables(): from `lengths` ("--cable NAME=LENGTH"), else the
-// length at the spec's reference_q, which is said on stderr. `skip`: a cable index whose
+// length at the spec's reference_q, which is said on `notes`. `skip`: a cable index whose
 // length another option sets (a swept cable), left at its reference length silently.
 // UserError for an unknown or elastic cable.
 Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::string>& lengths,
-                             int skip = -1);
+                             std::ostream& notes, int skip = -1);
 
 // --stiffness CABLE=K (N/m) -> cable index -> K, for inextensible cables only (an elastic
 // cable's stiffness is a spec parameter, changed with --set). UserError otherwise.
