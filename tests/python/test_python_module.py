@@ -1,7 +1,8 @@
 """The sinew Python module (python/sinew_python.cpp) against the program: the same values, the
-same JSON documents and the same error messages, and its batched evaluation against a loop.
-Run by CTest (python/CMakeLists.txt) from the source tree, with PYTHONPATH at the build tree's
-module (which finds the build tree's program next to it)."""
+same JSON documents (the analyses run in-process, on the functions the commands call:
+compiler/cli/analyses.h) and the same error messages, and its batched evaluation against a
+loop. Run by CTest (python/CMakeLists.txt) from the source tree, with PYTHONPATH at the build
+tree's module (which finds the build tree's program next to it)."""
 import json
 import subprocess
 
@@ -13,12 +14,43 @@ import sinew
 QUAIL = "specs/quail_leg.yaml"
 PENDULUM = "specs/double_pendulum_plus.yaml"
 CHAIN = "specs/bench/chain_3.yaml"  # three links with masses and inertias: M positive definite
+BAR = "tests/specs/bar_stop.yaml"  # a bar falling onto a joint stop with restitution
 
 
 def program(*args):
     """The build tree's program: (exit status, stdout, stderr)."""
     r = subprocess.run([sinew.program(), *args], capture_output=True, text=True)
     return r.returncode, r.stdout, r.stderr
+
+
+def document(*args):
+    """The JSON document the program prints for `args`."""
+    status, out, err = program(*args)
+    assert out, err
+    return json.loads(out)
+
+
+def plain(x):
+    """A result of the module as the JSON parser gives it: arrays to lists, dicts and lists
+    element by element. The program's JSON prints every double so that it reads back exactly,
+    so equal documents are equal to the last bit."""
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, dict):
+        return {k: plain(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [plain(v) for v in x]
+    return x
+
+
+def same_message(call, *args):
+    """call() raises sinew.UserError with the message the program prints (its last lines: notes
+    come before it) for `args`, exit status 1."""
+    status, _, err = program(*args)
+    assert status == 1, err
+    with pytest.raises(sinew.UserError) as e:
+        call()
+    assert err.strip().endswith(str(e.value)), (str(e.value), err)
 
 
 @pytest.fixture(scope="module")
@@ -100,25 +132,47 @@ def test_errors_carry_the_programs_message(pendulum):
 
 
 def test_equilibrium_stability_and_sweep_are_the_programs_json(quail):
-    status, out, err = program("equilibrium", QUAIL, "--json")
-    assert status == 0, err
-    expected = json.loads(out)
     r = quail.equilibrium()
-    assert set(r) == set(expected)
-    np.testing.assert_array_equal(r["q"], expected["q"])
+    assert plain(r) == document("equilibrium", QUAIL, "--json")
     assert r["valid"] and r["coordinates"] == quail.q_names
+    # a held length and a guess, spelled as the program reads them
+    held = {"long": 0.175}
+    guess = r["q"] + 0.01
+    assert plain(quail.equilibrium(cable=held, guess=guess)) == document(
+        "equilibrium", QUAIL, "--cable", "long=0.175", "--guess",
+        ",".join(repr(x) for x in guess), "--json")
 
     q = ",".join(repr(x) for x in r["q"])
-    status, out, err = program("stability", QUAIL, "--q", q, "--json")
-    assert status == 0, err
-    s = quail.stability(r["q"])
-    assert set(s) == set(json.loads(out))
+    s = quail.stability(r["q"], order="q2,q1,q3,q4", stiffness={"long": 1e4})
+    assert plain(s) == document("stability", QUAIL, "--q", q, "--order", "q2,q1,q3,q4",
+                                "--stiffness", "long=10000.0", "--json")
     assert s["coordinates"] == quail.q_names and s["order"].dtype.kind == "i"
 
     sweep = quail.sweep("r_d=0.002:0.003:3")
-    status, out, err = program("sweep", QUAIL, "--vary", "r_d=0.002:0.003:3", "--json", "-")
-    assert status == 0, err
-    assert set(sweep) == set(json.loads(out))
+    assert plain(sweep) == document("sweep", QUAIL, "--vary", "r_d=0.002:0.003:3", "--json", "-")
+    assert sweep["completed"] and len(sweep["points"]) > 1
+
+
+def test_analysis_errors_carry_the_programs_message(quail):
+    same_message(lambda: quail.equilibrium(cable={"nope": 0.1}),
+                 "equilibrium", QUAIL, "--cable", "nope=0.1", "--json")
+    same_message(lambda: quail.stability(np.zeros(4), order="1,1,2,3"),
+                 "stability", QUAIL, "--q", "0,0,0,0", "--order", "1,1,2,3", "--json")
+    same_message(lambda: quail.sweep("r_d=1:1:3"), "sweep", QUAIL, "--vary", "r_d=1:1:3", "--json", "-")
+    bar = sinew.open_model(BAR)
+    same_message(lambda: bar.simulate([0.0], [0.0, 0.1], contacts=["foot"]),
+                 "simulate", BAR, "--t", "0.1", "--contacts", "foot", "--json")
+
+
+def test_simulate_is_the_programs_run_with_the_joint_stops():
+    expected = document("simulate", BAR, "--t", "1", "--dt", "0.25", "--json")
+    bar = sinew.open_model(BAR)
+    tr = bar.simulate([0.0], np.array(expected["t"]))
+    assert plain(tr) == expected
+    # the bar bounces on its lower stop until it is held there
+    assert tr["completed"] and len(tr["stop_impacts"]) == 13
+    assert tr["events"][0]["kind"] == "stop impact" and tr["events"][0]["side"] == "lower"
+    assert tr["stop_impacts"][-1]["held"] and tr["held"][-1][0]["coordinate"] == "q1"
 
 
 def test_dynamics_identities(chain):
@@ -146,6 +200,7 @@ def test_simulate_conserves_energy(chain):
     assert np.ptp(tr["energy"]) < 1e-7 * (1 + np.abs(tr["energy"]).max())
 
 
-def test_verify(pendulum):
+def test_verify_is_the_programs_report(pendulum):
     report = pendulum.verify(states=2)
     assert report["ok"] and report["model"] == "double_pendulum_plus"
+    assert plain(report) == document("verify", PENDULUM, "--states", "2", "--json")
