@@ -41,7 +41,7 @@ struct Session {
 namespace {
 
 // Runs f, turning the compiler's and the runtime's exceptions into Errors with the message
-// the program prints for them (compiler/cli/main.cpp).
+// the program prints for them (compiler/cli/program.cpp).
 template <class F>
 auto translated(F&& f) -> decltype(f()) {
   try {

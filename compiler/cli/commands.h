@@ -1,6 +1,6 @@
 // Subcommand registration for the sinew program (one file per command: cmd_*.cpp).
 // Each add_* declares its options on a new subcommand and returns the runner that main
-// calls after parsing, so user errors are reported in one place (main.cpp).
+// calls after parsing, so user errors are reported in one place (program.cpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
