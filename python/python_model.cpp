@@ -66,9 +66,9 @@ std::vector<double> std_vec(const Eigen::VectorXd& v) { return {v.data(), v.data
 
 const DynamicModel& dynamics_of(const Session& s) {
   if (!s.dynamics)
-    throw Error(Error::Kind::User,
-                "sinew: error: model '" + s.cli.model->name() + "' has no dynamics (" +
-                    s.dynamics_error + "): open it with dynamics=\"on\"");
+    throw Error(Error::Kind::User, "sinew: error: model '" + s.cli.model->name() +
+                                       "' has no dynamics (" + s.dynamics_error +
+                                       "): open it with dynamics=\"on\"");
   return *s.dynamics;
 }
 
@@ -78,6 +78,7 @@ void check_size(const std::vector<double>& v, int n, const std::string& what) {
                                        " values, the model expects " + std::to_string(n));
 }
 
+// The static analyses' view of the model, made once (the GIL serialises the calls that make it).
 const cli::StaticSession& statics_of(const Model& m, Session& s) {
   if (!s.statics)
     s.statics = std::make_unique<cli::StaticSession>(cli::static_session(s.cli, s.set, m.spec()));
@@ -111,8 +112,8 @@ Model::Model(const std::string& spec, const std::map<std::string, double>& set,
     // set: a kernel input changes p, a folded spec parameter recompiles (the program's --set;
     // its note on the recompile is not printed)
     std::ostringstream notes;
-    s_->cli = cli::open_session(spec, set, interpreted ? Backend::Interpreted : Backend::Jit,
-                                false, s_->mode, &notes);
+    s_->cli = cli::open_session(spec, set, interpreted ? Backend::Interpreted : Backend::Jit, false,
+                                s_->mode, &notes);
     s_->set = set;
     // everything else from what the model says about itself (the ABI), as every analysis
     const ModelDescription& d = s_->cli.model->description();
@@ -249,8 +250,7 @@ nlohmann::json Model::stability(const std::string& q, const std::string& order,
                                 bool respect_ranges) const {
   return translated([&] {
     std::ostringstream notes;
-    return cli::run_stability(statics_of(*this, *s_), {q, order, stiffness, respect_ranges},
-                              notes);
+    return cli::run_stability(statics_of(*this, *s_), {q, order, stiffness, respect_ranges}, notes);
   });
 }
 
@@ -289,8 +289,8 @@ nlohmann::json Model::forward_dynamics(const std::vector<double>& q, const std::
     check_size(q, nq(), "q");
     check_size(qd, nq(), "qd");
     check_size(tau, nq(), "tau");
-    const ForwardDynamics f =
-        sinew::forward_dynamics(d, vec(q), vec(qd), vec(tau), vec(p), cli::contacts_by_name(d, contacts));
+    const ForwardDynamics f = sinew::forward_dynamics(d, vec(q), vec(qd), vec(tau), vec(p),
+                                                      cli::contacts_by_name(d, contacts));
     return nlohmann::json{{"qdd", std_vec(f.qdd)},
                           {"loop_forces", std_vec(f.loop_forces)},
                           {"contact_forces", forces_json(d, f.contact_forces)},

@@ -5,8 +5,8 @@
 // equilibrium, 3 when the solve did not converge or gives no physical equilibrium.
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <memory>
+#include <sstream>
 
 #include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
@@ -80,8 +80,8 @@ EquilibriumResult run_equilibrium(const StaticSession& s, const EquilibriumArgs&
   if (a.respect_ranges && s.ranges.any()) {
     EquilibriumInput in;
     in.p = s.p;
-    in.target_lengths = m.inextensible_cables().empty() ? Eigen::VectorXd(0)
-                                                        : held_lengths(s, a.cable, notes);
+    in.target_lengths =
+        m.inextensible_cables().empty() ? Eigen::VectorXd(0) : held_lengths(s, a.cable, notes);
     if (m.inextensible_cables().empty() && !a.cable.empty()) held_lengths(s, a.cable, notes);
     in.q0 = q0;
     r = solve_bounded_equilibrium(m, in, s.ranges);
@@ -106,7 +106,6 @@ EquilibriumResult run_equilibrium(const StaticSession& s, const EquilibriumArgs&
     notes << "sinew: not a valid equilibrium: " << r.message << '\n';
   return r;
 }
-
 
 Command add_equilibrium(CLI::App& app) {
   auto o = std::make_shared<Opts>();

@@ -182,8 +182,7 @@ nlohmann::json simulation_json(const Mechanism& mech, const DynamicModel& model,
     residual.push_back(x.constraint_residual);
     nlohmann::json h = nlohmann::json::array();
     for (size_t k = 0; k < x.held.size(); ++k)
-      h.push_back({{"coordinate", coordinate_json(x.held[k])},
-                   {"reaction", x.stop_reactions[k]}});
+      h.push_back({{"coordinate", coordinate_json(x.held[k])}, {"reaction", x.stop_reactions[k]}});
     held.push_back(h);
   }
   j["t"] = t;

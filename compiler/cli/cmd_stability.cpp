@@ -138,7 +138,7 @@ nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std
   const Eigen::VectorXd static_res = m.static_residual(q, s.p);
   if (o.respect_ranges && !s.ranges.any())
     notes << "sinew: --respect-ranges: no joint of " << m.kernels().name()
-              << " has a range; no coordinate is held\n";
+          << " has a range; no coordinate is held\n";
   StopsAtQ stops;
   stops.mask.assign(static_cast<size_t>(m.nq()), false);
   if (o.respect_ranges) stops = stops_at(s.ranges, q_report, static_res);
@@ -159,8 +159,8 @@ nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std
       jc["treated_as"] = "elastic (in the potential)";
       if (info.tension_only[c] && tension[c] < 0)
         notes << "sinew: warning: elastic cable '" << name << "' pushes at q ("
-                  << format_number(tension[c]) << " N) but is in the potential; --set active_"
-                  << name << "=0 removes it\n";
+              << format_number(tension[c]) << " N) but is in the potential; --set active_" << name
+              << "=0 removes it\n";
     } else if (stiffness.count(c)) {
       jc["kind"] = "inextensible";
       jc["treated_as"] = "stiffness";
@@ -172,17 +172,17 @@ nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std
           free_block(H, stops.mask), free_block(J.row(c).transpose() * J.row(c), stops.mask));
       jc["min_stiffness"] = k.exists ? nlohmann::json(k.k) : nlohmann::json();
       notes << "sinew: cable '" << name
-                << "' is treated as a constant force F = " << format_number(tension[c])
-                << " N (no stiffness), so the verdict holds for a "
-                << "cable of negligible stiffness; --stiffness " << name << "=K adds K J^T J. "
-                << (k.exists ? "H is positive definite for K > " + format_number(k.k) + " N/m"
-                             : "no stiffness of this cable alone makes H positive definite")
-                << '\n';
+            << "' is treated as a constant force F = " << format_number(tension[c])
+            << " N (no stiffness), so the verdict holds for a "
+            << "cable of negligible stiffness; --stiffness " << name << "=K adds K J^T J. "
+            << (k.exists ? "H is positive definite for K > " + format_number(k.k) + " N/m"
+                         : "no stiffness of this cable alone makes H positive definite")
+            << '\n';
     }
     if (info.inextensible[c] && !s.set.count(force))
       notes << "sinew: warning: " << force << " not given: using " << format_number(tension[c])
-                << " N; give --set " << force << "=F with the tension at this equilibrium "
-                << "(sinew equilibrium prints it)\n";
+            << " N; give --set " << force << "=F with the tension at this equilibrium "
+            << "(sinew equilibrium prints it)\n";
     cables[name] = jc;
   }
   // the verdict is about an equilibrium: say so when q does not balance
@@ -193,8 +193,8 @@ nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std
   residual = std::sqrt(residual);
   if (residual > kResidualNote)
     notes << "sinew: warning: q is not a static equilibrium at these parameters (|static "
-                 "residual| = "
-              << format_number(residual) << "); the verdict is about H at q only\n";
+             "residual| = "
+          << format_number(residual) << "); the verdict is about H at q only\n";
 
   // the joint ranges and the lift-off switches: the verdict is about q as given
   std::vector<std::string> warnings;
@@ -206,8 +206,7 @@ nlohmann::json run_stability(const StaticSession& s, const StabilityArgs& o, std
   for (const std::string& w : stops.pulling) warnings.push_back(w);
   const std::vector<std::string> outside = outside_ranges(s.ranges, q_report);
   for (const std::string& w : warnings) notes << "sinew: warning: " << w << '\n';
-  for (const std::string& o : outside)
-    notes << "sinew: not a valid configuration: " << o << '\n';
+  for (const std::string& o : outside) notes << "sinew: not a valid configuration: " << o << '\n';
 
   std::vector<std::string> order_names;
   for (int i : st.order) order_names.push_back(s.q_names()[i]);

@@ -28,9 +28,9 @@
 #include <memory>
 #include <sstream>
 
+#include "compiler/cli/analyses.h"
 #include "compiler/cli/cli_util.h"
 #include "compiler/cli/commands.h"
-#include "compiler/cli/analyses.h"
 #include "compiler/program_files.h"
 #include "runtime/analysis/continuation.h"
 #include "runtime/analysis/joint_ranges.h"
@@ -337,7 +337,7 @@ SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& not
   const bool bounded = a.respect_ranges && s.ranges.any();
   if (a.respect_ranges && !bounded)
     notes << "sinew: --respect-ranges: no joint of " << m.kernels().name()
-              << " has a range; sweeping without bounds\n";
+          << " has a range; sweeping without bounds\n";
   if (bounded && a.method == "arclength")
     throw UserError({}, "--method arclength --respect-ranges",
                     "the arclength trace cannot hold the joint ranges as bounds",
@@ -347,8 +347,8 @@ SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& not
 
   EquilibriumInput base;
   base.p = s.p;
-  base.target_lengths =
-      held_lengths(s, a.cable, notes, qty.kind == SweepQuantity::Kind::CableLength ? qty.index : -1);
+  base.target_lengths = held_lengths(s, a.cable, notes,
+                                     qty.kind == SweepQuantity::Kind::CableLength ? qty.index : -1);
   const auto& inext = m.inextensible_cables();
   if (qty.kind == SweepQuantity::Kind::Parameter) {
     base.p[qty.index] = v.from;
@@ -387,23 +387,21 @@ SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& not
   const ProgressFn progress = [&](int point, double value) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last >= std::chrono::seconds(1)) {
-      notes << "sinew: sweep: point " << point + 1 << ", " << qty.name << " = " << value
-                << '\n';
+      notes << "sinew: sweep: point " << point + 1 << ", " << qty.name << " = " << value << '\n';
       last = now;
     }
     return true;
   };
   SweepResult& r = run.result;
   r = trace ? trace_equilibrium(m, base, qty, v.from, v.to, opt, progress)
-                        : sweep_equilibrium(m, base, qty, v.from, v.to, v.steps, opt, progress);
+            : sweep_equilibrium(m, base, qty, v.from, v.to, v.steps, opt, progress);
 
   bool stability = true;
   for (int c : inext)
     if (!stiffness.count(c)) {
       if (stability)
-        notes << "sinew: stability not analysed: inextensible cable '"
-                  << m.info().cable_names[c] << "' has no stiffness (give --stiffness "
-                  << m.info().cable_names[c] << "=K)\n";
+        notes << "sinew: stability not analysed: inextensible cable '" << m.info().cable_names[c]
+              << "' has no stiffness (give --stiffness " << m.info().cable_names[c] << "=K)\n";
       stability = false;
     }
   if (stability) add_stability(s, stiffness, bounded, r);
@@ -421,17 +419,17 @@ SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& not
   }
   if (outside)
     notes << "sinew: warning: " << outside
-              << " point(s) lie outside the joint ranges (\"outside_range\" in the JSON)\n";
+          << " point(s) lie outside the joint ranges (\"outside_range\" in the JSON)\n";
   if (on_switch)
     notes << "sinew: warning: " << on_switch
-              << " point(s) sit on a cable's lift-off switch (see the points' warnings)\n";
+          << " point(s) sit on a cable's lift-off switch (see the points' warnings)\n";
   if (turned)
     notes << "sinew: warning: at " << turned
-              << " point(s) a coordinate turned more than a full turn from the start\n";
+          << " point(s) a coordinate turned more than a full turn from the start\n";
 
-  notes << "sinew: " << method << " sweep of " << qty.name << ": " << r.points.size()
-            << " points, " << r.limit_points.size() << " limit point(s), " << r.branch_points.size()
-            << " branch point(s); " << r.message << '\n';
+  notes << "sinew: " << method << " sweep of " << qty.name << ": " << r.points.size() << " points, "
+        << r.limit_points.size() << " limit point(s), " << r.branch_points.size()
+        << " branch point(s); " << r.message << '\n';
   for (const auto& e : r.limit_points)
     notes << "sinew: limit point at " << qty.name << " = " << e.lambda << '\n';
   for (const auto& e : r.branch_points)
@@ -443,10 +441,9 @@ SweepRun run_sweep(const StaticSession& s, const SweepArgs& a, std::ostream& not
     slackable = slackable || (!m.info().inextensible[c] && m.info().tension_only[c]);
   if (invalid)
     notes << "sinew: warning: " << invalid << " point(s) are not valid equilibria (see "
-              << "\"valid\" and \"message\" per point)"
-              << (trace && slackable ? "; --method natural releases slack cables at every point"
-                                     : "")
-              << '\n';
+          << "\"valid\" and \"message\" per point)"
+          << (trace && slackable ? "; --method natural releases slack cables at every point" : "")
+          << '\n';
 
   run.bounded = bounded;
   run.doc = sweep_json(s, r, v, method, bounded);

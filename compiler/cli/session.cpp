@@ -33,8 +33,7 @@ std::map<std::string, double> folded_assignments(const Mechanism& mech,
 }
 
 Session open_session(const std::string& path, const std::map<std::string, double>& set,
-                     Backend backend, bool verbose, DynamicsMode dynamics,
-                     std::ostream* notes) {
+                     Backend backend, bool verbose, DynamicsMode dynamics, std::ostream* notes) {
   Session s;
   OpenOptions opt;  // opt.linked stays null: the spec's own kernels, compiled
   opt.backend = backend;

@@ -139,9 +139,8 @@ Eigen::VectorXd held_lengths(const StaticSession& s, const std::vector<std::stri
     out[static_cast<Eigen::Index>(i)] = given.count(c) ? given[c] : at_ref[c];
     if (!given.count(c) && c != skip)
       notes << "sinew: cable '" << m.info().cable_names[c] << "' held at "
-                << format_number(at_ref[c])
-                << " m, its length at the spec's reference_q (give --cable "
-                << m.info().cable_names[c] << "=LENGTH to choose)\n";
+            << format_number(at_ref[c]) << " m, its length at the spec's reference_q (give --cable "
+            << m.info().cable_names[c] << "=LENGTH to choose)\n";
   }
   return out;
 }
