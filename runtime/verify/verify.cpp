@@ -239,10 +239,13 @@ VerifyReport verify_model(const KernelModel& model, const VerifyOptions& o) {
       const MatrixXd mm = ev("mass_matrix", q, qd);
       if (finite(mm)) {
         const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(0.5 * (mm + mm.transpose()));
-        // 0 when positive definite, else how far the smallest eigenvalue is below zero
+        // How far the smallest eigenvalue is below zero, relative to M's size. Semi-definite,
+        // not definite: a coordinate that moves no mass (the quail leg's massless segments)
+        // makes M singular by the spec, not by a kernel error; a wrong kernel gives a
+        // negative eigenvalue.
         const double lmin = eig.eigenvalues().minCoeff();
-        record("mass_matrix", "positive definite", 0.0,
-               lmin > 0 ? 0.0 : (1e-300 + -lmin / (1.0 + mm.cwiseAbs().maxCoeff())));
+        record("mass_matrix", "positive semi-definite", o.identity_tol,
+               lmin >= 0 ? 0.0 : -lmin / (1.0 + mm.cwiseAbs().maxCoeff()));
       }
       if (has("kinetic_energy")) {
         MatrixXd t(1, 1);

@@ -123,7 +123,7 @@ TEST(RuntimeVerify, DynamicsIdentitiesCatchAFlippedMassMatrixEntry) {
   EXPECT_TRUE(good.ok()) << good.table();
   for (const auto& [kernel, check] : std::vector<std::pair<std::string, std::string>>{
            {"mass_matrix", "symmetric"},
-           {"mass_matrix", "positive definite"},
+           {"mass_matrix", "positive semi-definite"},
            {"kinetic_energy", "= 1/2 qd'M qd"},
            {"bias", "h(q, 0) = potential_gradient"},
            {"coriolis_matrix", "C qd = h(q, qd) - h(q, 0)"},
@@ -135,10 +135,10 @@ TEST(RuntimeVerify, DynamicsIdentitiesCatchAFlippedMassMatrixEntry) {
     ASSERT_NE(x, nullptr) << kernel << " " << check << "\n" << good.table();
     EXPECT_EQ(x->states, 2) << kernel << " " << check;
   }
-  // the diagonal entry M[0][0] flipped: M is no longer positive definite, T disagrees
+  // the diagonal entry M[0][0] flipped: M is no longer positive semi-definite, T disagrees
   const FlippedModel bad(linked, linked.require("mass_matrix"), 0);
   const VerifyReport r = verify_model(bad, o);
-  EXPECT_FALSE(row(r, "mass_matrix", "positive definite")->pass()) << r.table();
+  EXPECT_FALSE(row(r, "mass_matrix", "positive semi-definite")->pass()) << r.table();
   EXPECT_FALSE(row(r, "kinetic_energy", "= 1/2 qd'M qd")->pass()) << r.table();
 }
 
