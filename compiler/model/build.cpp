@@ -62,15 +62,33 @@ void build_cables(SymbolicModel& m) {
   }
 }
 
+// The spec numbers derive reads (SymbolicModel::body_inertia, ...), folded once.
+void fold_spec_numbers(SymbolicModel& m) {
+  const Mechanism& mech = *m.mech;
+  m.body_inertia.resize(mech.bodies.size());
+  for (size_t b = 1; b < mech.bodies.size(); ++b) {
+    const Body& body = mech.bodies[b];
+    BodyInertia& in = m.body_inertia[b];
+    in.mass = body.mass.subs(m.fold);
+    for (const ex& c : body.com) in.com.push_back(c.subs(m.fold));
+    in.inertia = GiNaC::ex_to<GiNaC::matrix>(body.inertia.subs(m.fold));
+  }
+  for (const ex& g : mech.gravity) m.gravity.push_back(g.subs(m.fold));
+  for (const Pulley& p : mech.pulleys) m.pulley_radius.push_back(p.radius.subs(m.fold));
+  for (const ex& x : mech.support_x) m.support_x.push_back(x.subs(m.fold));
+  for (const Loop& l : mech.loops) m.loop_angle_offset.push_back(l.angle_offset.subs(m.fold));
+  for (const Coordinate& c : mech.coords) m.program.push_back(c.program.subs(m.fold));
+}
+
 void build_energy(SymbolicModel& m) {
   const Mechanism& mech = *m.mech;
   const size_t dim = static_cast<size_t>(mech.dim);
   Vec g(dim);
-  for (size_t i = 0; i < dim; ++i) g[i] = mech.gravity[i].subs(m.fold);
+  for (size_t i = 0; i < dim; ++i) g[i] = m.gravity[i];
   ex mass = 0, potential = 0;
   Vec moment(dim, ex(0));
   for (size_t b = 1; b < mech.bodies.size(); ++b) {
-    const ex mb = mech.bodies[b].mass.subs(m.fold);
+    const ex mb = m.body_inertia[b].mass;
     if (mb.is_zero()) continue;
     const Vec& r = m.body_com[b];
     mass += mb;
@@ -146,14 +164,11 @@ SymbolicModel build_model(const Mechanism& mech, const BuildOptions& opt) {
   m.nlp_derivatives = m.dynamics && opt.nlp_derivatives;
   m.recursive_dynamics = opt.formulation == DynamicsFormulation::Recursive;
   m.kernels = opt.kernels;
+  fold_spec_numbers(m);
   build_kinematics(m);
   build_cables(m);
   build_energy(m);
   return m;
-}
-
-bool SymbolicModel::wants(const std::string& name) const {
-  return kernels.empty() || std::find(kernels.begin(), kernels.end(), name) != kernels.end();
 }
 
 }  // namespace sinew

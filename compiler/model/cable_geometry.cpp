@@ -75,7 +75,7 @@ std::vector<Element> elements_of(const SymbolicModel& m, const Cable& c) {
       const Pulley& p = m.mech->pulleys[e.pulley];
       el.body = p.body;
       el.local = p.center;
-      const ex r = p.radius.subs(m.fold);
+      const ex r = m.pulley_radius[e.pulley];
       el.rho = e.side == Side::Right ? r : -r;
       el.what = "pulley '" + p.name + "'";
     }

@@ -12,7 +12,6 @@
 
 #include <ginac/ginac.h>
 
-#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,7 +30,7 @@ struct KernelInputs {
 struct Kernel {
   std::string name;                    // C identifier, e.g. "potential_hessian"
   std::string doc;                     // one line: what it is, with units
-  std::string unit;                    // of every entry; empty when they differ (kernel_unit)
+  std::string unit;                    // of every entry; empty when they differ (kernel_table.h)
   GiNaC::matrix value;                 // rows x cols
   std::vector<std::string> row_names;  // optional, size rows (e.g. cable names)
   std::vector<std::string> col_names;  // optional, size cols (e.g. coordinate names)
@@ -48,7 +47,7 @@ struct KernelSet {
   // contacts, loop rows, ...; kernels stays empty: they are the list below)
   ModelDescription desc;
   std::vector<Kernel> kernels;  // emitted in this order
-  // Intermediate values of the recursive derivations (compiler/model/derive_recursive.cpp),
+  // Intermediate values of the recursive derivations (compiler/model/recursive_dynamics.h),
   // "let" bindings in definition order: temporaries[i].first is a symbol that kernel values
   // and later definitions may contain, temporaries[i].second its value, a function of the
   // inputs and of earlier temporaries only. They keep recursive expressions small (a
@@ -57,12 +56,6 @@ struct KernelSet {
   // contains one must not be differentiated with GiNaC (diff would treat it as a constant):
   // derive what needs derivatives from the un-recursive expressions.
   std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> temporaries;
-  // BuildOptions::kernels while deriving: add_kernel keeps only these (empty: all) and
-  // records every name in `available`, so that an unknown request can be reported.
-  std::vector<std::string> requested, available;
-  // While deriving: called by add_kernel with each kernel it keeps, after its value is
-  // complete (progress of `sinew compile --progress`, docs/limits.md). Cleared at the end.
-  std::function<void(const std::string&)> on_added;
   // free-form metadata copied into the JSON sidecar (cable names, kinds, ...): key -> list
   std::vector<std::pair<std::string, std::vector<std::string>>> meta;
 

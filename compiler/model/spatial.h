@@ -1,5 +1,5 @@
 // Spatial vector algebra on GiNaC expressions, for the recursive derivations
-// (derive_recursive.cpp). Featherstone's quantities, written out in 3-vectors instead of
+// (recursive_dynamics.h). Featherstone's quantities, written out in 3-vectors instead of
 // 6x6 matrices so that no multiplication by a structural zero is ever formed:
 //   Motion  (w, v): angular velocity and the velocity of the frame origin, frame coordinates
 //   Force   (n, f): moment about the frame origin and force, frame coordinates

@@ -72,6 +72,14 @@ struct CableGeometry {
   GiNaC::ex states = 1;                // sum of the candidates' conditions: 1 (a check)
 };
 
+// A body's mass properties with the spec parameters folded (SymbolicModel::body_inertia).
+struct BodyInertia {
+  GiNaC::ex mass = 0;     // kg
+  Vec com;                // centre of mass in the body frame, m (dim entries)
+  GiNaC::matrix inertia;  // about the centre of mass, body axes: 1x1 (planar) or 3x3, kg m^2
+  bool massless() const { return mass.is_zero() && inertia.is_zero_matrix(); }
+};
+
 struct SymbolicModel {
   const Mechanism* mech = nullptr;  // not owned; outlives the model
   std::vector<GiNaC::symbol> q;     // one per Mechanism::coords
@@ -86,10 +94,17 @@ struct SymbolicModel {
   bool dynamics = false;           // derive emits the dynamics kernels (BuildOptions)
   bool nlp_derivatives = false;    // and their q, qd derivatives (BuildOptions)
   bool recursive_dynamics = true;  // DynamicsFormulation::Recursive
-  std::vector<std::string> kernels;  // BuildOptions::kernels
+  // BuildOptions::kernels: the request derive computes the closure of (kernel_table.h)
+  std::vector<std::string> kernels;
 
-  // whether derive should compute kernel `name` (BuildOptions::kernels)
-  bool wants(const std::string& name) const;
+  // The spec numbers the derivation reads, folded here once (fold applied), so that derive
+  // never substitutes into the Mechanism's expressions itself.
+  std::vector<BodyInertia> body_inertia;   // per body; entry 0 (the ground) is massless
+  Vec gravity;                             // world acceleration of gravity, m/s^2 (dim entries)
+  std::vector<GiNaC::ex> pulley_radius;    // Mechanism::pulleys order, m
+  std::vector<GiNaC::ex> support_x;        // the ground support [x_min, x_max], m; or empty
+  std::vector<GiNaC::ex> loop_angle_offset;  // Mechanism::loops order, rad
+  std::vector<GiNaC::ex> program;          // per coordinate: q(t) if prescribed, else 0
 
   std::vector<GiNaC::ex> body_angle;          // planar: world angle of each body frame, rad
   std::vector<GiNaC::matrix> joint_rotation;  // spatial: body frame in its parent's, 3x3

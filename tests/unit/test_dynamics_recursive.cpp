@@ -1,4 +1,4 @@
-// The recursive derivation (compiler/model/derive_recursive.cpp: CRBA, RNEA, C = 1/2 dh/dqd
+// The recursive derivation (compiler/model/recursive_dynamics.h: CRBA, RNEA, C = 1/2 dh/dqd
 // through Let temporaries) against the Lagrangian one (derive_dynamics.cpp), which shares
 // no code with it beyond the joint transforms: M, G, h, T and C at random states, on planar
 // and spatial trees with every joint type (revolute about +-z and with offsets, prismatic,
@@ -119,7 +119,7 @@ TEST(DynamicsRecursive, PlanarMixedJointsMatchLagrangian) {
   compare(planar_mixed(rng), 12);
 }
 
-// Trees of depth 4 and more get M and G in world-aligned frames (derive_recursive.cpp):
+// Trees of depth 4 and more get M and G in world-aligned frames (rigid_body_tree.cpp):
 // the same checks on deep trees with every planar joint type.
 TEST(DynamicsRecursive, DeepPlanarTreesInWorldAlignedFramesMatchLagrangian) {
   std::mt19937 rng(21);
@@ -177,7 +177,6 @@ TEST(DynamicsRecursive, DeriveReportsEachKernelInOrder) {
       derive_kernels(build_model(mech, opt), [&](const std::string& k) { seen.push_back(k); });
   ASSERT_EQ(seen.size(), ks.kernels.size());
   for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], ks.kernels[i].name);
-  EXPECT_FALSE(ks.on_added) << "the hook must not outlive the derivation";
   // with --kernels only the kept ones are reported
   opt.kernels = {"gravity", "mass_matrix"};
   seen.clear();
