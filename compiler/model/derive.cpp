@@ -35,8 +35,7 @@ void describe(const SymbolicModel& m, ModelDescription& d) {
     // the kernel input build_model made for the cable (its force or its on/off switch)
     const std::string input = m.cable_force[i].get_name();
     const auto at = std::find(m.p_names.begin(), m.p_names.end(), input);
-    d.cable_params.push_back(at == m.p_names.end() ? -1
-                                                   : static_cast<int>(at - m.p_names.begin()));
+    d.cable_params.push_back(at == m.p_names.end() ? -1 : static_cast<int>(at - m.p_names.begin()));
   }
   for (const Motor& mo : mech.motors) d.motor_names.push_back(mo.name);
   for (const Contact& c : mech.contacts) d.contact_names.push_back(c.name);
@@ -81,10 +80,11 @@ KernelSet derive_kernels(const SymbolicModel& m,
   for (const KernelEntry* e : entries) {
     KernelValue v = e->derive(ctx);
     const auto [rows, cols] = evaluate_shape(e->shape, sizes);
-    SINEW_ASSERT(static_cast<int>(v.value.rows()) == rows && static_cast<int>(v.value.cols()) == cols,
-                 "kernel '" + std::string(e->name) + "' is " + std::to_string(v.value.rows()) +
-                     " x " + std::to_string(v.value.cols()) + ", its table entry says " +
-                     e->shape + " = " + std::to_string(rows) + " x " + std::to_string(cols));
+    SINEW_ASSERT(
+        static_cast<int>(v.value.rows()) == rows && static_cast<int>(v.value.cols()) == cols,
+        "kernel '" + std::string(e->name) + "' is " + std::to_string(v.value.rows()) + " x " +
+            std::to_string(v.value.cols()) + ", its table entry says " + e->shape + " = " +
+            std::to_string(rows) + " x " + std::to_string(cols));
     Kernel k;
     k.name = e->name;
     k.doc = v.doc.empty() ? e->doc : v.doc;

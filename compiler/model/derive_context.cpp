@@ -118,8 +118,7 @@ const std::vector<BodyMotion>& DeriveContext::body_motions() {
 }
 
 const Lagrangian& DeriveContext::lagrangian() {
-  return once(lagrangian_, "lagrangian",
-              [&] { return lagrangian_dynamics(m, body_motions()); });
+  return once(lagrangian_, "lagrangian", [&] { return lagrangian_dynamics(m, body_motions()); });
 }
 
 const matrix& DeriveContext::christoffel_coriolis() {

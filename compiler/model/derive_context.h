@@ -53,7 +53,7 @@ struct ConstraintRows {
   std::vector<std::string> rows;
   GiNaC::matrix jacobian;
   std::vector<GiNaC::ex> bias;
-  GiNaC::matrix positions;  // contacts only: one row per contact point
+  GiNaC::matrix positions;         // contacts only: one row per contact point
   std::vector<std::string> names;  // contacts only: the contact names
 };
 
@@ -66,7 +66,7 @@ struct Momentum {
 struct Reduced {
   std::vector<unsigned> rows, free, prescribed;
   std::vector<std::string> row_names, free_names, prescribed_names;
-  GiNaC::matrix motion;  // per prescribed coordinate: e, e', e''
+  GiNaC::matrix motion;     // per prescribed coordinate: e, e', e''
   GiNaC::exmap on_program;  // q_P -> e, qd_P -> e'
   GiNaC::matrix mass_matrix, bias;
 };

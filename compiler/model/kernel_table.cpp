@@ -76,8 +76,8 @@ KernelValue stacked_derivative(const matrix& a, const std::vector<std::string>& 
     for (unsigned j = 0; j < nc; ++j) {
       v.rows.push_back(rows[i] + "," + cols[j]);
       for (unsigned k = 0; k < nx; ++k)
-        v.value(i * nc + j, k) = symmetric && j < i ? v.value(j * nc + i, k)
-                                                    : differentiate(a(i, j), x[k]);
+        v.value(i * nc + j, k) =
+            symmetric && j < i ? v.value(j * nc + i, k) : differentiate(a(i, j), x[k]);
     }
   return v;
 }
@@ -235,7 +235,8 @@ KernelValue reduced_com_bias(Ctx& c) {
     ex v = 0;
     for (unsigned k = 0; k < j.cols(); ++k) v += j(row, k) * c.m.qd[k];
     ex a = time_derivative(v, c.m);
-    for (unsigned k = 0; k < r.prescribed.size(); ++k) a += j(row, r.prescribed[k]) * r.motion(k, 2);
+    for (unsigned k = 0; k < r.prescribed.size(); ++k)
+      a += j(row, r.prescribed[k]) * r.motion(k, 2);
     cb(row, 0) = a.subs(r.on_program);
   }
   return {cb, axis_names(c.mech.dim), {}, {}};
@@ -261,27 +262,66 @@ KernelValue jacobian_dq(Ctx& c, const ConstraintRows& rows) {
 
 }  // namespace
 
+// Each entry: name, doc, shape, unit_rad, unit_any, uses_qd, needs, present, derive
+// (KernelEntry); grouped by what they describe, in the order of the generated table.
 const std::vector<KernelEntry>& kernel_table() {
   static const std::vector<KernelEntry> table = {
       // potential energy and its derivatives
-      {"potential", "potential energy U(q): gravity + elastic cables + springs, J", "1 x 1", "J",
-       "J", false, {}, always,
-       [](Ctx& c) -> KernelValue { return {column({c.m.potential}), {}, {}, {}}; }},
-      {"potential_gradient", "dU/dq, N*m (or N for prismatic coordinates)", "n x 1", "N*m", "",
-       false, {"potential_gradient"}, always,
-       [](Ctx& c) -> KernelValue { return {column(c.potential_gradient()), qn(c), {}, {}}; }},
-      {"potential_hessian", "d2U/dq2 (stiffness matrix), N*m/rad^2", "n x n", "N*m/rad^2", "",
-       false, {"potential_hessian"}, always,
-       [](Ctx& c) -> KernelValue { return {c.potential_hessian(), qn(c), qn(c), {}}; }},
+      {"potential",
+       "potential energy U(q): gravity + elastic cables + springs, J",
+       "1 x 1",
+       "J",
+       "J",
+       false,
+       {},
+       always,
+       [](Ctx& c) -> KernelValue {
+         return {column({c.m.potential}), {}, {}, {}};
+       }},
+      {"potential_gradient",
+       "dU/dq, N*m (or N for prismatic coordinates)",
+       "n x 1",
+       "N*m",
+       "",
+       false,
+       {"potential_gradient"},
+       always,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.potential_gradient()), qn(c), {}, {}};
+       }},
+      {"potential_hessian",
+       "d2U/dq2 (stiffness matrix), N*m/rad^2",
+       "n x n",
+       "N*m/rad^2",
+       "",
+       false,
+       {"potential_hessian"},
+       always,
+       [](Ctx& c) -> KernelValue {
+         return {c.potential_hessian(), qn(c), qn(c), {}};
+       }},
       // cable lengths, moment arms, curvature
-      {"cable_lengths", "cable lengths l(q), m", "nc x 1", "m", "m", false, {}, always,
+      {"cable_lengths",
+       "cable lengths l(q), m",
+       "nc x 1",
+       "m",
+       "m",
+       false,
+       {},
+       always,
        [](Ctx& c) -> KernelValue {
          std::vector<ex> l;
          for (const CableGeometry& g : c.m.cables) l.push_back(g.length);
          return {column(l), cable_names(c.mech), {}, {}};
        }},
-      {"cable_length_jacobian", "dl/dq (moment arms), m/rad", "nc x n", "m/rad", "", false,
-       {"cable_length_gradients"}, always,
+      {"cable_length_jacobian",
+       "dl/dq (moment arms), m/rad",
+       "nc x n",
+       "m/rad",
+       "",
+       false,
+       {"cable_length_gradients"},
+       always,
        [](Ctx& c) -> KernelValue {
          const auto& g = c.cable_length_gradients();
          matrix j(g.size(), c.m.q.size());
@@ -289,259 +329,620 @@ const std::vector<KernelEntry>& kernel_table() {
            for (size_t k = 0; k < c.m.q.size(); ++k) j(i, k) = g[i][k];
          return {j, cable_names(c.mech), qn(c), {}};
        }},
-      {"cable_length_hessian", "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2", "nc*n x n",
-       "m/rad^2", "", false, {"cable_length_hessians"}, always, cable_length_hessian},
+      {"cable_length_hessian",
+       "d2l/dq2 stacked per cable (row cable/q_i), m/rad^2",
+       "nc*n x n",
+       "m/rad^2",
+       "",
+       false,
+       {"cable_length_hessians"},
+       always,
+       cable_length_hessian},
       {"cable_tensions",
-       "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>", "nc x 1", "N",
-       "N", false, {}, always,
+       "cable tensions, N: elastic active*K*(l - l_v), inextensible F_<cable>",
+       "nc x 1",
+       "N",
+       "N",
+       false,
+       {},
+       always,
        [](Ctx& c) -> KernelValue {
          return {column(c.m.cable_tension), cable_names(c.mech), {}, {}};
        }},
       {"cable_wrap_angles",
        "wrap angle of each wrapped pulley, rad: > 0 while the cable touches it, <= 0 (the "
        "angle it would have if laid over it) where it has left",
-       "nw x 1", "", "", false, {}, with_lift_off, cable_wrap_angles},
+       "nw x 1",
+       "",
+       "",
+       false,
+       {},
+       with_lift_off,
+       cable_wrap_angles},
       // centre of mass
-      {"com", "total centre of mass (x, y), m", "d x 1", "m", "m", false, {}, always,
+      {"com",
+       "total centre of mass (x, y), m",
+       "d x 1",
+       "m",
+       "m",
+       false,
+       {},
+       always,
        [](Ctx& c) -> KernelValue {
-         return {column(c.m.com), axis_names(c.mech.dim), {},
+         return {column(c.m.com),
+                 axis_names(c.mech.dim),
+                 {},
                  c.mech.dim == 2 ? "" : "total centre of mass (x, y, z), m"};
        }},
-      {"com_jacobian", "d com / dq, m/rad", "d x n", "m/rad", "", false, {"com_jacobian"}, always,
+      {"com_jacobian",
+       "d com / dq, m/rad",
+       "d x n",
+       "m/rad",
+       "",
+       false,
+       {"com_jacobian"},
+       always,
        [](Ctx& c) -> KernelValue {
          return {c.com_jacobian(), axis_names(c.mech.dim), qn(c), {}};
        }},
       // the ground support as a function of the parameters: the runtime evaluates it at the p
       // of each analysis (StaticModel::support), so a symbolic parameter moves it without GiNaC
-      {"support_interval", "planar ground support [x_min, x_max] (spec's support:), m", "2 x 1",
-       "m", "m", false, {}, with_support,
-       [](Ctx& c) -> KernelValue { return {column(c.m.support_x), {"x_min", "x_max"}, {}, {}}; }},
+      {"support_interval",
+       "planar ground support [x_min, x_max] (spec's support:), m",
+       "2 x 1",
+       "m",
+       "m",
+       false,
+       {},
+       with_support,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.m.support_x), {"x_min", "x_max"}, {}, {}};
+       }},
       // static equilibrium with inextensible cables: dU/dq + sum F_i dl_i/dq = 0
-      {"static_residual", "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m", "n x 1",
-       "N*m", "", false, {"static_residual"}, always,
-       [](Ctx& c) -> KernelValue { return {column(c.static_residual()), qn(c), {}, {}}; }},
-      {"static_residual_jacobian", "d static_residual / dq, N*m/rad", "n x n", "N*m/rad", "",
-       false, {"potential_hessian", "cable_length_hessians"}, always, static_residual_jacobian},
-      {"static_residual_dp", "d static_residual / dp", "n x np", "", "", false,
-       {"static_residual"}, with_parameters, static_residual_dp},
+      {"static_residual",
+       "dU/dq + sum_i F_i dl_i/dq over inextensible cables, N*m",
+       "n x 1",
+       "N*m",
+       "",
+       false,
+       {"static_residual"},
+       always,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.static_residual()), qn(c), {}, {}};
+       }},
+      {"static_residual_jacobian",
+       "d static_residual / dq, N*m/rad",
+       "n x n",
+       "N*m/rad",
+       "",
+       false,
+       {"potential_hessian", "cable_length_hessians"},
+       always,
+       static_residual_jacobian},
+      {"static_residual_dp",
+       "d static_residual / dp",
+       "n x np",
+       "",
+       "",
+       false,
+       {"static_residual"},
+       with_parameters,
+       static_residual_dp},
       // positions for drawing and checks
-      {"joint_positions", "world origin of each body frame (its joint), m", "nj x d", "m", "m",
-       false, {}, always, joint_positions},
-      {"point_positions", "world position of each named point, m", "npt x d", "m", "m", false, {},
-       with_points, point_positions},
-      {"pulley_centers", "world centre (x, y) and radius of each pulley, m", "npu x 3", "m", "m",
-       false, {}, with_pulleys, pulley_centers},
-      {"cable_segments", "straight cable pieces (x0, y0, x1, y1) in the world, m", "ns x 4", "m",
-       "m", false, {}, with_cables, cable_segments},
+      {"joint_positions",
+       "world origin of each body frame (its joint), m",
+       "nj x d",
+       "m",
+       "m",
+       false,
+       {},
+       always,
+       joint_positions},
+      {"point_positions",
+       "world position of each named point, m",
+       "npt x d",
+       "m",
+       "m",
+       false,
+       {},
+       with_points,
+       point_positions},
+      {"pulley_centers",
+       "world centre (x, y) and radius of each pulley, m",
+       "npu x 3",
+       "m",
+       "m",
+       false,
+       {},
+       with_pulleys,
+       pulley_centers},
+      {"cable_segments",
+       "straight cable pieces (x0, y0, x1, y1) in the world, m",
+       "ns x 4",
+       "m",
+       "m",
+       false,
+       {},
+       with_cables,
+       cable_segments},
       // linear motors (derive_motors.cpp)
-      {"motor_lengths", "length of each linear motor |to - from|, m", "nm x 1", "m", "m", false,
-       {"motors"}, with_motors,
-       [](Ctx& c) -> KernelValue { return {column(c.motors().length), c.motors().names, {}, {}}; }},
+      {"motor_lengths",
+       "length of each linear motor |to - from|, m",
+       "nm x 1",
+       "m",
+       "m",
+       false,
+       {"motors"},
+       with_motors,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.motors().length), c.motors().names, {}, {}};
+       }},
       {"motor_length_jacobian",
        "lever arms dL/dq (row: motor): a force F > 0 (extension) gives tau = J^T F, m (per rad)",
-       "nm x n", "m/rad", "", false, {"motors"}, with_motors,
-       [](Ctx& c) -> KernelValue { return {c.motors().jacobian, c.motors().names, qn(c), {}}; }},
-      {"motor_attachments", "world positions of each motor's two ends, m", "nm x 2*d", "m", "m",
-       false, {"motors"}, with_motors, motor_attachments},
-      {"motor_length_dp", "d motor_lengths / dp", "nm x np", "", "", false, {"motors"},
-       with_motors_and_parameters, motor_length_dp},
+       "nm x n",
+       "m/rad",
+       "",
+       false,
+       {"motors"},
+       with_motors,
+       [](Ctx& c) -> KernelValue {
+         return {c.motors().jacobian, c.motors().names, qn(c), {}};
+       }},
+      {"motor_attachments",
+       "world positions of each motor's two ends, m",
+       "nm x 2*d",
+       "m",
+       "m",
+       false,
+       {"motors"},
+       with_motors,
+       motor_attachments},
+      {"motor_length_dp",
+       "d motor_lengths / dp",
+       "nm x np",
+       "",
+       "",
+       false,
+       {"motors"},
+       with_motors_and_parameters,
+       motor_length_dp},
       {"motor_length_jacobian_dp",
-       "d motor_length_jacobian / dp: row i*n + j, column k = d J_ij / d p_k", "nm*n x np", "", "",
-       false, {"motors"}, with_motors_and_parameters, motor_length_jacobian_dp},
+       "d motor_length_jacobian / dp: row i*n + j, column k = d J_ij / d p_k",
+       "nm*n x np",
+       "",
+       "",
+       false,
+       {"motors"},
+       with_motors_and_parameters,
+       motor_length_jacobian_dp},
       // dynamics (recursive_dynamics.h, derive_dynamics.cpp)
-      {"kinetic_energy", "kinetic energy T(q, qd) = 1/2 qd^T M qd, J", "1 x 1", "J", "J", true,
-       {"rnea", "lagrangian"}, with_dynamics,
+      {"kinetic_energy",
+       "kinetic energy T(q, qd) = 1/2 qd^T M qd, J",
+       "1 x 1",
+       "J",
+       "J",
+       true,
+       {"rnea", "lagrangian"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column({recursive(c) ? c.rnea().kinetic_energy : c.lagrangian().kinetic_energy}),
-                 {}, {}, {}};
+                 {},
+                 {},
+                 {}};
        }},
       {"mass_matrix",
        "mass matrix M(q), symmetric positive definite, kg m^2 (kg for prismatic rows/columns)",
-       "n x n", "kg*m^2", "", false, {"crba", "lagrangian"}, with_dynamics,
+       "n x n",
+       "kg*m^2",
+       "",
+       false,
+       {"crba", "lagrangian"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {recursive(c) ? c.crba() : c.lagrangian().mass_matrix, qn(c), qn(c), {}};
        }},
-      {"gravity", "G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m", "n x 1",
-       "N*m", "", false, {"recursive_gravity"}, with_dynamics,
+      {"gravity",
+       "G(q) = dU_gravity/dq, gravity part of the potential gradient, N*m",
+       "n x 1",
+       "N*m",
+       "",
+       false,
+       {"recursive_gravity"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
-         return {column(recursive(c) ? c.recursive_gravity()
-                                     : gradient(c.m.gravity_potential, c.m.q)),
-                 qn(c), {}, {}};
+         return {
+             column(recursive(c) ? c.recursive_gravity() : gradient(c.m.gravity_potential, c.m.q)),
+             qn(c),
+             {},
+             {}};
        }},
       {"bias",
        "h(q, qd) = C qd + dU/dq (U as in potential): M qdd + h = generalized forces, N*m",
-       "n x 1", "N*m", "", true, {"rnea", "lagrangian"}, with_dynamics,
+       "n x 1",
+       "N*m",
+       "",
+       true,
+       {"rnea", "lagrangian"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column(recursive(c) ? c.rnea().bias : c.lagrangian().bias), qn(c), {}, {}};
        }},
-      {"bias_dq", "d bias / dq (column j: d h / d q_j), N*m/rad", "n x n", "", "", true,
-       {"lagrangian"}, with_nlp,
-       [](Ctx& c) -> KernelValue { return {jacobian(c.lagrangian().bias, c.m.q), qn(c), qn(c), {}}; }},
-      {"bias_dqd", "d bias / dqd (column j: d h / d qd_j), N*m*s/rad", "n x n", "", "", true,
-       {"lagrangian"}, with_nlp,
+      {"bias_dq",
+       "d bias / dq (column j: d h / d q_j), N*m/rad",
+       "n x n",
+       "",
+       "",
+       true,
+       {"lagrangian"},
+       with_nlp,
+       [](Ctx& c) -> KernelValue {
+         return {jacobian(c.lagrangian().bias, c.m.q), qn(c), qn(c), {}};
+       }},
+      {"bias_dqd",
+       "d bias / dqd (column j: d h / d qd_j), N*m*s/rad",
+       "n x n",
+       "",
+       "",
+       true,
+       {"lagrangian"},
+       with_nlp,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.lagrangian().bias, c.m.qd), qn(c), qn(c), {}};
        }},
-      {"mass_matrix_dq", "d M / dq: row i*n + j, column k = d M_ij / d q_k", "n*n x n", "", "",
-       false, {"lagrangian"}, with_nlp,
+      {"mass_matrix_dq",
+       "d M / dq: row i*n + j, column k = d M_ij / d q_k",
+       "n*n x n",
+       "",
+       "",
+       false,
+       {"lagrangian"},
+       with_nlp,
        [](Ctx& c) {
          return stacked_derivative(c.lagrangian().mass_matrix, qn(c), qn(c), c.m.q, qn(c), true);
        }},
       {"coriolis_matrix",
-       "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), N*m*s", "n x n", "N*m*s", "",
-       true, {"recursive_coriolis", "christoffel_coriolis"}, with_dynamics, coriolis_matrix},
+       "C(q, qd) from the Christoffel symbols of M (Mdot - 2C skew), N*m*s",
+       "n x n",
+       "N*m*s",
+       "",
+       true,
+       {"recursive_coriolis", "christoffel_coriolis"},
+       with_dynamics,
+       coriolis_matrix},
       // prescribed coordinates (derive_prescribed.cpp)
       {"prescribed_motion",
        "program of each prescribed coordinate at time t = p[np-1]: q, qd, qdd (rad, rad/s, "
        "rad/s^2; m for prismatic)",
-       "nx x 3", "", "", false, {"reduced"}, with_prescribed,
+       "nx x 3",
+       "",
+       "",
+       false,
+       {"reduced"},
+       with_prescribed,
        [](Ctx& c) -> KernelValue {
          return {c.reduced().motion, c.reduced().prescribed_names, {"q", "qd", "qdd"}, {}};
        }},
       {"reduced_mass_matrix",
        "M_RF: rows of the unactuated coordinates, columns of the free ones, with the programs "
        "substituted; M_RF qdd_F + reduced_bias = 0, kg m^2",
-       "nr x nf", "kg*m^2", "", false, {"reduced"}, with_prescribed,
+       "nr x nf",
+       "kg*m^2",
+       "",
+       false,
+       {"reduced"},
+       with_prescribed,
        [](Ctx& c) -> KernelValue {
          return {c.reduced().mass_matrix, c.reduced().row_names, c.reduced().free_names, {}};
        }},
       {"reduced_bias",
        "h_R + M_RP qdd_P(t) with q_P, qd_P on their programs (time-varying terms included), N*m",
-       "nr x 1", "N*m", "", true, {"reduced"}, with_prescribed,
-       [](Ctx& c) -> KernelValue { return {c.reduced().bias, c.reduced().row_names, {}, {}}; }},
+       "nr x 1",
+       "N*m",
+       "",
+       true,
+       {"reduced"},
+       with_prescribed,
+       [](Ctx& c) -> KernelValue {
+         return {c.reduced().bias, c.reduced().row_names, {}, {}};
+       }},
       // derivatives in the free coordinates, for the variational equations of the reduced flow
-      {"reduced_bias_dq", "d reduced_bias / d q_F (column j: free coordinate j)", "nr x nf", "",
-       "", true, {"reduced"}, with_prescribed,
+      {"reduced_bias_dq",
+       "d reduced_bias / d q_F (column j: free coordinate j)",
+       "nr x nf",
+       "",
+       "",
+       true,
+       {"reduced"},
+       with_prescribed,
        [](Ctx& c) -> KernelValue {
          const Reduced& r = c.reduced();
-         return {jacobian(column_of(r.bias), free_symbols(r, c.m.q)), r.row_names, r.free_names,
-                 {}};
+         return {
+             jacobian(column_of(r.bias), free_symbols(r, c.m.q)), r.row_names, r.free_names, {}};
        }},
-      {"reduced_bias_dqd", "d reduced_bias / d qd_F (column j: free coordinate j)", "nr x nf", "",
-       "", true, {"reduced"}, with_prescribed,
+      {"reduced_bias_dqd",
+       "d reduced_bias / d qd_F (column j: free coordinate j)",
+       "nr x nf",
+       "",
+       "",
+       true,
+       {"reduced"},
+       with_prescribed,
        [](Ctx& c) -> KernelValue {
          const Reduced& r = c.reduced();
-         return {jacobian(column_of(r.bias), free_symbols(r, c.m.qd)), r.row_names, r.free_names,
-                 {}};
+         return {
+             jacobian(column_of(r.bias), free_symbols(r, c.m.qd)), r.row_names, r.free_names, {}};
        }},
-      {"reduced_mass_matrix_dq", "d M_RF / d q_F: row r*nF + c, column k = d M_rc / d q_k",
-       "nr*nf x nf", "", "", false, {"reduced"}, with_prescribed,
+      {"reduced_mass_matrix_dq",
+       "d M_RF / d q_F: row r*nF + c, column k = d M_rc / d q_k",
+       "nr*nf x nf",
+       "",
+       "",
+       false,
+       {"reduced"},
+       with_prescribed,
        [](Ctx& c) {
          const Reduced& r = c.reduced();
-         return stacked_derivative(r.mass_matrix, r.row_names, r.free_names,
-                                   free_symbols(r, c.m.q), r.free_names, false);
+         return stacked_derivative(r.mass_matrix, r.row_names, r.free_names, free_symbols(r, c.m.q),
+                                   r.free_names, false);
        }},
-      {"reduced_com_jacobian", "d com / d q_F on the programs, m/rad", "d x nf", "m/rad", "",
-       false, {"reduced", "com_jacobian"}, with_prescribed, reduced_com_jacobian},
+      {"reduced_com_jacobian",
+       "d com / d q_F on the programs, m/rad",
+       "d x nf",
+       "m/rad",
+       "",
+       false,
+       {"reduced", "com_jacobian"},
+       with_prescribed,
+       reduced_com_jacobian},
       {"reduced_com_bias",
        "com acceleration at qdd_F = 0 on the programs (time-varying terms included), m/s^2",
-       "d x 1", "m/s^2", "m/s^2", true, {"reduced", "com_jacobian"}, with_prescribed,
+       "d x 1",
+       "m/s^2",
+       "m/s^2",
+       true,
+       {"reduced", "com_jacobian"},
+       with_prescribed,
        reduced_com_bias},
       // momentum (derive_dynamics.cpp)
-      {"com_velocity", "total centre of mass velocity com_jacobian qd, m/s", "d x 1", "m/s", "m/s",
-       true, {"momentum"}, with_dynamics,
+      {"com_velocity",
+       "total centre of mass velocity com_jacobian qd, m/s",
+       "d x 1",
+       "m/s",
+       "m/s",
+       true,
+       {"momentum"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column(c.momentum().com_velocity), axis_names(c.mech.dim), {}, {}};
        }},
       {"com_bias",
-       "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + com_bias, m/s^2", "d x 1",
-       "m/s^2", "m/s^2", true, {"momentum"}, with_dynamics,
+       "d(com_jacobian)/dt qd: com acceleration = com_jacobian qdd + com_bias, m/s^2",
+       "d x 1",
+       "m/s^2",
+       "m/s^2",
+       true,
+       {"momentum"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column(time_derivatives(c.momentum().com_velocity, c.m)),
-                 axis_names(c.mech.dim), {}, {}};
+                 axis_names(c.mech.dim),
+                 {},
+                 {}};
        }},
-      {"angular_momentum", "angular momentum about the world origin, world frame, kg m^2/s",
-       "r x 1", "kg*m^2/s", "kg*m^2/s", true, {"momentum"}, with_dynamics,
+      {"angular_momentum",
+       "angular momentum about the world origin, world frame, kg m^2/s",
+       "r x 1",
+       "kg*m^2/s",
+       "kg*m^2/s",
+       true,
+       {"momentum"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column(c.momentum().angular_momentum), rotation_axes(c.mech.dim), {}, {}};
        }},
-      {"angular_momentum_jacobian", "d angular_momentum / d qd, kg m^2 (per unit qd)", "r x n",
-       "kg*m^2", "", false, {"momentum"}, with_dynamics, angular_momentum_jacobian},
+      {"angular_momentum_jacobian",
+       "d angular_momentum / d qd, kg m^2 (per unit qd)",
+       "r x n",
+       "kg*m^2",
+       "",
+       false,
+       {"momentum"},
+       with_dynamics,
+       angular_momentum_jacobian},
       // The momentum about a fixed point P is L_O - P x M cdot: with total_mass, com_jacobian and
       // com_bias these give it and its rate along a path (the toe phase of runtime/gait).
       {"angular_momentum_bias",
        "d(angular_momentum_jacobian)/dt qd: angular momentum rate = angular_momentum_jacobian "
        "qdd + angular_momentum_bias, kg m^2/s^2",
-       "r x 1", "", "", true, {"momentum"}, with_dynamics,
+       "r x 1",
+       "",
+       "",
+       true,
+       {"momentum"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {column(time_derivatives(c.momentum().angular_momentum, c.m)),
-                 rotation_axes(c.mech.dim), {}, {}};
-       }},
-      {"total_mass", "total mass, kg", "1 x 1", "", "", false, {}, with_dynamics,
-       [](Ctx& c) -> KernelValue { return {column({c.m.total_mass}), {}, {}, {}}; }},
-      {"centroidal_angular_momentum",
-       "angular momentum about the centre of mass, world frame, kg m^2/s", "r x 1", "kg*m^2/s",
-       "kg*m^2/s", true, {"momentum"}, with_dynamics,
-       [](Ctx& c) -> KernelValue {
-         return {column(c.momentum().centroidal_angular_momentum), rotation_axes(c.mech.dim), {},
+                 rotation_axes(c.mech.dim),
+                 {},
                  {}};
+       }},
+      {"total_mass",
+       "total mass, kg",
+       "1 x 1",
+       "",
+       "",
+       false,
+       {},
+       with_dynamics,
+       [](Ctx& c) -> KernelValue {
+         return {column({c.m.total_mass}), {}, {}, {}};
+       }},
+      {"centroidal_angular_momentum",
+       "angular momentum about the centre of mass, world frame, kg m^2/s",
+       "r x 1",
+       "kg*m^2/s",
+       "kg*m^2/s",
+       true,
+       {"momentum"},
+       with_dynamics,
+       [](Ctx& c) -> KernelValue {
+         return {
+             column(c.momentum().centroidal_angular_momentum), rotation_axes(c.mech.dim), {}, {}};
        }},
       {"centroidal_angular_momentum_jacobian",
        "d centroidal_angular_momentum / d qd (angular part of the centroidal momentum matrix), "
        "kg m^2",
-       "r x n", "kg*m^2", "", false, {"momentum"}, with_dynamics,
+       "r x n",
+       "kg*m^2",
+       "",
+       false,
+       {"momentum"},
+       with_dynamics,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.momentum().centroidal_angular_momentum, c.m.qd),
-                 rotation_axes(c.mech.dim), qn(c), {}};
+                 rotation_axes(c.mech.dim),
+                 qn(c),
+                 {}};
        }},
       // loop closures (derive_constraints.cpp)
       {"constraints",
        "loop closures Phi(q) = 0: point b - point a in the common ancestor's frame, m; "
        "orientation rows, rad (planar) or sin(angle) axis (spatial)",
-       "nl x 1", "", "", false, {"loops"}, with_loops,
-       [](Ctx& c) -> KernelValue { return {column(c.loops().f), c.loops().rows, {}, {}}; }},
-      {"constraint_jacobian", "d/dq of the rows above, m per unit q", "nl x n", "", "", false,
-       {"loops"}, with_loops,
-       [](Ctx& c) -> KernelValue { return {c.loops().jacobian, c.loops().rows, qn(c), {}}; }},
+       "nl x 1",
+       "",
+       "",
+       false,
+       {"loops"},
+       with_loops,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.loops().f), c.loops().rows, {}, {}};
+       }},
+      {"constraint_jacobian",
+       "d/dq of the rows above, m per unit q",
+       "nl x n",
+       "",
+       "",
+       false,
+       {"loops"},
+       with_loops,
+       [](Ctx& c) -> KernelValue {
+         return {c.loops().jacobian, c.loops().rows, qn(c), {}};
+       }},
       {"constraint_bias",
-       "d/dt(constraint_jacobian) qd: second time derivative = J qdd + this, m/s^2", "nl x 1", "",
-       "", true, {"loops"}, with_loops,
-       [](Ctx& c) -> KernelValue { return {column(c.loops().bias), c.loops().rows, {}, {}}; }},
+       "d/dt(constraint_jacobian) qd: second time derivative = J qdd + this, m/s^2",
+       "nl x 1",
+       "",
+       "",
+       true,
+       {"loops"},
+       with_loops,
+       [](Ctx& c) -> KernelValue {
+         return {column(c.loops().bias), c.loops().rows, {}, {}};
+       }},
       {"constraint_jacobian_dq",
-       "d constraint_jacobian / dq: row i*n + j, column k = d J_ij / d q_k", "nl*n x n", "", "",
-       false, {"loops"}, with_loops_nlp, [](Ctx& c) { return jacobian_dq(c, c.loops()); }},
-      {"constraint_bias_dq", "d constraint_bias / dq", "nl x n", "", "", true, {"loops"},
+       "d constraint_jacobian / dq: row i*n + j, column k = d J_ij / d q_k",
+       "nl*n x n",
+       "",
+       "",
+       false,
+       {"loops"},
+       with_loops_nlp,
+       [](Ctx& c) { return jacobian_dq(c, c.loops()); }},
+      {"constraint_bias_dq",
+       "d constraint_bias / dq",
+       "nl x n",
+       "",
+       "",
+       true,
+       {"loops"},
        with_loops_nlp,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.loops().bias, c.m.q), c.loops().rows, qn(c), {}};
        }},
-      {"constraint_bias_dqd", "d constraint_bias / dqd", "nl x n", "", "", true, {"loops"},
+      {"constraint_bias_dqd",
+       "d constraint_bias / dqd",
+       "nl x n",
+       "",
+       "",
+       true,
+       {"loops"},
        with_loops_nlp,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.loops().bias, c.m.qd), c.loops().rows, qn(c), {}};
        }},
       // contact points (derive_constraints.cpp)
-      {"contact_positions", "world position of each contact point, m", "nk x d", "m", "m", false,
-       {"contacts"}, with_contacts,
+      {"contact_positions",
+       "world position of each contact point, m",
+       "nk x d",
+       "m",
+       "m",
+       false,
+       {"contacts"},
+       with_contacts,
        [](Ctx& c) -> KernelValue {
          return {c.contacts().positions, c.contacts().names, axis_names(c.mech.dim), {}};
        }},
-      {"contact_jacobian", "d/dq of the rows above, m per unit q", "nk*d x n", "m/rad", "", false,
-       {"contacts"}, with_contacts,
+      {"contact_jacobian",
+       "d/dq of the rows above, m per unit q",
+       "nk*d x n",
+       "m/rad",
+       "",
+       false,
+       {"contacts"},
+       with_contacts,
        [](Ctx& c) -> KernelValue {
          return {c.contacts().jacobian, c.contacts().rows, qn(c), {}};
        }},
-      {"contact_bias", "d/dt(contact_jacobian) qd: second time derivative = J qdd + this, m/s^2",
-       "nk*d x 1", "m/s^2", "m/s^2", true, {"contacts"}, with_contacts,
+      {"contact_bias",
+       "d/dt(contact_jacobian) qd: second time derivative = J qdd + this, m/s^2",
+       "nk*d x 1",
+       "m/s^2",
+       "m/s^2",
+       true,
+       {"contacts"},
+       with_contacts,
        [](Ctx& c) -> KernelValue {
          return {column(c.contacts().bias), c.contacts().rows, {}, {}};
        }},
-      {"contact_jacobian_dq", "d contact_jacobian / dq: row i*n + j, column k = d J_ij / d q_k",
-       "nk*d*n x n", "", "", false, {"contacts"}, with_contacts_nlp,
+      {"contact_jacobian_dq",
+       "d contact_jacobian / dq: row i*n + j, column k = d J_ij / d q_k",
+       "nk*d*n x n",
+       "",
+       "",
+       false,
+       {"contacts"},
+       with_contacts_nlp,
        [](Ctx& c) { return jacobian_dq(c, c.contacts()); }},
-      {"contact_bias_dq", "d contact_bias / dq", "nk*d x n", "", "", true, {"contacts"},
+      {"contact_bias_dq",
+       "d contact_bias / dq",
+       "nk*d x n",
+       "",
+       "",
+       true,
+       {"contacts"},
        with_contacts_nlp,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.contacts().bias, c.m.q), c.contacts().rows, qn(c), {}};
        }},
-      {"contact_bias_dqd", "d contact_bias / dqd", "nk*d x n", "", "", true, {"contacts"},
+      {"contact_bias_dqd",
+       "d contact_bias / dqd",
+       "nk*d x n",
+       "",
+       "",
+       true,
+       {"contacts"},
        with_contacts_nlp,
        [](Ctx& c) -> KernelValue {
          return {jacobian(c.contacts().bias, c.m.qd), c.contacts().rows, qn(c), {}};
        }},
       {"actuation_matrix",
-       "B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1", "n x na",
-       "1", "1", false, {}, with_actuators,
+       "B: generalized force = B tau, tau the joint actuator efforts (N*m or N), 1",
+       "n x na",
+       "1",
+       "1",
+       false,
+       {},
+       with_actuators,
        [](Ctx& c) -> KernelValue {
          std::vector<size_t> act;
          std::vector<std::string> names;
@@ -631,8 +1032,8 @@ std::pair<int, int> evaluate_shape(const std::string& rule,
       }
       const auto it = std::find_if(sizes.begin(), sizes.end(),
                                    [&](const auto& s) { return s.first == factor; });
-      SINEW_ASSERT(it != sizes.end(), "kernel shape rule '" + rule + "': unknown size '" +
-                                          factor + "'");
+      SINEW_ASSERT(it != sizes.end(),
+                   "kernel shape rule '" + rule + "': unknown size '" + factor + "'");
       value *= it->second;
     }
     return value;
@@ -650,7 +1051,8 @@ std::vector<const KernelEntry*> requested_entries(const SymbolicModel& m,
     if (std::none_of(present.begin(), present.end(),
                      [&](const KernelEntry* e) { return name == e->name; })) {
       std::string list;
-      for (const KernelEntry* e : present) list += (list.empty() ? "" : ", ") + std::string(e->name);
+      for (const KernelEntry* e : present)
+        list += (list.empty() ? "" : ", ") + std::string(e->name);
       throw UserError(
           m.mech->loc, "kernel '" + name + "'", "this model has no kernel of that name",
           "request one of: " + list + " (dynamics kernels need --dynamics on or a dynamic spec)");

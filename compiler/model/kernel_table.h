@@ -27,7 +27,7 @@ class DeriveContext;
 struct KernelValue {
   GiNaC::matrix value;
   std::vector<std::string> rows, cols;  // row and column names (may be empty)
-  std::string doc;                      // empty: the entry's doc (set where it depends on the model)
+  std::string doc;  // empty: the entry's doc (set where it depends on the model)
 };
 
 struct KernelEntry {
@@ -40,8 +40,8 @@ struct KernelEntry {
   // entries differ (the doc says it in words)
   const char* unit_rad;
   const char* unit_any;
-  bool uses_qd;                    // reads the velocities
-  std::vector<const char*> needs;  // intermediates (intermediate_table) it may read
+  bool uses_qd;                           // reads the velocities
+  std::vector<const char*> needs;         // intermediates (intermediate_table) it may read
   bool (*present)(const SymbolicModel&);  // whether this model has the kernel
   KernelValue (*derive)(DeriveContext&);
 };

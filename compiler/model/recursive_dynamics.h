@@ -46,10 +46,10 @@ std::vector<TreeBody> rigid_body_tree(const SymbolicModel& m);
 // trees at least kAlignedDepth deep, else the body frames.
 struct CompositeTree {
   bool aligned = false;
-  std::vector<TreeBody> tree;                 // in the frames below
-  std::vector<spatial::Pose> pose;            // joint offsets, let-bound once per joint
-  std::vector<spatial::Inertia> composite;    // of the subtree beyond each joint
-  std::vector<GiNaC::ex> offset_dot_h;        // aligned: p_b . h_b, a shared temporary
+  std::vector<TreeBody> tree;               // in the frames below
+  std::vector<spatial::Pose> pose;          // joint offsets, let-bound once per joint
+  std::vector<spatial::Inertia> composite;  // of the subtree beyond each joint
+  std::vector<GiNaC::ex> offset_dot_h;      // aligned: p_b . h_b, a shared temporary
 };
 CompositeTree composite_inertias(const SymbolicModel& m, const std::vector<TreeBody>& body_frames,
                                  Let& let);
@@ -67,8 +67,7 @@ spatial::Force let_force(Let& let, const spatial::Force& x);
 GiNaC::matrix crba(const SymbolicModel& m, const CompositeTree& ct, Let& let);
 
 // G(q) = dU_gravity/dq, n entries
-std::vector<GiNaC::ex> recursive_gravity(const SymbolicModel& m, const CompositeTree& ct,
-                                         Let& let);
+std::vector<GiNaC::ex> recursive_gravity(const SymbolicModel& m, const CompositeTree& ct, Let& let);
 
 // h(q, qd) = C qd + dU/dq (springs and elastic cables included) and T(q, qd)
 struct RneaResult {

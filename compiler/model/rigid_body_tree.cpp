@@ -178,10 +178,10 @@ CompositeTree composite_inertias(const SymbolicModel& m, const std::vector<TreeB
     const int p = tree[b].parent;
     if (p == 0) continue;
     if (ct.aligned) ct.offset_dot_h[b] = let(sp::dot(ct.pose[b].p, ct.composite[b].h));
-    sp::Inertia moved =
-        ct.aligned ? sp::translate_to_parent(tree[b].pose.p, ct.pose[b].p, tree[b].offset2,
-                                             ct.offset_dot_h[b], ct.composite[b])
-                   : sp::to_parent(tree[b].pose, ct.composite[b]);
+    sp::Inertia moved = ct.aligned
+                            ? sp::translate_to_parent(tree[b].pose.p, ct.pose[b].p, tree[b].offset2,
+                                                      ct.offset_dot_h[b], ct.composite[b])
+                            : sp::to_parent(tree[b].pose, ct.composite[b]);
     if (planar) keep_planar_part(moved);
     ct.composite[p] = let_inertia(let, sp::sum(ct.composite[p], moved));
   }
