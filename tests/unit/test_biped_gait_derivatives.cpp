@@ -13,6 +13,7 @@
 #include "examples/four_bar_biped/gait_problem.h"
 #include "examples/four_bar_biped/parametrisation.h"
 #include "examples/four_bar_biped/stored_steps.h"
+#include "gait_differences.h"
 
 namespace sinew::biped {
 namespace {
@@ -73,18 +74,9 @@ void check_derivatives(const std::string& spec) {
       }
     }
     const GaitEvaluation e = prob.evaluate(P, true);
-    const double h = 1e-6;
-    Vec fd_grad(P.size());
-    Mat fd_eq(e.eq.size(), P.size()), fd_in(e.in.size(), P.size());
-    for (int j = 0; j < P.size(); ++j) {
-      Vec a = P, c = P;
-      a[j] += h;
-      c[j] -= h;
-      const GaitEvaluation ea = prob.evaluate(a, false), ec = prob.evaluate(c, false);
-      fd_grad[j] = (ea.criterion - ec.criterion) / (2 * h);
-      fd_eq.col(j) = (ea.eq - ec.eq) / (2 * h);
-      fd_in.col(j) = (ea.in - ec.in) / (2 * h);
-    }
+    const GaitDifferences fd = gait_differences(prob, P);
+    const Vec& fd_grad = fd.grad;
+    const Mat &fd_eq = fd.eq, &fd_in = fd.in;
     const double gs = 1 + fd_grad.cwiseAbs().maxCoeff();
     EXPECT_LE((e.grad - fd_grad).cwiseAbs().maxCoeff(), 1e-5 * gs)
         << spec << " trial " << trial << "\nexact " << e.grad.transpose() << "\nfd    "

@@ -266,6 +266,22 @@ inline PointRef point_ref(int body, V3 at, int dim) {
   return p;
 }
 
+// a planar floating 3-link chain whose tip is pinned to the base body (a loop), with a foot
+// contact: every family of dynamics kernels but the motors and the prescribed coordinates
+inline TestModel planar_looped_chain(std::mt19937& rng) {
+  TestModel t = planar_floating_chain(rng, 3);
+  Loop loop;
+  loop.name = "pin";
+  loop.a = point_ref(1, {0.1, 0.05, 0}, 2);
+  loop.b = point_ref(static_cast<int>(t.bodies.size()), {0.2, 0, 0}, 2);
+  t.loops.push_back(loop);
+  Contact c;
+  c.name = "foot";
+  c.point = point_ref(2, {0.1, -0.05, 0}, 2);
+  t.contacts.push_back(c);
+  return t;
+}
+
 // a planar biped-sized tree: floating trunk and two legs of 5 revolute joints (n = 13)
 inline TestModel planar_biped(std::mt19937& rng) {
   TestModel t;

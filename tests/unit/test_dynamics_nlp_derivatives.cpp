@@ -56,24 +56,9 @@ void expect_close(const Mat& a, const Mat& b, double tol, const std::string& wha
   EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tol * scale) << what;
 }
 
-// a floating 3-link chain whose tip is pinned to the base body (a loop) with a foot contact
-TestModel looped_chain(std::mt19937& rng) {
-  TestModel t = planar_floating_chain(rng, 3);
-  Loop loop;
-  loop.name = "pin";
-  loop.a = point_ref(1, {0.1, 0.05, 0}, 2);
-  loop.b = point_ref(static_cast<int>(t.bodies.size()), {0.2, 0, 0}, 2);
-  t.loops.push_back(loop);
-  Contact c;
-  c.name = "foot";
-  c.point = point_ref(2, {0.1, -0.05, 0}, 2);
-  t.contacts.push_back(c);
-  return t;
-}
-
 TEST(DynamicsNlpDerivatives, AgreeWithDifferencesOfTheirKernels) {
   std::mt19937 rng(31);
-  const Mechanism mech = to_mechanism(looped_chain(rng));
+  const Mechanism mech = to_mechanism(planar_looped_chain(rng));
   BuildOptions opt;
   opt.dynamics = DynamicsMode::On;
   opt.nlp_derivatives = true;
@@ -113,7 +98,7 @@ TEST(DynamicsNlpDerivatives, AgreeWithDifferencesOfTheirKernels) {
 
 TEST(DynamicsNlpDerivatives, OffByDefault) {
   std::mt19937 rng(32);
-  const Mechanism mech = to_mechanism(looped_chain(rng));
+  const Mechanism mech = to_mechanism(planar_looped_chain(rng));
   const KernelSet ks = dynamics_kernels(mech);
   EXPECT_NE(ks.find("bias"), nullptr);
   EXPECT_EQ(ks.find("bias_dq"), nullptr);

@@ -32,21 +32,10 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// a floating three-link chain with a loop closure and a contact point (every family of
-// dynamics kernels but the motors and the prescribed coordinates)
+// the looped floating chain of test_dynamics_models.h (seed 31)
 Mechanism looped_chain() {
   std::mt19937 rng(31);
-  TestModel t = planar_floating_chain(rng, 3);
-  Loop loop;
-  loop.name = "pin";
-  loop.a = point_ref(1, {0.1, 0.05, 0}, 2);
-  loop.b = point_ref(static_cast<int>(t.bodies.size()), {0.2, 0, 0}, 2);
-  t.loops.push_back(loop);
-  Contact c;
-  c.name = "foot";
-  c.point = point_ref(2, {0.1, -0.05, 0}, 2);
-  t.contacts.push_back(c);
-  return to_mechanism(t);
+  return to_mechanism(planar_looped_chain(rng));
 }
 
 struct Derived {
