@@ -2,7 +2,12 @@
 // exact derivatives (test_biped_gait_derivatives.cpp, test_biped_toe_phase.cpp).
 #pragma once
 
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+
 #include "examples/four_bar_biped/gait_problem.h"
+#include "examples/four_bar_biped/parametrisation.h"
 
 namespace sinew::biped {
 
@@ -25,6 +30,27 @@ inline GaitDifferences gait_differences(const GaitProblem& prob, const Vec& P, d
     d.in.col(j) = (ea.in - ec.in) / (2 * h);
   }
   return d;
+}
+
+// P0 with entry i moved by scale(i) times a uniform draw in [-1, 1], drawn again (up to 20
+// times) until the problem evaluates there: a draw can leave the legs' reach (an optimal
+// step has a stretched leg). The double support is kept at its minimum or longer.
+template <class Scale>
+Vec evaluable_draw(const GaitProblem& prob, const Vec& P0, double min_double_support,
+                   Scale scale, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Vec P;
+  for (int draw = 0; draw < 20; ++draw) {
+    P = P0;
+    for (int i = 0; i < P.size(); ++i) P[i] += scale(i) * u(rng);
+    P[Layout::T_ds] = std::max(P[Layout::T_ds], min_double_support);
+    try {
+      prob.evaluate(P, false);
+      break;
+    } catch (const std::runtime_error&) {
+    }
+  }
+  return P;
 }
 
 }  // namespace sinew::biped

@@ -52,27 +52,18 @@ void check_derivatives(const std::string& spec) {
   cfg.nodes = 3;  // fewer samples: the same code paths, a quicker test
   const GaitProblem prob(b, cfg);
   std::mt19937 rng(18);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 2; ++trial) {
     // random P near a stored optimal step (the heuristic start's rear leg is almost
     // stretched: larger steps leave the legs' reach)
     const std::string knee = b.four_bar() ? "four_bar" : "revolute";
     const Vec P0 = stored_step(knee).size() ? stored_step(knee) : prob.heuristic_start(0.4);
-    // a draw can leave the legs' reach (the optimal step has a stretched leg): draw again
-    Vec P;
-    for (int draw = 0; draw < 20; ++draw) {
-      P = P0;
-      for (int i = 0; i < P.size(); ++i) {
-        const bool rate = (i >= Layout::qd_ds && i < Layout::q_ss) || i >= Layout::qd_ss;
-        P[i] += (i < 2 ? 0.002 : rate ? 0.05 : 0.01) * u(rng);
-      }
-      P[Layout::T_ds] = std::max(P[Layout::T_ds], cfg.min_double_support);
-      try {
-        prob.evaluate(P, false);
-        break;
-      } catch (const std::runtime_error&) {
-      }
-    }
+    const Vec P = evaluable_draw(
+        prob, P0, cfg.min_double_support,
+        [](int i) {
+          const bool rate = (i >= Layout::qd_ds && i < Layout::q_ss) || i >= Layout::qd_ss;
+          return i < 2 ? 0.002 : rate ? 0.05 : 0.01;
+        },
+        rng);
     const GaitEvaluation e = prob.evaluate(P, true);
     const GaitDifferences fd = gait_differences(prob, P);
     const Vec& fd_grad = fd.grad;

@@ -174,18 +174,8 @@ void check_derivatives(bool four_bar) {
   const GaitProblem prob(b, cfg);
   const Vec P0 = toe_step(prob, four_bar);
   std::mt19937 rng(four_bar ? 29 : 28);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Vec P;
-  for (int draw = 0; draw < 20; ++draw) {
-    P = P0;
-    for (int i = 0; i < P.size(); ++i) P[i] += (i < 2 ? 0.002 : 0.005) * u(rng);
-    P[Layout::T_ds] = std::max(P[Layout::T_ds], cfg.min_double_support);
-    try {
-      prob.evaluate(P, false);
-      break;
-    } catch (const std::runtime_error&) {
-    }
-  }
+  const Vec P = evaluable_draw(
+      prob, P0, cfg.min_double_support, [](int i) { return i < 2 ? 0.002 : 0.005; }, rng);
   const GaitEvaluation e = prob.evaluate(P, true);
   ASSERT_EQ(e.grad.size(), ToeLayout::size);
   const GaitDifferences fd = gait_differences(prob, P);
