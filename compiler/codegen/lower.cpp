@@ -10,6 +10,7 @@
 
 #include "compiler/codegen/cse.h"
 #include "compiler/diagnostics.h"
+#include "compiler/model/merge_powers.h"
 #include "compiler/model/positive_step.h"
 
 namespace sinew::codegen {
@@ -67,10 +68,14 @@ class Lowerer {
     add_inputs(ks.in.q, InputKind::Q);
     add_inputs(ks.in.qd, InputKind::Qd);
     add_inputs(ks.in.p, InputKind::P);
-    for (const auto& [sym, def] : ks.temporaries) temporaries_.emplace(sym, def);
+    for (const auto& [sym, def] : ks.temporaries) temporaries_.emplace(sym, merge_(def));
   }
 
   void set_kernel(const std::string& name) { kernel_ = name; }
+
+  // the value of a kernel entry, its products merged first so that their shape does not
+  // depend on GiNaC's address-seeded term order (merge_powers.h)
+  int lower_entry(const ex& e) { return lower(merge_(e)); }
 
   // the value of e
   int lower(const ex& e) {
@@ -521,6 +526,7 @@ class Lowerer {
   GiNaC::exhashmap<int> memo_;
   GiNaC::exhashmap<Canon> canon_;
   GiNaC::exhashmap<bool> constant_;
+  PowerMerger merge_;
 };
 
 }  // namespace
@@ -536,7 +542,7 @@ Program lower(const KernelSet& ks, const std::vector<int>& kernels) {
     std::vector<int> entries;
     for (unsigned r = 0; r < kernel.value.rows(); ++r)
       for (unsigned c = 0; c < kernel.value.cols(); ++c)
-        entries.push_back(lw.lower(kernel.value(r, c)));
+        entries.push_back(lw.lower_entry(kernel.value(r, c)));
     prog.outputs.push_back(std::move(entries));
   }
   return prog;

@@ -1,4 +1,5 @@
 #include "compiler/model/differentiate.h"
+#include "compiler/model/merge_powers.h"
 #include "compiler/model/positive_step.h"
 
 namespace sinew {
@@ -85,6 +86,12 @@ class Differentiator {
 
 }  // namespace
 
-ex differentiate(const ex& e, const GiNaC::symbol& x) { return Differentiator(x).d(e); }
+// on merged products, into merged products: a product whose powers GiNaC left unmerged in
+// this run would have a derivative of another shape than in a run where it merged them
+// (merge_powers.h)
+ex differentiate(const ex& e, const GiNaC::symbol& x) {
+  PowerMerger merge;
+  return merge(Differentiator(x).d(merge(e)));
+}
 
 }  // namespace sinew

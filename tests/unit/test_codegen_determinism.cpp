@@ -6,6 +6,8 @@
 #include <string>
 
 #include "compiler/codegen/pipeline.h"
+#include "compiler/model/differentiate.h"
+#include "compiler/model/merge_powers.h"
 #include "tests/unit/test_codegen_fixtures.h"
 
 namespace sinew::codegen {
@@ -62,6 +64,42 @@ TEST(CodegenDeterminism, SumWithAHiddenCancellingPairLowersAlikeInBothSigns) {
       ASSERT_TRUE((e1 - e2).expand().is_zero());
       EXPECT_EQ(lowered(e1), lowered(e2)) << "B = " << B << ", R = " << R;
     }
+}
+
+// GiNaC gives a sum under an integer power the sign that makes its first term (in its
+// address-seeded order) positive, and leaves it alone under a fractional power: the product
+// x^(-3/2) x^(-2) is x^(-7/2) in one run and x^(-3/2) (-x)^(-2) in another (the quail leg's
+// cable wrap angles, asin(r / sqrt(x)), with symbolic parameters). Both forms are built here
+// on purpose: merged, they are one expression, so are their derivatives, and so is the code.
+TEST(CodegenDeterminism, PowersOfOneSumInBothSignsMergeIntoOnePower) {
+  GiNaC::symbol q("q"), y("y"), a("a");
+  const GiNaC::ex sum = q * q + 2 * y - a;       // exact coefficients: GiNaC sets its sign
+  const GiNaC::ex kept = GiNaC::pow(sum, -2).op(0);  // the sign GiNaC gives it
+  const GiNaC::ex other = -kept;
+  const GiNaC::ex split = a * GiNaC::pow(other, GiNaC::numeric(-3, 2)) * GiNaC::pow(other, -2);
+  const GiNaC::ex merged = a * GiNaC::pow(other, GiNaC::numeric(-7, 2));
+  ASSERT_FALSE(split.is_equal(merged)) << "GiNaC merged the forms: the test proves nothing";
+  EXPECT_TRUE(merge_powers(split).is_equal(merged)) << merge_powers(split);
+  EXPECT_TRUE(differentiate(split, q).is_equal(differentiate(merged, q)))
+      << differentiate(split, q) << "\n" << differentiate(merged, q);
+  // the sign of an odd power moves out: GiNaC writes (-x)^3 as -(x^3), and x^(1/2) (-(x^3))
+  // is x^(7/2)
+  const GiNaC::ex odd = GiNaC::pow(other, GiNaC::numeric(1, 2)) * GiNaC::pow(other, 3);
+  ASSERT_FALSE(odd.is_equal(GiNaC::pow(other, GiNaC::numeric(7, 2))));
+  EXPECT_TRUE(merge_powers(odd).is_equal(GiNaC::pow(other, GiNaC::numeric(7, 2))))
+      << merge_powers(odd);
+  auto lowered = [&](const GiNaC::ex& value) {
+    KernelSet ks;
+    ks.model = "m";
+    ks.in.q = {q, y};
+    ks.in.q_names = {"q", "y"};
+    ks.in.p = {a};
+    ks.in.p_names = {"a"};
+    ks.in.p_defaults = {-3.0};
+    ks.kernels.push_back(kernel("f", "test", scalar(value)));
+    return text(lower_model(ks).kernels[0]);
+  };
+  EXPECT_EQ(lowered(split), lowered(merged));
 }
 
 }  // namespace
