@@ -13,7 +13,7 @@
 namespace sinew::codegen {
 namespace {
 
-using sinew::testing::kernel;
+using sinew::testing::one_kernel_set;
 using sinew::testing::scalar;
 
 std::string text(const Function& f) {
@@ -42,15 +42,7 @@ TEST(CodegenDeterminism, SumWithAHiddenCancellingPairLowersAlikeInBothSigns) {
   const GiNaC::ex siblings =
       GiNaC::pow(x, 2) * a + GiNaC::cos(y) * x + 7 * y * a + GiNaC::sin(x + y) + GiNaC::exp(x) * y;
   auto lowered = [&](const GiNaC::ex& value) {
-    KernelSet ks;
-    ks.model = "m";
-    ks.in.q = {x, y};
-    ks.in.q_names = {"x", "y"};
-    ks.in.p = {a};
-    ks.in.p_names = {"a"};
-    ks.in.p_defaults = {1.5};
-    ks.kernels.push_back(kernel("f", "test", scalar(value)));
-    return text(lower_model(ks).kernels[0]);
+    return text(lower_model(one_kernel_set({x, y}, {a}, {1.5}, scalar(value))).kernels[0]);
   };
   const GiNaC::ex factors[] = {x + 3 * y + a, GiNaC::sin(y),     x + a,         GiNaC::pow(y, 3),
                                x * a - 2,     GiNaC::cos(x) + y, GiNaC::exp(y), x * y * a};
@@ -89,15 +81,7 @@ TEST(CodegenDeterminism, PowersOfOneSumInBothSignsMergeIntoOnePower) {
   EXPECT_TRUE(merge_powers(odd).is_equal(GiNaC::pow(other, GiNaC::numeric(7, 2))))
       << merge_powers(odd);
   auto lowered = [&](const GiNaC::ex& value) {
-    KernelSet ks;
-    ks.model = "m";
-    ks.in.q = {q, y};
-    ks.in.q_names = {"q", "y"};
-    ks.in.p = {a};
-    ks.in.p_names = {"a"};
-    ks.in.p_defaults = {-3.0};
-    ks.kernels.push_back(kernel("f", "test", scalar(value)));
-    return text(lower_model(ks).kernels[0]);
+    return text(lower_model(one_kernel_set({q, y}, {a}, {-3.0}, scalar(value))).kernels[0]);
   };
   EXPECT_EQ(lowered(split), lowered(merged));
 }

@@ -52,6 +52,26 @@ inline Kernel kernel(std::string name, std::string doc, GiNaC::matrix value,
   return k;
 }
 
+// Model "m" with one kernel "f" of the given value: coordinates q, parameters p (with their
+// defaults), each named after its symbol.
+inline KernelSet one_kernel_set(const std::vector<GiNaC::symbol>& q,
+                                const std::vector<GiNaC::symbol>& p,
+                                std::vector<double> p_defaults, GiNaC::matrix value) {
+  KernelSet s;
+  s.model = "m";
+  for (const GiNaC::symbol& x : q) {
+    s.in.q.push_back(x);
+    s.in.q_names.push_back(x.get_name());
+  }
+  for (const GiNaC::symbol& x : p) {
+    s.in.p.push_back(x);
+    s.in.p_names.push_back(x.get_name());
+  }
+  s.in.p_defaults = std::move(p_defaults);
+  s.kernels.push_back(kernel("f", "test", std::move(value)));
+  return s;
+}
+
 // Two-link planar pendulum, angles q1 (from straight down) and q2 (relative), point masses
 // at the link ends. Potential and its derivatives, positions (sin/cos of q1 and q1 + q2),
 // mass matrix, kinetic energy (reads qd) and a kernel with structural zeros and constants.

@@ -23,15 +23,7 @@ using sinew::testing::scalar;
 struct OneExpr {
   GiNaC::symbol x{"x"}, y{"y"}, a{"a"};
   KernelSet ks(const GiNaC::matrix& value) const {
-    KernelSet s;
-    s.model = "m";
-    s.in.q = {x, y};
-    s.in.q_names = {"x", "y"};
-    s.in.p = {a};
-    s.in.p_names = {"a"};
-    s.in.p_defaults = {1.5};
-    s.kernels.push_back(kernel("f", "test", value));
-    return s;
+    return sinew::testing::one_kernel_set({x, y}, {a}, {1.5}, value);
   }
   Function lower1(const GiNaC::ex& e) const { return lower_model(ks(scalar(e))).kernels[0]; }
 };
